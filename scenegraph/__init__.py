@@ -1,0 +1,28 @@
+"""scenegraph: Java3D's scene graph in Python.
+
+Java3D programs port line by line (``new TransformGroup(t)`` becomes
+``TransformGroup(t)``, ``tg.setTransform(t)`` stays), and every Java3D name has
+a snake_case twin (``tg.set_transform(t)``, ``tg.transform = t``).
+
+Importing this package loads only numpy: the renderer (pyrender, OpenGL,
+pyglet) is imported lazily by the backend when something is drawn.
+"""
+
+from . import vecmath
+from .bounds import BoundingBox, BoundingPolytope, BoundingSphere, Bounds
+from .exceptions import *  # noqa: F401,F403
+from .exceptions import __all__ as _exceptions_all
+from .nodes import *  # noqa: F401,F403
+from .nodes import __all__ as _nodes_all
+from .transform3d import Transform3D
+from .universe import Locale, VirtualUniverse
+from .vecmath import *  # noqa: F401,F403
+from .vecmath import __all__ as _vecmath_all
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Transform3D", "Bounds", "BoundingSphere", "BoundingBox", "BoundingPolytope",
+    "VirtualUniverse", "Locale", "vecmath",
+    *_exceptions_all, *_nodes_all, *_vecmath_all,
+]

@@ -1,0 +1,61 @@
+"""Command line: ``python -m scenegraph tree EXAMPLE.py [--out FILE]``.
+
+``tree`` imports a Python file that defines ``build_scene()``, attaches the
+returned BranchGroup to a new VirtualUniverse's Locale (so it is live, as in a
+Java3D program), and prints the universe as a tree with each node's bounds.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import sys
+from pathlib import Path
+
+
+def load_example(path: str):
+    """Import a Python file as a module; it must define ``build_scene()``."""
+    file = Path(path)
+    if not file.is_file():
+        raise SystemExit(f"scenegraph: no such example file: {file}")
+    spec = importlib.util.spec_from_file_location(f"scenegraph_example_{file.stem}", file)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    if not callable(getattr(module, "build_scene", None)):
+        raise SystemExit(f"scenegraph: {file} does not define build_scene()")
+    return module
+
+
+def _cmd_tree(args) -> int:
+    from . import BranchGroup, Locale, VirtualUniverse
+    from .tree import format_tree
+
+    scene = load_example(args.example).build_scene()
+    if isinstance(scene, BranchGroup):
+        universe = VirtualUniverse()
+        Locale(universe).add_branch_graph(scene)
+        scene = universe
+    text = format_tree(scene, with_bounds=not args.no_bounds)
+    print(text)
+    if args.out:
+        out = Path(args.out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text + "\n")
+        print(f"\nwrote {out.resolve()}")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="scenegraph", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    tree = sub.add_parser("tree", help="print the scene graph of an example file (with build_scene())")
+    tree.add_argument("example", help="path to a .py file defining build_scene()")
+    tree.add_argument("--out", help="also write the tree to this file")
+    tree.add_argument("--no-bounds", action="store_true", help="leave out each node's bounds")
+    tree.set_defaults(func=_cmd_tree)
+    args = parser.parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

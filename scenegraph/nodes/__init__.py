@@ -1,0 +1,28 @@
+"""Scene-graph nodes and node components (Java3D's ``javax.media.j3d`` core classes)."""
+
+from .scene_graph_object import Enumeration, NodeComponent, SceneGraphObject
+from .node import Leaf, Node
+from .group import BranchGroup, Group, SharedGroup
+from .transform_group import TransformGroup
+from .switch import BitSet, OrderedGroup, Switch
+from .geometry import Geometry
+from .leaf import Link, Shape3D, ViewPlatform
+from .appearance import (
+    Appearance,
+    ColoringAttributes,
+    LineAttributes,
+    Material,
+    PointAttributes,
+    PolygonAttributes,
+    RenderingAttributes,
+    TransparencyAttributes,
+)
+from .geometry_array import *  # noqa: F401,F403  (GeometryArray and its family)
+from .geometry_array import __all__ as _geometry_all
+
+__all__ = [
+    "SceneGraphObject", "NodeComponent", "Enumeration", "Node", "Leaf", "Group", "BranchGroup",
+    "SharedGroup", "TransformGroup", "Switch", "OrderedGroup", "BitSet", "Geometry", "Shape3D", "Link",
+    "ViewPlatform", "Appearance", "Material", "ColoringAttributes", "TransparencyAttributes",
+    "PolygonAttributes", "LineAttributes", "PointAttributes", "RenderingAttributes", *_geometry_all,
+]

@@ -1,0 +1,366 @@
+"""Group, BranchGroup and SharedGroup: children, and Java3D's rules for changing them.
+
+The rules (FACTS §3.2): a node has at most one parent
+(:class:`MultipleParentException`); a SharedGroup is never a child (reference
+it through a :class:`~scenegraph.nodes.leaf.Link`); once a group is live or
+compiled only BranchGroups may be added, inserted, replaced or removed, and
+only with the group's ALLOW_CHILDREN_EXTEND / ALLOW_CHILDREN_WRITE bit and the
+BranchGroup's ALLOW_DETACH bit.
+
+Differences from Java3D: adding an ancestor of a group as its child raises
+:class:`SceneGraphCycleException` at once, where Java3D raises it later (at
+compile, getBounds or when the graph goes live).  ``None`` children are kept,
+as in Java3D, and skipped by every traversal.
+"""
+
+from __future__ import annotations
+
+import weakref
+
+from ..exceptions import (
+    IllegalArgumentException,
+    IllegalSharingException,
+    MultipleParentException,
+    RestrictedAccessException,
+    SceneGraphCycleException,
+)
+from .node import Node, check_cycles, combine_into_sphere
+from .scene_graph_object import Enumeration, _change_live, _mark_compiled, describe
+
+__all__ = ["Group", "BranchGroup", "SharedGroup", "make_live", "make_not_live"]
+
+
+def make_live(node: Node) -> None:
+    """Make ``node``'s subgraph live: check it first (cycles, shared-group rules)."""
+    check_cycles(node)
+    _check_sharing(node)
+    _change_live(node, +1)
+
+
+def make_not_live(node: Node) -> None:
+    _change_live(node, -1)
+
+
+def _check_sharing(root: Node) -> None:
+    """Java3D forbids some leaves under a SharedGroup (IllegalSharingException)."""
+    from .leaf import ViewPlatform
+
+    stack = [(root, isinstance(root, SharedGroup))]
+    seen = set()
+    while stack:
+        node, shared = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if shared and isinstance(node, ViewPlatform):
+            raise IllegalSharingException(f"{describe(node)}: a ViewPlatform cannot be under a SharedGroup")
+        for child in node._graph_children():
+            if child is not None:
+                stack.append((child, shared or isinstance(child, SharedGroup)))
+
+
+class Group(Node):
+    """Java3D ``Group``: a node with an ordered list of children."""
+
+    ALLOW_CHILDREN_READ = 12
+    ALLOW_CHILDREN_WRITE = 13
+    ALLOW_CHILDREN_EXTEND = 14
+    ALLOW_COLLISION_BOUNDS_READ = 15
+    ALLOW_COLLISION_BOUNDS_WRITE = 16
+    _READ_CAPS = (12, 15)
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._children: list[Node | None] = []
+        self._collision_bounds = None
+        self._alternate_collision_target = False
+
+    # -- validation --------------------------------------------------------
+    def _check_new_child(self, child, what: str) -> None:
+        if child is None:
+            return
+        if not isinstance(child, Node):
+            raise TypeError(f"{describe(self)}: {what} takes a Node, got {type(child).__name__}")
+        if isinstance(child, SharedGroup):
+            raise IllegalArgumentException(
+                f"{describe(self)}: {what}({describe(child)}): a SharedGroup must be referenced through a Link node"
+            )
+        if child._parent_node() is not None or getattr(child, "_locale", None) is not None:
+            where = describe(child._parent_node()) if child._parent_node() is not None else "a Locale"
+            raise MultipleParentException(
+                f"{describe(self)}: {what}({describe(child)}): the child already has a parent ({where}); "
+                "detach it first, or share it with SharedGroup + Link"
+            )
+        # only a group with children can be an ancestor of this group
+        ancestor = self if getattr(child, "_children", None) else None
+        while ancestor is not None:
+            if ancestor is child:
+                raise SceneGraphCycleException(
+                    f"{describe(self)}: {what}({describe(child)}) would make a node its own descendant"
+                )
+            ancestor = ancestor._parent_node()
+        if self._live_count or self._compiled:
+            if not isinstance(child, BranchGroup):
+                raise RestrictedAccessException(
+                    f"{describe(self)} is {'live' if self._live_count else 'compiled'}: {what} "
+                    f"accepts only a BranchGroup, got {describe(child)}"
+                )
+
+    def _check_removable(self, child, what: str) -> None:
+        if child is None or not (self._live_count or self._compiled):
+            return
+        if not isinstance(child, BranchGroup):
+            raise RestrictedAccessException(
+                f"{describe(self)} is {'live' if self._live_count else 'compiled'}: {what} can only "
+                f"remove a BranchGroup, not {describe(child)}"
+            )
+        child._check_cap(BranchGroup.ALLOW_DETACH, f"{what} (removing this BranchGroup from its parent)")
+
+    def _index(self, index, what: str, extra: int = 0) -> int:
+        if isinstance(index, bool) or not isinstance(index, int):
+            raise TypeError(f"{describe(self)}: {what} index must be an int, got {index!r}")
+        if not 0 <= index < len(self._children) + extra:
+            raise IndexError(
+                f"{describe(self)}: {what} index {index} out of range (the group has {len(self._children)} children)"
+            )
+        return index
+
+    # -- attach / detach (the one place that links and unlinks) -------------
+    def _attach(self, child, index: int, replace: bool) -> None:
+        old = self._children[index] if replace else None
+        if replace:
+            self._children[index] = child
+        else:
+            self._children.insert(index, child)
+        if old is not None:
+            self._detach_child(old)
+        if child is not None:
+            child._set_parent(self)
+            if self._live_count:
+                try:
+                    make_live(child)
+                except Exception:
+                    child._set_parent(None)
+                    if replace:
+                        self._children[index] = old
+                        if old is not None:
+                            old._set_parent(self)
+                            if self._live_count:
+                                _change_live(old, +1)
+                    else:
+                        del self._children[index]
+                    raise
+        self._invalidate_bounds()
+
+    def _detach_child(self, child) -> None:
+        child._set_parent(None)
+        if self._live_count:
+            make_not_live(child)
+
+    # -- Java3D API --------------------------------------------------------
+    def add_child(self, child: Node | None) -> None:
+        """Append a child (ALLOW_CHILDREN_EXTEND and a BranchGroup child when live/compiled)."""
+        self._check_new_child(child, "addChild")
+        if self._live_count or self._compiled:
+            self._check_cap(Group.ALLOW_CHILDREN_EXTEND, "addChild")
+        self._attach(child, len(self._children), replace=False)
+
+    def insert_child(self, child: Node | None, index: int) -> None:
+        """Insert a child before ``index`` (0..numChildren)."""
+        index = self._index(index, "insertChild", extra=1)
+        self._check_new_child(child, "insertChild")
+        if self._live_count or self._compiled:
+            self._check_cap(Group.ALLOW_CHILDREN_WRITE, "insertChild")
+        self._attach(child, index, replace=False)
+
+    def set_child(self, child: Node | None, index: int) -> None:
+        """Replace the child at ``index``."""
+        index = self._index(index, "setChild")
+        old = self._children[index]
+        if old is child:
+            return
+        self._check_new_child(child, "setChild")
+        if self._live_count or self._compiled:
+            self._check_cap(Group.ALLOW_CHILDREN_WRITE, "setChild")
+            self._check_removable(old, "setChild")
+        self._attach(child, index, replace=True)
+
+    def remove_child(self, index_or_child) -> None:
+        """Remove a child by index, or by node (Java3D 1.3; a node that is not a child is ignored)."""
+        if isinstance(index_or_child, Node):
+            index = self._index_of(index_or_child)
+            if index < 0:
+                return
+        else:
+            index = self._index(index_or_child, "removeChild")
+        child = self._children[index]
+        if self._live_count or self._compiled:
+            self._check_cap(Group.ALLOW_CHILDREN_WRITE, "removeChild")
+            self._check_removable(child, "removeChild")
+        self._remove_at(index)
+
+    def _remove_at(self, index: int) -> None:
+        """Unlink the child at ``index`` (checks are the caller's)."""
+        child = self._children.pop(index)
+        if child is not None:
+            self._detach_child(child)
+        self._invalidate_bounds()
+
+    def remove_all_children(self) -> None:
+        """Remove every child (each must be a detachable BranchGroup when live/compiled)."""
+        if self._live_count or self._compiled:
+            self._check_cap(Group.ALLOW_CHILDREN_WRITE, "removeAllChildren")
+            for child in self._children:
+                self._check_removable(child, "removeAllChildren")
+        children, self._children = self._children, []
+        for child in children:
+            if child is not None:
+                self._detach_child(child)
+        self._invalidate_bounds()
+
+    def move_to(self, branch_group: "BranchGroup") -> None:
+        """Detach ``branch_group`` from wherever it is and append it to this group."""
+        if not isinstance(branch_group, BranchGroup):
+            raise TypeError(f"{describe(self)}: moveTo takes a BranchGroup, got {type(branch_group).__name__}")
+        if self._live_count or self._compiled:
+            self._check_cap(Group.ALLOW_CHILDREN_EXTEND, "moveTo")
+        branch_group.detach()
+        self.add_child(branch_group)
+
+    def get_child(self, index: int) -> Node | None:
+        self._check_cap(Group.ALLOW_CHILDREN_READ, "getChild")
+        return self._children[self._index(index, "getChild")]
+
+    def num_children(self) -> int:
+        self._check_cap(Group.ALLOW_CHILDREN_READ, "numChildren")
+        return len(self._children)
+
+    def _index_of(self, child) -> int:
+        for i, c in enumerate(self._children):
+            if c is child:
+                return i
+        return -1
+
+    def index_of_child(self, child: Node | None) -> int:
+        """Index of ``child`` (compared by identity), or -1."""
+        self._check_cap(Group.ALLOW_CHILDREN_READ, "indexOfChild")
+        return self._index_of(child)
+
+    def get_all_children(self) -> Enumeration:
+        """A snapshot of the children (a Java Enumeration that is also a Python sequence)."""
+        self._check_cap(Group.ALLOW_CHILDREN_READ, "getAllChildren")
+        return Enumeration(self._children)
+
+    children = property(lambda self: tuple(self.get_all_children()), doc="Read-only tuple of the children.")
+
+    def __len__(self) -> int:
+        return self.num_children()
+
+    def __iter__(self):
+        return iter(self.get_all_children())
+
+    def set_collision_bounds(self, bounds) -> None:
+        self._check_cap(Group.ALLOW_COLLISION_BOUNDS_WRITE, "setCollisionBounds")
+        self._collision_bounds = bounds.clone() if bounds is not None else None
+        self._changed()
+
+    def get_collision_bounds(self):
+        self._check_cap(Group.ALLOW_COLLISION_BOUNDS_READ, "getCollisionBounds")
+        return self._collision_bounds.clone() if self._collision_bounds is not None else None
+
+    def set_alternate_collision_target(self, target: bool) -> None:
+        self._alternate_collision_target = bool(target)
+
+    def get_alternate_collision_target(self) -> bool:
+        return self._alternate_collision_target
+
+    # -- internals used by bounds, liveness, traversal ------------------------
+    def _graph_children(self):
+        return self._children
+
+    def _live_refs(self):
+        return self._children
+
+    def _bounds_children(self):
+        return self._children
+
+    def _compute_local_bounds(self, contributions):
+        return combine_into_sphere(contributions)
+
+    def _render_children(self):
+        """Children in the order (and selection) a renderer draws them."""
+        return [c for c in self._children if c is not None]
+
+
+class BranchGroup(Group):
+    """Java3D ``BranchGroup``: the root of a subgraph that can be compiled, attached and detached."""
+
+    ALLOW_DETACH = 17
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._locale = None
+
+    def compile(self) -> None:
+        """Freeze the branch: from now on every node of it obeys its capability bits.
+
+        Raises RestrictedAccessException on a live branch and
+        SceneGraphCycleException on a cycle; compiling twice is a no-op.
+
+        Differences from Java3D: no structural optimisation happens here
+        (Java3D may merge shapes and flatten static TransformGroups); the
+        renderer batches what it can instead.
+        """
+        _compile_root(self, "BranchGroup")
+
+    def detach(self) -> None:
+        """Remove this branch from its parent Group or Locale.
+
+        When live (or compiled) this needs ALLOW_DETACH, and a live parent Group
+        needs ALLOW_CHILDREN_WRITE.  A branch with no parent is left as it is.
+        """
+        if self._live_count or self._compiled:
+            self._check_cap(BranchGroup.ALLOW_DETACH, "detach")
+        parent = self._parent_node()
+        if parent is not None:
+            if parent._live_count or parent._compiled:
+                parent._check_cap(Group.ALLOW_CHILDREN_WRITE, "detach (of a child BranchGroup)")
+            parent._remove_at(parent._index_of(self))
+        elif self._locale is not None:
+            self._locale._remove(self)
+
+
+class SharedGroup(Group):
+    """Java3D ``SharedGroup``: a subgraph used in several places through Link nodes.
+
+    It is never a child itself; each :class:`~scenegraph.nodes.leaf.Link`
+    that references it draws it there.  It is live while any live Link
+    references it.
+    """
+
+    ALLOW_LINK_READ = 17
+    _READ_CAPS = (17,)
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._links = weakref.WeakSet()
+
+    def compile(self) -> None:
+        """Same rules as :meth:`BranchGroup.compile`."""
+        _compile_root(self, "SharedGroup")
+
+    def get_links(self) -> tuple:
+        """The Links that reference this SharedGroup (ALLOW_LINK_READ when live)."""
+        self._check_cap(SharedGroup.ALLOW_LINK_READ, "getLinks")
+        return tuple(self._links)
+
+    links = property(lambda self: self.get_links(), doc="Read-only: get_links().")
+
+
+def _compile_root(root: Group, kind: str) -> None:
+    if root._live_count:
+        raise RestrictedAccessException(f"{describe(root)}: cannot compile a live {kind}")
+    if root._compiled:
+        return
+    check_cycles(root)
+    _mark_compiled(root)

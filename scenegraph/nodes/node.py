@@ -1,0 +1,324 @@
+"""Node and Leaf: parent link, pickable/collidable, bounds, local-to-vworld.
+
+Bounds follow Java3D (``GroupRetained``/``TransformGroupRetained``/``Shape3DRetained``):
+a Shape3D's auto-computed bounds are the BoundingBox of its geometry; a Group's
+are a BoundingSphere combining what its children contribute; a TransformGroup
+contributes its children's bounds transformed by its transform, so
+``getBounds()`` of any node is in that node's own local coordinates.  Computed
+bounds are cached per node and invalidated up the parent chain on change.
+"""
+
+from __future__ import annotations
+
+import weakref
+
+import numpy as np
+
+from ..bounds import Bounds, BoundingSphere
+from ..exceptions import (
+    IllegalSharingException,
+    RestrictedAccessException,
+    SceneGraphCycleException,
+)
+from ..transform3d import Transform3D
+from .scene_graph_object import SceneGraphObject, describe
+
+__all__ = ["Node", "Leaf"]
+
+_IDENTITY = np.eye(4)
+
+
+class Node(SceneGraphObject):
+    """Java3D ``Node``: an element of the scene-graph tree with at most one parent.
+
+    Defaults: pickable, collidable, bounds auto-computed.  ``getParent``,
+    ``getBounds``, ``getPickable``, ``getCollidable``, ``getBoundsAutoCompute``,
+    ``getLocalToVworld`` and ``getLocale`` are guarded by READ bits that are set
+    by default; their setters by WRITE bits that are not.
+    """
+
+    ENABLE_COLLISION_REPORTING = 0
+    ENABLE_PICK_REPORTING = 1
+    ALLOW_BOUNDS_READ = 3
+    ALLOW_BOUNDS_WRITE = 4
+    ALLOW_PICKABLE_READ = 5
+    ALLOW_PICKABLE_WRITE = 6
+    ALLOW_COLLIDABLE_READ = 7
+    ALLOW_COLLIDABLE_WRITE = 8
+    ALLOW_AUTO_COMPUTE_BOUNDS_READ = 9
+    ALLOW_AUTO_COMPUTE_BOUNDS_WRITE = 10
+    ALLOW_LOCAL_TO_VWORLD_READ = 11
+    ALLOW_PARENT_READ = 46
+    ALLOW_LOCALE_READ = 47
+    _READ_CAPS = (3, 5, 7, 9, 11, 46, 47)
+
+    def __init__(self) -> None:
+        if type(self) in (Node, Leaf):
+            raise TypeError(f"{type(self).__name__} is abstract: use a concrete node class")
+        super().__init__()
+        self._parent_ref = None
+        self._pickable = True
+        self._collidable = True
+        self._bounds_auto = True
+        self._user_bounds: Bounds | None = None
+        self._bounds_cache: Bounds | None = None
+        self._bounds_valid = False
+
+    # -- parent ------------------------------------------------------------
+    def _parent_node(self):
+        ref = self._parent_ref
+        return ref() if ref is not None else None
+
+    def _set_parent(self, parent) -> None:
+        self._parent_ref = weakref.ref(parent) if parent is not None else None
+
+    def get_parent(self):
+        """The parent Group, or None."""
+        self._check_cap(Node.ALLOW_PARENT_READ, "getParent")
+        return self._parent_node()
+
+    parent = property(lambda self: self.get_parent(), doc="Read-only: get_parent().")
+
+    def _root(self):
+        node = self
+        parent = node._parent_node()
+        while parent is not None:
+            node = parent
+            parent = node._parent_node()
+        return node
+
+    def get_locale(self):
+        """The Locale this node's branch is attached to, or None when not live."""
+        if not self._live_count:
+            return None
+        self._check_cap(Node.ALLOW_LOCALE_READ, "getLocale")
+        root = self._root()
+        if getattr(root, "_links", None) is not None:
+            raise IllegalSharingException(
+                f"{describe(self)} is under a SharedGroup: it has no single Locale"
+            )
+        return getattr(root, "_locale", None)
+
+    # -- flags -------------------------------------------------------------
+    def set_pickable(self, pickable: bool) -> None:
+        self._check_cap(Node.ALLOW_PICKABLE_WRITE, "setPickable")
+        self._pickable = bool(pickable)
+        self._changed()
+
+    def get_pickable(self) -> bool:
+        self._check_cap(Node.ALLOW_PICKABLE_READ, "getPickable")
+        return self._pickable
+
+    def set_collidable(self, collidable: bool) -> None:
+        self._check_cap(Node.ALLOW_COLLIDABLE_WRITE, "setCollidable")
+        self._collidable = bool(collidable)
+        self._changed()
+
+    def get_collidable(self) -> bool:
+        self._check_cap(Node.ALLOW_COLLIDABLE_READ, "getCollidable")
+        return self._collidable
+
+    pickable = property(lambda self: self.get_pickable(), lambda self, v: self.set_pickable(v))
+    collidable = property(lambda self: self.get_collidable(), lambda self, v: self.set_collidable(v))
+
+    # -- bounds ------------------------------------------------------------
+    def set_bounds(self, bounds: Bounds | None) -> None:
+        """Set the node's bounds (a copy is kept); used when bounds auto-compute is off."""
+        self._check_cap(Node.ALLOW_BOUNDS_WRITE, "setBounds")
+        if bounds is not None and not isinstance(bounds, Bounds):
+            raise TypeError(f"{describe(self)}: setBounds takes a Bounds or None, got {type(bounds).__name__}")
+        self._user_bounds = bounds.clone() if bounds is not None else None
+        self._invalidate_bounds()
+
+    def get_bounds(self) -> Bounds | None:
+        """The node's bounds in its own local coordinates (a new object).
+
+        Auto-computed when ``getBoundsAutoCompute()`` is true; otherwise the
+        bounds given to ``setBounds`` (None if none was given).
+
+        Raises SceneGraphCycleException if the (non-live) graph below has a cycle.
+        """
+        self._check_cap(Node.ALLOW_BOUNDS_READ, "getBounds")
+        if not self._live_count:
+            check_cycles(self)
+        bounds = _local_bounds(self)
+        return bounds.clone() if bounds is not None else None
+
+    def set_bounds_auto_compute(self, auto: bool) -> None:
+        self._check_cap(Node.ALLOW_AUTO_COMPUTE_BOUNDS_WRITE, "setBoundsAutoCompute")
+        auto = bool(auto)
+        if auto != self._bounds_auto:
+            self._bounds_auto = auto
+            self._invalidate_bounds()
+
+    def get_bounds_auto_compute(self) -> bool:
+        self._check_cap(Node.ALLOW_AUTO_COMPUTE_BOUNDS_READ, "getBoundsAutoCompute")
+        return self._bounds_auto
+
+    bounds = property(lambda self: self.get_bounds(), lambda self, v: self.set_bounds(v))
+    bounds_auto_compute = property(
+        lambda self: self.get_bounds_auto_compute(), lambda self, v: self.set_bounds_auto_compute(v)
+    )
+
+    def get_world_bounds(self) -> Bounds | None:
+        """Pythonic extra: ``getBounds()`` transformed by ``getLocalToVworld()``."""
+        bounds = self.get_bounds()
+        if bounds is not None:
+            bounds.transform(self._local_to_vworld_matrix())
+        return bounds
+
+    world_bounds = property(lambda self: self.get_world_bounds(), doc="Read-only: get_world_bounds().")
+
+    def _bounds_children(self):
+        """Nodes whose bounds this node's auto-computed bounds combine."""
+        return ()
+
+    def _graph_children(self):
+        """Nodes below this one in the graph: children, or a Link's SharedGroup."""
+        return ()
+
+    def _compute_local_bounds(self, children_contributions) -> Bounds | None:
+        """Auto-computed local bounds from the children's contributions (override)."""
+        return None
+
+    def _contribution(self) -> Bounds | None:
+        """What this node adds to its parent's bounds, in the parent's coordinates."""
+        return self._bounds_cache
+
+    def _invalidate_bounds(self) -> None:
+        """Mark this node's bounds stale, and every ancestor's (through Links too)."""
+        self._changed()
+        stack = [self]
+        while stack:
+            node = stack.pop()
+            if not node._bounds_valid and node is not self:
+                continue
+            node._bounds_valid = False
+            node._bounds_cache = None
+            parent = node._parent_node()
+            if parent is not None:
+                stack.append(parent)
+            links = getattr(node, "_links", None)
+            if links is not None:
+                stack.extend(links)
+
+    # -- transforms ----------------------------------------------------------
+    def _local_to_vworld_matrix(self) -> np.ndarray:
+        """Product of the transforms of the TransformGroups above this node."""
+        matrix = _IDENTITY
+        parent = self._parent_node()
+        last = self
+        while parent is not None:
+            tg = getattr(parent, "_transform", None)
+            if tg is not None:
+                matrix = tg._m @ matrix
+            last = parent
+            parent = parent._parent_node()
+        if getattr(last, "_links", None) is not None:
+            raise IllegalSharingException(
+                f"{describe(self)} is a descendant of a SharedGroup: its local-to-vworld transform "
+                "depends on which Link is followed"
+            )
+        return matrix
+
+    def get_local_to_vworld(self, t: Transform3D | None = None) -> Transform3D:
+        """The composite transform from this node's coordinates to the virtual world.
+
+        Fills ``t`` when given and returns it (or a new Transform3D).  For a
+        node that is not live it is computed as if the graph were attached at a
+        Locale's origin (Java3D 1.4+).  Raises RestrictedAccessException for a
+        compiled node that is not live, IllegalSharingException under a
+        SharedGroup.  A TransformGroup's own transform is not included (it
+        applies to its children).
+        """
+        self._check_cap(Node.ALLOW_LOCAL_TO_VWORLD_READ, "getLocalToVworld")
+        if self._compiled and not self._live_count:
+            raise RestrictedAccessException(
+                f"{describe(self)}: local to vworld transform is undefined for a node that is "
+                "compiled but not live"
+            )
+        matrix = self._local_to_vworld_matrix()
+        if t is None:
+            return Transform3D(matrix)
+        t.set(Transform3D(matrix))
+        return t
+
+    local_to_vworld = property(lambda self: self.get_local_to_vworld(), doc="Read-only.")
+
+
+class Leaf(Node):
+    """Java3D ``Leaf``: a node with no children (abstract)."""
+
+
+def _local_bounds(node: Node) -> Bounds | None:
+    """The node's local bounds, computing stale ones bottom-up without recursion."""
+    if node._bounds_valid:
+        return node._bounds_cache
+    stack = [(node, False)]
+    while stack:
+        current, expanded = stack.pop()
+        if current._bounds_valid:
+            continue
+        if not current._bounds_auto:
+            current._bounds_cache = current._user_bounds
+            current._bounds_valid = True
+            continue
+        kids = [k for k in current._bounds_children() if k is not None]
+        if not expanded:
+            stale = [k for k in kids if not k._bounds_valid]
+            if stale:
+                stack.append((current, True))
+                stack.extend((k, False) for k in stale)
+                continue
+        current._bounds_cache = current._compute_local_bounds([k._contribution() for k in kids])
+        current._bounds_valid = True
+    return node._bounds_cache
+
+
+def combine_into_sphere(contributions) -> BoundingSphere:
+    """Java3D group bounds: an empty BoundingSphere combined with each contribution."""
+    sphere = BoundingSphere()
+    sphere.set_radius(-1.0)
+    for bounds in contributions:
+        if bounds is not None:
+            sphere.combine(bounds)
+    return sphere
+
+
+def check_cycles(root: Node) -> None:
+    """Raise SceneGraphCycleException if the graph below ``root`` (following Links) has a cycle.
+
+    Only Links can close a cycle (addChild refuses an ancestor), so the walk is
+    skipped entirely while no Link in the process references a SharedGroup.
+    """
+    from .leaf import Link  # local: leaf imports this module
+
+    if not Link._targeted:
+        return
+    on_path: set[int] = set()
+    done: set[int] = set()
+    stack = [(root, False)]
+    while stack:
+        node, leaving = stack.pop()
+        key = id(node)
+        if leaving:
+            on_path.discard(key)
+            done.add(key)
+            continue
+        if key in on_path:
+            raise SceneGraphCycleException(
+                f"{describe(node)}: the scene graph contains a cycle (through a Link); "
+                "cannot compile, make live or compute bounds of it"
+            )
+        if key in done:
+            continue
+        on_path.add(key)
+        stack.append((node, True))
+        for child in node._graph_children():
+            if child is not None:
+                if id(child) in on_path:
+                    raise SceneGraphCycleException(
+                        f"{describe(child)}: the scene graph contains a cycle (through a Link); "
+                        "cannot compile, make live or compute bounds of it"
+                    )
+                stack.append((child, False))

@@ -1,0 +1,70 @@
+"""TransformGroup: a group whose children are placed by a Transform3D."""
+
+from __future__ import annotations
+
+from ..exceptions import BadTransformException
+from ..transform3d import Transform3D
+from .group import Group
+from .scene_graph_object import describe
+
+__all__ = ["TransformGroup"]
+
+
+def _as_transform(value, owner, what: str) -> Transform3D:
+    if isinstance(value, Transform3D):
+        return Transform3D(value)
+    try:
+        return Transform3D(value)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(
+            f"{describe(owner)}: {what} takes a Transform3D (or a 4x4 matrix / 16 numbers), got {value!r}"
+        ) from exc
+
+
+class TransformGroup(Group):
+    """Java3D ``TransformGroup``: ``child coordinates -> parent coordinates`` by a Transform3D.
+
+    The transform is copied in and out (as in Java3D).  A transform that is not
+    affine raises :class:`BadTransformException`, live or not; changing it on a
+    live or compiled group needs ALLOW_TRANSFORM_WRITE.
+    """
+
+    ALLOW_TRANSFORM_READ = 17
+    ALLOW_TRANSFORM_WRITE = 18
+    _READ_CAPS = (17,)
+
+    def __init__(self, t1: Transform3D | None = None) -> None:
+        super().__init__()
+        self._transform = Transform3D()
+        if t1 is not None:
+            self._transform = self._validated(t1, "TransformGroup(t1)")
+
+    def _validated(self, t, what: str) -> Transform3D:
+        t = _as_transform(t, self, what)
+        if not t.is_affine():
+            raise BadTransformException(f"{describe(self)}: {what}: non-affine transform\n{t._m}")
+        return t
+
+    def set_transform(self, t1: Transform3D) -> None:
+        """Copy ``t1`` into this group (BadTransformException if it is not affine)."""
+        self._check_cap(TransformGroup.ALLOW_TRANSFORM_WRITE, "setTransform")
+        self._transform = self._validated(t1, "setTransform")
+        self._invalidate_bounds()
+
+    def get_transform(self, t1: Transform3D | None = None) -> Transform3D:
+        """Copy this group's transform into ``t1`` when given; return it (or a new copy)."""
+        self._check_cap(TransformGroup.ALLOW_TRANSFORM_READ, "getTransform")
+        if t1 is None:
+            return Transform3D(self._transform)
+        t1.set(self._transform)
+        return t1
+
+    transform = property(lambda self: self.get_transform(), lambda self, v: self.set_transform(v))
+
+    def _contribution(self):
+        local = self._bounds_cache
+        if local is None:
+            return None
+        moved = local.clone()
+        moved.transform(self._transform)
+        return moved
