@@ -93,18 +93,16 @@ def main() -> None:
     args = parser.parse_args()
     n = args.shapes
 
-    t_build, (root, tgs) = best(lambda: build_ours(n), max(1, args.repeat // 2))
+    builds, colds = [], []
+    for _ in range(args.repeat):  # a fresh graph each time: the first query has nothing cached
+        start = time.perf_counter()
+        root, tgs = build_ours(n)
+        mid = time.perf_counter()
+        center, radius = world_bounds_ours(root)
+        builds.append(mid - start)
+        colds.append(time.perf_counter() - mid)
+    t_build, t_cold = min(builds), min(colds)
     nodes = 2 * n + 1
-
-    def cold():
-        root._invalidate_bounds()
-        for tg in tgs:  # forget every cached bound: the first query after building
-            tg._bounds_valid = False
-            tg.get_child(0)._bounds_valid = False
-            tg.get_child(0).get_geometry()._bbox_valid = False
-        return world_bounds_ours(root)
-
-    t_cold, (center, radius) = best(cold, args.repeat)
     t_warm, _ = best(lambda: world_bounds_ours(root), args.repeat)
     move = Transform3D()
 

@@ -834,7 +834,7 @@ class _Matrix(JavaNames):
         return True
 
 
-def _axis_angle_rot_vecmath(v, normalized_products: bool):
+def _axis_angle_rot_vecmath(v, normalized_products: bool, zero_check: bool = True):
     """Matrix3d/4d.set(AxisAngle): identity under 1.11e-16 axis length.
 
     Matrix3d.set(AxisAngle4d) in Java forms the off-diagonal products from the
@@ -843,9 +843,9 @@ def _axis_angle_rot_vecmath(v, normalized_products: bool):
     """
     x, y, z, angle = v
     mag = math.sqrt(x * x + y * y + z * z)
-    if mag < _EPS:
+    if zero_check and mag < _EPS:
         return [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
-    mag = 1.0 / mag
+    mag = jdiv(1.0, mag)
     ax, ay, az = x * mag, y * mag, z * mag
     if normalized_products:
         return axis_angle_to_rot(ax, ay, az, angle)
@@ -996,9 +996,16 @@ class _Matrix4(_Matrix):
         return m1
 
     def set_rotation(self, value) -> None:
-        """Replace the rotation, keeping the SVD scale (Quat, AxisAngle or Matrix3)."""
+        """Replace the rotation, keeping the SVD scale (Quat, AxisAngle or Matrix3).
+
+        As in Java, the AxisAngle form has no zero-axis test and uses the raw
+        axis in its off-diagonal products.
+        """
         scales, _ = self._scale_rotate()
-        rot = self._rotation_source(value)
+        if isinstance(value, _vm()._AxisAngleBase):
+            rot = _axis_angle_rot_vecmath(value._v, normalized_products=False, zero_check=False)
+        else:
+            rot = self._rotation_source(value)
         self._set_rot3([rot[k] * scales[k % 3] for k in range(9)])
 
     def set_scale(self, scale) -> None:

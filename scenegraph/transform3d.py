@@ -11,6 +11,9 @@ rotation) is a port of ``Transform3D.java`` 1.6.2, including its quirks, so
 ``get_type()``, ``get_scale()``, ``get(Quat4d)`` and friends return what Java
 returns for the same sequence of calls: e.g. ``set(-1.0)`` is SCALE but not
 RIGID while the same matrix loaded with ``set(double[16])`` is ORTHOGONAL|RIGID.
+Checked against the Java classes (Debian's Java3D 1.5.2 jars, same algorithms):
+classification, SVD scale/rotation factoring, products, inverses and
+normalization agree bit for bit on random and degenerate matrices.
 """
 
 from __future__ import annotations
@@ -446,7 +449,8 @@ class Transform3D(JavaNames):
             elif size == 9:
                 self._set_matrix3(list(to_floats(a, 9, "m1")))
             elif size == 4:
-                raise TypeError("Transform3D.set: a plain 4-sequence is ambiguous; pass a Quat4d or an AxisAngle4d")
+                raise TypeError("Transform3D.set: a plain 4-sequence is ambiguous; "
+                                "pass a Quat4d or an AxisAngle4d")
             else:
                 self._set_array(to_floats(a, 16, "matrix"))
 
@@ -470,7 +474,8 @@ class Transform3D(JavaNames):
 
     def _set_quat(self, q) -> None:
         vals = q._v
-        self._set_rigid(_rotation_matrix(quat_to_rot(*vals, r=f32 if isinstance(q, _vm.Quat4f) else None)), vals)
+        rot9 = quat_to_rot(*vals, r=f32 if isinstance(q, _vm.Quat4f) else None)
+        self._set_rigid(_rotation_matrix(rot9), vals)
 
     def _axis_angle_mag(self, a) -> float:
         x, y, z = a._v[0:3]
@@ -549,7 +554,8 @@ class Transform3D(JavaNames):
             # Java's AxisAngle4f variant clears no bit ("&= (~ORTHO_BIT | ~SVD_BIT)").
             self._rotation_set(value._v, clear_ortho_bit=isinstance(value, _vm.AxisAngle4d))
         elif _length(value) == 4:
-            raise TypeError("Transform3D.set_rotation: a plain 4-sequence is ambiguous; pass a Quat4d or AxisAngle4d")
+            raise TypeError("Transform3D.set_rotation: a plain 4-sequence is ambiguous; "
+                            "pass a Quat4d or an AxisAngle4d")
         else:
             r9 = to_floats(value, 9, "m1")
             self._write(_with_upper(m, [r9[k] * sc[k % 3] for k in range(9)]))
@@ -629,7 +635,9 @@ class Transform3D(JavaNames):
             _quat_from_rot(out, self._rotation(), _EPSILON)
         elif isinstance(out, _vm._Values):
             out.set(self._m[:3, 3].tolist())
-        elif isinstance(out, (list, np.ndarray)) and _length(out) == 16:
+        elif isinstance(out, (list, np.ndarray)):
+            if _length(out) != 16:
+                raise ValueError(f"Transform3D.get: matrix must have 16 components, got {_length(out)}")
             if isinstance(out, list):
                 out[:] = self._mat()
             else:
@@ -661,6 +669,22 @@ class Transform3D(JavaNames):
             return max3(sc)
         _fill(scale, list(sc))
         return scale
+
+    def _distance_scale(self) -> float:
+        """Java3D's package-private ``getDistanceScale()`` (used to scale bounding-sphere radii).
+
+        The largest column length of the upper 3x3, or the cached scale when known.
+        """
+        if self._dirty & _SCALE_BIT or self._scales is None:
+            m = self._mat()
+            big = m[0] * m[0] + m[4] * m[4] + m[8] * m[8]
+            if not self._dirty & _CONGRUENT_BIT and self._type & CONGRUENT:
+                return math.sqrt(big)
+            tmp = m[1] * m[1] + m[5] * m[5] + m[9] * m[9]
+            big = tmp if tmp > big else big
+            tmp = m[2] * m[2] + m[6] * m[6] + m[10] * m[10]
+            return math.sqrt(tmp if tmp > big else big)
+        return max3(self._scales)
 
     def _get_translation(self):
         return _vm.Vector3d(self._m[:3, 3].tolist())
@@ -789,9 +813,11 @@ class Transform3D(JavaNames):
             self._invert_general(src)
             return
         s = 1.0 / det
-        r = [(m[5] * m[10] - m[9] * m[6]) * s, -(m[1] * m[10] - m[9] * m[2]) * s, (m[1] * m[6] - m[5] * m[2]) * s,
-             -(m[4] * m[10] - m[8] * m[6]) * s, (m[0] * m[10] - m[8] * m[2]) * s, -(m[0] * m[6] - m[4] * m[2]) * s,
-             (m[4] * m[9] - m[8] * m[5]) * s, -(m[0] * m[9] - m[8] * m[1]) * s, (m[0] * m[5] - m[4] * m[1]) * s]
+        r = [(m[5] * m[10] - m[9] * m[6]) * s, -(m[1] * m[10] - m[9] * m[2]) * s,
+             (m[1] * m[6] - m[5] * m[2]) * s, -(m[4] * m[10] - m[8] * m[6]) * s,
+             (m[0] * m[10] - m[8] * m[2]) * s, -(m[0] * m[6] - m[4] * m[2]) * s,
+             (m[4] * m[9] - m[8] * m[5]) * s, -(m[0] * m[9] - m[8] * m[1]) * s,
+             (m[0] * m[5] - m[4] * m[1]) * s]
         t = [-(m[3] * r[i] + m[7] * r[i + 1] + m[11] * r[i + 2]) for i in (0, 3, 6)]
         self._write([*r[0:3], t[0], *r[3:6], t[1], *r[6:9], t[2], 0.0, 0.0, 0.0, 1.0])
         if src is self:
@@ -860,7 +886,8 @@ class Transform3D(JavaNames):
             if n == 4:
                 return _deliver(src, out, self._apply(src._v, 4))
             if n != 3:
-                raise ValueError(f"Transform3D.transform: {type(src).__name__} has {n} components, not 3 or 4")
+                raise ValueError(f"Transform3D.transform: {type(src).__name__} has {n} components, "
+                                 "not 3 or 4")
             is_vector = isinstance(src, (_vm.Vector3d, _vm.Vector3f))
             return _deliver(src, out, self._apply(src._v, 0 if is_vector else 1))
         return self._transform_plain(src, out, 1)
@@ -943,8 +970,7 @@ class Transform3D(JavaNames):
 
     def frustum(self, left, right, bottom, top, near, far) -> None:
         """Replace with a perspective projection to right-handed clip coordinates (m22, m23 > 0)."""
-        l, r, b, t, n, f = (as_float(v, k) for v, k in zip((left, right, bottom, top, near, far),
-                                                              ("left", "right", "bottom", "top", "near", "far")))
+        l, r, b, t, n, f = _box(left, right, bottom, top, near, far)
         dx, dy, dz = jdiv(1.0, r - l), jdiv(1.0, t - b), jdiv(1.0, f - n)
         self._write([(2.0 * n) * dx, 0.0, (r + l) * dx, 0.0, 0.0, (2.0 * n) * dy, (t + b) * dy, 0.0,
                      0.0, 0.0, (f + n) * dz, (2.0 * f * n) * dz, 0.0, 0.0, -1.0, 0.0])
@@ -963,8 +989,7 @@ class Transform3D(JavaNames):
 
     def ortho(self, left, right, bottom, top, near, far) -> None:
         """Replace with a parallel projection to right-handed clip coordinates."""
-        l, r, b, t, n, f = (as_float(v, k) for v, k in zip((left, right, bottom, top, near, far),
-                                                              ("left", "right", "bottom", "top", "near", "far")))
+        l, r, b, t, n, f = _box(left, right, bottom, top, near, far)
         dx, dy, dz = jdiv(1.0, r - l), jdiv(1.0, t - b), jdiv(1.0, f - n)
         self._write([2.0 * dx, 0.0, 0.0, -(r + l) * dx, 0.0, 2.0 * dy, 0.0, -(t + b) * dy,
                      0.0, 0.0, 2.0 * dz, (f + n) * dz, 0.0, 0.0, 0.0, 1.0])
@@ -999,14 +1024,26 @@ class Transform3D(JavaNames):
     def __deepcopy__(self, memo):
         return Transform3D(self)
 
-    def __reduce__(self):
-        return (Transform3D, (self._mat(),))
+    def __reduce__(self):  # keeps the classification state, so a pickled copy classifies like the original
+        state = (self._type, self._dirty, self._rot, self._scales, self._auto_normalize)
+        return (_restore, (type(self), self._mat(), state))
 
     def __repr__(self):
         return f"Transform3D({self._m.tolist()!r})"
 
     def __str__(self):
         return "".join(", ".join(repr(v) for v in row) + "\n" for row in self._m.tolist())
+
+
+def _restore(cls, values, state):
+    t = cls._from_array(np.array(values, dtype=np.float64).reshape(4, 4))
+    t._type, t._dirty, t._rot, t._scales, t._auto_normalize = state
+    return t
+
+
+def _box(*values):
+    names = ("left", "right", "bottom", "top", "near", "far")
+    return tuple(as_float(v, k) for v, k in zip(values, names))
 
 
 def _fill(target, values) -> None:
@@ -1033,7 +1070,8 @@ def _as_points(value, what, sizes):
         raise TypeError(f"{what} must be a sequence of numbers, got {value!r}") from exc
     if arr.ndim not in (1, 2) or arr.shape[-1] not in sizes:
         want = " or ".join(str(s) for s in sizes)
-        raise ValueError(f"{what} must have {want} components (or be an (N, {want}) array), got shape {arr.shape}")
+        raise ValueError(f"{what} must have {want} components (or be an (N, {want}) array), "
+                         f"got shape {arr.shape}")
     return arr
 
 

@@ -32,7 +32,7 @@ import math
 import numpy as np
 
 from ._matrices import (
-    Matrix3d, Matrix3f, Matrix4d, Matrix4f, _Matrix, _quat_from_rot, as_float, compute_svd, f32,
+    Matrix3d, Matrix3f, Matrix4d, Matrix4f, _Matrix, as_float, compute_svd, f32,
     jacos, jcos, jdiv, jsin, jsqrt, to_floats,
 )
 from ._naming import JavaNames, java_property
@@ -98,7 +98,11 @@ class _Values(JavaNames):
     def set(self, *args) -> None:
         """Set from N numbers, or from one tuple / sequence / numpy array of N numbers."""
         if len(args) == self._N:
-            self._put(to_floats(args, self._N, f"{type(self).__name__} components"))
+            if all(type(a) is float or type(a) is int for a in args):
+                r = self._r
+                self._v = [r(float(a)) for a in args]
+            else:
+                self._put(to_floats(args, self._N, f"{type(self).__name__} components"))
         elif len(args) == 1:
             self._set1(args[0])
         else:

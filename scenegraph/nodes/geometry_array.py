@@ -664,6 +664,10 @@ class GeometryArray(Geometry):
         store[index : index + len(rows)] = rows
         self._data_changed()
 
+    def _set1(self, kind: str, index, value: tuple, what: str) -> None:
+        """One element from ``(obj,)`` or separate floats ``(x, y, z)``."""
+        self._set(kind, 0, index, value[0] if len(value) == 1 else value, 0, None, what, single=True)
+
     def _get(self, kind, tset, index, out, what, single=False):
         store = self._copy_store(kind, tset, False, what)
         index = self._check_range(index, 1 if single else 0, self._vc, what)
@@ -674,16 +678,7 @@ class GeometryArray(Geometry):
 
     def set_coordinate(self, index: int, *coordinate) -> None:
         """Set one coordinate: Point3f/Point3d, 3 floats, or a sequence (first 3 used)."""
-        self._set(
-            "coord",
-            0,
-            index,
-            coordinate[0] if len(coordinate) == 1 else coordinate,
-            0,
-            None,
-            "setCoordinate",
-            single=True,
-        )
+        self._set1("coord", index, coordinate, "setCoordinate")
 
     def set_coordinates(self, index: int, coordinates, start: int = 0, length: int | None = None) -> None:
         """Set coordinates from ``index`` (flat floats, points, (n, 3) array); optional source range."""
@@ -699,7 +694,7 @@ class GeometryArray(Geometry):
 
     def set_color(self, index: int, *color) -> None:
         """Set one color: Color3f (COLOR_3) / Color4f (COLOR_4), 3|4 floats or a sequence."""
-        self._set("color", 0, index, color[0] if len(color) == 1 else color, 0, None, "setColor", single=True)
+        self._set1("color", index, color, "setColor")
 
     def set_colors(self, index: int, colors, start: int = 0, length: int | None = None) -> None:
         self._set("color", 0, index, colors, start, length, "setColors")
@@ -712,9 +707,7 @@ class GeometryArray(Geometry):
 
     def set_normal(self, index: int, *normal) -> None:
         """Set one normal: Vector3f, 3 floats, or a sequence."""
-        self._set(
-            "normal", 0, index, normal[0] if len(normal) == 1 else normal, 0, None, "setNormal", single=True
-        )
+        self._set1("normal", index, normal, "setNormal")
 
     def set_normals(self, index: int, normals, start: int = 0, length: int | None = None) -> None:
         self._set("normal", 0, index, normals, start, length, "setNormals")

@@ -62,6 +62,7 @@ class Node(SceneGraphObject):
         self._bounds_auto = True
         self._user_bounds: Bounds | None = None
         self._bounds_cache: Bounds | None = None
+        self._contrib_cache: Bounds | None = None  # what the parent sees, when it differs (TransformGroup)
         self._bounds_valid = False
 
     # -- parent ------------------------------------------------------------
@@ -195,6 +196,7 @@ class Node(SceneGraphObject):
                 continue
             node._bounds_valid = False
             node._bounds_cache = None
+            node._contrib_cache = None
             parent = node._parent_node()
             if parent is not None:
                 stack.append(parent)

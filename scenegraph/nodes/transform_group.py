@@ -62,9 +62,9 @@ class TransformGroup(Group):
     transform = property(lambda self: self.get_transform(), lambda self, v: self.set_transform(v))
 
     def _contribution(self):
-        local = self._bounds_cache
-        if local is None:
-            return None
-        moved = local.clone()
-        moved.transform(self._transform)
-        return moved
+        """The children's bounds moved by this group's transform (cached with the bounds)."""
+        if self._contrib_cache is None and self._bounds_cache is not None:
+            moved = self._bounds_cache.clone()
+            moved.transform(self._transform)
+            self._contrib_cache = moved
+        return self._contrib_cache
