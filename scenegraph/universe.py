@@ -10,7 +10,7 @@ from __future__ import annotations
 from ._naming import JavaNames
 from .exceptions import IllegalStateException, MultipleParentException
 from .nodes.group import BranchGroup, make_live, make_not_live
-from .nodes.scene_graph_object import Enumeration, describe
+from .nodes.scene_graph_object import Enumeration, describe, notify
 
 __all__ = ["VirtualUniverse", "Locale"]
 
@@ -78,6 +78,7 @@ class Locale(JavaNames):
         make_live(branch_group)
         branch_group._locale = self
         self._branches.append(branch_group)
+        notify("attached", branch_group, self)
 
     def remove_branch_graph(self, branch_group: BranchGroup) -> None:
         """Detach a branch graph; it always needs ALLOW_DETACH (even when not live, as in Java3D)."""
@@ -111,6 +112,7 @@ class Locale(JavaNames):
         self._branches.remove(branch_group)
         branch_group._locale = None
         make_not_live(branch_group)
+        notify("detached", branch_group, self)
 
     def _remove_all(self) -> None:
         for branch_group in list(self._branches):

@@ -25,7 +25,7 @@ from ..exceptions import (
     SceneGraphCycleException,
 )
 from .node import Node, check_cycles, combine_into_sphere
-from .scene_graph_object import Enumeration, _change_live, _mark_compiled, describe
+from .scene_graph_object import Enumeration, _change_live, _mark_compiled, describe, notify
 
 __all__ = ["Group", "BranchGroup", "SharedGroup", "make_live", "make_not_live"]
 
@@ -139,6 +139,7 @@ class Group(Node):
             if self._live_count:
                 try:
                     make_live(child)
+                    notify("attached", child, self)
                 except Exception:
                     child._set_parent(None)
                     if replace:
@@ -156,6 +157,7 @@ class Group(Node):
         child._set_parent(None)
         if self._live_count:
             make_not_live(child)
+            notify("detached", child, self)
 
     # -- Java3D API --------------------------------------------------------
     def add_child(self, child: Node | None) -> None:

@@ -7,7 +7,7 @@ from ..exceptions import IllegalArgumentException
 from .geometry import Geometry
 from .group import SharedGroup, make_live, make_not_live
 from .node import Leaf
-from .scene_graph_object import Enumeration, describe
+from .scene_graph_object import Enumeration, describe, notify
 
 __all__ = ["Shape3D", "Link", "ViewPlatform"]
 
@@ -242,6 +242,7 @@ class Link(Leaf):
                     raise
             if old is not None:
                 make_not_live(old)
+            notify("relinked", self, old)
         self._invalidate_bounds()
 
     def get_shared_group(self) -> SharedGroup | None:

@@ -10,6 +10,7 @@ Java3D 1.4 every READ bit is set by a constructor and every WRITE bit is clear.
 
 from __future__ import annotations
 
+import weakref
 from typing import Any, Iterable, Iterator
 
 from .._naming import JavaNames
@@ -238,6 +239,8 @@ class SceneGraphObject(JavaNames):
 
     def _changed(self) -> None:
         self._revision += 1
+        if self._live_count and _observers:
+            notify("changed", self)
 
     # -- live/compiled propagation (iterative: graphs may be deep) ----------
     def _live_refs(self) -> Iterable["SceneGraphObject | None"]:
@@ -265,6 +268,39 @@ class SceneGraphObject(JavaNames):
         return f"[{self._name}] {base}" if self._name else base
 
     __repr__ = __str__
+
+
+# -- change observers: how renderers learn what changed in a live graph -------
+_observers: list = []
+
+
+def add_observer(callback) -> None:
+    """Register ``callback(kind, obj, other)``, called for every change of a live object.
+
+    ``kind`` is "changed" (``obj``'s state changed: its ``revision`` was bumped),
+    "attached" (``obj`` became live under ``other``, a Group or a Locale),
+    "detached" (``obj`` was removed from ``other``) or "relinked" (the Link
+    ``obj`` now references another SharedGroup; ``other`` is the old one).
+    Bound methods are held weakly, so a dropped observer unregisters itself.
+    """
+    ref = weakref.WeakMethod(callback) if hasattr(callback, "__self__") else (lambda: callback)
+    _observers.append(ref)
+
+
+def remove_observer(callback) -> None:
+    _observers[:] = [r for r in _observers if r() is not None and r() != callback]
+
+
+def notify(kind: str, obj, other=None) -> None:
+    dead = False
+    for ref in tuple(_observers):
+        callback = ref()
+        if callback is None:
+            dead = True
+        else:
+            callback(kind, obj, other)
+    if dead:
+        _observers[:] = [r for r in _observers if r() is not None]
 
 
 def _change_live(start: SceneGraphObject, delta: int) -> list[SceneGraphObject]:

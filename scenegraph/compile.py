@@ -1,0 +1,299 @@
+"""The compile seam: a live universe turned into plain draw data, kept up to date by diffs.
+
+:class:`SceneCompiler` walks the live branch graphs of one VirtualUniverse and
+keeps one :class:`~scenegraph.render_data.DrawItem` per drawn Shape3D
+instance (world matrix, visibility, geometries, resolved appearance).  It
+watches the graph through the core's change observers and, at each
+:meth:`SceneCompiler.sync`, returns a :class:`~scenegraph.render_data.FrameDiff`
+describing only what changed:
+
+- a TransformGroup's new transform re-walks only its subtree (``moved``);
+- a Switch flip re-walks only its subtree (``visibility``);
+- a BranchGroup attached or detached while live adds or removes only its
+  instances (``added`` / ``removed``), processed when it happens;
+- a geometry's data, a Shape3D's geometry list or appearance, or any component
+  of an appearance, restyles only the instances using it (``restyled``).
+
+Pure Python + numpy: a backend (``scenegraph.backend``) turns the diffs into
+pyrender calls.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .nodes.appearance import Appearance, TransparencyAttributes
+from .nodes.group import Group
+from .nodes.leaf import Link, Shape3D
+from .nodes.scene_graph_object import NodeComponent, add_observer, remove_observer
+from .nodes.geometry import Geometry
+from .nodes.switch import Switch
+from .nodes.transform_group import TransformGroup
+from .render_data import DrawItem, FrameDiff, ResolvedAppearance
+
+__all__ = ["SceneCompiler", "resolve_appearance"]
+
+_IDENTITY = np.eye(4)
+_BLENDED_MODES = (TransparencyAttributes.FASTEST, TransparencyAttributes.NICEST, TransparencyAttributes.BLENDED)
+
+
+def resolve_appearance(appearance: Appearance | None) -> ResolvedAppearance:
+    """Java3D's unlit drawing state of an Appearance, defaults filled in (FACTS §2.3)."""
+    if appearance is None:
+        return ResolvedAppearance()
+    kw = {}
+    coloring = appearance._coloring_attributes
+    if coloring is not None:
+        kw["color"] = tuple(float(c) for c in coloring._color)
+    rendering = appearance._rendering_attributes
+    if rendering is not None:
+        kw["visible"] = bool(rendering._visible)
+        kw["use_vertex_colors"] = not rendering._ignore_vertex_colors
+    polygon = appearance._polygon_attributes
+    if polygon is not None:
+        kw["cull"] = int(polygon._cull_face)
+        kw["polygon_mode"] = int(polygon._polygon_mode)
+    transparency = appearance._transparency_attributes
+    if transparency is not None and transparency._transparency_mode in _BLENDED_MODES:
+        kw["transparency"] = float(transparency._transparency)
+    if appearance._line_attributes is not None:
+        kw["line_width"] = float(appearance._line_attributes._line_width)
+    if appearance._point_attributes is not None:
+        kw["point_size"] = float(appearance._point_attributes._point_size)
+    return ResolvedAppearance(**kw)
+
+
+def _components(appearance: Appearance | None) -> list[NodeComponent]:
+    if appearance is None:
+        return []
+    return [appearance, *(c for c in appearance._live_refs() if c is not None)]
+
+
+class SceneCompiler:
+    """Plain draw data for one VirtualUniverse, updated incrementally.
+
+    Parameters
+    ----------
+    universe : VirtualUniverse
+        The universe whose Locales' live branch graphs are drawn.
+
+    Attributes
+    ----------
+    items : dict
+        Current DrawItems by key (Link ids on the path, then the shape's id).
+    """
+
+    def __init__(self, universe) -> None:
+        self._universe = universe
+        self.items: dict[tuple, DrawItem] = {}
+        # id(node) -> {link path: (node, parent world, visible from above)}
+        self._places: dict[int, dict[tuple, tuple]] = {}
+        # id(component or geometry) -> set of item keys using it
+        self._users: dict[int, set] = {}
+        self._item_uses: dict[tuple, list[int]] = {}
+        self._dirty_nodes: dict[int, object] = {}
+        self._dirty_components: dict[int, object] = {}
+        self._diff = FrameDiff()
+        self._published: dict[tuple, DrawItem] = {}
+        self._built = False
+        add_observer(self._on_change)
+
+    def close(self) -> None:
+        """Stop watching the graph."""
+        remove_observer(self._on_change)
+
+    # -- observing ----------------------------------------------------------
+    def _ours(self, obj) -> bool:
+        if hasattr(obj, "_universe"):  # a Locale
+            return obj._universe is self._universe
+        return id(obj) in self._places
+
+    def _on_change(self, kind: str, obj, other) -> None:
+        if not self._built:
+            return
+        if kind == "changed":
+            if isinstance(obj, (TransformGroup, Switch, Shape3D)) and id(obj) in self._places:
+                self._dirty_nodes[id(obj)] = obj
+            elif isinstance(obj, (NodeComponent, Geometry)) and id(obj) in self._users:
+                self._dirty_components[id(obj)] = obj
+        elif kind == "attached" and self._ours(other):
+            for path, world, visible in self._child_places(other, obj):
+                self._walk(obj, path, world, visible, self._diff)
+        elif kind == "detached" and self._ours(other):
+            for path, _world, _visible in self._child_places(other, obj):
+                self._forget(obj, path)
+        elif kind == "relinked" and id(obj) in self._places:
+            for path, (_node, world, visible) in list(self._places[id(obj)].items()):
+                if other is not None:
+                    self._forget(other, path + (id(obj),))
+                if obj._shared is not None:
+                    self._walk(obj._shared, path + (id(obj),), world, visible, self._diff)
+
+    def _child_places(self, parent, child):
+        """Where a child of ``parent`` sits: (link path, world, visible) per instance of parent."""
+        if hasattr(parent, "_universe"):  # attached to a Locale
+            return [((), _IDENTITY, True)]
+        places = []
+        for path, (_node, world, visible) in self._places.get(id(parent), {}).items():
+            if isinstance(parent, TransformGroup):
+                world = world @ parent._transform._m
+            if isinstance(parent, Switch):
+                visible = visible and child in parent._selected()
+            places.append((path, world, visible))
+        return places
+
+    # -- walking --------------------------------------------------------------
+    def _walk(self, root, path: tuple, world: np.ndarray, visible: bool, diff: FrameDiff) -> None:
+        """(Re)visit ``root`` and everything below it at ``path``; record changes in ``diff``."""
+        stack = [(root, path, world, visible)]
+        while stack:
+            node, path, world, visible = stack.pop()
+            self._places.setdefault(id(node), {})[path] = (node, world, visible)
+            if isinstance(node, Shape3D):
+                self._place_shape(node, path, world, visible, diff)
+            elif isinstance(node, Link):
+                if node._shared is not None:
+                    stack.append((node._shared, path + (id(node),), world, visible))
+            elif isinstance(node, Group):
+                child_world = world @ node._transform._m if isinstance(node, TransformGroup) else world
+                selected = node._selected() if isinstance(node, Switch) else None
+                for child in node._children:
+                    if child is not None:
+                        shown = visible and (selected is None or any(child is s for s in selected))
+                        stack.append((child, path, child_world, shown))
+
+    def _place_shape(self, shape: Shape3D, path: tuple, world, visible: bool, diff: FrameDiff) -> None:
+        key = path + (id(shape),)
+        item = self.items.get(key)
+        if item is None:
+            item = DrawItem(key, shape, world, visible, [], resolve_appearance(shape._appearance))
+            self._restyle(item)
+            self.items[key] = item
+            diff.added.append(item)
+            return
+        if not np.array_equal(item.world, world):
+            item.world = world
+            diff.moved.append(item)
+        if item.visible != visible:
+            item.visible = visible
+            diff.visibility.append(item)
+
+    def _restyle(self, item: DrawItem) -> bool:
+        """Refresh an item's geometries and appearance; re-index what it uses. True if changed."""
+        shape = item.shape
+        geometries = [g for g in shape._geometries if g is not None]
+        appearance = resolve_appearance(shape._appearance)
+        revisions = [(id(g), g._revision) for g in geometries]
+        changed = (
+            revisions != getattr(item, "_revisions", None)
+            or appearance != item.appearance
+        )
+        item.geometries, item.appearance, item._revisions = geometries, appearance, revisions
+        for uid in self._item_uses.pop(item.key, ()):
+            users = self._users.get(uid)
+            if users is not None:
+                users.discard(item.key)
+                if not users:
+                    del self._users[uid]
+        uses = [id(c) for c in (*geometries, *_components(shape._appearance))]
+        for uid in uses:
+            self._users.setdefault(uid, set()).add(item.key)
+        self._item_uses[item.key] = uses
+        return changed
+
+    def _forget(self, root, path: tuple) -> None:
+        """Drop ``root`` and everything below it at ``path`` (a subtree that left the graph)."""
+        stack = [(root, path)]
+        while stack:
+            node, path = stack.pop()
+            places = self._places.get(id(node))
+            if places is None or places.pop(path, None) is None:
+                continue
+            if not places:
+                del self._places[id(node)]
+            if isinstance(node, Shape3D):
+                key = path + (id(node),)
+                item = self.items.pop(key, None)
+                if item is not None:
+                    self._diff.removed.append(key)
+                    for uid in self._item_uses.pop(key, ()):
+                        users = self._users.get(uid)
+                        if users is not None:
+                            users.discard(key)
+                            if not users:
+                                del self._users[uid]
+            elif isinstance(node, Link):
+                if node._shared is not None:
+                    stack.append((node._shared, path + (id(node),)))
+            elif isinstance(node, Group):
+                stack.extend((c, path) for c in node._children if c is not None)
+
+    # -- syncing ----------------------------------------------------------------
+    def sync(self) -> FrameDiff:
+        """Bring the draw data up to date; return what changed since the last sync.
+
+        The first call walks every live branch graph and returns every instance
+        as ``added``.
+        """
+        if not self._built:
+            self._built = True
+            for locale in self._universe._locales:
+                for branch in locale._branches:
+                    self._walk(branch, (), _IDENTITY, True, self._diff)
+        diff = self._diff
+        dirty_nodes, self._dirty_nodes = self._dirty_nodes, {}
+        for node in dirty_nodes.values():
+            for path, (_n, world, visible) in list(self._places.get(id(node), {}).items()):
+                if isinstance(node, Shape3D):
+                    item = self.items.get(path + (id(node),))
+                    if item is not None and self._restyle(item):
+                        diff.restyled.append(item)
+                self._walk(node, path, world, visible, diff)
+        dirty_components, self._dirty_components = self._dirty_components, {}
+        restyled = {id(i) for i in diff.restyled}
+        for component in dirty_components.values():
+            for key in list(self._users.get(id(component), ())):
+                item = self.items.get(key)
+                if item is not None and id(item) not in restyled and self._restyle(item):
+                    restyled.add(id(item))
+                    diff.restyled.append(item)
+        self._diff = FrameDiff()
+        return self._publish(diff)
+
+    def _publish(self, diff: FrameDiff) -> FrameDiff:
+        """Net effect for a backend: it sees each instance object added once and removed once.
+
+        Only the keys touched by additions or removals are compared, so the
+        cost follows the size of the change, not of the scene.
+        """
+        published, items = self._published, self.items
+        touched = dict.fromkeys([*(i.key for i in diff.added), *diff.removed])
+        added, removed = [], []
+        for key in touched:
+            old, new = published.get(key), items.get(key)
+            if old is new:
+                continue  # came and went (or was replaced and put back) before anyone drew it
+            if old is not None:
+                removed.append(key)
+                del published[key]
+            if new is not None:
+                added.append(new)
+                published[key] = new
+        skip = {i.key for i in added}
+        return FrameDiff(
+            added,
+            removed,
+            _unique(diff.moved, skip, items),
+            _unique(diff.visibility, skip, items),
+            _unique(diff.restyled, skip, items),
+        )
+
+
+def _unique(seq, skip: set, items: dict) -> list:
+    seen, out = set(), []
+    for item in seq:
+        key = item.key
+        if key not in seen and key not in skip and items.get(key) is item:
+            seen.add(key)
+            out.append(item)
+    return out
