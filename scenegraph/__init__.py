@@ -16,6 +16,12 @@ from .nodes import *  # noqa: F401,F403
 from .nodes import __all__ as _nodes_all
 from .transform3d import Transform3D
 from .universe import Locale, VirtualUniverse
+from .view import PhysicalBody, PhysicalEnvironment, Screen3D, View
+from .image_component import ImageComponent, ImageComponent2D
+from .canvas import Canvas3D, GraphicsConfigTemplate3D, GraphicsConfiguration
+from .simple_universe import MultiTransformGroup, SimpleUniverse, Viewer, ViewingPlatform
+from .primitives import ColorCube
+from .snapshot import snapshot
 from .vecmath import *  # noqa: F401,F403
 from .vecmath import __all__ as _vecmath_all
 
@@ -24,5 +30,9 @@ __version__ = "0.1.0"
 __all__ = [
     "Transform3D", "Bounds", "BoundingSphere", "BoundingBox", "BoundingPolytope",
     "VirtualUniverse", "Locale", "vecmath",
+    "View", "PhysicalBody", "PhysicalEnvironment", "Screen3D", "ImageComponent", "ImageComponent2D",
+    "Canvas3D", "GraphicsConfiguration", "GraphicsConfigTemplate3D",
+    "SimpleUniverse", "ViewingPlatform", "Viewer", "MultiTransformGroup",
     *_exceptions_all, *_nodes_all, *_vecmath_all,
 ]
+__all__ += ["ColorCube", "snapshot"]

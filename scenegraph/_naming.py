@@ -21,7 +21,18 @@ __all__ = ["JavaNames", "camel_name", "snake_name", "java_property"]
 # snake_case names whose Java3D spelling is not the mechanical conversion.
 _CAMEL_EXCEPTIONS = {
     "normalize_cp": "normalizeCP",
-    "get_bounds_auto_compute": "getBoundsAutoCompute",
+    # "3D" and "3Ds" (Java writes setCoordRef3d with a small d, so no general rule)
+    "add_canvas3d": "addCanvas3D",
+    "insert_canvas3d": "insertCanvas3D",
+    "set_canvas3d": "setCanvas3D",
+    "get_canvas3d": "getCanvas3D",
+    "get_canvas3ds": "getCanvas3Ds",
+    "remove_canvas3d": "removeCanvas3D",
+    "remove_all_canvas3ds": "removeAllCanvas3Ds",
+    "index_of_canvas3d": "indexOfCanvas3D",
+    "num_canvas3ds": "numCanvas3Ds",
+    "get_all_canvas3ds": "getAllCanvas3Ds",
+    "get_screen3d": "getScreen3D",
 }
 _SNAKE_EXCEPTIONS = {v: k for k, v in _CAMEL_EXCEPTIONS.items()}
 

@@ -40,8 +40,10 @@ from typing import Callable
 
 import numpy as np
 
-__all__ = ["ImageDifference", "image_difference", "assert_image_matches", "load_image", "DEFAULT_TOLERANCE",
-           "DEFAULT_MAX_FRACTION"]
+__all__ = [
+    "ImageDifference", "image_difference", "assert_image_matches", "load_image", "to_array", "diff_image",
+    "DEFAULT_TOLERANCE", "DEFAULT_MAX_FRACTION", "DIFF_AMPLIFY",
+]
 
 #: Default per-channel tolerance (fraction of 255): 2/255 absorbs rounding, nothing visible.
 DEFAULT_TOLERANCE = 2 / 255
@@ -113,7 +115,7 @@ def to_array(image) -> np.ndarray:
         return arr
     if arr.dtype.kind == "f":
         return np.clip(np.rint(arr * 255.0), 0, 255).astype(np.uint8)
-    if arr.dtype.kind in "iub":
+    if arr.dtype.kind in "iu":
         return np.clip(arr, 0, 255).astype(np.uint8)
     raise TypeError(f"expected a numeric image array, got dtype {arr.dtype}")
 
@@ -277,7 +279,9 @@ def assert_image_matches(
     hint = "(run pytest with --update-goldens, or pass update=True, to write it)"
     if not golden_path.exists():
         written = _write_failure(out, name, actual, None)
-        raise AssertionError(f"golden image {golden_path} does not exist {hint}; actual image written to {written[0]}")
+        raise AssertionError(
+            f"golden image {golden_path} does not exist {hint}; actual image written to {written[0]}"
+        )
     expected = load_image(golden_path)
     if actual.shape[:2] != expected.shape[:2]:
         _write_failure(out, name, actual, expected)
@@ -299,7 +303,8 @@ def assert_image_matches(
         raise AssertionError(
             f"image does not match golden {golden_path}: {'; '.join(problems)}.\n"
             f"  {diff.summary()}.\n"
-            f"  wrote {name}.actual.png, {name}.expected.png, {name}.diff.png (difference x{DIFF_AMPLIFY}) to {out}\n"
+            f"  wrote {name}.actual.png, {name}.expected.png, {name}.diff.png "
+            f"(difference x{DIFF_AMPLIFY}) to {out}\n"
             f"  if the change is intended, {hint[1:-1]}"
         )
     return diff

@@ -30,6 +30,9 @@ import sys
 __all__ = ["choose_platform"]
 
 _PLATFORMS = ("egl", "osmesa")
+_LIBS = {"egl": ("EGL", ("libEGL.so.1", "libEGL.so")),
+         "osmesa": ("OSMesa", ("libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"))}
+_PACKAGES = {"egl": "libegl1 libegl-mesa0", "osmesa": "libosmesa6"}
 _INSTALL_HINT = (
     "no headless OpenGL library found: install EGL (Debian/Ubuntu: apt-get install libegl1 libegl-mesa0) "
     "or OSMesa (apt-get install libosmesa6), or set SCENEGRAPH_GL=egl|osmesa"
@@ -80,12 +83,17 @@ def choose_platform() -> str:
     if forced:
         if forced not in _PLATFORMS:
             raise ValueError(f"SCENEGRAPH_GL must be one of {_PLATFORMS}, got {forced!r}")
+        if _loaded_platform() is None and not _loadable(*_LIBS[forced]):
+            raise RuntimeError(
+                f"SCENEGRAPH_GL={forced}, but lib{_LIBS[forced][0]} cannot be loaded "
+                f"(Debian/Ubuntu: apt-get install {_PACKAGES[forced]})"
+            )
         choice = forced
     elif os.environ.get("PYOPENGL_PLATFORM"):
         choice = os.environ["PYOPENGL_PLATFORM"].strip().lower()
-    elif _loadable("EGL", ("libEGL.so.1", "libEGL.so")):
+    elif _loadable(*_LIBS["egl"]):
         choice = "egl"
-    elif _loadable("OSMesa", ("libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so")):
+    elif _loadable(*_LIBS["osmesa"]):
         choice = "osmesa"
     else:
         raise RuntimeError(_INSTALL_HINT)

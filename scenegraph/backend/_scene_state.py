@@ -1,0 +1,261 @@
+"""Per-compiler pyrender state: the Scene, its nodes, the mesh cache, and FrameDiff application.
+
+Imported lazily, after :func:`choose_platform` (see :mod:`._renderer`).
+
+One :class:`SceneState` mirrors one compiler's ``items``.  Each DrawItem
+becomes one pyrender Node per non-empty geometry, all children of the world
+root (a flat scene: pyrender's ``get_pose`` then costs one product per node).
+A Node is in the Scene only while its instance is shown
+(``item.visible and item.appearance.visible``); hidden instances keep their
+Nodes and Meshes aside, so showing them again builds nothing.
+
+Meshes are shared through :class:`MeshCache`, keyed by
+``(id(geometry), geometry.revision, appearance)``.  pyrender's
+``Mesh.is_visible`` is per Mesh, hence never used for per-instance visibility.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+
+import numpy as np
+
+from ..render_data import CameraData, DrawItem, FrameDiff
+from .platform import choose_platform
+
+choose_platform()  # before pyrender imports OpenGL
+
+import pyrender  # noqa: E402
+
+from ._meshes import build_mesh  # noqa: E402
+from .offscreen import STAT_NAMES  # noqa: E402
+
+__all__ = ["MeshCache", "SceneState"]
+
+
+class MeshCache:
+    """Meshes by ``(id(geometry), revision, appearance)``, reference-counted by the Nodes using them.
+
+    An entry nobody uses is kept as a spare (up to ``spare_limit``, oldest
+    dropped first) so that switching back to a previous appearance or showing
+    an instance again is free; a spare whose geometry revision is stale is
+    evicted at once.  Entries hold the geometry, so its ``id`` cannot be
+    reused while cached.
+    """
+
+    def __init__(self, count, spare_limit: int = 256):
+        self._count = count
+        self._entries: dict = {}  # key -> [mesh, users, geometry]
+        self._spare: OrderedDict = OrderedDict()
+        self._by_geometry: dict = {}  # id(geometry) -> set of keys
+        self.spare_limit = spare_limit
+
+    def __len__(self) -> int:
+        return len(self._entries)
+
+    def acquire(self, geometry, appearance):
+        """Return ``(key, mesh)`` for this geometry state and appearance, building the mesh if needed."""
+        key = (id(geometry), geometry.revision, appearance)
+        entry = self._entries.get(key)
+        if entry is None:
+            entry = self._entries[key] = [build_mesh(geometry, appearance), 0, geometry]
+            self._by_geometry.setdefault(key[0], set()).add(key)
+            self._count("mesh_builds")
+            self._evict_stale(geometry)
+        elif entry[1] == 0:
+            self._spare.pop(key, None)
+        entry[1] += 1
+        return key, entry[0]
+
+    def release(self, key) -> None:
+        """One user fewer for ``key``; unused entries become spares or, when stale, are evicted."""
+        entry = self._entries[key]
+        entry[1] -= 1
+        if entry[1]:
+            return
+        if entry[2].revision != key[1]:
+            self._evict(key)
+            return
+        self._spare[key] = None
+        while len(self._spare) > self.spare_limit:
+            self._evict(next(iter(self._spare)))
+
+    def _evict_stale(self, geometry) -> None:
+        for key in [k for k in self._by_geometry[id(geometry)] if k[1] != geometry.revision]:
+            if self._entries[key][1] == 0:
+                self._evict(key)
+
+    def _evict(self, key) -> None:
+        del self._entries[key]
+        self._spare.pop(key, None)
+        keys = self._by_geometry[key[0]]
+        keys.discard(key)
+        if not keys:
+            del self._by_geometry[key[0]]
+        self._count("mesh_evictions")
+
+
+class _Instance:
+    """The pyrender side of one DrawItem: ``parts`` = [(cache key, Node or None)], shown or not."""
+
+    __slots__ = ("world", "shown", "parts")
+
+    def __init__(self, world, shown, parts):
+        self.world, self.shown, self.parts = world, shown, parts
+
+
+def _shown(item: DrawItem) -> bool:
+    return bool(item.visible and item.appearance.visible)
+
+
+class SceneState:
+    """One compiler's pyrender Scene and caches; ``stats`` counts the work done (see :data:`STAT_NAMES`).
+
+    Parameters
+    ----------
+    totals : dict, optional
+        A second counter dict (the renderer's process-wide ``stats``) bumped
+        alongside ``stats``.
+    """
+
+    def __init__(self, totals: dict | None = None):
+        self.scene = pyrender.Scene(bg_color=(0.0, 0.0, 0.0, 1.0), ambient_light=(0.0, 0.0, 0.0))
+        self.stats = dict.fromkeys(STAT_NAMES, 0)
+        self._totals = totals
+        self.meshes = MeshCache(self._count)
+        self.instances: dict = {}
+        self._camera_node = None
+        self._camera_key = None
+
+    def _count(self, name: str, n: int = 1) -> None:
+        self.stats[name] += n
+        if self._totals is not None:
+            self._totals[name] += n
+
+    # -- diff application -------------------------------------------------------------------------------
+    def apply(self, diff: FrameDiff, items: dict) -> None:
+        """Apply ``diff``; its entries are DrawItems or keys of ``items`` (``removed``: keys or items)."""
+
+        def item(entry) -> DrawItem:
+            return entry if isinstance(entry, DrawItem) else items[entry]
+
+        for entry in diff.removed:
+            self._remove(entry.key if isinstance(entry, DrawItem) else entry)
+        for entry in diff.added:
+            self._add(item(entry))
+        for entry in diff.restyled:
+            self._restyle(item(entry))
+        for entry in diff.visibility:
+            self._set_shown(item(entry))
+        for entry in diff.moved:
+            self._move(item(entry))
+
+    def _add(self, item: DrawItem) -> None:
+        if item.key in self.instances:
+            self._remove(item.key)
+        inst = _Instance(np.array(item.world, np.float64), False, [])
+        self.instances[item.key] = inst
+        inst.parts = self._acquire_parts(item, {})
+        self._show(inst, _shown(item))
+
+    def _remove(self, key) -> None:
+        inst = self.instances.pop(key, None)
+        if inst is None:
+            return
+        self._show(inst, False)
+        for ckey, _node in inst.parts:
+            self.meshes.release(ckey)
+
+    def _acquire_parts(self, item: DrawItem, reusable: dict) -> list:
+        parts = []
+        for geometry in item.geometries:
+            key = (id(geometry), geometry.revision, item.appearance)
+            if reusable.get(key):
+                parts.append(reusable[key].pop())
+                continue
+            key, mesh = self.meshes.acquire(geometry, item.appearance)
+            parts.append((key, None if mesh is None else pyrender.Node(mesh=mesh)))
+        return parts
+
+    def _restyle(self, item: DrawItem) -> None:
+        inst = self.instances.get(item.key)
+        if inst is None:
+            self._add(item)
+            return
+        self._count("restyles")
+        target = _shown(item)
+        if inst.shown and not target:
+            self._show(inst, False)
+        reusable: dict = {}
+        for part in inst.parts:
+            reusable.setdefault(part[0], []).append(part)
+        parts = self._acquire_parts(item, reusable)  # unchanged parts move over with their Node
+        for leftovers in reusable.values():
+            for ckey, node in leftovers:
+                if inst.shown and node is not None:
+                    self.scene.remove_node(node)
+                    self._count("nodes_removed")
+                self.meshes.release(ckey)
+        inst.parts = parts
+        if not inst.shown:
+            self._show(inst, target)
+            return
+        for _ckey, node in parts:
+            if node is not None and not self.scene.has_node(node):
+                self._add_node(node, inst.world)
+
+    def _set_shown(self, item: DrawItem) -> None:
+        inst = self.instances.get(item.key)
+        if inst is not None and inst.shown != _shown(item):
+            self._count("visibility_toggles")
+            self._show(inst, _shown(item))
+
+    def _move(self, item: DrawItem) -> None:
+        inst = self.instances.get(item.key)
+        if inst is None:
+            return
+        inst.world = np.array(item.world, np.float64)
+        if inst.shown:
+            for _ckey, node in inst.parts:
+                if node is not None:
+                    self.scene.set_pose(node, inst.world)
+                    self._count("pose_updates")
+
+    def _show(self, inst: _Instance, shown: bool) -> None:
+        if shown == inst.shown:
+            return
+        for _ckey, node in inst.parts:
+            if node is None:
+                continue
+            if shown:
+                self._add_node(node, inst.world)
+            else:
+                self.scene.remove_node(node)
+                self._count("nodes_removed")
+        inst.shown = shown
+
+    def _add_node(self, node, world) -> None:
+        self.scene.add_node(node)
+        self.scene.set_pose(node, world)
+        self._count("nodes_added")
+
+    # -- camera -----------------------------------------------------------------------------------------
+    def set_camera(self, camera: CameraData) -> None:
+        """Point the scene's one camera Node at ``camera`` and set the clear colour."""
+        if camera.projection == "parallel":
+            key = ("parallel", camera.xmag, camera.ymag, camera.znear, camera.zfar)
+        else:
+            key = ("perspective", camera.yfov, camera.aspect, camera.znear, camera.zfar)
+        if key != self._camera_key:
+            if key[0] == "parallel":
+                cam = pyrender.OrthographicCamera(camera.xmag, camera.ymag, camera.znear, camera.zfar)
+            else:
+                cam = pyrender.PerspectiveCamera(camera.yfov, camera.znear, camera.zfar, camera.aspect)
+            if self._camera_node is not None:
+                self.scene.remove_node(self._camera_node)
+            self._camera_node = pyrender.Node(camera=cam)
+            self.scene.add_node(self._camera_node)
+            self.scene.main_camera_node = self._camera_node
+            self._camera_key = key
+        self.scene.set_pose(self._camera_node, np.array(camera.pose, np.float64))
+        self.scene.bg_color = (*(float(c) for c in camera.background), 1.0)  # ints would read as bytes
