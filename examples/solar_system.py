@@ -1,10 +1,10 @@
 """A small solar system: the demo universe of ``make demo``.
 
-Shows the core of the scene graph: TransformGroups placing shapes, a
-SharedGroup drawn twice through Links, a Switch choosing a level of detail, an
-OrderedGroup, capability bits set before the branch goes live, and the
-ViewPlatform a View will look from.  ``build_scene()`` returns the content
-branch; ``main()`` attaches it to a universe and prints it as a tree.
+Shows the core of the scene graph: TransformGroups placing shapes (one with a
+non-uniform scale), a SharedGroup drawn twice through Links, Switches choosing
+a level of detail, an OrderedGroup, and capability bits set before the branch
+goes live.  ``build_scene()`` returns the content branch; ``main()`` attaches
+it to a universe, prints it as a tree and renders it to a PNG.
 
 Java3D equivalent (abridged)::
 
@@ -19,6 +19,7 @@ Java3D equivalent (abridged)::
 """
 
 import math
+from pathlib import Path
 
 from scenegraph import (
     BranchGroup,
@@ -33,9 +34,9 @@ from scenegraph import (
     Transform3D,
     TransformGroup,
     Vector3d,
-    ViewPlatform,
     VirtualUniverse,
 )
+from scenegraph import snapshot
 from scenegraph.tree import format_tree
 
 # Each face of a cube as four corners (counter-clockwise seen from outside) and a colour.
@@ -78,52 +79,62 @@ def placed(name: str, x: float, angle: float = 0.0, writable: bool = False) -> T
 def build_scene() -> BranchGroup:
     scene = BranchGroup()
     scene.set_name("scene")
+    system = TransformGroup(_tilted(0.22, math.pi / 7))  # fit x in [-1, 1], seen from a little above
+    system.set_name("system")
+    scene.add_child(system)
 
-    sun = placed("sun", 0.0)
+    sun = placed("sun", 0.0, math.pi / 5)
     sun.add_child(cube(0.5, "sun body"))
-    scene.add_child(sun)
+    system.add_child(sun)
 
     moon = SharedGroup()  # one moon model, drawn around two planets
     moon.set_name("moon model")
-    moon.add_child(cube(0.05, "moon body"))
+    moon.add_child(cube(0.07, "moon body"))
 
     for name, distance, angle in (("earth", 2.0, math.pi / 6), ("mars", 3.5, -math.pi / 3)):
         orbit = placed(f"{name} orbit", distance, angle, writable=True)
         detail = Switch(0)
         detail.set_name(f"{name} detail")
         detail.set_capability(Switch.ALLOW_SWITCH_WRITE)
-        detail.add_child(cube(0.2, f"{name} near"))
+        detail.add_child(cube(0.25, f"{name} near"))
         detail.add_child(cube(0.1, f"{name} far"))
         orbit.add_child(detail)
-        moon_place = placed(f"{name} moon", 0.4)
+        moon_place = placed(f"{name} moon", 0.5)
         moon_place.add_child(Link(moon))
         orbit.add_child(moon_place)
-        scene.add_child(orbit)
+        system.add_child(orbit)
 
-    rings = OrderedGroup()  # drawn in index order, back to front
+    rings = OrderedGroup()  # two flat slabs through the sun, drawn in index order
     rings.set_name("rings")
-    rings.add_child(cube(0.6, "ring back"))
-    rings.add_child(cube(0.55, "ring front"))
-    scene.add_child(rings)
-
-    eye = placed("view platform transform", 0.0)
-    eye.set_transform(_nominal_view())
-    eye.add_child(ViewPlatform())
-    scene.add_child(eye)
+    for size in (0.95, 0.75):
+        flat = Transform3D()
+        flat.set_scale(Vector3d(1.0, 0.02, 1.0))
+        slab = TransformGroup(flat)
+        slab.set_name(f"ring {size}")
+        slab.add_child(cube(size, f"ring {size} slab"))
+        rings.add_child(slab)
+    system.add_child(rings)
     return scene
 
 
-def _nominal_view() -> Transform3D:
-    """Java3D's nominal viewing transform: back 1/tan(fov/2) along +z for a 45° field of view."""
+def _tilted(scale: float, angle: float) -> Transform3D:
     t = Transform3D()
-    t.set_translation(Vector3d(0.0, 0.0, 1.0 / math.tan(math.pi / 8)))
+    t.rot_x(angle)
+    t.set_scale(scale)
+    t.set_translation(Vector3d(-0.4, 0.0, 0.0))
     return t
 
 
-def main() -> None:
+def main(out_dir: str = "out") -> Path:
+    """Print the universe as a tree, render it off-screen, write ``out/solar_system.png``."""
     universe = VirtualUniverse()
     Locale(universe).add_branch_graph(build_scene())
     print(format_tree(universe))
+    path = Path(out_dir) / "solar_system.png"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    snapshot(build_scene(), size=(512, 384)).save(path)
+    print(f"wrote {path.resolve()}")
+    return path
 
 
 if __name__ == "__main__":

@@ -1,8 +1,14 @@
-"""Command line: ``python -m scenegraph tree EXAMPLE.py [--out FILE]``.
+"""Command line: ``python -m scenegraph {snapshot,tree} EXAMPLE.py ...`` (also ``scenegraph``).
 
-``tree`` imports a Python file that defines ``build_scene()``, attaches the
-returned BranchGroup to a new VirtualUniverse's Locale (so it is live, as in a
-Java3D program), and prints the universe as a tree with each node's bounds.
+Both commands import a Python file that defines ``build_scene()`` (returning
+a BranchGroup, a Node, or a universe).
+
+``snapshot`` renders it off-screen, as a SimpleUniverse with the nominal
+viewing transform would show it, and writes a PNG:
+``python -m scenegraph snapshot examples/transform.py --size 256x256 --out out/transform.png``.
+
+``tree`` attaches it to a new VirtualUniverse's Locale (so it is live, as in a
+Java3D program) and prints the universe as a tree with each node's bounds.
 """
 
 from __future__ import annotations
@@ -45,9 +51,35 @@ def _cmd_tree(args) -> int:
     return 0
 
 
+def _size(text: str) -> tuple[int, int]:
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must look like 256x256, got {text!r}") from None
+    if width <= 0 or height <= 0 or width * height > 16384 * 16384:
+        raise argparse.ArgumentTypeError(f"size {width}x{height} is out of range")
+    return width, height
+
+
+def _cmd_snapshot(args) -> int:
+    from .snapshot import snapshot
+
+    image = snapshot(load_example(args.example).build_scene(), size=args.size)
+    out = Path(args.out) if args.out else Path("out") / (Path(args.example).stem + ".png")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    image.save(out)
+    print(f"wrote {out.resolve()} ({args.size[0]}x{args.size[1]})")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="scenegraph", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
+    shot = sub.add_parser("snapshot", help="render an example file (with build_scene()) to a PNG")
+    shot.add_argument("example", help="path to a .py file defining build_scene()")
+    shot.add_argument("--size", type=_size, default=(256, 256), help="WIDTHxHEIGHT in pixels (default 256x256)")
+    shot.add_argument("--out", help="PNG to write (default out/<example>.png)")
+    shot.set_defaults(func=_cmd_snapshot)
     tree = sub.add_parser("tree", help="print the scene graph of an example file (with build_scene())")
     tree.add_argument("example", help="path to a .py file defining build_scene()")
     tree.add_argument("--out", help="also write the tree to this file")
