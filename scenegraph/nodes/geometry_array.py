@@ -900,6 +900,10 @@ class GeometryArray(Geometry):
             )
         return picked
 
+    def _compact(self):
+        """Indexed classes may return ``(vertex arrays, indices)`` to skip de-indexing; here None."""
+        return None
+
     def _expanded(self) -> dict:
         """Per-vertex arrays of the valid vertices (see the module docstring)."""
         null = self._is_null()

@@ -380,6 +380,52 @@ class IndexedGeometryArray(GeometryArray):
             )
         return rows[idx]
 
+    def _shared_indices(self):
+        """The valid coordinate indices when every component reads through them, else None.
+
+        True with USE_COORD_INDEX_ONLY, or when each colour/normal/texture
+        index array equals the coordinate one.
+        """
+        coord = self._index_rows("coord", 0)
+        if coord is None or self._fmt & USE_COORD_INDEX_ONLY:
+            return coord
+        for kind, tset in self._components():
+            if kind != "coord":
+                other = self._index_rows(kind, tset)
+                if other is None or not np.array_equal(other, coord):
+                    return None
+        return coord
+
+    def _compact(self):
+        """``(arrays, indices)`` without de-indexing, or None when the components index differently.
+
+        ``arrays`` has the same keys as :meth:`_expanded` but holds every
+        vertex of the source arrays (by-reference float32 data is not copied);
+        ``indices`` (int64) maps each expanded vertex to a row of them, so
+        ``arrays["coords"][indices]`` equals ``_expanded()["coords"]``.  A
+        renderer uploads the vertices once and ``indices[_triangles()]`` as
+        its index buffer.
+        """
+        idx = self._shared_indices()
+        if idx is None or self._is_null():
+            return None
+        out = {"coords": None, "colors": None, "normals": None, "texcoords": []}
+        key = {"coord": "coords", "color": "colors", "normal": "normals"}
+        for kind, tset in self._components():
+            rows = np.asarray(self._source_rows(kind, tset))
+            rows = rows.reshape(-1, self._width(kind)) if rows.ndim == 1 else rows
+            if len(idx) and int(idx.max()) >= len(rows):
+                raise self._fail(
+                    IndexError,
+                    "expand",
+                    f"{_NOUN[kind]} index {int(idx.max())} is beyond the {len(rows)} {_NOUN[kind]}s defined",
+                )
+            if kind == "tex":
+                out["texcoords"].append(rows)
+            else:
+                out[key[kind]] = rows
+        return out, np.asarray(idx, np.int64)
+
     index_count = java_property("get_index_count")
     valid_index_count = java_property("get_valid_index_count", "set_valid_index_count")
     initial_index_index = java_property("get_initial_index_index", "set_initial_index_index")
