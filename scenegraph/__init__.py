@@ -20,7 +20,7 @@ from .view import PhysicalBody, PhysicalEnvironment, Screen3D, View
 from .image_component import ImageComponent, ImageComponent2D
 from .canvas import Canvas3D, GraphicsConfigTemplate3D, GraphicsConfiguration
 from .simple_universe import MultiTransformGroup, SimpleUniverse, Viewer, ViewingPlatform
-from .primitives import ColorCube
+from .primitives import Box, ColorCube, Cone, Cylinder, Primitive, Sphere
 from .snapshot import snapshot
 from .vecmath import *  # noqa: F401,F403
 from .vecmath import __all__ as _vecmath_all
@@ -36,3 +36,10 @@ __all__ = [
     *_exceptions_all, *_nodes_all, *_vecmath_all,
 ]
 __all__ += ["ColorCube", "snapshot"]
+from .geometry_info import GeometryInfo, NormalGenerator, Stripifier, StripifierStats, Triangulator  # noqa: E402
+
+__all__ += ["GeometryInfo", "NormalGenerator", "Stripifier", "StripifierStats", "Triangulator"]
+__all__ += ["Primitive", "Box", "Cone", "Cylinder", "Sphere"]
+from .texture_loader import ImageException, TextureLoader  # noqa: E402
+
+__all__ += ["TextureLoader", "ImageException"]

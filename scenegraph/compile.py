@@ -14,6 +14,15 @@ describing only what changed:
 - a geometry's data, a Shape3D's geometry list or appearance, or any component
   of an appearance, restyles only the instances using it (``restyled``).
 
+Lights, fogs, backgrounds and bounding leaves are collected too, with their
+world matrices (:mod:`scenegraph._environment`): :attr:`SceneCompiler.environment`
+holds them as plain data and each DrawItem names the lights and the fog acting
+on it (``lights``, ``fog``).  A change to any of them (or a move, a Switch
+flip above one, an attach or detach) sets ``diff.environment`` and re-checks
+every instance; otherwise only the instances that were added, moved or
+restyled are re-checked.  Instances whose lights or fog changed are in
+``relit``.
+
 Pure Python + numpy: a backend (``scenegraph.backend``) turns the diffs into
 pyrender calls.
 """
@@ -22,40 +31,70 @@ from __future__ import annotations
 
 import numpy as np
 
-from .nodes.appearance import Appearance, TransparencyAttributes
+from ._environment import ENV_LEAVES, EnvState, active_background, assign, snapshot
+from .nodes.appearance import Appearance, ColoringAttributes, PolygonAttributes, TransparencyAttributes
 from .nodes.group import Group
 from .nodes.leaf import Link, Shape3D
 from .nodes.scene_graph_object import NodeComponent, add_observer, remove_observer
 from .nodes.geometry import Geometry
 from .nodes.switch import Switch
 from .nodes.transform_group import TransformGroup
-from .render_data import DrawItem, FrameDiff, ResolvedAppearance
+from .nodes.node import _local_bounds
+from .render_data import DrawItem, FrameDiff, MaterialData, ResolvedAppearance
 
-__all__ = ["SceneCompiler", "resolve_appearance"]
+__all__ = ["SceneCompiler", "resolve_appearance", "active_background"]
 
 _IDENTITY = np.eye(4)
 _BLENDED_MODES = (TransparencyAttributes.FASTEST, TransparencyAttributes.NICEST, TransparencyAttributes.BLENDED)
 
 
 def resolve_appearance(appearance: Appearance | None) -> ResolvedAppearance:
-    """Java3D's unlit drawing state of an Appearance, defaults filled in (FACTS §2.3)."""
+    """Java3D's drawing state of an Appearance, defaults filled in (FACTS §2.3).
+
+    A Material with lighting enabled gives ``material`` (the shape is lit
+    when its geometry also has normals); without one the shape is drawn with
+    the ColoringAttributes colour, its per-vertex colours, or white.
+    """
     if appearance is None:
         return ResolvedAppearance()
     kw = {}
+    material = appearance._material
+    if material is not None and material._lighting_enable:
+        kw["material"] = MaterialData(
+            tuple(material._ambient_color), tuple(material._emissive_color), tuple(material._diffuse_color),
+            tuple(material._specular_color), float(material._shininess), int(material._color_target),
+        )
     coloring = appearance._coloring_attributes
     if coloring is not None:
         kw["color"] = tuple(float(c) for c in coloring._color)
+        kw["flat"] = coloring._shade_model == ColoringAttributes.SHADE_FLAT
     rendering = appearance._rendering_attributes
     if rendering is not None:
         kw["visible"] = bool(rendering._visible)
         kw["use_vertex_colors"] = not rendering._ignore_vertex_colors
+        kw["depth_test"] = bool(rendering._depth_buffer_enable)
+        kw["depth_write"] = bool(rendering._depth_buffer_write_enable)
+        kw["depth_function"] = int(rendering._depth_test_function)
+        kw["alpha_function"] = int(rendering._alpha_test_function)
+        kw["alpha_value"] = float(rendering._alpha_test_value)
     polygon = appearance._polygon_attributes
     if polygon is not None:
         kw["cull"] = int(polygon._cull_face)
         kw["polygon_mode"] = int(polygon._polygon_mode)
+        kw["offset"] = float(polygon._polygon_offset)
+        kw["offset_factor"] = float(polygon._polygon_offset_factor)
+        kw["two_sided"] = bool(polygon._back_face_normal_flip) and polygon._cull_face != PolygonAttributes.CULL_BACK
     transparency = appearance._transparency_attributes
     if transparency is not None and transparency._transparency_mode in _BLENDED_MODES:
         kw["transparency"] = float(transparency._transparency)
+        kw["blended"] = True
+        kw["src_blend"] = int(transparency._src_blend_function)
+        kw["dst_blend"] = int(transparency._dst_blend_function)
+    elif transparency is not None and transparency._transparency_mode == TransparencyAttributes.SCREEN_DOOR:
+        kw["screen_door"] = float(transparency._transparency)
+    pbr = getattr(appearance, "_pbr_material", None)  # set by model loaders (glTF): pyrender's own PBR
+    if pbr is not None:
+        kw["pbr_material"] = pbr
     if appearance._line_attributes is not None:
         kw["line_width"] = float(appearance._line_attributes._line_width)
     if appearance._point_attributes is not None:
@@ -81,6 +120,9 @@ class SceneCompiler:
     ----------
     items : dict
         Current DrawItems by key (Link ids on the path, then the shape's id).
+    environment : Environment
+        The lights, fogs and backgrounds (plain data) the items' ``lights`` /
+        ``fog`` keys refer to; replaced by a new object when they change.
     """
 
     def __init__(self, universe) -> None:
@@ -96,7 +138,18 @@ class SceneCompiler:
         self._diff = FrameDiff()
         self._published: dict[tuple, DrawItem] = {}
         self._built = False
+        # environment leaves: key (link path + id) -> (node, world, shown)
+        self._env_records: dict[tuple, tuple] = {}
+        self._env_state = EnvState()
+        self._env_dirty = False
+        self._env_revision = 0
+        self._touched: dict[int, DrawItem] = {}  # items whose shape changed: re-check their lights
         add_observer(self._on_change)
+
+    @property
+    def environment(self):
+        """The current :class:`~scenegraph.render_data.Environment` (lights, fogs, backgrounds)."""
+        return self._env_state.environment
 
     def close(self) -> None:
         """Stop watching the graph."""
@@ -114,8 +167,14 @@ class SceneCompiler:
         if kind == "changed":
             if isinstance(obj, (TransformGroup, Switch, Shape3D)) and id(obj) in self._places:
                 self._dirty_nodes[id(obj)] = obj
-            elif isinstance(obj, (NodeComponent, Geometry)) and id(obj) in self._users:
-                self._dirty_components[id(obj)] = obj
+            elif isinstance(obj, ENV_LEAVES):
+                if id(obj) in self._places:
+                    self._env_dirty = True
+            elif isinstance(obj, (NodeComponent, Geometry)):
+                if id(obj) in self._users:
+                    self._dirty_components[id(obj)] = obj
+                if id(obj) in self._env_state.components:
+                    self._env_dirty = True
         elif kind == "attached" and self._ours(other):
             for path, world, visible in self._child_places(other, obj):
                 self._walk(obj, path, world, visible, self._diff)
@@ -151,6 +210,8 @@ class SceneCompiler:
             self._places.setdefault(id(node), {})[path] = (node, world, visible)
             if isinstance(node, Shape3D):
                 self._place_shape(node, path, world, visible, diff)
+            elif isinstance(node, ENV_LEAVES):
+                self._place_env(node, path + (id(node),), world, visible)
             elif isinstance(node, Link):
                 if node._shared is not None:
                     stack.append((node._shared, path + (id(node),), world, visible))
@@ -177,6 +238,12 @@ class SceneCompiler:
         if item.visible != visible:
             item.visible = visible
             diff.visibility.append(item)
+
+    def _place_env(self, node, key: tuple, world, shown: bool) -> None:
+        old = self._env_records.get(key)
+        if old is None or old[2] != shown or not np.array_equal(old[1], world):
+            self._env_dirty = True
+        self._env_records[key] = (node, world, shown)
 
     def _restyle(self, item: DrawItem) -> bool:
         """Refresh an item's geometries and appearance; re-index what it uses. True if changed."""
@@ -222,6 +289,9 @@ class SceneCompiler:
                             users.discard(key)
                             if not users:
                                 del self._users[uid]
+            elif isinstance(node, ENV_LEAVES):
+                if self._env_records.pop(path + (id(node),), None) is not None:
+                    self._env_dirty = True
             elif isinstance(node, Link):
                 if node._shared is not None:
                     stack.append((node._shared, path + (id(node),)))
@@ -246,8 +316,10 @@ class SceneCompiler:
             for path, (_n, world, visible) in list(self._places.get(id(node), {}).items()):
                 if isinstance(node, Shape3D):
                     item = self.items.get(path + (id(node),))
-                    if item is not None and self._restyle(item):
-                        diff.restyled.append(item)
+                    if item is not None:
+                        self._touched[id(item)] = item
+                        if self._restyle(item):
+                            diff.restyled.append(item)
                 self._walk(node, path, world, visible, diff)
         dirty_components, self._dirty_components = self._dirty_components, {}
         restyled = {id(i) for i in diff.restyled}
@@ -257,8 +329,67 @@ class SceneCompiler:
                 if item is not None and id(item) not in restyled and self._restyle(item):
                     restyled.add(id(item))
                     diff.restyled.append(item)
+        self._refresh_environment(diff)
         self._diff = FrameDiff()
         return self._publish(diff)
+
+    # -- lights, fogs, backgrounds ------------------------------------------------
+    def _refresh_environment(self, diff: FrameDiff) -> None:
+        """Rebuild the environment if it changed; re-check the lights and fog of the instances concerned."""
+        touched, self._touched = self._touched, {}
+        if self._env_dirty:
+            self._env_dirty = False
+            self._env_revision += 1
+            self._env_state = snapshot(self._env_records, self._env_revision)
+            diff.environment = True
+            candidates = list(self.items.values())
+        elif self._env_state.empty:
+            return
+        else:
+            candidates = {id(i): i for i in (*diff.added, *diff.moved, *diff.restyled)}
+            candidates.update(touched)
+            candidates = candidates.values()
+        state, items = self._env_state, self.items
+        added = {id(i) for i in diff.added}
+        for item in candidates:
+            if items.get(item.key) is not item:
+                continue
+            lights, fog = assign(self._world_bounds(item), state, lambda item=item: self._ancestors(item))
+            if lights != item.lights or fog != item.fog:
+                item.lights, item.fog = lights, fog
+                if id(item) not in added:
+                    diff.relit.append(item)
+
+    def _world_bounds(self, item: DrawItem):
+        """The instance's world bounds (the shape's local bounds transformed), cached while nothing moves."""
+        shape = item.shape
+        stamp = (shape._revision, tuple(getattr(item, "_revisions", ())))
+        cached = getattr(item, "_world_bounds", None)
+        if cached is not None and cached[0] is item.world and cached[1] == stamp:
+            return cached[2]
+        local = _local_bounds(shape)
+        bounds = None
+        if local is not None:
+            bounds = local.clone()
+            bounds.transform(item.world)
+        item._world_bounds = (item.world, stamp, bounds)
+        return bounds
+
+    def _ancestors(self, item: DrawItem) -> set:
+        """Ids of every Group above an instance, following the Links on its path (scope tests)."""
+        ids: set = set()
+        node, links = item.shape, list(item.key[:-1])
+        while True:
+            parent = node._parent_node()
+            while parent is not None:
+                ids.add(id(parent))
+                node, parent = parent, parent._parent_node()
+            if not links:
+                return ids
+            places = self._places.get(links.pop())
+            if not places:
+                return ids
+            node = next(iter(places.values()))[0]
 
     def _publish(self, diff: FrameDiff) -> FrameDiff:
         """Net effect for a backend: it sees each instance object added once and removed once.
@@ -286,6 +417,8 @@ class SceneCompiler:
             _unique(diff.moved, skip, items),
             _unique(diff.visibility, skip, items),
             _unique(diff.restyled, skip, items),
+            _unique(diff.relit, skip, items),
+            diff.environment,
         )
 
 

@@ -13,7 +13,28 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["ResolvedAppearance", "DrawItem", "FrameDiff", "CameraData"]
+__all__ = [
+    "ResolvedAppearance", "MaterialData", "DrawItem", "FrameDiff", "CameraData",
+    "LightData", "FogData", "BackgroundData", "Environment",
+]
+
+
+@dataclass(frozen=True)
+class MaterialData:
+    """A Material with lighting enabled, as the fixed-function lighting model uses it.
+
+    Colours are ``(r, g, b)`` floats; ``shininess`` is the specular exponent;
+    ``color_target`` is the Material constant (AMBIENT=0, EMISSIVE=1,
+    DIFFUSE=2, SPECULAR=3, AMBIENT_AND_DIFFUSE=4) that per-vertex colours
+    replace.
+    """
+
+    ambient: tuple[float, float, float] = (0.2, 0.2, 0.2)
+    emissive: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    diffuse: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    specular: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    shininess: float = 64.0
+    color_target: int = 2
 
 
 @dataclass(frozen=True)
@@ -27,6 +48,20 @@ class ResolvedAppearance:
     FILL=2; ``visible`` is RenderingAttributes.visible; ``transparency`` is
     TransparencyAttributes' value when its mode blends (else 0.0);
     ``line_width`` / ``point_size`` from Line/PointAttributes.
+
+    Lighting and the rest of the fixed-function state:
+    ``material`` is a :class:`MaterialData` when the Appearance has a Material
+    with lighting enabled (the shape is then lit if its geometry has normals),
+    else None; ``flat`` is ColoringAttributes SHADE_FLAT; ``blended`` puts the
+    shape in the transparent pass (mode FASTEST/NICEST/BLENDED, whatever the
+    value); ``src_blend``/``dst_blend`` are TransparencyAttributes blend
+    constants; ``screen_door`` is the transparency of a SCREEN_DOOR shape
+    (0.0 otherwise); ``depth_test``/``depth_write``/``depth_function``/
+    ``alpha_function``/``alpha_value`` come from RenderingAttributes (test
+    constants ALWAYS=0 ... GREATER_OR_EQUAL=7); ``offset``/``offset_factor``
+    and ``two_sided`` (back-face normal flip with culling not BACK) from
+    PolygonAttributes.  ``pbr_material`` is a pyrender material drawn with
+    pyrender's own PBR shader (glTF models), or None.
     """
 
     color: tuple[float, float, float] = (1.0, 1.0, 1.0)
@@ -37,6 +72,21 @@ class ResolvedAppearance:
     transparency: float = 0.0
     line_width: float = 1.0
     point_size: float = 1.0
+    material: MaterialData | None = None
+    flat: bool = False
+    blended: bool = False
+    src_blend: int = 2
+    dst_blend: int = 3
+    screen_door: float = 0.0
+    depth_test: bool = True
+    depth_write: bool = True
+    depth_function: int = 5
+    alpha_function: int = 0
+    alpha_value: float = 0.0
+    offset: float = 0.0
+    offset_factor: float = 0.0
+    two_sided: bool = False
+    pbr_material: object = None
 
 
 @dataclass
@@ -48,6 +98,10 @@ class DrawItem:
     ``visible`` is False when a Switch above deselects it (or its appearance
     is invisible).  ``geometries`` are the shape's non-None geometries; a
     backend caches meshes by ``(id(geometry), geometry.revision, appearance)``.
+    ``lights`` are the keys (in :attr:`Environment.lights`) of the lights that
+    act on this instance (enabled, region intersecting its world bounds, in
+    scope); ``fog`` the key of the fog that applies (in
+    :attr:`Environment.fogs`), or None.
     """
 
     key: tuple
@@ -56,6 +110,8 @@ class DrawItem:
     visible: bool
     geometries: list
     appearance: ResolvedAppearance = field(default_factory=ResolvedAppearance)
+    lights: tuple = ()
+    fog: object = None
 
 
 @dataclass
@@ -66,9 +122,11 @@ class FrameDiff:
     ``moved``: instances whose ``world`` changed (only a pose update is
     needed); ``visibility``: instances whose ``visible`` flipped;
     ``restyled``: instances whose geometry list, geometry data (revision) or
-    appearance changed (their mesh must be rebuilt or re-picked from the cache).
+    appearance changed (their mesh must be rebuilt or re-picked from the cache);
+    ``relit``: instances whose ``lights`` or ``fog`` changed (uniforms only);
+    ``environment``: the lights, fogs or backgrounds themselves changed.
     An instance appears in at most one of added/removed, and
-    ``moved``/``visibility``/``restyled`` may overlap.
+    ``moved``/``visibility``/``restyled``/``relit`` may overlap.
     """
 
     added: list = field(default_factory=list)
@@ -76,9 +134,14 @@ class FrameDiff:
     moved: list = field(default_factory=list)
     visibility: list = field(default_factory=list)
     restyled: list = field(default_factory=list)
+    relit: list = field(default_factory=list)
+    environment: bool = False
 
     def is_empty(self) -> bool:
-        return not (self.added or self.removed or self.moved or self.visibility or self.restyled)
+        return not (
+            self.added or self.removed or self.moved or self.visibility or self.restyled or self.relit
+            or self.environment
+        )
 
 
 @dataclass(frozen=True)
@@ -92,7 +155,13 @@ class CameraData:
     units.  ``pose`` is the (4, 4) camera-to-world matrix (the ViewPlatform's
     local-to-vworld; the camera looks down its -Z with +Y up).  ``width`` and
     ``height`` are the canvas size in pixels; ``antialias`` is the View's
-    scene antialiasing flag.
+    scene antialiasing flag.  ``background`` is the clear colour used when no
+    Background node is active.  ``transparency_sort`` is the View's
+    transparencySortingPolicy (TRANSPARENCY_SORT_NONE=0, _GEOMETRY=1) and
+    ``depth_freeze_transparent`` its depthBufferFreezeTransparent flag.
+    ``activation`` is the ViewPlatform's activation sphere in world
+    coordinates ``(x, y, z, radius)`` (Background selection), or None: then
+    the eye position with Java3D's default radius 62 is used.
     """
 
     projection: str
@@ -107,3 +176,79 @@ class CameraData:
     height: int
     antialias: bool = False
     background: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    transparency_sort: int = 0
+    depth_freeze_transparent: bool = True
+    activation: tuple | None = None
+
+
+@dataclass(frozen=True)
+class LightData:
+    """One enabled light instance in world coordinates, ready for the fixed-function lighting model.
+
+    ``kind`` is "ambient", "directional", "point" or "spot".  ``color`` is the
+    light colour; ``position`` (point/spot) the world position; ``direction``
+    (directional/spot) the world unit vector the light travels along;
+    ``attenuation`` ``(constant, linear, quadratic)`` for distances in world
+    units (Java3D's coefficients divided by the light's local-to-world scale
+    and its square); ``spread`` the spot half-angle in radians (π = no cone)
+    and ``concentration`` the spot exponent.
+    """
+
+    key: tuple
+    kind: str
+    color: tuple[float, float, float]
+    position: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    direction: tuple[float, float, float] = (0.0, 0.0, -1.0)
+    attenuation: tuple[float, float, float] = (1.0, 0.0, 0.0)
+    spread: float = float(np.float32(np.pi))
+    concentration: float = 0.0
+
+
+@dataclass(frozen=True)
+class FogData:
+    """One fog instance: ``kind`` "linear" (``front``, ``back``) or "exponential" (``density``).
+
+    Distances are in world units (the fog's local distances times its
+    local-to-world scale; the density divided by it), measured along the
+    view axis.
+    """
+
+    key: tuple
+    kind: str
+    color: tuple[float, float, float]
+    front: float = 0.1
+    back: float = 1.0
+    density: float = 1.0
+
+
+@dataclass(frozen=True)
+class BackgroundData:
+    """A Background instance that could be active: its colour, image and world application region.
+
+    ``image`` is the ImageComponent2D (or None), ``image_revision`` its
+    revision, ``scale_mode`` a Background SCALE_* constant; ``region`` is the
+    application region in world coordinates (a Bounds).
+    """
+
+    key: tuple
+    color: tuple[float, float, float]
+    region: object
+    image: object = None
+    image_revision: int = 0
+    scale_mode: int = 0
+
+
+@dataclass
+class Environment:
+    """The lights, fogs and backgrounds of a universe, as the draw items reference them.
+
+    ``lights`` and ``fogs`` map keys (Link ids on the path, then the node's
+    id) to :class:`LightData` / :class:`FogData` of the instances that can
+    act (lights enabled and not switched off, with a region); ``backgrounds``
+    lists the candidate :class:`BackgroundData`; ``revision`` grows with every change.
+    """
+
+    lights: dict = field(default_factory=dict)
+    fogs: dict = field(default_factory=dict)
+    backgrounds: list = field(default_factory=list)
+    revision: int = 0

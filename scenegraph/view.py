@@ -1034,5 +1034,15 @@ def compute_camera(view: View, canvas, *, clip_back_distance: float | None = Non
         width=g.canvas_size[0],
         height=g.canvas_size[1],
         antialias=view._scene_antialiasing_enable,
-        background=(0.0, 0.0, 0.0),
+        background=(0.0, 0.0, 0.0),  # no active Background node: black (the backend picks the active one)
+        transparency_sort=view._transparency_sorting_policy,
+        depth_freeze_transparent=bool(view._depth_buffer_freeze_transparent),
+        activation=_activation_sphere(g.vpc_to_vworld, view._view_platform._activation_radius),
     )
+
+
+def _activation_sphere(vpc_to_vworld: np.ndarray, radius: float) -> tuple:
+    """The ViewPlatform's activation sphere in world coordinates (Background selection)."""
+    from ._environment import activation_sphere
+
+    return activation_sphere(vpc_to_vworld, radius)

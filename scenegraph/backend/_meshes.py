@@ -1,4 +1,4 @@
-"""Geometry + ResolvedAppearance -> one ``pyrender.Mesh`` (unlit, for ``RenderFlags.FLAT``).
+"""Geometry + ResolvedAppearance -> one ``pyrender.Mesh`` for the Java3D shaders (``shaders/j3d.*``).
 
 Imported lazily, after :func:`choose_platform` (see :mod:`._renderer`).
 
@@ -6,18 +6,24 @@ Rules (FACTS §2.3, §14)
     * Polygon classes -> GLTF TRIANGLES, line classes -> LINES, point classes
       -> POINTS, indexed by the geometry's ``_triangles()`` / ``_segments()`` /
       ``_points()``.
-    * With ``RenderFlags.FLAT`` the output is ``baseColorFactor × vertex
-      colour``.  Per-vertex colours (when present and
-      ``appearance.use_vertex_colors``) go to ``COLOR_0`` (COLOR_3 gets alpha 1)
-      and the base colour stays white; otherwise the base colour is the
-      appearance colour.  The base alpha is ``1 - transparency`` in both cases,
-      and a transparency > 0 selects ``alphaMode="BLEND"``.
-    * ``cull``: CULL_NONE -> ``doubleSided=True``; CULL_BACK -> one-sided;
-      CULL_FRONT -> the triangle winding is reversed and back faces culled,
-      which culls the original front faces (exact for unlit drawing, where
-      winding matters only for culling).
-    * ``polygon_mode``: LINE -> ``wireframe=True``; POINT -> the triangles'
-      vertices drawn as GLTF POINTS.
+    * **Lit** (Java3D's rule) when the appearance has a Material with lighting
+      enabled *and* the geometry has normals: the normals are uploaded and the
+      primitive is drawn with the fixed-function lighting model.  Otherwise
+      unlit: ``base colour × vertex colour`` with no lighting and no gamma,
+      exactly what pyrender's ``RenderFlags.FLAT`` shader computes.
+    * Per-vertex colours (when present and ``appearance.use_vertex_colors``)
+      go to ``COLOR_0`` (COLOR_3 gets alpha 1); unlit, the base colour is then
+      white, else the appearance colour; lit, they replace the Material colour
+      of its colour target.  The alpha is ``1 - transparency``.
+    * SHADE_FLAT takes each primitive's colour from its last vertex (GL's
+      provoking vertex); a quad of a QuadArray is split along its b-d diagonal
+      so that both its triangles end on its 4th vertex, as GL_QUADS does.
+    * ``polygon_mode``: LINE -> ``wireframe``; POINT -> the triangles'
+      vertices drawn as GLTF POINTS.  Culling and blending are GL state set at
+      draw time from ``prim.sg_appearance`` (see :mod:`._forward`).
+    * ``appearance.pbr_material`` (a pyrender material, from a glTF model):
+      the primitive keeps that material and is drawn by pyrender's own PBR
+      shader (``prim.sg_pbr``).
 
 Differences from Java3D
     * POLYGON_POINT draws every vertex used by a triangle: culling does not
@@ -29,6 +35,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..nodes.geometry_array import QuadArray
+from ..nodes.indexed_geometry_array import IndexedQuadArray
 from ..render_data import ResolvedAppearance
 from .platform import choose_platform
 
@@ -39,7 +47,7 @@ import pyrender  # noqa: E402
 __all__ = ["build_mesh"]
 
 _POINTS, _LINES, _TRIANGLES = 0, 1, 4
-_CULL_NONE, _CULL_FRONT = 0, 2
+_CULL_NONE = 0
 _POLYGON_POINT, _POLYGON_LINE = 0, 1
 
 
@@ -53,8 +61,10 @@ def _topology(geometry, appearance: ResolvedAppearance) -> tuple[int, np.ndarray
     tris = np.asarray(geometry._triangles(), np.int64).reshape(-1, 3)
     if appearance.polygon_mode == _POLYGON_POINT:
         return _POINTS, np.unique(tris)
-    if appearance.cull == _CULL_FRONT:
-        tris = tris[:, ::-1]
+    if appearance.flat and isinstance(geometry, (QuadArray, IndexedQuadArray)) and len(tris) % 2 == 0:
+        pairs = tris.reshape(-1, 2, 3)  # (a, b, c), (a, c, d) -> (a, b, d), (b, c, d)
+        a, b, c, d = pairs[:, 0, 0], pairs[:, 0, 1], pairs[:, 0, 2], pairs[:, 1, 2]
+        tris = np.stack([a, b, d, b, c, d], axis=1).reshape(-1, 3)
     return _TRIANGLES, tris
 
 
@@ -67,12 +77,14 @@ def build_mesh(geometry, appearance: ResolvedAppearance):
         Any geometry class with ``_expanded()`` and ``_triangles()`` /
         ``_segments()`` / ``_points()``.
     appearance : ResolvedAppearance
-        The unlit drawing state.
+        The drawing state.
 
     Returns
     -------
     pyrender.Mesh or None
         None when there is nothing to draw (no vertices or no primitives).
+        Its one primitive carries ``sg_appearance``, ``sg_lit``, ``sg_pbr``,
+        ``sg_point_size`` and ``sg_line_width`` for the draw loop.
     """
     data = geometry._expanded()
     coords = data["coords"]
@@ -82,23 +94,36 @@ def build_mesh(geometry, appearance: ResolvedAppearance):
     if indices.size == 0:
         return None
     alpha = 1.0 - float(appearance.transparency)
+    normals = data["normals"]
+    pbr = appearance.pbr_material is not None
+    lit = (appearance.material is not None or pbr) and normals is not None
     colors = data["colors"] if appearance.use_vertex_colors else None
     base = (1.0, 1.0, 1.0) if colors is not None else tuple(float(c) for c in appearance.color)
-    material = pyrender.MetallicRoughnessMaterial(
-        baseColorFactor=(*base, alpha),
-        metallicFactor=0.0,
-        doubleSided=appearance.cull == _CULL_NONE,
-        wireframe=mode == _TRIANGLES and appearance.polygon_mode == _POLYGON_LINE,
-        alphaMode="BLEND" if alpha < 1.0 else "OPAQUE",
-    )
+    if pbr:
+        material = appearance.pbr_material
+    else:
+        material = pyrender.MetallicRoughnessMaterial(
+            baseColorFactor=(*base, alpha),
+            metallicFactor=0.0,
+            doubleSided=appearance.cull == _CULL_NONE,
+            wireframe=mode == _TRIANGLES and appearance.polygon_mode == _POLYGON_LINE,
+            alphaMode="BLEND" if alpha < 1.0 or appearance.blended else "OPAQUE",
+        )
     if colors is not None:
         colors = np.asarray(colors, np.float32)
         if colors.shape[1] == 3:
             colors = np.column_stack((colors, np.ones(len(colors), np.float32)))
     prim = pyrender.Primitive(
-        positions=np.asarray(coords, np.float32), color_0=colors, indices=indices, mode=mode,
-        material=material,
+        positions=np.asarray(coords, np.float32),
+        normals=np.asarray(normals, np.float32) if lit else None,
+        color_0=colors, indices=indices, mode=mode, material=material,
     )
+    prim.sg_appearance = appearance
+    prim.sg_lit = lit and not pbr
+    prim.sg_pbr = pbr
+    prim.sg_base_color = np.array([*base, alpha], np.float32)
     prim.sg_point_size = float(appearance.point_size)
     prim.sg_line_width = float(appearance.line_width)
+    positions = prim.positions
+    prim.sg_center = (positions.min(axis=0) + positions.max(axis=0)) / 2.0  # bounds centre, for sorting
     return pyrender.Mesh([prim])

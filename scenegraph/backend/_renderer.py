@@ -17,6 +17,13 @@ subclass below changes only that:
   own formula is the perspective one, wrong for an orthographic camera).
 * Per-primitive point size and line width (pyrender has one point size per
   renderer and never sets the line width).
+* The forward pass: a Scene carrying ``sg_frame`` (a :class:`._forward.FrameInfo`,
+  set by :class:`._scene_state.SceneState`) is drawn by :func:`._forward.draw_frame`
+  - Java3D's fixed-function lighting, fog, Background and transparency
+  passes through this package's shaders - instead of pyrender's PBR pass.
+  Any other Scene (a plain pyrender one) still gets pyrender's own pass, so
+  pyrender's PBR stays available, and glTF PBR primitives inside a Java3D
+  frame are drawn with pyrender's PBR program.
 
 The first two apply to framebuffer platforms (EGL).  On OSMesa pyrender draws
 into the context's own buffer: no MSAA, depth always read, and linearised
@@ -35,6 +42,10 @@ choose_platform()  # before pyrender imports OpenGL
 import pyrender  # noqa: E402
 from OpenGL import GL  # noqa: E402
 
+from . import _forward  # noqa: E402
+from ._background import BackgroundDrawer  # noqa: E402
+from ._forward import Programs  # noqa: E402
+
 __all__ = ["FLAT", "SampledRenderer", "linear_depth", "make_pyrender_offscreen"]
 
 FLAT = pyrender.RenderFlags.FLAT
@@ -51,6 +62,23 @@ class SampledRenderer(pyrender.Renderer):
         self.read_depth = True
         self.orthographic = False
         self._fb_config = None
+        self.sg_programs = Programs()
+        self.sg_state = _forward._State()
+        self.sg_backgrounds = BackgroundDrawer()
+
+    # -- the Java3D forward pass ------------------------------------------------------------------------
+    def _forward_pass(self, scene, flags, seg_node_map=None):
+        info = getattr(scene, "sg_frame", None)
+        if info is None or flags & (pyrender.RenderFlags.SEG | pyrender.RenderFlags.DEPTH_ONLY):
+            return super()._forward_pass(scene, flags, seg_node_map=seg_node_map)
+        _forward.draw_frame(self, scene, info, flags)
+        if flags & pyrender.RenderFlags.OFFSCREEN:
+            return self._read_main_framebuffer(scene, flags)
+        return None
+
+    def delete(self):
+        self.sg_programs.clear()
+        super().delete()
 
     # -- MSAA -------------------------------------------------------------------------------------------
     def _configure_main_framebuffer(self):

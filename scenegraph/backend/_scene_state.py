@@ -12,6 +12,14 @@ Nodes and Meshes aside, so showing them again builds nothing.
 Meshes are shared through :class:`MeshCache`, keyed by
 ``(id(geometry), geometry.revision, appearance)``.  pyrender's
 ``Mesh.is_visible`` is per Mesh, hence never used for per-instance visibility.
+
+Each Node carries ``sg_item`` (its DrawItem: the lights and fog acting on it)
+and ``sg_pose`` (its world matrix); the shown Nodes are kept in scene order
+for the Java3D forward pass, which :meth:`SceneState.prepare` hands to the
+renderer as ``scene.sg_frame`` together with the environment, the active
+Background and the View's transparency settings.  When PBR primitives (glTF
+materials) are shown, the environment's lights are mirrored into pyrender
+light nodes for pyrender's own shader (:meth:`SceneState._mirror_lights`).
 """
 
 from __future__ import annotations
@@ -20,6 +28,7 @@ from collections import OrderedDict
 
 import numpy as np
 
+from .._environment import active_background
 from ..render_data import CameraData, DrawItem, FrameDiff
 from .platform import choose_platform
 
@@ -27,6 +36,7 @@ choose_platform()  # before pyrender imports OpenGL
 
 import pyrender  # noqa: E402
 
+from ._forward import FrameInfo  # noqa: E402
 from ._meshes import build_mesh  # noqa: E402
 from .offscreen import STAT_NAMES  # noqa: E402
 
@@ -126,6 +136,10 @@ class SceneState:
         self.instances: dict = {}
         self._camera_node = None
         self._camera_key = None
+        self._drawn: dict = {}  # shown mesh Nodes, in scene order
+        self._pbr_nodes = 0
+        self._light_nodes: list = []
+        self._mirrored = None
 
     def _count(self, name: str, n: int = 1) -> None:
         self.stats[name] += n
@@ -157,6 +171,14 @@ class SceneState:
         self.instances[item.key] = inst
         inst.parts = self._acquire_parts(item, {})
         self._show(inst, _shown(item))
+        self._tag(inst, item)
+
+    @staticmethod
+    def _tag(inst: _Instance, item: DrawItem) -> None:
+        for _ckey, node in inst.parts:
+            if node is not None:
+                node.sg_item = item
+                node.sg_pose = inst.world
 
     def _remove(self, key) -> None:
         inst = self.instances.pop(key, None)
@@ -193,10 +215,10 @@ class SceneState:
         for leftovers in reusable.values():
             for ckey, node in leftovers:
                 if inst.shown and node is not None:
-                    self.scene.remove_node(node)
-                    self._count("nodes_removed")
+                    self._remove_node(node)
                 self.meshes.release(ckey)
         inst.parts = parts
+        self._tag(inst, item)
         if not inst.shown:
             self._show(inst, target)
             return
@@ -215,9 +237,10 @@ class SceneState:
         if inst is None:
             return
         inst.world = np.array(item.world, np.float64)
-        if inst.shown:
-            for _ckey, node in inst.parts:
-                if node is not None:
+        for _ckey, node in inst.parts:
+            if node is not None:
+                node.sg_pose = inst.world
+                if inst.shown:
                     self.scene.set_pose(node, inst.world)
                     self._count("pose_updates")
 
@@ -230,14 +253,64 @@ class SceneState:
             if shown:
                 self._add_node(node, inst.world)
             else:
-                self.scene.remove_node(node)
-                self._count("nodes_removed")
+                self._remove_node(node)
         inst.shown = shown
 
     def _add_node(self, node, world) -> None:
         self.scene.add_node(node)
         self.scene.set_pose(node, world)
+        node.sg_pose = world
+        self._drawn[node] = None
+        self._pbr_nodes += _is_pbr(node)
         self._count("nodes_added")
+
+    def _remove_node(self, node) -> None:
+        self.scene.remove_node(node)
+        self._drawn.pop(node, None)
+        self._pbr_nodes -= _is_pbr(node)
+        self._count("nodes_removed")
+
+    # -- the frame ---------------------------------------------------------------------------------------
+    def prepare(self, camera: CameraData, environment=None) -> None:
+        """Hand the renderer this frame's data (``scene.sg_frame``): nodes, lights, fog, background, View."""
+        background = active_background(environment, camera)
+        clear = background.color if background is not None else tuple(camera.background)
+        image = None
+        if background is not None and background.image is not None:
+            image = (background.image, background.image_revision, background.scale_mode)
+        self.scene.bg_color = (*(float(c) for c in clear), 1.0)
+        self.scene.sg_frame = FrameInfo(
+            list(self._drawn), environment, tuple(float(c) for c in clear), image,
+            sort_transparent=camera.transparency_sort == 1,
+            freeze_transparent=bool(camera.depth_freeze_transparent),
+        )
+        self._mirror_lights(environment if self._pbr_nodes else None)
+
+    def _mirror_lights(self, environment) -> None:
+        """pyrender light nodes for pyrender's PBR shader (all enabled lights: no bounds, no scope)."""
+        revision = None if environment is None else environment.revision
+        if revision == self._mirrored:
+            return
+        self._mirrored = revision
+        for node in self._light_nodes:
+            self.scene.remove_node(node)
+        self._light_nodes = []
+        ambient = np.zeros(3)
+        for light in (environment.lights.values() if environment is not None else ()):
+            if light.kind == "ambient":
+                ambient += light.color
+                continue
+            pose = _light_pose(light)
+            if light.kind == "directional":
+                pl = pyrender.DirectionalLight(color=light.color, intensity=1.0)
+            elif light.kind == "point":
+                pl = pyrender.PointLight(color=light.color, intensity=1.0)
+            else:
+                outer = min(light.spread, np.pi / 2)
+                pl = pyrender.SpotLight(color=light.color, intensity=1.0, innerConeAngle=0.0,
+                                        outerConeAngle=outer)
+            self._light_nodes.append(self.scene.add(pl, pose=pose))
+        self.scene.ambient_light = np.minimum(ambient, 1.0)
 
     # -- camera -----------------------------------------------------------------------------------------
     def set_camera(self, camera: CameraData) -> None:
@@ -259,3 +332,21 @@ class SceneState:
             self._camera_key = key
         self.scene.set_pose(self._camera_node, np.array(camera.pose, np.float64))
         self.scene.bg_color = (*(float(c) for c in camera.background), 1.0)  # ints would read as bytes
+
+
+def _is_pbr(node) -> int:
+    return int(any(getattr(p, "sg_pbr", False) for p in node.mesh.primitives))
+
+
+def _light_pose(light) -> np.ndarray:
+    """A pose whose -Z is the light's direction and whose origin is its position."""
+    pose = np.eye(4)
+    pose[:3, 3] = light.position
+    z = -np.asarray(light.direction, np.float64)
+    z = z / (np.linalg.norm(z) or 1.0)
+    x = np.cross([0.0, 1.0, 0.0], z)
+    if np.linalg.norm(x) < 1e-6:
+        x = np.cross([1.0, 0.0, 0.0], z)
+    x /= np.linalg.norm(x)
+    pose[:3, 0], pose[:3, 1], pose[:3, 2] = x, np.cross(z, x), z
+    return pose

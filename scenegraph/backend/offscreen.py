@@ -12,11 +12,15 @@ One GL context per process
 Per frame (:meth:`OffscreenRenderer.render`)
     ``compiler.sync()`` -> :class:`~scenegraph.render_data.FrameDiff`, applied
     to that compiler's pyrender Scene (:class:`._scene_state.SceneState`, kept
-    in a WeakKeyDictionary); camera and clear colour from
-    :class:`~scenegraph.render_data.CameraData`; one render with
-    ``RenderFlags.FLAT`` (``base colour × vertex colour``, no lighting, no
-    gamma: Java3D's unlit path, FACTS §14).  Culling is per material
-    (``doubleSided``), so ``SKIP_CULL_FACES`` is never needed.
+    in a WeakKeyDictionary); camera from
+    :class:`~scenegraph.render_data.CameraData`; lights, fogs and backgrounds
+    from ``compiler.environment`` (absent: none); the clear colour from the
+    active Background (else the camera's, black); then one render through the
+    Java3D forward pass (:mod:`._forward`: fixed-function lighting per vertex,
+    fog, Background image, opaque then transparent passes).  Unlit shapes are
+    ``base colour × vertex colour`` with no lighting and no gamma, the same
+    arithmetic as pyrender's ``RenderFlags.FLAT`` shader (Java3D's unlit path,
+    FACTS §14).
 
 Antialiasing
     ``camera.antialias`` False (Java3D's default, View.sceneAntialiasingEnable
@@ -25,10 +29,7 @@ Antialiasing
     :mod:`._renderer`.
 
 Differences from Java3D
-    * Everything is drawn unlit (``RenderFlags.FLAT``): Materials, lights,
-      fog and textures are not drawn yet.
-    * Transparent shapes are sorted back to front by node origin (pyrender)
-      and write depth (Java3D's default freezes depth for transparent ones).
+    * Textures are not drawn yet.
     * Depth is the eye-space distance along the view axis (world units), 0
       where nothing was drawn.
     * Rendering the scenes of two compilers alternately re-uploads their
@@ -157,6 +158,7 @@ class OffscreenRenderer:
 
         state = self.state(compiler)
         state.set_camera(camera)
+        state.prepare(camera, getattr(compiler, "environment", None))
         width, height = int(camera.width), int(camera.height)
         if width <= 0 or height <= 0:
             raise ValueError(f"canvas size must be positive, got {width}x{height}")

@@ -17,6 +17,10 @@ from .appearance import (
     RenderingAttributes,
     TransparencyAttributes,
 )
+from .bounding_leaf import BoundingLeaf
+from .light import AmbientLight, DirectionalLight, Light, PointLight, SpotLight
+from .fog import ExponentialFog, Fog, LinearFog
+from .background import Background
 from .geometry_array import *  # noqa: F401,F403  (GeometryArray and its family)
 from .geometry_array import __all__ as _geometry_all
 
@@ -26,3 +30,10 @@ __all__ = [
     "ViewPlatform", "Appearance", "Material", "ColoringAttributes", "TransparencyAttributes",
     "PolygonAttributes", "LineAttributes", "PointAttributes", "RenderingAttributes", *_geometry_all,
 ]
+__all__ += [
+    "BoundingLeaf", "Light", "AmbientLight", "DirectionalLight", "PointLight", "SpotLight",
+    "Fog", "LinearFog", "ExponentialFog", "Background",
+]
+from .texture import TexCoordGeneration, Texture, Texture2D, TextureAttributes, TextureUnitState  # noqa: E402
+
+__all__ += ["Texture", "Texture2D", "TextureAttributes", "TexCoordGeneration", "TextureUnitState"]

@@ -33,7 +33,7 @@ import operator
 import numpy as np
 
 from .._naming import camel_name, java_property
-from ..exceptions import IllegalArgumentException
+from ..exceptions import IllegalArgumentException, IllegalStateException
 from ..vecmath import Color3f, to_floats
 from .scene_graph_object import NodeComponent, describe
 
@@ -824,11 +824,23 @@ class RenderingAttributes(NodeComponent):
 # -- Appearance --------------------------------------------------------------------------------
 
 
-def _slot(stem: str, cap: str, kind: type):
-    """A guarded ``get_<stem>``/``set_<stem>`` pair for one component reference of an Appearance."""
+def _slot(stem: str, cap: str, kind: type | str, check=None):
+    """A guarded ``get_<stem>``/``set_<stem>`` pair for one component reference of an Appearance.
+
+    ``kind`` is the component class, or the name of a class in :mod:`.texture`
+    (looked up when first needed: texture.py imports this module).  ``check``,
+    if given, is called as ``check(self, component, java_name)`` before a store.
+    """
     attr, read, write = "_" + stem, f"ALLOW_{cap}_READ", f"ALLOW_{cap}_WRITE"
     jget, jset = camel_name("get_" + stem), camel_name("set_" + stem)
-    label = kind.__name__
+    label = kind if isinstance(kind, str) else kind.__name__
+
+    def resolve():
+        if isinstance(kind, str):
+            from . import texture
+
+            return getattr(texture, kind)
+        return kind
 
     def getter(self):
         self._check_cap(getattr(self, read), jget)
@@ -836,10 +848,12 @@ def _slot(stem: str, cap: str, kind: type):
 
     def setter(self, component):
         self._check_cap(getattr(self, write), jset)
-        if component is not None and not isinstance(component, kind):
+        if component is not None and not isinstance(component, resolve()):
             raise TypeError(
                 f"{describe(self)}: {stem} must be a {label} or None, got {type(component).__name__}"
             )
+        if check is not None:
+            check(self, component, jset)
         old = getattr(self, attr)
         setattr(self, attr, component)
         self._swap_ref(old, component)
@@ -870,10 +884,27 @@ class Appearance(NodeComponent):
     Appearances, and it is live while any live Appearance uses it.
     ``Appearance(material=..., polygon_attributes=..., ...)`` sets slots by keyword.
 
-    The texture slots (Texture, TexCoordGeneration, TextureAttributes,
-    TextureUnitState) arrive with the texture work: their capability constants
-    are defined here, as they belong to Appearance's bit table (and their READ
-    bits are set by default, as in Java3D), but their accessors are not yet.
+    Texturing uses either the single-unit slots ``texture`` (a Texture2D),
+    ``texture_attributes`` and ``tex_coord_generation``, or the multi-texture
+    array ``texture_unit_state`` (a list of TextureUnitState, None entries
+    disabling a unit): ``set_texture_unit_state(array)``,
+    ``set_texture_unit_state(index, unit)``, ``get_texture_unit_state()`` (a
+    shallow copy, or None), ``get_texture_unit_state(index)`` and
+    ``get_texture_unit_count()`` (0 without an array).  Every texture component
+    goes live (and is compiled) with the Appearance and obeys its own bits; the
+    Appearance guards each slot with ALLOW_TEXTURE_*, ALLOW_TEXGEN_*,
+    ALLOW_TEXTURE_ATTRIBUTES_* and ALLOW_TEXTURE_UNIT_STATE_*.  A texture with
+    no TextureAttributes is drawn in REPLACE mode (FACTS §2.3 point 7).
+
+    Differences from Java3D
+    -----------------------
+    Java3D documents, but does not enforce, that the single-unit slots and the
+    unit-state array are not used together; here setting a non-null
+    texture/texture_attributes/tex_coord_generation while an array is set, or a
+    non-null array while any of those is set, raises IllegalStateException.
+    ``set_texture_unit_state(index, unit)`` / ``get_texture_unit_state(index)``
+    without an array, or with an index outside it, raise IndexError (Java's
+    NullPointerException / ArrayIndexOutOfBoundsException).
     """
 
     ALLOW_MATERIAL_READ = 0
@@ -900,20 +931,31 @@ class Appearance(NodeComponent):
     ALLOW_TEXTURE_UNIT_STATE_WRITE = 21
     _READ_CAPS = tuple(range(0, 22, 2))
 
-    #: The component slots, in the order ``_live_refs`` reports them.
+    #: The component slots, in the order ``_live_refs`` reports them (then the texture unit states).
     _SLOTS = (
         "material", "coloring_attributes", "transparency_attributes", "rendering_attributes",
         "polygon_attributes", "line_attributes", "point_attributes",
+        "texture", "texture_attributes", "tex_coord_generation",
     )  # fmt: skip
+    _TEXTURE_SLOTS = ("texture", "texture_attributes", "tex_coord_generation")
 
     def __init__(self, **components) -> None:
         super().__init__()
         for stem in self._SLOTS:
             setattr(self, "_" + stem, None)
-        _init_from(self, self._SLOTS, (0,), (), components)
+        self._texture_unit_state = None  # None or a tuple of TextureUnitState/None
+        _init_from(self, self._SLOTS + ("texture_unit_state",), (0,), (), components)
 
     def _live_refs(self):
-        return tuple(getattr(self, "_" + stem) for stem in self._SLOTS)
+        return tuple(getattr(self, "_" + stem) for stem in self._SLOTS) + (self._texture_unit_state or ())
+
+    def _no_unit_array(self, component, what) -> None:
+        if component is not None and self._texture_unit_state is not None:
+            raise IllegalStateException(
+                f"{describe(self)}: {what}: this Appearance uses a texture unit state array; set the "
+                "texture, texture attributes and texture coordinate generation in its TextureUnitStates "
+                "instead (or setTextureUnitState(None) first)"
+            )
 
     get_material, set_material = _slot("material", "MATERIAL", Material)
     get_coloring_attributes, set_coloring_attributes = _slot(
@@ -933,7 +975,116 @@ class Appearance(NodeComponent):
         "point_attributes", "POINT_ATTRIBUTES", PointAttributes
     )
 
+    get_texture, set_texture = _slot("texture", "TEXTURE", "Texture", _no_unit_array)
+    get_texture_attributes, set_texture_attributes = _slot(
+        "texture_attributes", "TEXTURE_ATTRIBUTES", "TextureAttributes", _no_unit_array
+    )
+    get_tex_coord_generation, set_tex_coord_generation = _slot(
+        "tex_coord_generation", "TEXGEN", "TexCoordGeneration", _no_unit_array
+    )
+
+    def set_texture_unit_state(self, *args) -> None:
+        """Java3D ``setTextureUnitState(TextureUnitState[])`` / ``(int index, TextureUnitState)``.
+
+        ``set_texture_unit_state(array)`` stores a shallow copy of the array (None
+        or an empty array turns multi-texturing off; a None entry disables that
+        unit).  ``set_texture_unit_state(index, unit)`` replaces one entry.  A live
+        Appearance takes the new unit states live and lets the old ones go.
+
+        Raises
+        ------
+        CapabilityNotSetException
+            If live or compiled and ``ALLOW_TEXTURE_UNIT_STATE_WRITE`` is not set.
+        IllegalStateException
+            If a non-null array is set while the texture, texture attributes or
+            texture coordinate generation slot is in use.
+        IndexError
+            For the index form without an array, or with an index outside it.
+        TypeError
+            If an entry is not a TextureUnitState or None.
+        """
+        what = "setTextureUnitState"
+        self._check_cap(self.ALLOW_TEXTURE_UNIT_STATE_WRITE, what)
+        from .texture import TextureUnitState
+
+        def checked(unit):
+            if unit is not None and not isinstance(unit, TextureUnitState):
+                raise TypeError(
+                    f"{describe(self)}: {what}: expects TextureUnitState objects or None, "
+                    f"got {type(unit).__name__}"
+                )
+            return unit
+
+        old = self._texture_unit_state or ()
+        if len(args) == 1:
+            array = args[0]
+            if array is not None:
+                array = tuple(checked(u) for u in array)
+                used = [stem for stem in self._TEXTURE_SLOTS if getattr(self, "_" + stem) is not None]
+                if used:
+                    raise IllegalStateException(
+                        f"{describe(self)}: {what}: the Appearance already has {', '.join(used)} set; use "
+                        "either those single-unit slots or a texture unit state array, not both"
+                    )
+            self._texture_unit_state = array
+            for unit in array or ():
+                self._swap_ref(None, unit)
+            for unit in old:
+                self._swap_ref(unit, None)
+        elif len(args) == 2:
+            index, unit = _int(self, what, args[0]), checked(args[1])
+            if self._texture_unit_state is None:
+                raise IndexError(
+                    f"{describe(self)}: {what}({index}, ...): there is no texture unit state array; "
+                    "call setTextureUnitState(TextureUnitState[]) first"
+                )
+            if not 0 <= index < len(old):
+                raise IndexError(f"{describe(self)}: {what}: index {index} is outside 0..{len(old) - 1}")
+            units = list(old)
+            previous, units[index] = units[index], unit
+            self._texture_unit_state = tuple(units)
+            self._swap_ref(previous, unit)
+        else:
+            raise TypeError(
+                f"{describe(self)}: {what} takes (array) or (index, unit), got {len(args)} arguments"
+            )
+        self._changed()
+
+    def get_texture_unit_state(self, index=None):
+        """Java3D ``getTextureUnitState()`` (a list copy, or None) / ``getTextureUnitState(index)``.
+
+        Raises
+        ------
+        CapabilityNotSetException
+            If live or compiled and ``ALLOW_TEXTURE_UNIT_STATE_READ`` is not set.
+        IndexError
+            For an index without an array or outside it.
+        """
+        what = "getTextureUnitState"
+        self._check_cap(self.ALLOW_TEXTURE_UNIT_STATE_READ, what)
+        units = self._texture_unit_state
+        if index is None:
+            return None if units is None else list(units)
+        index = _int(self, what, index)
+        if units is None or not 0 <= index < len(units):
+            size = "no array" if units is None else f"indices 0..{len(units) - 1}"
+            raise IndexError(f"{describe(self)}: {what}({index}): out of range ({size})")
+        return units[index]
+
+    def get_texture_unit_count(self) -> int:
+        """Java3D ``getTextureUnitCount()``: the length of the unit state array (0 without one).
+
+        Raises CapabilityNotSetException if live or compiled and
+        ``ALLOW_TEXTURE_UNIT_STATE_READ`` is not set.
+        """
+        self._check_cap(self.ALLOW_TEXTURE_UNIT_STATE_READ, "getTextureUnitCount")
+        return 0 if self._texture_unit_state is None else len(self._texture_unit_state)
+
     material = java_property("get_material", "set_material")
+    texture = java_property("get_texture", "set_texture")
+    texture_attributes = java_property("get_texture_attributes", "set_texture_attributes")
+    tex_coord_generation = java_property("get_tex_coord_generation", "set_tex_coord_generation")
+    texture_unit_state = java_property("get_texture_unit_state", "set_texture_unit_state")
     coloring_attributes = java_property("get_coloring_attributes", "set_coloring_attributes")
     transparency_attributes = java_property("get_transparency_attributes", "set_transparency_attributes")
     rendering_attributes = java_property("get_rendering_attributes", "set_rendering_attributes")

@@ -185,6 +185,13 @@ class Shape3D(Leaf):
     def _live_refs(self):
         return [*self._geometries, self._appearance]
 
+    def _contribution(self):
+        """Each geometry's box, in order: what a parent group combines (``Shape3DRetained``)."""
+        if not self._bounds_auto:
+            return self._bounds_cache
+        boxes = (g._bounding_box() for g in self._geometries if g is not None)
+        return tuple(b for b in boxes if b is not None)
+
     def _compute_local_bounds(self, contributions):
         box = BoundingBox()
         box.set_lower(float("inf"), float("inf"), float("inf"))

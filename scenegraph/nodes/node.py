@@ -278,11 +278,20 @@ def _local_bounds(node: Node) -> Bounds | None:
 
 
 def combine_into_sphere(contributions) -> BoundingSphere:
-    """Java3D group bounds: an empty BoundingSphere combined with each contribution."""
+    """Java3D group bounds: an empty BoundingSphere combined with each child's contribution.
+
+    As ``GroupRetained.getBounds`` does, children are combined last to first
+    (a sphere combine depends on the order); a contribution may be a tuple of
+    bounds (a Shape3D contributes each geometry's box in turn, as
+    ``Shape3DRetained.computeCombineBounds`` does).
+    """
     sphere = BoundingSphere()
     sphere.set_radius(-1.0)
-    for bounds in contributions:
-        if bounds is not None:
+    for bounds in reversed(contributions):
+        if isinstance(bounds, tuple):
+            for part in bounds:
+                sphere.combine(part)
+        elif bounds is not None:
             sphere.combine(bounds)
     return sphere
 

@@ -1,0 +1,349 @@
+"""The Java3D forward pass: what :class:`._renderer.SampledRenderer` draws instead of pyrender's PBR pass.
+
+Imported lazily, after :func:`choose_platform` (see :mod:`._renderer`).
+
+One frame (:func:`draw_frame`), as Java3D's renderer orders it
+    1. clear to the active Background's colour (or the camera's), then draw
+       its image, if any (:mod:`._background`);
+    2. the opaque primitives, in scene order;
+    3. the transparent ones (TransparencyAttributes FASTEST/NICEST/BLENDED):
+       with depth writes off when the View's ``depthBufferFreezeTransparent``
+       is set (its default), in scene order (TRANSPARENCY_SORT_NONE) or back
+       to front by the eye depth of their bounds centre
+       (TRANSPARENCY_SORT_GEOMETRY).
+
+Per primitive
+    Java3D primitives use ``shaders/j3d.vert`` + ``j3d.frag`` (one program
+    per vertex layout x lit x SHADE_FLAT x two-sided), taken from pyrender's
+    ``ShaderProgramCache`` pointed at this package's ``shaders/`` folder.
+    Uniform locations are looked up once per program; light arrays are
+    uploaded only when the light set changes between draws (a frame packs
+    each distinct set once, :func:`._lighting.pack_lights`); GL state
+    (depth, blend, cull, polygon mode and offset) is changed only when it
+    differs.  Primitives whose material is a glTF PBR material
+    (``prim.sg_pbr``) are drawn by pyrender's own program and
+    ``_bind_lighting`` with the lights :class:`._scene_state.SceneState`
+    mirrors into the pyrender Scene.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+from OpenGL import GL
+
+import pyrender
+from pyrender.constants import BufFlags, GLTF, ProgramFlags, RenderFlags
+
+from ._lighting import MAX_LIGHTS, LightSet, fog_uniforms, normal_matrix, pack_lights
+
+__all__ = ["FrameInfo", "Programs", "draw_frame", "SHADER_DIR"]
+
+SHADER_DIR = os.path.join(os.path.dirname(__file__), "shaders")
+
+_DEPTH_FUNCS = (GL.GL_ALWAYS, GL.GL_NEVER, GL.GL_EQUAL, GL.GL_NOTEQUAL, GL.GL_LESS, GL.GL_LEQUAL,
+                GL.GL_GREATER, GL.GL_GEQUAL)
+_BLEND_FUNCS = (GL.GL_ZERO, GL.GL_ONE, GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA, GL.GL_DST_COLOR,
+                GL.GL_ONE_MINUS_DST_COLOR, GL.GL_SRC_COLOR, GL.GL_ONE_MINUS_SRC_COLOR)
+_CULL = {1: GL.GL_BACK, 2: GL.GL_FRONT}
+_EMPTY_LIGHTS = LightSet()
+
+
+class FrameInfo:
+    """What one Java3D frame needs besides the pyrender Scene (filled by :class:`._scene_state.SceneState`).
+
+    ``nodes``: the mesh Nodes to draw, in scene order (each may carry
+    ``sg_item``, its DrawItem, and ``sg_pose``, its world matrix);
+    ``environment``: the compiler's Environment (or None); ``clear_color``;
+    ``background_image``: ``(ImageComponent2D, revision, scale mode)`` or None;
+    ``sort_transparent`` (TRANSPARENCY_SORT_GEOMETRY) and
+    ``freeze_transparent`` (depthBufferFreezeTransparent).
+    """
+
+    __slots__ = ("nodes", "environment", "clear_color", "background_image", "sort_transparent",
+                 "freeze_transparent")
+
+    def __init__(self, nodes, environment=None, clear_color=(0.0, 0.0, 0.0), background_image=None,
+                 sort_transparent=False, freeze_transparent=True) -> None:
+        self.nodes = nodes
+        self.environment = environment
+        self.clear_color = clear_color
+        self.background_image = background_image
+        self.sort_transparent = sort_transparent
+        self.freeze_transparent = freeze_transparent
+
+
+def _is_transparent(appearance) -> bool:
+    return appearance.blended or appearance.transparency > 0.0
+
+
+class _Program:
+    """A compiled Java3D program with its uniform locations and what is currently bound to it."""
+
+    def __init__(self, program) -> None:
+        self.gl = program
+        self._locs: dict = {}
+        self.frame = None  # the frame whose V/P/lights were last set
+        self.lights = None  # the light-set key last uploaded
+
+    def loc(self, name: str) -> int:
+        loc = self._locs.get(name)
+        if loc is None:
+            loc = self._locs[name] = GL.glGetUniformLocation(self.gl._program_id, name)
+        return loc
+
+
+class Programs:
+    """The Java3D programs of one renderer, by (vertex layout, lit, flat, two-sided)."""
+
+    def __init__(self) -> None:
+        self._cache = pyrender.shader_program.ShaderProgramCache(shader_dir=SHADER_DIR)
+        self._programs: dict = {}
+
+    def get(self, prim) -> _Program:
+        app = prim.sg_appearance
+        lit = prim.sg_lit
+        key = (prim.buf_flags, lit, app.flat, lit and app.two_sided)
+        program = self._programs.get(key)
+        if program is None:
+            defines = {"J3D_MAX_LIGHTS": MAX_LIGHTS}
+            loc = 1
+            if prim.buf_flags & BufFlags.NORMAL:
+                defines["NORMAL_LOC"] = loc
+                loc += 1
+            for flag in (BufFlags.TANGENT, BufFlags.TEXCOORD_0, BufFlags.TEXCOORD_1):
+                loc += 1 if prim.buf_flags & flag else 0
+            if prim.buf_flags & BufFlags.COLOR_0:
+                defines["COLOR_0_LOC"] = loc
+                loc += 1
+            defines["INST_M_LOC"] = loc
+            if lit:
+                defines["J3D_LIT"] = 1
+            if app.flat:
+                defines["J3D_FLAT"] = 1
+            if key[3]:
+                defines["J3D_TWO_SIDED"] = 1
+            gl_program = self._cache.get_program("j3d.vert", "j3d.frag", defines=defines)
+            if not gl_program._in_context():
+                gl_program._add_to_context()
+            program = self._programs[key] = _Program(gl_program)
+        return program
+
+    def clear(self) -> None:
+        self._cache.clear()
+        self._programs.clear()
+
+
+class _State:
+    """GL state set only when it changes (pyrender's own draws reset it: :meth:`forget`)."""
+
+    def __init__(self) -> None:
+        self.values: dict = {}
+
+    def forget(self) -> None:
+        self.values.clear()
+
+    def set(self, name, value, apply) -> None:
+        if self.values.get(name, _State) != value:
+            self.values[name] = value
+            apply(value)
+
+
+def _enable(cap):
+    return lambda on: (GL.glEnable if on else GL.glDisable)(cap)
+
+
+class _Frame:
+    """Per-frame data: matrices, environment lookups and the light sets packed so far."""
+
+    def __init__(self, scene, renderer, info) -> None:
+        self.V, self.P = renderer._get_camera_matrices(scene)
+        self.V32 = np.ascontiguousarray(self.V, np.float32)
+        self.P32 = np.ascontiguousarray(self.P, np.float32)
+        self.env = info.environment
+        self.light_sets: dict = {}
+        self.token = object()
+
+    def lights(self, keys) -> LightSet:
+        packed = self.light_sets.get(keys)
+        if packed is None:
+            if not keys or self.env is None:
+                packed = _EMPTY_LIGHTS
+            else:
+                table = self.env.lights
+                packed = pack_lights([table[k] for k in keys if k in table], self.V)
+            self.light_sets[keys] = packed
+        return packed
+
+    def fog(self, key):
+        if key is None or self.env is None:
+            return None
+        return self.env.fogs.get(key)
+
+
+def draw_frame(renderer, scene, info, flags):
+    """Draw ``scene`` the Java3D way into the current framebuffer (``info``: a :class:`FrameInfo`)."""
+    renderer._configure_forward_pass_viewport(flags)
+    r, g, b = info.clear_color
+    GL.glClearColor(r, g, b, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_MULTISAMPLE)
+    if info.background_image is not None:
+        renderer.sg_backgrounds.draw(info.background_image, renderer.viewport_width, renderer.viewport_height)
+    frame = _Frame(scene, renderer, info)
+    state = renderer.sg_state
+    state.forget()
+    transparent = []
+    for node in info.nodes:
+        for prim in node.mesh.primitives:
+            app = getattr(prim, "sg_appearance", None)
+            if app is not None and _is_transparent(app):
+                transparent.append((node, prim))
+            else:
+                _draw(renderer, scene, frame, state, node, prim, False, info, flags)
+    if transparent and info.sort_transparent:
+        V = frame.V
+        transparent.sort(key=lambda np_: float((V @ (_pose(scene, np_[0]) @ [*np_[1].sg_center, 1.0]))[2]))
+    for node, prim in transparent:
+        _draw(renderer, scene, frame, state, node, prim, info.freeze_transparent, info, flags)
+    GL.glUseProgram(0)
+    GL.glDepthMask(GL.GL_TRUE)
+    GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
+    GL.glDisable(GL.GL_POLYGON_OFFSET_LINE)
+    GL.glDisable(GL.GL_POLYGON_OFFSET_POINT)
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+    GL.glFlush()
+
+
+def _pose(scene, node) -> np.ndarray:
+    pose = getattr(node, "sg_pose", None)
+    return pose if pose is not None else scene.get_pose(node)
+
+
+def _draw(renderer, scene, frame, state, node, prim, frozen, info, flags) -> None:
+    if getattr(prim, "sg_pbr", False) or not hasattr(prim, "sg_appearance"):
+        _draw_pbr(renderer, scene, node, prim, flags)
+        state.forget()
+        return
+    app = prim.sg_appearance
+    item = getattr(node, "sg_item", None)
+    program = renderer.sg_programs.get(prim)
+    glp = program.gl
+    if state.values.get("program") is not glp:
+        GL.glUseProgram(glp._program_id)
+        state.values["program"] = glp
+    loc = program.loc
+    if program.frame is not frame.token:
+        program.frame, program.lights = frame.token, None
+        GL.glUniformMatrix4fv(loc("V"), 1, GL.GL_TRUE, frame.V32)
+        GL.glUniformMatrix4fv(loc("P"), 1, GL.GL_TRUE, frame.P32)
+    pose = _pose(scene, node)
+    GL.glUniformMatrix4fv(loc("M"), 1, GL.GL_TRUE, np.ascontiguousarray(pose, np.float32))
+    if prim.sg_lit:
+        _bind_lighting(program, frame, app, pose, item)
+    else:
+        GL.glUniform4fv(loc("base_color"), 1, prim.sg_base_color)
+    mode, color, params = fog_uniforms(frame.fog(item.fog if item is not None else None))
+    GL.glUniform1i(loc("fog_mode"), mode)
+    if mode:
+        GL.glUniform3f(loc("fog_color"), *color)
+        GL.glUniform3f(loc("fog_params"), *params)
+    GL.glUniform1i(loc("alpha_function"), app.alpha_function)
+    if app.alpha_function:
+        GL.glUniform1f(loc("alpha_value"), app.alpha_value)
+    door = int((1.0 - app.screen_door) * 16) if app.screen_door > 0.0 else -1
+    GL.glUniform1i(loc("screen_door"), door)
+    _gl_state(renderer, state, app, prim, frozen)
+    prim._bind()
+    instances = 1 if prim.poses is None else len(prim.poses)
+    if prim.indices is not None:
+        GL.glDrawElementsInstanced(prim.mode, prim.indices.size, GL.GL_UNSIGNED_INT, None, instances)
+    else:
+        GL.glDrawArraysInstanced(prim.mode, 0, len(prim.positions), instances)
+    prim._unbind()
+
+
+def _bind_lighting(program, frame, app, pose, item) -> None:
+    loc = program.loc
+    normals, renormalize = normal_matrix(frame.V @ pose)
+    GL.glUniformMatrix3fv(loc("normal_matrix"), 1, GL.GL_TRUE, normals)
+    GL.glUniform1i(loc("normalize_normals"), int(renormalize))
+    m = app.material
+    GL.glUniform3f(loc("mat_emissive"), *m.emissive)
+    GL.glUniform3f(loc("mat_ambient"), *m.ambient)
+    GL.glUniform4f(loc("mat_diffuse"), *m.diffuse, 1.0 - app.transparency)
+    GL.glUniform3f(loc("mat_specular"), *m.specular)
+    GL.glUniform1f(loc("mat_shininess"), m.shininess)
+    GL.glUniform1i(loc("color_target"), m.color_target if app.use_vertex_colors else -1)
+    keys = item.lights if item is not None else ()
+    if program.lights != keys:
+        program.lights = keys
+        lights = frame.lights(keys)
+        GL.glUniform3fv(loc("scene_ambient"), 1, lights.ambient)
+        GL.glUniform1i(loc("n_lights"), lights.count)
+        if lights.count:
+            n = lights.count
+            GL.glUniform4fv(loc("light_position"), n, lights.position[:n])
+            GL.glUniform3fv(loc("light_color"), n, lights.color[:n])
+            GL.glUniform3fv(loc("light_attenuation"), n, lights.attenuation[:n])
+            GL.glUniform4fv(loc("light_spot"), n, lights.spot[:n])
+            GL.glUniform1fv(loc("light_exponent"), n, lights.exponent[:n])
+
+
+def _gl_state(renderer, state, app, prim, frozen) -> None:
+    state.set("depth_test", app.depth_test, _enable(GL.GL_DEPTH_TEST))
+    state.set("depth_func", app.depth_function, lambda f: GL.glDepthFunc(_DEPTH_FUNCS[f]))
+    state.set("depth_write", app.depth_write and not frozen, lambda on: GL.glDepthMask(bool(on)))
+    blend = (app.src_blend, app.dst_blend) if _is_transparent(app) else None
+    state.set("blend", blend, _set_blend)
+    state.set("cull", app.cull, _set_cull)
+    wire = prim.mode == GLTF.TRIANGLES and app.polygon_mode == 1
+    state.set("polygon_mode", wire, lambda w: GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE if w else GL.GL_FILL))
+    offset = (app.offset_factor, app.offset)
+    state.set("offset", offset, _set_offset)
+    if prim.mode == GLTF.POINTS:
+        state.set("point_size", prim.sg_point_size, lambda s: GL.glPointSize(s))
+        state.set("program_point_size", False, _enable(GL.GL_PROGRAM_POINT_SIZE))
+    else:
+        state.set("line_width", prim.sg_line_width, lambda w: GL.glLineWidth(w))
+
+
+def _set_blend(blend) -> None:
+    if blend is None:
+        GL.glDisable(GL.GL_BLEND)
+    else:
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(_BLEND_FUNCS[blend[0]], _BLEND_FUNCS[blend[1]])
+
+
+def _set_cull(cull) -> None:
+    if cull in _CULL:
+        GL.glEnable(GL.GL_CULL_FACE)
+        GL.glCullFace(_CULL[cull])
+    else:
+        GL.glDisable(GL.GL_CULL_FACE)
+
+
+def _set_offset(offset) -> None:
+    factor, units = offset
+    on = factor != 0.0 or units != 0.0
+    for cap in (GL.GL_POLYGON_OFFSET_FILL, GL.GL_POLYGON_OFFSET_LINE, GL.GL_POLYGON_OFFSET_POINT):
+        (GL.glEnable if on else GL.glDisable)(cap)
+    if on:
+        GL.glPolygonOffset(factor, units)
+
+
+def _draw_pbr(renderer, scene, node, prim, flags) -> None:
+    """pyrender's own PBR draw of one primitive (glTF materials), lit by the mirrored pyrender lights."""
+    flags = flags & ~RenderFlags.FLAT
+    program = renderer._get_primitive_program(prim, flags, ProgramFlags.USE_MATERIAL)
+    program._bind()
+    V, P = renderer._get_camera_matrices(scene)
+    program.set_uniform("V", V)
+    program.set_uniform("P", P)
+    program.set_uniform("cam_pos", scene.get_pose(scene.main_camera_node)[:3, 3])
+    renderer._bind_lighting(scene, program, node, flags)
+    pyrender.Renderer._bind_and_draw_primitive(renderer, prim, _pose(scene, node), program, flags)
+    renderer._reset_active_textures()
+    GL.glDepthFunc(GL.GL_LEQUAL)

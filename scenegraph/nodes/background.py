@@ -1,0 +1,180 @@
+"""Background: Java3D ``Background``, what a canvas is cleared to before the scene is drawn.
+
+The active Background of a View is chosen as Java3D does
+(``RenderingEnvironmentStructure.getApplicationBackground``): among the
+backgrounds that are not switched off and whose application region (bounds,
+or a BoundingLeaf's region, which overrides them; in world coordinates)
+intersects the ViewPlatform's activation sphere, the one whose region is
+closest (``Bounds.closestIntersection``) wins.  None active -> black.  **A
+Background with no application region is never used** (Java3D's default).
+
+Drawn: the colour, then the image (if any) with its scale mode on top.
+
+Differences from Java3D
+-----------------------
+* Background geometry (``setGeometry``) is stored and returned but not drawn.
+"""
+
+from __future__ import annotations
+
+import numbers
+
+from ..exceptions import IllegalArgumentException, IllegalSharingException
+from ..vecmath import Color3f
+from .bounding_leaf import region_accessors
+from .light import fill3, vector_args
+from .node import Leaf
+from .scene_graph_object import describe
+
+__all__ = ["Background"]
+
+
+def _image_class():
+    from ..image_component import ImageComponent2D
+
+    return ImageComponent2D
+
+
+class Background(Leaf):
+    """Java3D ``Background``: colour, image (with a scale mode), geometry and application region.
+
+    ``Background()``, ``(color)``, ``(r, g, b)``, ``(ImageComponent2D)``,
+    ``(BranchGroup geometry)``.  Defaults: black, no image, no geometry,
+    SCALE_NONE, no application bounds (so it is never active).
+    """
+
+    ALLOW_APPLICATION_BOUNDS_READ = 12
+    ALLOW_APPLICATION_BOUNDS_WRITE = 13
+    ALLOW_IMAGE_READ = 14
+    ALLOW_IMAGE_WRITE = 15
+    ALLOW_COLOR_READ = 16
+    ALLOW_COLOR_WRITE = 17
+    ALLOW_GEOMETRY_READ = 18
+    ALLOW_GEOMETRY_WRITE = 19
+    ALLOW_IMAGE_SCALE_MODE_READ = 20
+    ALLOW_IMAGE_SCALE_MODE_WRITE = 21
+    SCALE_NONE = 0
+    SCALE_FIT_MIN = 1
+    SCALE_FIT_MAX = 2
+    SCALE_FIT_ALL = 3
+    SCALE_REPEAT = 4
+    SCALE_NONE_CENTER = 5
+    _READ_CAPS = (12, 14, 16, 18, 20)
+
+    def __init__(self, *args) -> None:
+        super().__init__()
+        self._color = (0.0, 0.0, 0.0)
+        self._image = None
+        self._geometry = None
+        self._image_scale_mode = Background.SCALE_NONE
+        self._region = None
+        self._bounding_leaf = None
+        if len(args) == 3 or (len(args) == 1 and _is_colour(args[0])):
+            self._color = vector_args(self, "Background(color)", args)
+        elif len(args) == 1 and isinstance(args[0], _image_class()):
+            self._image = args[0]
+        elif len(args) == 1 and args[0] is not None:
+            self._geometry = self._valid_geometry(args[0])
+        elif len(args) > 1:
+            raise TypeError("Background() takes (), (color), (r, g, b), (ImageComponent2D) or (BranchGroup)")
+
+    def _valid_geometry(self, branch):
+        from .group import BranchGroup
+
+        if branch is None:
+            return None
+        if not isinstance(branch, BranchGroup):
+            raise TypeError(f"{describe(self)}: background geometry must be a BranchGroup, got {type(branch).__name__}")
+        if branch._parent_node() is not None or getattr(branch, "_locale", None) is not None:
+            raise IllegalSharingException(
+                f"{describe(self)}: background geometry {describe(branch)} is already in a scene graph"
+            )
+        return branch
+
+    def set_color(self, *color) -> None:
+        """Java3D ``setColor``: ``(Color3f)`` or ``(r, g, b)``; fills the window first."""
+        self._check_cap(Background.ALLOW_COLOR_WRITE, "setColor")
+        self._color = vector_args(self, "setColor", color)
+        self._changed()
+
+    def get_color(self, color=None) -> Color3f:
+        """Java3D ``getColor(Color3f)``."""
+        self._check_cap(Background.ALLOW_COLOR_READ, "getColor")
+        return fill3(color, self._color, Color3f)
+
+    def set_image(self, image) -> None:
+        """Java3D ``setImage``: an ImageComponent2D drawn over the colour (None for none)."""
+        self._check_cap(Background.ALLOW_IMAGE_WRITE, "setImage")
+        if image is not None and not isinstance(image, _image_class()):
+            raise TypeError(f"{describe(self)}: setImage takes an ImageComponent2D, got {type(image).__name__}")
+        if image is not None and self._live_count and getattr(image, "_used_by_off_screen", False):
+            raise IllegalSharingException(f"{describe(self)}: setImage: the image is a Canvas3D's off-screen buffer")
+        old, self._image = self._image, image
+        self._swap_ref(old, image)
+        self._changed()
+
+    def get_image(self):
+        """Java3D ``getImage``: the ImageComponent2D, or None."""
+        self._check_cap(Background.ALLOW_IMAGE_READ, "getImage")
+        return self._image
+
+    def set_image_scale_mode(self, mode: int) -> None:
+        """Java3D ``setImageScaleMode``: SCALE_NONE, FIT_MIN, FIT_MAX, FIT_ALL, REPEAT or NONE_CENTER."""
+        self._check_cap(Background.ALLOW_IMAGE_SCALE_MODE_WRITE, "setImageScaleMode")
+        if isinstance(mode, bool) or not isinstance(mode, numbers.Integral) or not 0 <= mode <= 5:
+            raise IllegalArgumentException(
+                f"{describe(self)}: setImageScaleMode({mode!r}): must be SCALE_NONE, SCALE_FIT_MIN, "
+                "SCALE_FIT_MAX, SCALE_FIT_ALL, SCALE_REPEAT or SCALE_NONE_CENTER"
+            )
+        self._image_scale_mode = int(mode)
+        self._changed()
+
+    def get_image_scale_mode(self) -> int:
+        """Java3D ``getImageScaleMode``."""
+        self._check_cap(Background.ALLOW_IMAGE_SCALE_MODE_READ, "getImageScaleMode")
+        return self._image_scale_mode
+
+    def set_geometry(self, branch) -> None:
+        """Java3D ``setGeometry``: a BranchGroup of background geometry (stored; not drawn here)."""
+        self._check_cap(Background.ALLOW_GEOMETRY_WRITE, "setGeometry")
+        self._geometry = self._valid_geometry(branch)
+        self._changed()
+
+    def get_geometry(self):
+        """Java3D ``getGeometry``."""
+        self._check_cap(Background.ALLOW_GEOMETRY_READ, "getGeometry")
+        return self._geometry
+
+    (
+        set_application_bounds,
+        get_application_bounds,
+        set_application_bounding_leaf,
+        get_application_bounding_leaf,
+    ) = region_accessors(
+        "application", "ALLOW_APPLICATION_BOUNDS_READ", "ALLOW_APPLICATION_BOUNDS_WRITE", "application region"
+    )
+
+    def _live_refs(self):
+        return (self._image,)
+
+    color = property(lambda self: self.get_color(), lambda self, v: self.set_color(v))
+    image = property(lambda self: self.get_image(), lambda self, v: self.set_image(v))
+    image_scale_mode = property(
+        lambda self: self.get_image_scale_mode(), lambda self, v: self.set_image_scale_mode(v)
+    )
+    geometry = property(lambda self: self.get_geometry(), lambda self, v: self.set_geometry(v))
+    application_bounds = property(
+        lambda self: self.get_application_bounds(), lambda self, v: self.set_application_bounds(v)
+    )
+    application_bounding_leaf = property(
+        lambda self: self.get_application_bounding_leaf(), lambda self, v: self.set_application_bounding_leaf(v)
+    )
+
+
+def _is_colour(value) -> bool:
+    if hasattr(value, "x") and hasattr(value, "z"):
+        return True
+    try:
+        return len(value) == 3 and all(isinstance(v, numbers.Real) for v in value)
+    except TypeError:
+        return False
