@@ -33,6 +33,10 @@ _CAMEL_EXCEPTIONS = {
     "num_canvas3ds": "numCanvas3Ds",
     "get_all_canvas3ds": "getAllCanvas3Ds",
     "get_screen3d": "getScreen3D",
+    "set_minimum_lod": "setMinimumLOD",
+    "get_minimum_lod": "getMinimumLOD",
+    "set_maximum_lod": "setMaximumLOD",
+    "get_maximum_lod": "getMaximumLOD",
 }
 _SNAKE_EXCEPTIONS = {v: k for k, v in _CAMEL_EXCEPTIONS.items()}
 

@@ -32,7 +32,8 @@ from scenegraph import (
 )
 
 GI = GeometryInfo
-C, N, C3, T2 = GeometryArray.COORDINATES, GeometryArray.NORMALS, GeometryArray.COLOR_3, GeometryArray.TEXTURE_COORDINATE_2
+C, N = GeometryArray.COORDINATES, GeometryArray.NORMALS
+C3, T2 = GeometryArray.COLOR_3, GeometryArray.TEXTURE_COORDINATE_2
 
 
 # -- helpers -------------------------------------------------------------------------------------
@@ -216,8 +217,8 @@ PLAIN_OF = dict(zip(INDEXED, PLAIN))
 
 # -- constants, construction ------------------------------------------------------------------------
 def test_constants_and_illegal_primitive():
-    assert (GI.TRIANGLE_ARRAY, GI.QUAD_ARRAY, GI.TRIANGLE_FAN_ARRAY, GI.TRIANGLE_STRIP_ARRAY, GI.POLYGON_ARRAY) == (
-        1, 2, 3, 4, 5)
+    assert (GI.TRIANGLE_ARRAY, GI.QUAD_ARRAY, GI.TRIANGLE_FAN_ARRAY) == (1, 2, 3)
+    assert (GI.TRIANGLE_STRIP_ARRAY, GI.POLYGON_ARRAY) == (4, 5)
     assert GI(GI.QUAD_ARRAY).getPrimitive() == GI.QUAD_ARRAY
     for bad in (0, 6, -1):
         with pytest.raises(IllegalArgumentException, match=re.escape("Illegal primitive.")):
@@ -328,12 +329,24 @@ def test_valid_vertex_range_is_read():
     assert GI(idx).getCoordinateIndices().tolist() == [3, 4, 5, 6, 7, 8]
 
 
+def test_by_reference_input_is_read():
+    ga = TriangleArray(3, C | C3 | GeometryArray.BY_REFERENCE)
+    ga.set_coord_ref_float(np.array([0, 0, 0, 1, 0, 0, 0, 1, 0], np.float32))
+    ga.set_color_ref_float(np.array([1, 0, 0] * 3, np.float32))
+    gi = GI(ga)
+    assert gi.getCoordinates().tolist() == [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
+    assert canon(gi.getGeometryArray()) == canon(ga)
+    empty = GI(TriangleArray(3, C | GeometryArray.BY_REFERENCE))  # no reference set: no data
+    with pytest.raises(IllegalArgumentException, match=re.escape("Coordinate data required.")):
+        empty.validate()
+
+
 def test_unsupported_geometry_type():
     with pytest.raises(IllegalArgumentException, match="Unsupported geometry type"):
         GI(PointArray(3, C))
 
 
-@pytest.mark.parametrize("prim", [GI.TRIANGLE_ARRAY, GI.QUAD_ARRAY, GI.TRIANGLE_FAN_ARRAY, GI.TRIANGLE_STRIP_ARRAY])
+@pytest.mark.parametrize("prim", [1, 2, 3, 4], ids=["triangles", "quads", "fans", "strips"])
 def test_each_primitive_built_by_hand(prim):
     cls = {1: TriangleArray, 2: QuadArray, 3: TriangleFanArray, 4: TriangleStripArray}[prim]
     ref = make(cls)
@@ -448,8 +461,11 @@ def test_triangulate_square_with_hole_either_winding():
 
 
 def test_triangulate_several_holes_and_polygons():
-    holes = [[(0.5, 0.5), (0.5, 1.5), (1.5, 1.5), (1.5, 0.5)], [(2.5, 2.5), (3.5, 2.5), (3.5, 3.5), (2.5, 3.5)],
-             [(2.5, 0.5), (3.0, 1.5), (3.5, 0.5)]]
+    holes = [
+        [(0.5, 0.5), (0.5, 1.5), (1.5, 1.5), (1.5, 0.5)],
+        [(2.5, 2.5), (3.5, 2.5), (3.5, 3.5), (2.5, 3.5)],
+        [(2.5, 0.5), (3.0, 1.5), (3.5, 0.5)],
+    ]
     second = [(10, 0), (12, 0), (12, 1), (11, 1), (11, 2), (10, 2)]
     gi = polygon_gi([SQUARE, *holes, second], [4, 1])
     tris = tri_coords(gi.getGeometryArray())
@@ -503,6 +519,32 @@ def test_triangulate_repeated_and_collinear_vertices():
     check_polygon(ga, [p for i, p in enumerate(outer) if i != 2])
 
 
+def test_triangulate_random_polygons_with_holes():
+    rng = np.random.default_rng(7)
+    for _ in range(40):
+        n = int(rng.integers(12, 40))
+        ang = np.linspace(0, 2 * math.pi, n, endpoint=False) + rng.uniform(0, 0.5 * math.pi / n, n)
+        rad = rng.uniform(3, 5, n)
+        outer = [(float(r * math.cos(a)), float(r * math.sin(a))) for r, a in zip(rad, ang)]
+        holes = []
+        for cx, cy in [(-1, -1), (1, -1), (-1, 1), (1, 1)][: int(rng.integers(0, 5))]:
+            m = int(rng.integers(3, 8))
+            a = np.sort(rng.uniform(0, 2 * math.pi, m))
+            r = rng.uniform(0.2, 0.45, m)
+            hole = [(float(cx + ri * math.cos(ai)), float(cy + ri * math.sin(ai))) for ri, ai in zip(r, a)]
+            holes.append(hole if rng.random() < 0.5 else hole[::-1])
+        ga = polygon_gi([outer, *holes], [1 + len(holes)]).getGeometryArray()
+        check_polygon(ga, outer, holes)
+
+
+def test_polygons_to_indexed_triangles():
+    gi = polygon_gi([SQUARE, HOLE], [2])
+    gi.setColors(np.tile([0.5, 0.5, 0.5], (8, 1)))
+    idx = gi.getIndexedGeometryArray(True)
+    assert type(idx) is IndexedTriangleArray and idx.get_index_count() == 24
+    check_polygon(idx, SQUARE, [HOLE])
+
+
 def test_triangulator_api():
     tr = Triangulator()
     gi = polygon_gi([SQUARE, HOLE], [2])
@@ -510,7 +552,7 @@ def test_triangulator_api():
     assert gi.getPrimitive() == GI.TRIANGLE_ARRAY and gi.getStripCounts() is None
     assert len(gi.getCoordinateIndices()) == 3 * 8
     assert Triangulator(2).get_ear_order() == 2
-    with pytest.raises(IllegalArgumentException, match="GeometryInfo must have primitive type POLYGON_ARRAY."):
+    with pytest.raises(IllegalArgumentException, match="must have primitive type POLYGON_ARRAY"):
         Triangulator().triangulate(GI(make(TriangleArray)))
 
 
@@ -549,7 +591,8 @@ def test_cube_smooth_at_pi_and_inward_after_reverse():
     gi.setCoordinates(cube_quads())
     NormalGenerator(math.pi).generateNormals(gi)
     ex = gi.getGeometryArray()._expanded()
-    assert np.allclose(ex["normals"], ex["coords"] / math.sqrt(3), atol=1e-6)  # (+-1, +-1, +-1)/sqrt3, outward
+    # (+-1, +-1, +-1) / sqrt(3): outward corner normals
+    assert np.allclose(ex["normals"], ex["coords"] / math.sqrt(3), atol=1e-6)
     inward = GI(GI.QUAD_ARRAY)
     inward.setCoordinates(cube_quads())
     inward.reverse()
@@ -642,11 +685,14 @@ def test_normals_for_polygons_and_strips_with_creases():
 
 
 def _same_tris(a, b):
-    strip_coords = lambda ga: sorted(
-        tuple(tuple(v) for v in np.roll(t, -int(np.argmin([tuple(x) for x in t.tolist()])), axis=0).round(6).tolist())
-        for t in tri_coords(ga)
-    )
-    return strip_coords(a) == strip_coords(b)
+    def rotated(ga):
+        out = []
+        for t in np.round(tri_coords(ga), 6).tolist():
+            k = min(range(3), key=lambda i: t[i])
+            out.append(tuple(tuple(t[(k + i) % 3]) for i in range(3)))
+        return sorted(out)
+
+    return rotated(a) == rotated(b)
 
 
 def test_normals_are_attached_in_indexed_output():
@@ -798,7 +844,8 @@ def test_java_spellings_exist():
     for cls, names in (
         (GI, ["setCoordinates", "setColors3", "setTextureCoordinateParams", "setTextureCoordinateIndices",
               "setStripCounts", "setContourCounts", "convertToIndexedTriangles", "getGeometryArray",
-              "getIndexedGeometryArray", "recomputeIndices", "getUseCoordIndexOnly", "getNumColorComponents"]),
+              "getIndexedGeometryArray", "recomputeIndices", "getUseCoordIndexOnly",
+              "getNumColorComponents"]),
         (NormalGenerator, ["generateNormals", "setCreaseAngle", "getCreaseAngle"]),
         (Stripifier, ["stripify", "getStripifierStats"]),
         (Triangulator, ["triangulate"]),

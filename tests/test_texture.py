@@ -80,7 +80,8 @@ def file_pixels(path):
 
 def test_texture_constants_match_java3d():
     assert (T.FASTEST, T.NICEST, T.BASE_LEVEL_POINT, T.BASE_LEVEL_LINEAR) == (0, 1, 2, 3)
-    assert (T.MULTI_LEVEL_POINT, T.MULTI_LEVEL_LINEAR, T.LINEAR_SHARPEN, T.LINEAR_SHARPEN_RGB) == (4, 5, 9, 10)
+    assert (T.MULTI_LEVEL_POINT, T.MULTI_LEVEL_LINEAR, T.LINEAR_SHARPEN) == (4, 5, 9)
+    assert T.LINEAR_SHARPEN_RGB == 10
     assert (T.LINEAR_SHARPEN_ALPHA, T.FILTER4) == (11, 12)
     assert (Texture2D.LINEAR_DETAIL, Texture2D.LINEAR_DETAIL_RGB, Texture2D.LINEAR_DETAIL_ALPHA) == (6, 7, 8)
     assert (Texture2D.DETAIL_ADD, Texture2D.DETAIL_MODULATE) == (0, 1)
@@ -107,9 +108,9 @@ def test_attribute_and_texgen_constants_match_java3d():
     assert A.COMBINE_PREVIOUS_TEXTURE_UNIT_STATE == 3
     assert (A.COMBINE_SRC_COLOR, A.COMBINE_ONE_MINUS_SRC_COLOR, A.COMBINE_SRC_ALPHA) == (0, 1, 2)
     assert A.COMBINE_ONE_MINUS_SRC_ALPHA == 3
-    assert [A.ALLOW_MODE_READ, A.ALLOW_MODE_WRITE, A.ALLOW_BLEND_COLOR_READ, A.ALLOW_BLEND_COLOR_WRITE,
-            A.ALLOW_TRANSFORM_READ, A.ALLOW_TRANSFORM_WRITE, A.ALLOW_COLOR_TABLE_READ,
-            A.ALLOW_COLOR_TABLE_WRITE, A.ALLOW_COMBINE_READ, A.ALLOW_COMBINE_WRITE] == list(range(10))  # fmt: skip
+    names = ["MODE", "BLEND_COLOR", "TRANSFORM", "COLOR_TABLE", "COMBINE"]
+    bits = [getattr(A, f"ALLOW_{n}_{rw}") for n in names for rw in ("READ", "WRITE")]
+    assert bits == list(range(10))
     G = TexCoordGeneration
     assert (G.OBJECT_LINEAR, G.EYE_LINEAR, G.SPHERE_MAP, G.NORMAL_MAP, G.REFLECTION_MAP) == (0, 1, 2, 3, 4)
     assert (G.TEXTURE_COORDINATE_2, G.TEXTURE_COORDINATE_3, G.TEXTURE_COORDINATE_4) == (0, 1, 2)
@@ -635,8 +636,12 @@ def test_texture_attributes_constructor_and_copies():
     assert a.get_texture_transform(out) is out and out.get_scale() == 2.0
     out.set_identity()
     assert a.get_texture_transform().get_scale() == 2.0
-    k = TextureAttributes(texture_mode=TextureAttributes.DECAL, texture_transform=Transform3D(),
-                          texture_blend_color=(1, 1, 1, 1), perspective_correction_mode=TextureAttributes.NICEST)  # fmt: skip
+    k = TextureAttributes(
+        texture_mode=TextureAttributes.DECAL,
+        texture_transform=Transform3D(),
+        texture_blend_color=(1, 1, 1, 1),
+        perspective_correction_mode=TextureAttributes.NICEST,
+    )
     assert k.get_texture_mode() == TextureAttributes.DECAL
     with pytest.raises(IllegalArgumentException):
         TextureAttributes(1, Transform3D(), Color4f(), TextureAttributes.NICEST)
@@ -751,7 +756,7 @@ def test_texcoord_generation_defaults_and_constructors():
     planes = [Vector4f(1, 2, 3, 4), (5, 6, 7, 8), [9, 10, 11, 12], np.array([0.1, 0, 0, 1])]
     for n in range(1, 5):
         g3 = G(G.EYE_LINEAR, G.TEXTURE_COORDINATE_4, *planes[:n])
-        got = [tuple(g3.get_plane_s()), tuple(g3.get_plane_t()), tuple(g3.get_plane_r()), tuple(g3.get_plane_q())]
+        got = [tuple(p) for p in (g3.get_plane_s(), g3.get_plane_t(), g3.get_plane_r(), g3.get_plane_q())]
         defaults = [(1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 0, 0), (0, 0, 0, 0)]
         expected = [tuple(map(f32, p)) for p in planes[:n]] + defaults[n:]
         assert got == expected
@@ -847,8 +852,12 @@ def test_texture_unit_state_live_and_capabilities():
     _change_live(u, +1)
     assert tex.is_live() and image.is_live() and attrs.is_live() and gen.is_live()
     assert u.get_texture() is tex
-    for call in (lambda: u.set_texture(None), lambda: u.set(None, None, None), lambda: u.set_texture_attributes(None),
-                 lambda: u.set_tex_coord_generation(None)):  # fmt: skip
+    for call in (
+        lambda: u.set_texture(None),
+        lambda: u.set(None, None, None),
+        lambda: u.set_texture_attributes(None),
+        lambda: u.set_tex_coord_generation(None),
+    ):
         with pytest.raises(CapabilityNotSetException, match="ALLOW_STATE_WRITE"):
             call()
     w = TextureUnitState(tex, None, None)
@@ -869,7 +878,8 @@ def test_texture_unit_state_live_and_capabilities():
 
 def test_appearance_texture_slot_defaults_and_setters():
     ap = Appearance()
-    assert (ap.get_texture(), ap.get_texture_attributes(), ap.get_tex_coord_generation()) == (None, None, None)
+    assert ap.get_texture() is None and ap.get_texture_attributes() is None
+    assert ap.get_tex_coord_generation() is None
     assert ap.get_texture_unit_state() is None and ap.get_texture_unit_count() == 0
     tex, attrs, gen = sized(), TextureAttributes(), TexCoordGeneration()
     ap.set_texture(tex)
@@ -877,7 +887,12 @@ def test_appearance_texture_slot_defaults_and_setters():
     ap.set_tex_coord_generation(gen)
     assert (ap.texture, ap.texture_attributes, ap.tex_coord_generation) == (tex, attrs, gen)
     assert ap.getTexture() is tex and ap.getTexCoordGeneration() is gen and ap.getTextureAttributes() is attrs
-    for setter, wrong in ((ap.set_texture, attrs), (ap.set_texture_attributes, tex), (ap.set_tex_coord_generation, Material())):
+    wrong_types = (
+        (ap.set_texture, attrs),
+        (ap.set_texture_attributes, tex),
+        (ap.set_tex_coord_generation, Material()),
+    )
+    for setter, wrong in wrong_types:
         with pytest.raises(TypeError):
             setter(wrong)
     k = Appearance(texture=tex, texture_attributes=attrs, material=Material())
@@ -911,8 +926,12 @@ def test_appearance_texture_components_go_live_and_obey_bits(make_live):
     assert other.is_live() and not tex.is_live() and not image.is_live()
     tex2 = sized()
     ap2 = Appearance(texture=tex2)
-    for bit in (Appearance.ALLOW_TEXTURE_READ, Appearance.ALLOW_TEXGEN_READ, Appearance.ALLOW_TEXTURE_ATTRIBUTES_READ,
-                Appearance.ALLOW_TEXTURE_UNIT_STATE_READ):  # fmt: skip
+    for bit in (
+        Appearance.ALLOW_TEXTURE_READ,
+        Appearance.ALLOW_TEXGEN_READ,
+        Appearance.ALLOW_TEXTURE_ATTRIBUTES_READ,
+        Appearance.ALLOW_TEXTURE_UNIT_STATE_READ,
+    ):
         ap2.clear_capability(bit)
     _mark_compiled(ap2)
     assert tex2.is_compiled()
@@ -1032,9 +1051,14 @@ def test_load_rgb_file_defaults():
 def test_load_accepts_pathlib_and_java_argument_forms():
     L = TextureLoader
     for loader in (
-        L(RGB_8), L(RGB_8, None, None), L(RGB_8, "RGB", None), L(RGB_8, L.Y_UP, None), L(RGB_8, "RGBA", L.Y_UP),
-        L(RGB_8, "rgba", L.Y_UP, object()), L(RGB_8, format="LUMINANCE", flags=L.GENERATE_MIPMAP),
-    ):  # fmt: skip
+        L(RGB_8),
+        L(RGB_8, None, None),
+        L(RGB_8, "RGB", None),
+        L(RGB_8, L.Y_UP, None),
+        L(RGB_8, "RGBA", L.Y_UP),
+        L(RGB_8, "rgba", L.Y_UP, object()),
+        L(RGB_8, format="LUMINANCE", flags=L.GENERATE_MIPMAP),
+    ):
         assert loader.get_texture().get_width() == 8
     assert L(RGB_8, "RGBA", L.Y_UP).get_image().is_y_up()
     with pytest.raises(IllegalArgumentException, match="unknown format"):
@@ -1084,12 +1108,14 @@ def test_generate_mipmap_levels_and_sizes():
     assert np.array_equal(level1, pixels[1::2, 1::2])  # nearest neighbour halving picks odd rows/columns
     level3 = tex._level_rgba(3)
     assert level3.shape == (1, 1, 4) and tex._is_complete()
-    npot = TextureLoader(RGBA_6x10, TextureLoader.GENERATE_MIPMAP | TextureLoader.ALLOW_NON_POWER_OF_TWO).get_texture()
+    flags = TextureLoader.GENERATE_MIPMAP | TextureLoader.ALLOW_NON_POWER_OF_TWO
+    npot = TextureLoader(RGBA_6x10, flags).get_texture()
     assert [(i.get_width(), i.get_height()) for i in npot.get_images()] == [(6, 10), (3, 5), (1, 2), (1, 1)]
     pot = TextureLoader(RGBA_6x10, TextureLoader.GENERATE_MIPMAP).get_texture()
     assert [(i.get_width(), i.get_height()) for i in pot.get_images()] == [(8, 8), (4, 4), (2, 2), (1, 1)]
     wide = TextureLoader(np.zeros((2, 16, 3), np.uint8), TextureLoader.GENERATE_MIPMAP).get_texture()
-    assert [(i.get_width(), i.get_height()) for i in wide.get_images()] == [(16, 2), (8, 1), (4, 1), (2, 1), (1, 1)]
+    sizes = [(i.get_width(), i.get_height()) for i in wide.get_images()]
+    assert sizes == [(16, 2), (8, 1), (4, 1), (2, 1), (1, 1)]
 
 
 def test_y_up_marks_the_images_and_does_not_flip_pixels():
@@ -1133,7 +1159,8 @@ def test_rgb_versus_rgba_formats():
         "R3_G3_B2": (ImageComponent.FORMAT_R3_G3_B2, T.RGB),
         "LUM8_ALPHA8": (ImageComponent.FORMAT_LUM8_ALPHA8, T.LUMINANCE_ALPHA),
         "LUM4_ALPHA4": (ImageComponent.FORMAT_LUM4_ALPHA4, T.LUMINANCE_ALPHA),
-        "LUMINANCE": (ImageComponent.FORMAT_CHANNEL8, T.LUMINANCE), "ALPHA": (ImageComponent.FORMAT_CHANNEL8, T.ALPHA),
+        "LUMINANCE": (ImageComponent.FORMAT_CHANNEL8, T.LUMINANCE),
+        "ALPHA": (ImageComponent.FORMAT_CHANNEL8, T.ALPHA),
         "INTENSITY": (ImageComponent.FORMAT_CHANNEL8, T.INTENSITY),
     }  # fmt: skip
     for name, (image_format, texture_format) in formats.items():
@@ -1164,7 +1191,8 @@ def test_get_scaled_image():
     assert loader.get_scaled_image(8, 8) is loader.get_image()
     assert loader.get_scaled_image(1.0, 1.0) is loader.get_image()
     scaled = loader.get_scaled_image(16, 4)
-    assert (scaled.get_width(), scaled.get_height(), scaled.get_format()) == (16, 4, ImageComponent.FORMAT_RGB)
+    assert (scaled.get_width(), scaled.get_height()) == (16, 4)
+    assert scaled.get_format() == ImageComponent.FORMAT_RGB
     by_factor = loader.get_scaled_image(2.0, 0.5)
     assert (by_factor.get_width(), by_factor.get_height()) == (16, 4)
     with pytest.raises(IllegalArgumentException):
@@ -1202,7 +1230,8 @@ def _png_header(width, height):
     """A PNG with only IHDR and IEND: Pillow reads its size without any pixel data."""
 
     def chunk(kind, data):
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+        crc = struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+        return struct.pack(">I", len(data)) + kind + data + crc
 
     ihdr = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
     return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IEND", b"")
@@ -1273,7 +1302,7 @@ def test_too_large_in_memory_images(monkeypatch):
 
 @pytest.mark.parametrize(
     "url",
-    ["http://example.com/t.png", "https://example.com/t.png", "ftp://host/t.png", "file:///tmp/t.png", " HTTP://x/y"],
+    ["http://example.com/t.png", "https://x.org/t.png", "ftp://h/t.png", "file:///t.png", " HTTP://x/y"],
 )
 def test_urls_are_rejected_and_nothing_is_fetched(monkeypatch, url):
     import socket

@@ -63,8 +63,15 @@ from ..exceptions import IllegalArgumentException
 __all__ = ["GeometryInfo"]
 
 TRIANGLE_ARRAY, QUAD_ARRAY, TRIANGLE_FAN_ARRAY, TRIANGLE_STRIP_ARRAY, POLYGON_ARRAY = 1, 2, 3, 4, 5
-_PRIM_NAMES = {1: "TRIANGLE_ARRAY", 2: "QUAD_ARRAY", 3: "TRIANGLE_FAN_ARRAY", 4: "TRIANGLE_STRIP_ARRAY", 5: "POLYGON_ARRAY"}
+_PRIM_NAMES = {
+    1: "TRIANGLE_ARRAY",
+    2: "QUAD_ARRAY",
+    3: "TRIANGLE_FAN_ARRAY",
+    4: "TRIANGLE_STRIP_ARRAY",
+    5: "POLYGON_ARRAY",
+}
 _STRIPPED = (TRIANGLE_FAN_ARRAY, TRIANGLE_STRIP_ARRAY, POLYGON_ARRAY)
+_STRIP_OUT = (TRIANGLE_FAN_ARRAY, TRIANGLE_STRIP_ARRAY)
 
 # Java's messages (J3dUtilsI18N, ExceptionStrings.properties)
 MSG = {
@@ -120,7 +127,9 @@ def _parse(data, what: str, width=None, *, flat_ok=True, bytes_ok=False):
     a flat input then needs ``width``.
     """
     if _tuple_kind(data) is not None or _is_number(data) or isinstance(data, str):
-        raise TypeError(f"{what}: expected an array of values (a list of tuples, a flat list or an ndarray), got {data!r}")
+        raise TypeError(
+            f"{what}: expected an array of values (a list of tuples, a flat list or an ndarray), got {data!r}"
+        )
     if isinstance(data, (bytes, bytearray)):
         if not bytes_ok:
             raise TypeError(f"{what}: bytes are only accepted for colors")
@@ -255,7 +264,8 @@ class GeometryInfo(JavaNames):
         prim = primitive_or_geometry
         if isinstance(prim, bool) or not isinstance(prim, (int, np.integer)):
             raise TypeError(
-                f"GeometryInfo needs a primitive (TRIANGLE_ARRAY..POLYGON_ARRAY) or a GeometryArray, got {prim!r}"
+                "GeometryInfo needs a primitive (TRIANGLE_ARRAY..POLYGON_ARRAY) or a GeometryArray, "
+                f"got {prim!r}"
             )
         if not TRIANGLE_ARRAY <= prim <= POLYGON_ARRAY:
             raise _fail(0, f"primitive {prim} is not one of 1 (TRIANGLE_ARRAY) .. 5 (POLYGON_ARRAY)")
@@ -292,7 +302,9 @@ class GeometryInfo(JavaNames):
             raise IllegalArgumentException(f"setCoordinates: coordinates need 3 values each, got {k}")
         if not np.isfinite(rows).all():
             bad = int(np.argwhere(~np.isfinite(rows))[0, 0])
-            raise IllegalArgumentException(f"setCoordinates: coordinate {bad} {rows[bad].tolist()} is not finite")
+            raise IllegalArgumentException(
+                f"setCoordinates: coordinate {bad} {rows[bad].tolist()} is not finite"
+            )
         self._coords = rows
 
     def get_coordinates(self):
@@ -308,7 +320,9 @@ class GeometryInfo(JavaNames):
             self._colors = None
             return
         if _is_flat(colors) or isinstance(colors, (bytes, bytearray)):
-            raise TypeError("setColors: a flat array is ambiguous (RGB or RGBA?): use setColors3 or setColors4")
+            raise TypeError(
+                "setColors: a flat array is ambiguous (RGB or RGBA?): use setColors3 or setColors4"
+            )
         rows, k, _ = _parse(colors, "setColors", None, flat_ok=False, bytes_ok=True)
         if k not in (3, 4):
             raise IllegalArgumentException(f"setColors: colors need 3 (RGB) or 4 (RGBA) values each, got {k}")
@@ -376,7 +390,10 @@ class GeometryInfo(JavaNames):
 
     def set_tex_coord_set_map(self, tex_coord_set_map) -> None:
         """Texture unit -> set mapping, as the GeometryArray constructor's; None: only set 0 is used."""
-        self._tex_map = None if tex_coord_set_map is None else [int(v) for v in _ints(tex_coord_set_map, "setTexCoordSetMap")]
+        if tex_coord_set_map is None:
+            self._tex_map = None
+        else:
+            self._tex_map = [int(v) for v in _ints(tex_coord_set_map, "setTexCoordSetMap")]
 
     def get_tex_coord_set_map(self):
         return None if self._tex_map is None else list(self._tex_map)
@@ -399,7 +416,8 @@ class GeometryInfo(JavaNames):
             return
         if len(args) != 2:
             raise TypeError(
-                f"setTextureCoordinates takes (texCoordSet, texCoords) or (texCoords), got {len(args)} arguments"
+                "setTextureCoordinates takes (texCoordSet, texCoords) or (texCoords), "
+                f"got {len(args)} arguments"
             )
         tset = self._check_set(args[0])
         data = args[1]
@@ -410,7 +428,8 @@ class GeometryInfo(JavaNames):
         if _is_flat(data):
             if dim == 0:
                 raise _fail(21)
-            vals = np.asarray(list(data) if not isinstance(data, np.ndarray) else data, dtype=np.float64).reshape(-1)
+            vals = np.asarray(data if isinstance(data, np.ndarray) else list(data), dtype=np.float64)
+            vals = vals.reshape(-1)
             if vals.size % dim:
                 raise _fail(2, f"{vals.size} values, dimension {dim}")
             rows = vals.reshape(-1, dim)
@@ -478,7 +497,8 @@ class GeometryInfo(JavaNames):
             return
         if len(args) != 2:
             raise TypeError(
-                f"setTextureCoordinateIndices takes (texCoordSet, indices) or (indices), got {len(args)} arguments"
+                "setTextureCoordinateIndices takes (texCoordSet, indices) or (indices), "
+                f"got {len(args)} arguments"
             )
         tset = self._check_set(args[0])
         self._tex_idx[tset] = _ints(args[1], "setTextureCoordinateIndices")
@@ -531,7 +551,9 @@ class GeometryInfo(JavaNames):
     def _map_indices(self, fn) -> None:
         """Replace every index list ``a`` by ``fn(a)``."""
         f = lambda a: None if a is None else np.ascontiguousarray(fn(a), dtype=np.int32)
-        self._coord_idx, self._color_idx, self._normal_idx = f(self._coord_idx), f(self._color_idx), f(self._normal_idx)
+        self._coord_idx = f(self._coord_idx)
+        self._color_idx = f(self._color_idx)
+        self._normal_idx = f(self._normal_idx)
         self._tex_idx = [f(a) for a in self._tex_idx]
 
     def _apply_triangles(self, positions: np.ndarray) -> None:
@@ -564,7 +586,8 @@ class GeometryInfo(JavaNames):
                 raise _fail(10, f"set {i} of {tc} has no texture coordinates")
         tex_idx = self._tex_idx[:tc]
         tex_inds = any(t is not None for t in tex_idx)
-        if self._coord_idx is not None or self._color_idx is not None or self._normal_idx is not None or tex_inds:
+        lists = (self._coord_idx, self._color_idx, self._normal_idx)
+        if any(a is not None for a in lists) or tex_inds:
             missing = None
             if self._coord_idx is None:
                 missing = "coordinate indices"
@@ -610,9 +633,11 @@ class GeometryInfo(JavaNames):
         if prim == POLYGON_ARRAY:
             if self._contours is not None:
                 if (self._contours < 1).any():
-                    raise _fail(8, f"contour count {int(self._contours.min())}: every polygon needs a contour")
+                    low = int(self._contours.min())
+                    raise _fail(8, f"contour count {low}: every polygon needs a contour")
                 if int(self._contours.sum()) != len(self._strips):
-                    raise _fail(8, f"contour counts add up to {int(self._contours.sum())}, there are {len(self._strips)} strip counts")
+                    total = int(self._contours.sum())
+                    raise _fail(8, f"contour counts add up to {total}, there are {len(self._strips)} strips")
         elif self._contours is not None:
             raise _fail(14)
         self._check_ranges()
@@ -628,13 +653,18 @@ class GeometryInfo(JavaNames):
         if self._coord_idx is None:
             for name, data in self._data_lists():
                 if data is not None and len(data) != n:
-                    raise _fail(5, f"non-indexed data: {len(data)} {name}s for {n} coordinates; data lists must all be the same length")
+                    raise _fail(
+                        5,
+                        f"non-indexed data: {len(data)} {name}s for {n} coordinates; "
+                        "data lists must all be the same length",
+                    )
             return
         checks = [("coordinate", self._coord_idx, n)]
         if self._coord_only:
             for name, data in self._data_lists():
                 if data is not None:
-                    checks.append((f"coordinate (USE_COORD_INDEX_ONLY, into the {name}s)", self._coord_idx, len(data)))
+                    what = f"coordinate (USE_COORD_INDEX_ONLY, into the {name}s)"
+                    checks.append((what, self._coord_idx, len(data)))
         else:
             checks.append(("color", self._color_idx, 0 if self._colors is None else len(self._colors)))
             checks.append(("normal", self._normal_idx, 0 if self._normals is None else len(self._normals)))
@@ -646,7 +676,9 @@ class GeometryInfo(JavaNames):
             bad = np.flatnonzero((idx < 0) | (idx >= limit))
             if bad.size:
                 k = int(bad[0])
-                raise IndexError(f"GeometryInfo: {name} index {int(idx[k])} at position {k} is out of range 0..{limit - 1}")
+                raise IndexError(
+                    f"GeometryInfo: {name} index {int(idx[k])} at position {k} is out of range 0..{limit - 1}"
+                )
 
     # -- indexing ----------------------------------------------------------------------------------
     def indexify(self, use_coord_index_only: bool = False) -> None:
@@ -833,7 +865,8 @@ class GeometryInfo(JavaNames):
         if interleaved or nio:
             raise NotImplementedError(
                 "GeometryInfo: INTERLEAVED and USE_NIO_BUFFER geometry are not provided by scenegraph's "
-                "GeometryArray; use getGeometryArray() (by copy) or getGeometryArray(True, False, False) (BY_REFERENCE)"
+                "GeometryArray; use getGeometryArray() (by copy) or getGeometryArray(True, False, False) "
+                "(BY_REFERENCE)"
             )
 
     def get_geometry_array(self, by_ref: bool = False, interleaved: bool = False, nio: bool = False):
@@ -864,8 +897,8 @@ class GeometryInfo(JavaNames):
             TRIANGLE_FAN_ARRAY: ga_mod.TriangleFanArray,
         }[self._prim]
         if vc == 0:
-            raise IllegalArgumentException(f"GeometryInfo: no vertices for a {cls.__name__} (nothing to draw)")
-        extra = [[int(s) for s in self._strips]] if self._prim in (TRIANGLE_STRIP_ARRAY, TRIANGLE_FAN_ARRAY) else []
+            raise IllegalArgumentException(f"GeometryInfo: no vertices to make a {cls.__name__} of")
+        extra = [[int(s) for s in self._strips]] if self._prim in _STRIP_OUT else []
         if tcs:
             ga = cls(vc, fmt, tcs, tmap, *extra)
         else:
@@ -902,7 +935,8 @@ class GeometryInfo(JavaNames):
             self._change_back_to_old_prim()
         if use_coord_index_only and not self._coord_only:
             ci = self._coord_idx
-            others = [a for a in (self._color_idx, self._normal_idx, *self._tex_idx[: self._tex_count]) if a is not None]
+            lists = (self._color_idx, self._normal_idx, *self._tex_idx[: self._tex_count])
+            others = [a for a in lists if a is not None]
             can = all(len(a) == len(ci) and np.array_equal(a, ci) for a in others)
             self._coord_only = can
             if can:
@@ -924,8 +958,8 @@ class GeometryInfo(JavaNames):
             TRIANGLE_FAN_ARRAY: ga_mod.IndexedTriangleFanArray,
         }[self._prim]
         if ic == 0 or vc == 0:
-            raise IllegalArgumentException(f"GeometryInfo: no vertices for an {cls.__name__} (nothing to draw)")
-        extra = [ic] + ([[int(s) for s in self._strips]] if self._prim in (TRIANGLE_STRIP_ARRAY, TRIANGLE_FAN_ARRAY) else [])
+            raise IllegalArgumentException(f"GeometryInfo: no vertices to make an {cls.__name__} of")
+        extra = [ic] + ([[int(s) for s in self._strips]] if self._prim in _STRIP_OUT else [])
         if tcs:
             ga = cls(vc, fmt, tcs, tmap, *extra)
         else:
@@ -998,7 +1032,8 @@ def _read_geometry_array(gi: GeometryInfo, ga) -> None:
         )
     gi._clear(prim)
     fmt = ga.get_vertex_format()
-    tex_dim = 2 if fmt & m.TEXTURE_COORDINATE_2 else 3 if fmt & m.TEXTURE_COORDINATE_3 else 4 if fmt & m.TEXTURE_COORDINATE_4 else 0
+    tex_bits = ((m.TEXTURE_COORDINATE_2, 2), (m.TEXTURE_COORDINATE_3, 3), (m.TEXTURE_COORDINATE_4, 4))
+    tex_dim = next((d for bit, d in tex_bits if fmt & bit), 0)
     tex_sets = ga.get_tex_coord_set_count() if tex_dim else 0
     null = bool(getattr(ga, "_is_null", lambda: False)())
     if indexed:

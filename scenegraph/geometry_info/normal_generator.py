@@ -46,7 +46,7 @@ import math
 import numpy as np
 
 from .._naming import JavaNames, java_property
-from .geometry_info import POLYGON_ARRAY, QUAD_ARRAY, TRIANGLE_ARRAY, TRIANGLE_FAN_ARRAY, TRIANGLE_STRIP_ARRAY
+from .geometry_info import POLYGON_ARRAY, QUAD_ARRAY, TRIANGLE_ARRAY, TRIANGLE_FAN_ARRAY
 
 __all__ = ["NormalGenerator"]
 

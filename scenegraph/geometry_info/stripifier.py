@@ -122,7 +122,8 @@ class Stripifier(JavaNames):
     def get_stripifier_stats(self) -> StripifierStats:
         if self._stats is None:
             raise IllegalStateException(
-                "Cannot getStripifierStats on a Stripifier object that was not created with the COLLECT_STATS flag."
+                "Cannot getStripifierStats on a Stripifier object that was not created with the "
+                "COLLECT_STATS flag."
             )
         return self._stats
 
@@ -150,7 +151,8 @@ class Stripifier(JavaNames):
             gi._strips = np.asarray(counts, dtype=np.int32)
             gi._set_primitive(TRIANGLE_STRIP_ARRAY)
         if self._stats is not None:
-            self._stats._update(len(tris), int(len(np.unique(vid))), counts, int((time.perf_counter() - t0) * 1000))
+            elapsed = int((time.perf_counter() - t0) * 1000)
+            self._stats._update(len(tris), int(len(np.unique(vid))), counts, elapsed)
 
 
 def _strips(tris: np.ndarray, faces: np.ndarray) -> list:

@@ -93,26 +93,20 @@ class Triangulator(JavaNames):
         faces = [1] * len(strips) if contours is None else [int(c) for c in contours]
 
         positions: list[int] = []
-        start, s = 0, 0
+        s = 0
         offsets = np.concatenate([[0], np.cumsum(strips)]).astype(np.int64)
         for nloops in faces:
-            loops = []
-            for _ in range(nloops):
-                loops.append(np.arange(offsets[s], offsets[s + 1], dtype=np.int64))
-                s += 1
+            loops = [np.arange(offsets[k], offsets[k + 1], dtype=np.int64) for k in range(s, s + nloops)]
+            s += nloops
             for tri in _triangulate_polygon(coords, cidx, loops):
                 positions.extend(tri)
-            start += nloops
         gi._apply_triangles(np.asarray(positions, dtype=np.int64))
 
 
 # -- the polygon --------------------------------------------------------------------------------
 def _triangulate_polygon(coords: np.ndarray, cidx: np.ndarray, loops: list) -> list:
     """Triangles (as index-list positions) covering one polygon given as position loops."""
-    cleaned = []
-    for loop in loops:
-        loop = _drop_repeats(coords, cidx, loop)
-        cleaned.append(loop)
+    cleaned = [_drop_repeats(coords, cidx, loop) for loop in loops]
     if len(cleaned) == 1 and len(cleaned[0]) == 3:
         return [tuple(int(p) for p in cleaned[0])]  # Java's Simple.simpleFace: as given
     cleaned = [lp for lp in cleaned if len(lp) >= 3]
@@ -136,8 +130,7 @@ def _triangulate_polygon(coords: np.ndarray, cidx: np.ndarray, loops: list) -> l
         rings.append((loop, xy, k == outer))
     outer_loop, outer_xy, _ = rings[outer]
     holes = [(lp, xy) for lp, xy, is_outer in rings if not is_outer]
-    tris = _earcut(outer_xy, outer_loop, holes)
-    return tris
+    return _earcut(outer_xy, outer_loop, holes)
 
 
 def _drop_repeats(coords, cidx, loop):
@@ -315,7 +308,12 @@ def _cure_local_intersections(start, out: list):
     p = start
     while True:
         a, b = p.prev, p.next.next
-        if not _equals(a, b) and _intersects(a, p, p.next, b) and _locally_inside(a, b) and _locally_inside(b, a):
+        if (
+            not _equals(a, b)
+            and _intersects(a, p, p.next, b)
+            and _locally_inside(a, b)
+            and _locally_inside(b, a)
+        ):
             out.append((a.i, p.i, b.i))
             _remove(p)
             _remove(p.next)

@@ -871,7 +871,8 @@ def _slot(stem: str, cap: str, kind: type | str, check=None):
         f"Java3D ``{jset}()``: set the {label}; None means the defaults.\n\nA live Appearance takes the "
         f"new component live and lets the old one go.\n\nParameters\n----------\ncomponent : {label} or None"
         + _raises(write)
-        + f"\nTypeError\n    If ``component`` is not a {label}.",
+        + f"\nTypeError\n    If ``component`` is not a {label}."
+        + (f"\n{check.__doc__}" if check is not None and check.__doc__ else ""),
     )
     return getter, setter
 
@@ -950,6 +951,8 @@ class Appearance(NodeComponent):
         return tuple(getattr(self, "_" + stem) for stem in self._SLOTS) + (self._texture_unit_state or ())
 
     def _no_unit_array(self, component, what) -> None:
+        """IllegalStateException
+    If ``component`` is not None and the Appearance uses a texture unit state array."""
         if component is not None and self._texture_unit_state is not None:
             raise IllegalStateException(
                 f"{describe(self)}: {what}: this Appearance uses a texture unit state array; set the "

@@ -148,18 +148,6 @@ def _fill(target, values, new):
     return target
 
 
-def _java_spelling(target: str, spelling: str):
-    """A Java3D-spelled dispatcher to ``target`` where the mechanical camelCase name differs."""
-
-    def method(self, *args, **kwargs):
-        return getattr(self, target)(*args, **kwargs)
-
-    method.__name__ = method.__qualname__ = spelling
-    method.__doc__ = f"Same as :meth:`{target}` (Java3D's spelling)."
-    method._alias_of = target
-    return method
-
-
 def _combine_scale(obj, what, value) -> int:
     value = _int(obj, what, value)
     if value not in (1, 2, 4):
@@ -763,10 +751,6 @@ class Texture(NodeComponent):
         return self._maximum_lod
 
     # Java3D spells these with "LOD"; the mechanical twins (setMinimumLod, ...) exist as well.
-    setMinimumLOD = _java_spelling("set_minimum_lod", "setMinimumLOD")  # noqa: N815
-    getMinimumLOD = _java_spelling("get_minimum_lod", "getMinimumLOD")  # noqa: N815
-    setMaximumLOD = _java_spelling("set_maximum_lod", "setMaximumLOD")  # noqa: N815
-    getMaximumLOD = _java_spelling("get_maximum_lod", "getMaximumLOD")  # noqa: N815
 
     def set_lod_offset(self, *args) -> None:
         """Java3D ``setLodOffset(s, t, r)`` / ``setLodOffset(Tuple3f)``.
