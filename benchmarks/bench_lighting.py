@@ -32,8 +32,23 @@ import time
 import numpy as np
 
 from scenegraph import (
-    AmbientLight, Appearance, BoundingSphere, BranchGroup, Color3f, DirectionalLight, Locale, Material,
-    Point3d, Point3f, PointLight, SpotLight, Transform3D, TransformGroup, Vector3d, Vector3f, VirtualUniverse,
+    AmbientLight,
+    Appearance,
+    BoundingSphere,
+    BranchGroup,
+    Color3f,
+    DirectionalLight,
+    Locale,
+    Material,
+    Point3d,
+    Point3f,
+    PointLight,
+    SpotLight,
+    Transform3D,
+    TransformGroup,
+    Vector3d,
+    Vector3f,
+    VirtualUniverse,
 )
 from scenegraph.compile import SceneCompiler
 from scenegraph.primitives import Primitive, Sphere
@@ -44,8 +59,16 @@ SIZE = 256
 DIRECTIONS = [(-1.0, -1.0, -1.0), (1.0, -0.5, -1.0), (0.0, 1.0, -1.0)]
 POINTS = [(0.8, 0.8, 1.0), (-0.8, 0.5, 1.0), (0.0, -0.9, 0.8)]
 SPOTS = [((0.0, 0.0, 2.0), (0.0, 0.0, -1.0)), ((1.5, 0.0, 1.5), (-1.0, 0.0, -1.0))]
-COLORS = [(0.6, 0.6, 0.6), (0.3, 0.3, 0.6), (0.5, 0.3, 0.3), (0.4, 0.4, 0.2), (0.2, 0.4, 0.4), (0.5, 0.5, 0.5),
-          (0.7, 0.7, 0.7), (0.6, 0.2, 0.6)]
+COLORS = [
+    (0.6, 0.6, 0.6),
+    (0.3, 0.3, 0.6),
+    (0.5, 0.3, 0.3),
+    (0.4, 0.4, 0.2),
+    (0.2, 0.4, 0.4),
+    (0.5, 0.5, 0.5),
+    (0.7, 0.7, 0.7),
+    (0.6, 0.2, 0.6),
+]
 
 
 def _camera() -> CameraData:
@@ -60,8 +83,10 @@ def _lights(root: BranchGroup) -> None:
     colors = iter(COLORS)
     lights = [DirectionalLight(Color3f(*next(colors)), Vector3f(*d)) for d in DIRECTIONS]
     lights += [PointLight(Color3f(*next(colors)), Point3f(*p), Point3f(1.0, 0.0, 0.0)) for p in POINTS]
-    lights += [SpotLight(Color3f(*next(colors)), Point3f(*p), Point3f(1.0, 0.0, 0.0), Vector3f(*d), 0.6, 4.0)
-               for p, d in SPOTS]
+    lights += [
+        SpotLight(Color3f(*next(colors)), Point3f(*p), Point3f(1.0, 0.0, 0.0), Vector3f(*d), 0.6, 4.0)
+        for p, d in SPOTS
+    ]
     lights.append(AmbientLight(Color3f(0.2, 0.2, 0.2)))
     for light in lights:
         light.setInfluencingBounds(bounds)
@@ -101,10 +126,17 @@ def build_pyrender_scene(compiler: SceneCompiler):
         if key not in meshes:
             data = geom._expanded()
             material = pyrender.MetallicRoughnessMaterial(
-                baseColorFactor=(*item.appearance.material.diffuse, 1.0), metallicFactor=0.0, roughnessFactor=0.5)
+                baseColorFactor=(*item.appearance.material.diffuse, 1.0),
+                metallicFactor=0.0,
+                roughnessFactor=0.5,
+            )
             prim = pyrender.Primitive(
-                positions=np.asarray(data["coords"], np.float32), normals=np.asarray(data["normals"], np.float32),
-                indices=np.asarray(geom._triangles(), np.int64).reshape(-1, 3), mode=4, material=material)
+                positions=np.asarray(data["coords"], np.float32),
+                normals=np.asarray(data["normals"], np.float32),
+                indices=np.asarray(geom._triangles(), np.int64).reshape(-1, 3),
+                mode=4,
+                material=material,
+            )
             meshes[key] = pyrender.Mesh([prim])
         scene.add(meshes[key], pose=np.array(item.world))
     for light in compiler.environment.lights.values():
@@ -113,7 +145,9 @@ def build_pyrender_scene(compiler: SceneCompiler):
         elif light.kind == "point":
             pl = pyrender.PointLight(color=light.color, intensity=1.0)
         elif light.kind == "spot":
-            pl = pyrender.SpotLight(color=light.color, intensity=1.0, innerConeAngle=0.0, outerConeAngle=light.spread)
+            pl = pyrender.SpotLight(
+                color=light.color, intensity=1.0, innerConeAngle=0.0, outerConeAngle=light.spread
+            )
         else:
             continue
         scene.add(pl, pose=_light_pose(light))
@@ -162,8 +196,10 @@ def main(argv=None) -> dict:
     ours_best, ours_median = _time(ours, args.frames)
     pbr_best, pbr_median = _time(pbr, args.frames)
     ratio = ours_median / pbr_median
-    print(f"{args.spheres} lit spheres (128 triangles each), 8 lights + ambient, {SIZE}x{SIZE}, "
-          f"no MSAA, colour readback; {lit}/{len(compiler.items)} spheres lit by all 9 lights")
+    print(
+        f"{args.spheres} lit spheres (128 triangles each), 8 lights + ambient, {SIZE}x{SIZE}, "
+        f"no MSAA, colour readback; {lit}/{len(compiler.items)} spheres lit by all 9 lights"
+    )
     print(f"  {'':28s} {'best ms':>9s} {'median ms':>10s}")
     print(f"  {'ours (fixed-function GLSL)':28s} {1e3 * ours_best:9.2f} {1e3 * ours_median:10.2f}")
     print(f"  {'pyrender PBR, same meshes':28s} {1e3 * pbr_best:9.2f} {1e3 * pbr_median:10.2f}")

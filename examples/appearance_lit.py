@@ -62,8 +62,20 @@ import math
 from pathlib import Path
 
 from scenegraph import (
-    AmbientLight, Appearance, BoundingSphere, BranchGroup, Color3f, DirectionalLight, Material, Point3d,
-    Point3f, PointLight, Transform3D, TransformGroup, Vector3d, Vector3f,
+    AmbientLight,
+    Appearance,
+    BoundingSphere,
+    BranchGroup,
+    Color3f,
+    DirectionalLight,
+    Material,
+    Point3d,
+    Point3f,
+    PointLight,
+    Transform3D,
+    TransformGroup,
+    Vector3d,
+    Vector3f,
 )
 from scenegraph.primitives import Cone, Primitive, Sphere
 from scenegraph.simple_universe import SimpleUniverse
@@ -81,7 +93,7 @@ def cone_transform(angle: float = math.pi / 6) -> Transform3D:
 
 
 def build_scene() -> BranchGroup:
-    """The content branch (compiled): the sphere, the cone with its DirectionalLight, a PointLight, ambient."""
+    """The content branch (compiled): sphere, cone with its DirectionalLight, a PointLight, ambient light."""
     obj_root = BranchGroup()
     bounds = BoundingSphere(Point3d(0.0, 0.0, 0.0), 100.0)
 
@@ -98,7 +110,9 @@ def build_scene() -> BranchGroup:
 
     cone_app = Appearance()
     red = Color3f(0.8, 0.0, 0.0)
-    cone_app.setMaterial(Material(Color3f(0.3, 0.0, 0.0), Color3f(0.0, 0.0, 0.0), red, Color3f(1.0, 1.0, 1.0), 40.0))
+    cone_app.setMaterial(
+        Material(Color3f(0.3, 0.0, 0.0), Color3f(0.0, 0.0, 0.0), red, Color3f(1.0, 1.0, 1.0), 40.0)
+    )
     cone_trans = TransformGroup(cone_transform())
     cone_trans.setName("cone")
     cone_trans.setCapability(TransformGroup.ALLOW_TRANSFORM_WRITE)

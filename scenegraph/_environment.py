@@ -30,7 +30,7 @@ from .bounds import BoundingSphere
 from .nodes.background import Background
 from .nodes.bounding_leaf import BoundingLeaf
 from .nodes.fog import ExponentialFog, Fog
-from .nodes.light import AmbientLight, DirectionalLight, Light, PointLight, SpotLight
+from .nodes.light import AmbientLight, DirectionalLight, Light, SpotLight
 from .render_data import BackgroundData, Environment, FogData, LightData
 
 __all__ = ["ENV_LEAVES", "EnvState", "snapshot", "assign", "active_background"]
@@ -83,6 +83,10 @@ class EnvState:
     def empty(self) -> bool:
         return not (self.lights or self.fogs)
 
+    def same_reach(self, other: "EnvState") -> bool:
+        """True when the same lights and fogs reach the same regions and scopes (the sets stay valid)."""
+        return self.lights == other.lights and self.fogs == other.fogs
+
 
 def _light_data(key, light, world) -> LightData:
     color = tuple(light._color)
@@ -95,8 +99,16 @@ def _light_data(key, light, world) -> LightData:
     c, lin, quad = light._attenuation
     attenuation = (c, lin / s, quad / (s * s)) if s > 0.0 else (c, lin, quad)
     if isinstance(light, SpotLight):
-        return LightData(key, "spot", color, position, _unit(world[:3, :3] @ light._direction), attenuation,
-                         light._spread_angle, light._concentration)
+        return LightData(
+            key,
+            "spot",
+            color,
+            position,
+            _unit(world[:3, :3] @ light._direction),
+            attenuation,
+            light._spread_angle,
+            light._concentration,
+        )
     return LightData(key, "point", color, position, attenuation=attenuation)
 
 
@@ -104,7 +116,9 @@ def _fog_data(key, fog, world) -> FogData:
     s = distance_scale(world) or 1.0
     if isinstance(fog, ExponentialFog):
         return FogData(key, "exponential", tuple(fog._color), density=fog._density / s)
-    return FogData(key, "linear", tuple(fog._color), front=fog._front_distance * s, back=fog._back_distance * s)
+    return FogData(
+        key, "linear", tuple(fog._color), front=fog._front_distance * s, back=fog._back_distance * s
+    )
 
 
 def snapshot(records: dict, revision: int) -> EnvState:
@@ -123,10 +137,16 @@ def snapshot(records: dict, revision: int) -> EnvState:
                 state.components.add(id(node._image))
             if region is not None:
                 image = node._image
-                env.backgrounds.append(BackgroundData(
-                    key, tuple(node._color), region, image, image._revision if image is not None else 0,
-                    node._image_scale_mode,
-                ))
+                env.backgrounds.append(
+                    BackgroundData(
+                        key,
+                        tuple(node._color),
+                        region,
+                        image,
+                        image._revision if image is not None else 0,
+                        node._image_scale_mode,
+                    )
+                )
             continue
         if region is None:
             continue

@@ -83,7 +83,8 @@ def resolve_appearance(appearance: Appearance | None) -> ResolvedAppearance:
         kw["polygon_mode"] = int(polygon._polygon_mode)
         kw["offset"] = float(polygon._polygon_offset)
         kw["offset_factor"] = float(polygon._polygon_offset_factor)
-        kw["two_sided"] = bool(polygon._back_face_normal_flip) and polygon._cull_face != PolygonAttributes.CULL_BACK
+        flip = bool(polygon._back_face_normal_flip)
+        kw["two_sided"] = flip and polygon._cull_face != PolygonAttributes.CULL_BACK
     transparency = appearance._transparency_attributes
     if transparency is not None and transparency._transparency_mode in _BLENDED_MODES:
         kw["transparency"] = float(transparency._transparency)
@@ -218,7 +219,7 @@ class SceneCompiler:
             elif isinstance(node, Group):
                 child_world = world @ node._transform._m if isinstance(node, TransformGroup) else world
                 selected = node._selected() if isinstance(node, Switch) else None
-                for child in node._children:
+                for child in reversed(node._children):  # popped in scene order
                     if child is not None:
                         shown = visible and (selected is None or any(child is s for s in selected))
                         stack.append((child, path, child_world, shown))
@@ -340,9 +341,14 @@ class SceneCompiler:
         if self._env_dirty:
             self._env_dirty = False
             self._env_revision += 1
-            self._env_state = snapshot(self._env_records, self._env_revision)
+            old, self._env_state = self._env_state, snapshot(self._env_records, self._env_revision)
             diff.environment = True
-            candidates = list(self.items.values())
+            if self._env_state.same_reach(old):  # only colours/directions/... changed: same light sets
+                candidates = {id(i): i for i in (*diff.added, *diff.moved, *diff.restyled)}
+                candidates.update(touched)
+                candidates = candidates.values()
+            else:
+                candidates = list(self.items.values())
         elif self._env_state.empty:
             return
         else:

@@ -41,8 +41,17 @@ import numpy as np
 import pytest
 
 from scenegraph import (
-    AmbientLight, Appearance, BoundingSphere, BranchGroup, Color3f, DirectionalLight, Material, Point3d,
-    Transform3D, TransformGroup, Vector3f,
+    AmbientLight,
+    Appearance,
+    BoundingSphere,
+    BranchGroup,
+    Color3f,
+    DirectionalLight,
+    Material,
+    Point3d,
+    Transform3D,
+    TransformGroup,
+    Vector3f,
 )
 from scenegraph.canvas import Canvas3D
 from scenegraph.image_component import ImageComponent, ImageComponent2D
@@ -121,8 +130,13 @@ def frames():
 def test_matches_java3d(name, frames, tmp_path):
     assert frames[name].shape == (256, 256, 3)
     assert_image_matches(
-        frames[name], JAVA3D / f"{name}.png", tolerance=TOLERANCE, max_fraction=MAX_FRACTION,
-        max_mean_error=MAX_MEAN_ERROR, output_dir=tmp_path, update=False,  # never rewrite the references
+        frames[name],
+        JAVA3D / f"{name}.png",
+        tolerance=TOLERANCE,
+        max_fraction=MAX_FRACTION,
+        max_mean_error=MAX_MEAN_ERROR,
+        output_dir=tmp_path,
+        update=False,  # never rewrite the references
     )
 
 
@@ -133,8 +147,10 @@ def test_measured_figures(name, frames, record_property):
     exact = image_difference(frames[name], reference, 0.0)
     record_property(f"{name}_mae", loose.mean_abs_error)
     record_property(f"{name}_pixels_over_32", loose.differing_pixels)
-    print(f"{name}: MAE {loose.mean_abs_error:.5f}, {loose.differing_pixels} px > 32 "
-          f"({100 * loose.differing_fraction:.3f} %), {exact.differing_pixels} px differ at all")
+    print(
+        f"{name}: MAE {loose.mean_abs_error:.5f}, {loose.differing_pixels} px > 32 "
+        f"({100 * loose.differing_fraction:.3f} %), {exact.differing_pixels} px differ at all"
+    )
     assert loose.mean_abs_error <= MAX_MEAN_ERROR and loose.differing_fraction <= MAX_FRACTION
 
 
@@ -164,4 +180,5 @@ def test_near_exact_on_llvmpipe(name, frames):
     reference = load_image(JAVA3D / f"{name}.png")
     diff = np.abs(frames[name].astype(int) - reference.astype(int))
     assert (diff.max(axis=2) > 0).mean() <= 0.001 and diff.max() <= 2, image_difference(
-        frames[name], reference, 0.0).summary()
+        frames[name], reference, 0.0
+    ).summary()

@@ -16,18 +16,24 @@ scaled ones filter linearly.  Textures are cached by (image, revision).
 from __future__ import annotations
 
 import numpy as np
-from OpenGL import GL
 
-import pyrender
+from .platform import choose_platform
 
-from ._forward import SHADER_DIR
+choose_platform()  # before anything imports OpenGL
+
+import pyrender  # noqa: E402
+from OpenGL import GL  # noqa: E402
+
+from ._forward import SHADER_DIR  # noqa: E402
 
 __all__ = ["BackgroundDrawer", "image_rect"]
 
 _NONE, _FIT_MIN, _FIT_MAX, _FIT_ALL, _REPEAT, _NONE_CENTER = range(6)
 
 
-def image_rect(mode: int, window: tuple[int, int], image: tuple[int, int]) -> tuple[float, float, float, float]:
+def image_rect(
+    mode: int, window: tuple[int, int], image: tuple[int, int]
+) -> tuple[float, float, float, float]:
     """``(x, y, width, height)`` of the image in window pixels (from the top-left) for a scale mode."""
     ww, wh = window
     iw, ih = image

@@ -24,6 +24,19 @@ Per primitive
     (``prim.sg_pbr``) are drawn by pyrender's own program and
     ``_bind_lighting`` with the lights :class:`._scene_state.SceneState`
     mirrors into the pyrender Scene.
+
+Differences from Java3D
+    * A shape takes up to :data:`._lighting.MAX_LIGHTS` (32) directional,
+      point and spot lights together (ambient lights are summed: any number);
+      Java3D's OpenGL pipeline stops at GL_MAX_LIGHTS (8 on Mesa) per shape.
+    * SCREEN_DOOR transparency uses a 4x4 ordered-dither pattern (16 levels
+      plus "off"), not Java3D's own stipple patterns.
+    * Transparent shapes under TRANSPARENCY_SORT_NONE (and opaque ones) are
+      drawn in scene order; Java3D's order is its render bins'.
+    * Not drawn yet: textures, Background geometry, line patterns, line and
+      point antialiasing, raster ops, stencil.
+    * glTF PBR primitives are lit by every enabled light (pyrender's shader:
+      no influencing bounds or scopes, at most 4 lights per kind).
 """
 
 from __future__ import annotations
@@ -31,21 +44,41 @@ from __future__ import annotations
 import os
 
 import numpy as np
-from OpenGL import GL
 
-import pyrender
-from pyrender.constants import BufFlags, GLTF, ProgramFlags, RenderFlags
+from .platform import choose_platform
 
-from ._lighting import MAX_LIGHTS, LightSet, fog_uniforms, normal_matrix, pack_lights
+choose_platform()  # before anything imports OpenGL
+
+import pyrender  # noqa: E402
+from OpenGL import GL  # noqa: E402
+from pyrender.constants import GLTF, BufFlags, ProgramFlags, RenderFlags  # noqa: E402
+
+from ._lighting import MAX_LIGHTS, LightSet, fog_uniforms, normal_matrix, pack_lights  # noqa: E402
 
 __all__ = ["FrameInfo", "Programs", "draw_frame", "SHADER_DIR"]
 
 SHADER_DIR = os.path.join(os.path.dirname(__file__), "shaders")
 
-_DEPTH_FUNCS = (GL.GL_ALWAYS, GL.GL_NEVER, GL.GL_EQUAL, GL.GL_NOTEQUAL, GL.GL_LESS, GL.GL_LEQUAL,
-                GL.GL_GREATER, GL.GL_GEQUAL)
-_BLEND_FUNCS = (GL.GL_ZERO, GL.GL_ONE, GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA, GL.GL_DST_COLOR,
-                GL.GL_ONE_MINUS_DST_COLOR, GL.GL_SRC_COLOR, GL.GL_ONE_MINUS_SRC_COLOR)
+_DEPTH_FUNCS = (
+    GL.GL_ALWAYS,
+    GL.GL_NEVER,
+    GL.GL_EQUAL,
+    GL.GL_NOTEQUAL,
+    GL.GL_LESS,
+    GL.GL_LEQUAL,
+    GL.GL_GREATER,
+    GL.GL_GEQUAL,
+)
+_BLEND_FUNCS = (
+    GL.GL_ZERO,
+    GL.GL_ONE,
+    GL.GL_SRC_ALPHA,
+    GL.GL_ONE_MINUS_SRC_ALPHA,
+    GL.GL_DST_COLOR,
+    GL.GL_ONE_MINUS_DST_COLOR,
+    GL.GL_SRC_COLOR,
+    GL.GL_ONE_MINUS_SRC_COLOR,
+)
 _CULL = {1: GL.GL_BACK, 2: GL.GL_FRONT}
 _EMPTY_LIGHTS = LightSet()
 
@@ -61,11 +94,24 @@ class FrameInfo:
     ``freeze_transparent`` (depthBufferFreezeTransparent).
     """
 
-    __slots__ = ("nodes", "environment", "clear_color", "background_image", "sort_transparent",
-                 "freeze_transparent")
+    __slots__ = (
+        "nodes",
+        "environment",
+        "clear_color",
+        "background_image",
+        "sort_transparent",
+        "freeze_transparent",
+    )
 
-    def __init__(self, nodes, environment=None, clear_color=(0.0, 0.0, 0.0), background_image=None,
-                 sort_transparent=False, freeze_transparent=True) -> None:
+    def __init__(
+        self,
+        nodes,
+        environment=None,
+        clear_color=(0.0, 0.0, 0.0),
+        background_image=None,
+        sort_transparent=False,
+        freeze_transparent=True,
+    ) -> None:
         self.nodes = nodes
         self.environment = environment
         self.clear_color = clear_color
@@ -299,7 +345,11 @@ def _gl_state(renderer, state, app, prim, frozen) -> None:
     state.set("blend", blend, _set_blend)
     state.set("cull", app.cull, _set_cull)
     wire = prim.mode == GLTF.TRIANGLES and app.polygon_mode == 1
-    state.set("polygon_mode", wire, lambda w: GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE if w else GL.GL_FILL))
+    state.set(
+        "polygon_mode",
+        wire,
+        lambda w: GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE if w else GL.GL_FILL),
+    )
     offset = (app.offset_factor, app.offset)
     state.set("offset", offset, _set_offset)
     if prim.mode == GLTF.POINTS:
@@ -344,6 +394,6 @@ def _draw_pbr(renderer, scene, node, prim, flags) -> None:
     program.set_uniform("P", P)
     program.set_uniform("cam_pos", scene.get_pose(scene.main_camera_node)[:3, 3])
     renderer._bind_lighting(scene, program, node, flags)
-    pyrender.Renderer._bind_and_draw_primitive(renderer, prim, _pose(scene, node), program, flags)
+    renderer._bind_and_draw_primitive(prim, _pose(scene, node), program, flags)
     renderer._reset_active_textures()
     GL.glDepthFunc(GL.GL_LEQUAL)

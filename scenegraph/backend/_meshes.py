@@ -5,7 +5,8 @@ Imported lazily, after :func:`choose_platform` (see :mod:`._renderer`).
 Rules (FACTS §2.3, §14)
     * Polygon classes -> GLTF TRIANGLES, line classes -> LINES, point classes
       -> POINTS, indexed by the geometry's ``_triangles()`` / ``_segments()`` /
-      ``_points()``.
+      ``_points()``.  Indexed geometry whose components share one index list
+      uploads its vertex arrays once (``_compact()``), with the indices mapped.
     * **Lit** (Java3D's rule) when the appearance has a Material with lighting
       enabled *and* the geometry has normals: the normals are uploaded and the
       primitive is drawn with the fixed-function lighting model.  Otherwise
@@ -86,13 +87,16 @@ def build_mesh(geometry, appearance: ResolvedAppearance):
         Its one primitive carries ``sg_appearance``, ``sg_lit``, ``sg_pbr``,
         ``sg_point_size`` and ``sg_line_width`` for the draw loop.
     """
-    data = geometry._expanded()
+    compact = geometry._compact()  # indexed geometry: upload each vertex once (None: de-index)
+    data = compact[0] if compact is not None else geometry._expanded()
     coords = data["coords"]
     if coords is None or len(coords) == 0:
         return None
     mode, indices = _topology(geometry, appearance)
     if indices.size == 0:
         return None
+    if compact is not None:
+        indices = compact[1][indices]
     alpha = 1.0 - float(appearance.transparency)
     normals = data["normals"]
     pbr = appearance.pbr_material is not None

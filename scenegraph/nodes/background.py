@@ -84,7 +84,9 @@ class Background(Leaf):
         if branch is None:
             return None
         if not isinstance(branch, BranchGroup):
-            raise TypeError(f"{describe(self)}: background geometry must be a BranchGroup, got {type(branch).__name__}")
+            raise TypeError(
+                f"{describe(self)}: background geometry must be a BranchGroup, got {type(branch).__name__}"
+            )
         if branch._parent_node() is not None or getattr(branch, "_locale", None) is not None:
             raise IllegalSharingException(
                 f"{describe(self)}: background geometry {describe(branch)} is already in a scene graph"
@@ -106,9 +108,13 @@ class Background(Leaf):
         """Java3D ``setImage``: an ImageComponent2D drawn over the colour (None for none)."""
         self._check_cap(Background.ALLOW_IMAGE_WRITE, "setImage")
         if image is not None and not isinstance(image, _image_class()):
-            raise TypeError(f"{describe(self)}: setImage takes an ImageComponent2D, got {type(image).__name__}")
+            raise TypeError(
+                f"{describe(self)}: setImage takes an ImageComponent2D, got {type(image).__name__}"
+            )
         if image is not None and self._live_count and getattr(image, "_used_by_off_screen", False):
-            raise IllegalSharingException(f"{describe(self)}: setImage: the image is a Canvas3D's off-screen buffer")
+            raise IllegalSharingException(
+                f"{describe(self)}: setImage: the image is a Canvas3D's off-screen buffer"
+            )
         old, self._image = self._image, image
         self._swap_ref(old, image)
         self._changed()
@@ -167,7 +173,8 @@ class Background(Leaf):
         lambda self: self.get_application_bounds(), lambda self, v: self.set_application_bounds(v)
     )
     application_bounding_leaf = property(
-        lambda self: self.get_application_bounding_leaf(), lambda self, v: self.set_application_bounding_leaf(v)
+        lambda self: self.get_application_bounding_leaf(),
+        lambda self, v: self.set_application_bounding_leaf(v),
     )
 
 

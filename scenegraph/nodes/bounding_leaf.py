@@ -66,7 +66,9 @@ def _copy_bounds(owner, bounds, what: str):
 
 
 def region_accessors(stem: str, read_cap: str, write_cap: str, doc: str):
-    """Guarded ``set/get_<stem>_bounds`` and ``set/get_<stem>_bounding_leaf`` over ``_region`` / ``_bounding_leaf``.
+    """Guarded ``set/get_<stem>_bounds`` and ``set/get_<stem>_bounding_leaf`` pairs.
+
+    They read and write ``self._region`` / ``self._bounding_leaf``.
 
     Returns the four functions (set bounds, get bounds, set leaf, get leaf),
     named so that :class:`~scenegraph._naming.JavaNames` adds their camelCase twins.
@@ -92,11 +94,17 @@ def region_accessors(stem: str, read_cap: str, write_cap: str, doc: str):
         self._check_cap(getattr(self, read_cap), camel_name(f"get_{stem}_bounding_leaf"))
         return self._bounding_leaf
 
-    names = (f"set_{stem}_bounds", f"get_{stem}_bounds", f"set_{stem}_bounding_leaf", f"get_{stem}_bounding_leaf")
+    names = (
+        f"set_{stem}_bounds",
+        f"get_{stem}_bounds",
+        f"set_{stem}_bounding_leaf",
+        f"get_{stem}_bounding_leaf",
+    )
     docs = (
         f"Java3D ``{camel_name(names[0])}``: set the {doc} (a copy is kept; None = no region, no effect).",
         f"Java3D ``{camel_name(names[1])}``: a copy of the {doc}, or None.",
-        f"Java3D ``{camel_name(names[2])}``: a BoundingLeaf whose region overrides the {doc} (None to clear).",
+        f"Java3D ``{camel_name(names[2])}``: a BoundingLeaf whose region overrides the {doc} "
+        "(None to clear).",
         f"Java3D ``{camel_name(names[3])}``: the BoundingLeaf used as the {doc}, or None.",
     )
     out = []

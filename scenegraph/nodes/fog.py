@@ -89,7 +89,8 @@ class Fog(ScopedLeaf):
         lambda self: self.get_influencing_bounds(), lambda self, v: self.set_influencing_bounds(v)
     )
     influencing_bounding_leaf = property(
-        lambda self: self.get_influencing_bounding_leaf(), lambda self, v: self.set_influencing_bounding_leaf(v)
+        lambda self: self.get_influencing_bounding_leaf(),
+        lambda self, v: self.set_influencing_bounding_leaf(v),
     )
 
 
@@ -149,7 +150,9 @@ class LinearFog(Fog):
         self._check_cap(LinearFog.ALLOW_DISTANCE_READ, "getBackDistance")
         return self._back_distance
 
-    front_distance = property(lambda self: self.get_front_distance(), lambda self, v: self.set_front_distance(v))
+    front_distance = property(
+        lambda self: self.get_front_distance(), lambda self, v: self.set_front_distance(v)
+    )
     back_distance = property(lambda self: self.get_back_distance(), lambda self, v: self.set_back_distance(v))
 
 

@@ -76,7 +76,9 @@ class ScopedLeaf(Leaf):
         if isinstance(index, bool) or not isinstance(index, int):
             raise TypeError(f"{describe(self)}: {what} index must be an int, got {index!r}")
         if not 0 <= index < len(self._scopes) + extra:
-            raise IndexError(f"{describe(self)}: {what} index {index} out of range ({len(self._scopes)} scopes)")
+            raise IndexError(
+                f"{describe(self)}: {what} index {index} out of range ({len(self._scopes)} scopes)"
+            )
         return index
 
     def set_scope(self, scope: Group, index: int) -> None:
@@ -93,7 +95,9 @@ class ScopedLeaf(Leaf):
     def insert_scope(self, scope: Group, index: int) -> None:
         """Java3D ``insertScope``: insert a scope Group at ``index``."""
         self._check_cap(self.ALLOW_SCOPE_WRITE, "insertScope")
-        self._scopes.insert(self._scope_index(index, "insertScope", 1), self._valid_scope(scope, "insertScope"))
+        self._scopes.insert(
+            self._scope_index(index, "insertScope", 1), self._valid_scope(scope, "insertScope")
+        )
         self._changed()
 
     def add_scope(self, scope: Group) -> None:
@@ -222,7 +226,8 @@ class Light(ScopedLeaf):
         lambda self: self.get_influencing_bounds(), lambda self, v: self.set_influencing_bounds(v)
     )
     influencing_bounding_leaf = property(
-        lambda self: self.get_influencing_bounding_leaf(), lambda self, v: self.set_influencing_bounding_leaf(v)
+        lambda self: self.get_influencing_bounding_leaf(),
+        lambda self, v: self.set_influencing_bounding_leaf(v),
     )
 
 
@@ -369,7 +374,8 @@ class SpotLight(PointLight):
             self._concentration = float(np.float32(self._number(rest[2], "SpotLight(concentration)")))
         elif rest:
             raise TypeError(
-                "SpotLight() takes ([light_on,] color, position, attenuation, direction, spread_angle, concentration)"
+                "SpotLight() takes ([light_on,] color, position, attenuation, direction, spread_angle, "
+                "concentration)"
             )
 
     def _number(self, value, what: str) -> float:
@@ -392,7 +398,7 @@ class SpotLight(PointLight):
         """Java3D ``setConcentration``: the spot exponent (0 = even light in the cone; not clamped)."""
         self._check_cap(SpotLight.ALLOW_CONCENTRATION_WRITE, "setConcentration")
         value = self._number(concentration, "setConcentration")
-        if value != value:
+        if math.isnan(value):
             raise IllegalArgumentException(f"{describe(self)}: setConcentration: NaN")
         self._concentration = float(np.float32(value))
         self._changed()
