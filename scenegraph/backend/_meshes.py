@@ -128,6 +128,9 @@ def build_mesh(geometry, appearance: ResolvedAppearance):
     prim.sg_base_color = np.array([*base, alpha], np.float32)
     prim.sg_point_size = float(appearance.point_size)
     prim.sg_line_width = float(appearance.line_width)
-    positions = prim.positions
-    prim.sg_center = (positions.min(axis=0) + positions.max(axis=0)) / 2.0  # bounds centre, for sorting
+    if alpha < 1.0 or appearance.blended:  # the bounds centre sorts transparent meshes back to front
+        positions = prim.positions
+        prim.sg_center = (positions.min(axis=0) + positions.max(axis=0)) / 2.0
+    else:
+        prim.sg_center = None
     return pyrender.Mesh([prim])
