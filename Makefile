@@ -25,6 +25,8 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/bench_core.py
 	$(PY) benchmarks/bench_render.py
+	$(PY) benchmarks/bench_geometry.py
+	$(PY) benchmarks/bench_lighting.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info
