@@ -12,7 +12,8 @@ describing only what changed:
 - a BranchGroup attached or detached while live adds or removes only its
   instances (``added`` / ``removed``), processed when it happens;
 - a geometry's data, a Shape3D's geometry list or appearance, or any component
-  of an appearance, restyles only the instances using it (``restyled``).
+  of an appearance - down to a texture's ImageComponents and the components of
+  its texture unit states - restyles only the instances using it (``restyled``).
 
 Lights, fogs, backgrounds and bounding leaves are collected too, with their
 world matrices (:mod:`scenegraph._environment`): :attr:`SceneCompiler.environment`
@@ -40,7 +41,10 @@ from .nodes.geometry import Geometry
 from .nodes.switch import Switch
 from .nodes.transform_group import TransformGroup
 from .nodes.node import _local_bounds
-from .render_data import DrawItem, FrameDiff, MaterialData, ResolvedAppearance
+from .nodes.texture import TexCoordGeneration, Texture, TextureAttributes
+from .render_data import (
+    DrawItem, FrameDiff, MaterialData, ResolvedAppearance, TexGenData, TextureData, TextureUnitData,
+)
 
 __all__ = ["SceneCompiler", "resolve_appearance", "active_background"]
 
@@ -53,7 +57,8 @@ def resolve_appearance(appearance: Appearance | None) -> ResolvedAppearance:
 
     A Material with lighting enabled gives ``material`` (the shape is lit
     when its geometry also has normals); without one the shape is drawn with
-    the ColoringAttributes colour, its per-vertex colours, or white.
+    the ColoringAttributes colour, its per-vertex colours, or white.  An
+    enabled, complete texture gives ``texture`` (see :func:`resolve_texture`).
     """
     if appearance is None:
         return ResolvedAppearance()
@@ -100,13 +105,152 @@ def resolve_appearance(appearance: Appearance | None) -> ResolvedAppearance:
         kw["line_width"] = float(appearance._line_attributes._line_width)
     if appearance._point_attributes is not None:
         kw["point_size"] = float(appearance._point_attributes._point_size)
+    texture = resolve_texture(appearance)
+    if texture is not None:
+        kw["texture"] = texture
     return ResolvedAppearance(**kw)
 
 
+_MULTI_LEVEL_MIN = (Texture.NICEST, Texture.MULTI_LEVEL_POINT, Texture.MULTI_LEVEL_LINEAR)
+_NO_SUCH_FILTER = (  # SGIS sharpen/detail/filter4: not in Mesa; Java3D then falls back to BASE_LEVEL_LINEAR
+    Texture.LINEAR_SHARPEN, Texture.LINEAR_SHARPEN_RGB, Texture.LINEAR_SHARPEN_ALPHA, Texture.FILTER4,
+    6, 7, 8,  # Texture2D.LINEAR_DETAIL, LINEAR_DETAIL_RGB, LINEAR_DETAIL_ALPHA
+)
+
+
+def _texture_data(texture) -> TextureData:
+    """The upload identity and GL sampler state of a complete Texture2D (``TextureRetained``'s rules)."""
+    min_filter, mag_filter = texture._min_filter, texture._mag_filter
+    if min_filter in _NO_SUCH_FILTER:
+        min_filter = Texture.BASE_LEVEL_LINEAR
+    if mag_filter in _NO_SUCH_FILTER:
+        mag_filter = Texture.BASE_LEVEL_LINEAR
+    min_filter = {Texture.FASTEST: Texture.BASE_LEVEL_POINT, Texture.NICEST: Texture.MULTI_LEVEL_LINEAR}.get(
+        min_filter, min_filter
+    )
+    mag_filter = {Texture.FASTEST: Texture.BASE_LEVEL_POINT, Texture.NICEST: Texture.BASE_LEVEL_LINEAR}.get(
+        mag_filter, mag_filter
+    )
+    generate = texture._mip_map_mode == Texture.BASE_LEVEL and texture._min_filter in _MULTI_LEVEL_MIN
+    if texture._mip_map_mode == Texture.BASE_LEVEL:
+        base, top = 0, (texture._max_mipmap_levels if generate else 0)
+        uploaded = (0,)
+    else:
+        base, top = texture._base_level, texture._maximum_level
+        uploaded = tuple(range(base, top + 1))
+    images = tuple(texture._images[i] for i in uploaded)
+    clamp = Texture.CLAMP in (texture._boundary_mode_s, texture._boundary_mode_t)
+    anisotropy = 1.0
+    if texture._anisotropic_filter_mode != Texture.ANISOTROPIC_NONE:
+        anisotropy = float(texture._anisotropic_filter_degree)
+    return TextureData(
+        texture_id=id(texture),
+        levels=tuple((i, id(img), img._revision) for i, img in zip(uploaded, images)),
+        format=int(texture._format),
+        width=int(texture._width),
+        height=int(texture._height),
+        boundary_width=int(texture._boundary_width),
+        wrap_s=int(texture._boundary_mode_s),
+        wrap_t=int(texture._boundary_mode_t),
+        min_filter=int(min_filter),
+        mag_filter=int(mag_filter),
+        border_color=tuple(texture._boundary_color) if clamp else (0.0, 0.0, 0.0, 0.0),
+        base_level=int(base),
+        max_level=int(top),
+        min_lod=float(texture._minimum_lod),
+        max_lod=float(texture._maximum_lod),
+        generate_mipmaps=generate,
+        anisotropy=anisotropy,
+        source=texture,
+        images=images,
+    )
+
+
+_TEXGEN_COUNT = {
+    TexCoordGeneration.TEXTURE_COORDINATE_2: 2,
+    TexCoordGeneration.TEXTURE_COORDINATE_3: 3,
+    TexCoordGeneration.TEXTURE_COORDINATE_4: 4,
+}
+_ZERO_PLANE = (0.0, 0.0, 0.0, 0.0)
+
+
+def _texgen_data(texgen) -> TexGenData | None:
+    """An enabled TexCoordGeneration as ``JoglPipeline.updateTexCoordGeneration`` programs GL."""
+    if texgen is None or not texgen._enable:
+        return None
+    count = _TEXGEN_COUNT[texgen._format]
+    planes = (
+        tuple(texgen._plane_s),
+        tuple(texgen._plane_t),
+        tuple(texgen._plane_r) if count >= 3 else _ZERO_PLANE,
+        tuple(texgen._plane_q) if count == 4 else _ZERO_PLANE,
+    )
+    if texgen._gen_mode == TexCoordGeneration.SPHERE_MAP:
+        planes = (_ZERO_PLANE,) * 4  # Java3D passes no planes for SPHERE_MAP
+    return TexGenData(int(texgen._gen_mode), count, planes)
+
+
+def resolve_texture(appearance: Appearance | None) -> TextureUnitData | None:
+    """Texture unit 0 of an Appearance as Java3D's fixed-function pipeline applies it, or None.
+
+    The unit is the Appearance's ``texture`` / ``texture_attributes`` /
+    ``tex_coord_generation`` slots, or its texture unit state 0 when it has a
+    texture unit state array (units beyond 0 are not drawn).  None when there
+    is no texture, or it is disabled or incomplete (``Texture._is_complete``:
+    Java3D then disables texture mapping).  Without TextureAttributes the mode
+    is REPLACE with an identity texture transform and a (0, 0, 0, 0) blend
+    colour (``JoglPipeline.resetTextureAttributes``, FACTS §2.3 point 7).
+    """
+    if appearance is None:
+        return None
+    units = appearance._texture_unit_state
+    if units is not None:
+        unit = units[0] if units else None
+        if unit is None:
+            return None
+        texture, attributes, texgen = unit._texture, unit._texture_attributes, unit._tex_coord_generation
+    else:
+        texture = appearance._texture
+        attributes, texgen = appearance._texture_attributes, appearance._tex_coord_generation
+    if texture is None or not texture._is_complete():
+        return None
+    kw = {}
+    if attributes is not None:
+        kw["mode"] = int(attributes._texture_mode)
+        kw["blend_color"] = tuple(attributes._texture_blend_color)
+        m = np.asarray(attributes._texture_transform._m, np.float64)
+        if not np.array_equal(m, _IDENTITY):
+            kw["transform"] = tuple(float(v) for v in m.reshape(-1))
+        if attributes._texture_mode == TextureAttributes.COMBINE:
+            kw["combine"] = (
+                int(attributes._combine_rgb_mode), int(attributes._combine_alpha_mode),
+                tuple(attributes._combine_rgb_source), tuple(attributes._combine_alpha_source),
+                tuple(attributes._combine_rgb_function), tuple(attributes._combine_alpha_function),
+                int(attributes._combine_rgb_scale), int(attributes._combine_alpha_scale),
+            )
+    gen = _texgen_data(texgen)
+    if gen is not None:
+        kw["texgen"] = gen
+    return TextureUnitData(_texture_data(texture), **kw)
+
+
 def _components(appearance: Appearance | None) -> list[NodeComponent]:
+    """The Appearance and every NodeComponent it reaches (texture -> its ImageComponents, unit states -> ...).
+
+    All of them are indexed as used by the draw item, so a change to any (a
+    texture's new image, an image's new pixels) restyles the item.
+    """
     if appearance is None:
         return []
-    return [appearance, *(c for c in appearance._live_refs() if c is not None)]
+    out, seen, stack = [], set(), [appearance]
+    while stack:
+        component = stack.pop()
+        if component is None or id(component) in seen:
+            continue
+        seen.add(id(component))
+        out.append(component)
+        stack.extend(component._live_refs())
+    return out
 
 
 class SceneCompiler:

@@ -14,8 +14,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 __all__ = [
-    "ResolvedAppearance", "MaterialData", "DrawItem", "FrameDiff", "CameraData",
-    "LightData", "FogData", "BackgroundData", "Environment",
+    "ResolvedAppearance", "MaterialData", "TextureData", "TexGenData", "TextureUnitData", "DrawItem",
+    "FrameDiff", "CameraData", "LightData", "FogData", "BackgroundData", "Environment",
 ]
 
 
@@ -35,6 +35,94 @@ class MaterialData:
     specular: tuple[float, float, float] = (1.0, 1.0, 1.0)
     shininess: float = 64.0
     color_target: int = 2
+
+
+@dataclass(frozen=True)
+class TextureData:
+    """One Texture2D as the GPU takes it: which images, and the sampler state Java3D gives OpenGL.
+
+    This is the *upload identity*: a backend uploads one GL texture per
+    distinct TextureData and shares it between every mesh drawn with it.
+    Equality and hashing use ``texture_id`` (the Texture's ``id``), ``levels``
+    (``(level, id(image), image revision)`` for every level uploaded: the image
+    part of ``Texture._cache_key()``) and the sampler fields below - never the
+    Texture's own revision, so a texture whose ``enable`` is flipped off and on
+    again compares equal to what it was (cached meshes are reused).  The
+    ``images`` field keeps the ImageComponents alive, so their ids cannot be
+    reused while this object exists; ``source`` is the Texture itself, read
+    (``_level_rgba``) only when the backend builds its upload.
+
+    Fields, with Java3D's GL mapping already applied
+    (``TextureRetained.updateTextureFields`` / ``updateTextureLOD``,
+    ``JoglPipeline.updateTextureFilterModes`` / ``updateTextureBoundary``):
+    ``format`` (Texture INTENSITY=1 ... RGBA=6), ``width``/``height`` (level 0,
+    without boundary texels), ``boundary_width`` (0 or 1); ``wrap_s``/``wrap_t``
+    (CLAMP=2, WRAP=3, CLAMP_TO_EDGE=4, CLAMP_TO_BOUNDARY=5); ``min_filter`` and
+    ``mag_filter`` as Texture constants after Java3D's fallbacks (FASTEST =
+    BASE_LEVEL_POINT, NICEST = MULTI_LEVEL_LINEAR as min and BASE_LEVEL_LINEAR
+    as mag filter; the sharpen, detail and filter4 filters, which Mesa does
+    not have, = BASE_LEVEL_LINEAR); ``border_color`` the GL border colour,
+    which Java3D sets to the boundary colour only when a boundary mode is CLAMP
+    (else GL's default (0, 0, 0, 0)); ``base_level``/``max_level`` (GL
+    TEXTURE_BASE_LEVEL / TEXTURE_MAX_LEVEL) and ``min_lod``/``max_lod``;
+    ``generate_mipmaps`` (BASE_LEVEL with a multi-level min filter: Java3D asks
+    GL to generate the mipmaps); ``anisotropy`` (1.0 unless
+    ANISOTROPIC_SINGLE_VALUE; kept as data, the backend does not apply it).
+    """
+
+    texture_id: int
+    levels: tuple
+    format: int
+    width: int
+    height: int
+    boundary_width: int = 0
+    wrap_s: int = 3
+    wrap_t: int = 3
+    min_filter: int = 2
+    mag_filter: int = 2
+    border_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    base_level: int = 0
+    max_level: int = 0
+    min_lod: float = -1000.0
+    max_lod: float = 1000.0
+    generate_mipmaps: bool = False
+    anisotropy: float = 1.0
+    source: object = field(default=None, compare=False, repr=False)
+    images: tuple = field(default=(), compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class TexGenData:
+    """An enabled TexCoordGeneration: ``mode`` (OBJECT_LINEAR=0, EYE_LINEAR=1, SPHERE_MAP=2,
+    NORMAL_MAP=3, REFLECTION_MAP=4), ``count`` (2, 3 or 4 coordinates generated: s, t [, r [, q]])
+    and ``planes`` (S, T, R, Q, each ``(a, b, c, d)``; the R and Q planes are zero unless generated).
+    """
+
+    mode: int = 0
+    count: int = 2
+    planes: tuple = ((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0))
+
+
+@dataclass(frozen=True)
+class TextureUnitData:
+    """Texture unit 0: the texture, how it combines with the fragment colour, and its coordinates.
+
+    ``mode`` is the TextureAttributes mode (MODULATE=2, DECAL=3, BLEND=4,
+    REPLACE=5, COMBINE=6; REPLACE when the Appearance has no
+    TextureAttributes, FACTS §2.3 point 7); ``blend_color`` the BLEND /
+    COMBINE constant colour; ``transform`` the texture transform as 16
+    row-major floats, or None for the identity; ``combine`` (COMBINE only)
+    ``(rgb mode, alpha mode, rgb sources, alpha sources, rgb functions, alpha
+    functions, rgb scale, alpha scale)`` with TextureAttributes constants;
+    ``texgen`` a :class:`TexGenData` or None (coordinates from the geometry).
+    """
+
+    texture: TextureData
+    mode: int = 5
+    blend_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    transform: tuple | None = None
+    combine: tuple | None = None
+    texgen: TexGenData | None = None
 
 
 @dataclass(frozen=True)
@@ -62,6 +150,10 @@ class ResolvedAppearance:
     and ``two_sided`` (back-face normal flip with culling not BACK) from
     PolygonAttributes.  ``pbr_material`` is a pyrender material drawn with
     pyrender's own PBR shader (glTF models), or None.
+
+    ``texture`` is texture unit 0 (a :class:`TextureUnitData`) when the
+    Appearance has an enabled, complete Texture (in its texture slot or in
+    texture unit state 0), else None (drawn untextured).
     """
 
     color: tuple[float, float, float] = (1.0, 1.0, 1.0)
@@ -87,6 +179,7 @@ class ResolvedAppearance:
     offset_factor: float = 0.0
     two_sided: bool = False
     pbr_material: object = None
+    texture: TextureUnitData | None = None
 
 
 @dataclass

@@ -1,6 +1,5 @@
 """The compile seam: live graph -> DrawItems, kept current by FrameDiffs (pure, no GL)."""
 
-import numpy as np
 import pytest
 
 from scenegraph import (

@@ -14,14 +14,18 @@ One frame (:func:`draw_frame`), as Java3D's renderer orders it
 
 Per primitive
     Java3D primitives use ``shaders/j3d.vert`` + ``j3d.frag`` (one program
-    per vertex layout x lit x SHADE_FLAT x two-sided), taken from pyrender's
+    per vertex layout x lit x SHADE_FLAT x two-sided x textured), taken from pyrender's
     ``ShaderProgramCache`` pointed at this package's ``shaders/`` folder.
     Uniform locations are looked up once per program; light arrays are
     uploaded only when the light set changes between draws (a frame packs
     each distinct set once, :func:`._lighting.pack_lights`); GL state
     (depth, blend, cull, polygon mode and offset) is changed only when it
-    differs.  Primitives whose material is a glTF PBR material
-    (``prim.sg_pbr``) are drawn by pyrender's own program and
+    differs.  A textured primitive (``prim.sg_texture``, uploaded by pyrender
+    with its mesh, :mod:`._textures`) is bound to texture unit 0; its
+    texture-unit uniforms (mode, format, blend colour, boundary clamps,
+    transform, texgen planes, COMBINE state) are re-sent only when the unit
+    differs from the one last drawn by that program in this frame.
+    Primitives whose material is a glTF PBR material (``prim.sg_pbr``) are drawn by pyrender's own program and
     ``_bind_lighting`` with the lights :class:`._scene_state.SceneState`
     mirrors into the pyrender Scene.
 
@@ -33,7 +37,11 @@ Differences from Java3D
       plus "off"), not Java3D's own stipple patterns.
     * Transparent shapes under TRANSPARENCY_SORT_NONE (and opaque ones) are
       drawn in scene order; Java3D's order is its render bins'.
-    * Not drawn yet: textures, Background geometry, line patterns, line and
+    * Textures: unit 0 only (texture unit states beyond the first are not
+      drawn); no texture colour table (Mesa has no GL_SGI_texture_color_table,
+      so Java3D ignores it there too); see :mod:`._textures` for GL_CLAMP
+      and boundary texels.
+    * Not drawn yet: Background geometry, line patterns, line and
       point antialiasing, raster ops, stencil.
     * glTF PBR primitives are lit by every enabled light (pyrender's shader:
       no influencing bounds or scopes, at most 4 lights per kind).
@@ -80,6 +88,8 @@ _BLEND_FUNCS = (
     GL.GL_ONE_MINUS_SRC_COLOR,
 )
 _CULL = {1: GL.GL_BACK, 2: GL.GL_FRONT}
+_CLAMP = 2  # Texture.CLAMP
+_COMBINE = 6  # TextureAttributes.COMBINE
 _EMPTY_LIGHTS = LightSet()
 
 
@@ -132,6 +142,8 @@ class _Program:
         self._locs: dict = {}
         self.frame = None  # the frame whose V/P/lights were last set
         self.lights = None  # the light-set key last uploaded
+        self.unit = None  # the TextureUnitData whose uniforms were last uploaded
+        self.sampler_set = False
 
     def loc(self, name: str) -> int:
         loc = self._locs.get(name)
@@ -150,7 +162,8 @@ class Programs:
     def get(self, prim) -> _Program:
         app = prim.sg_appearance
         lit = prim.sg_lit
-        key = (prim.buf_flags, lit, app.flat, lit and app.two_sided)
+        textured = getattr(prim, "sg_texture", None) is not None
+        key = (prim.buf_flags, lit, app.flat, lit and app.two_sided, textured)
         program = self._programs.get(key)
         if program is None:
             defines = {"J3D_MAX_LIGHTS": MAX_LIGHTS}
@@ -158,8 +171,15 @@ class Programs:
             if prim.buf_flags & BufFlags.NORMAL:
                 defines["NORMAL_LOC"] = loc
                 loc += 1
-            for flag in (BufFlags.TANGENT, BufFlags.TEXCOORD_0, BufFlags.TEXCOORD_1):
-                loc += 1 if prim.buf_flags & flag else 0
+            loc += 1 if prim.buf_flags & BufFlags.TANGENT else 0
+            texcoords = ((BufFlags.TEXCOORD_0, "TEXCOORD_0_LOC"), (BufFlags.TEXCOORD_1, "TEXCOORD_1_LOC"))
+            for flag, name in texcoords:
+                if prim.buf_flags & flag:
+                    if textured:
+                        defines[name] = loc
+                    loc += 1
+            if textured:
+                defines["J3D_TEXTURE"] = 1
             if prim.buf_flags & BufFlags.COLOR_0:
                 defines["COLOR_0_LOC"] = loc
                 loc += 1
@@ -175,6 +195,11 @@ class Programs:
                 gl_program._add_to_context()
             program = self._programs[key] = _Program(gl_program)
         return program
+
+    def forget_units(self) -> None:
+        """Drop the texture units remembered by the programs (end of frame: no scene data held on)."""
+        for program in self._programs.values():
+            program.unit = None
 
     def clear(self) -> None:
         self._cache.clear()
@@ -254,6 +279,10 @@ def draw_frame(renderer, scene, info, flags):
     for node, prim in transparent:
         _draw(renderer, scene, frame, state, node, prim, info.freeze_transparent, info, flags)
     GL.glUseProgram(0)
+    if "texture" in state.values:
+        GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+        state.values.pop("texture", None)
+        renderer.sg_programs.forget_units()
     GL.glDepthMask(GL.GL_TRUE)
     GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
     GL.glDisable(GL.GL_POLYGON_OFFSET_LINE)
@@ -290,6 +319,9 @@ def _draw(renderer, scene, frame, state, node, prim, frozen, info, flags) -> Non
         _bind_lighting(program, frame, app, pose, item)
     else:
         GL.glUniform4fv(loc("base_color"), 1, prim.sg_base_color)
+    texture = getattr(prim, "sg_texture", None)
+    if texture is not None:
+        _bind_texture(program, frame, state, app.texture, texture, pose, prim.sg_lit)
     mode, color, params = fog_uniforms(frame.fog(item.fog if item is not None else None))
     GL.glUniform1i(loc("fog_mode"), mode)
     if mode:
@@ -335,6 +367,54 @@ def _bind_lighting(program, frame, app, pose, item) -> None:
             GL.glUniform3fv(loc("light_attenuation"), n, lights.attenuation[:n])
             GL.glUniform4fv(loc("light_spot"), n, lights.spot[:n])
             GL.glUniform1fv(loc("light_exponent"), n, lights.exponent[:n])
+
+
+_IDENTITY16 = np.eye(4, dtype=np.float32)
+_NO_COMBINE = (1, 1, (1, 3, 2), (1, 3, 2), (0, 0, 0), (2, 2, 2), 1, 1)
+
+
+def _bind_texture(program, frame, state, unit, texture, pose, lit) -> None:
+    """Bind ``texture`` to unit 0 and send the texture-unit uniforms of ``unit`` (a TextureUnitData)."""
+    loc = program.loc
+    if not program.sampler_set:
+        GL.glUniform1i(loc("tex"), 0)
+        program.sampler_set = True
+    tid = texture._texid
+    if state.values.get("texture") != tid:
+        if "texture" not in state.values:
+            GL.glActiveTexture(GL.GL_TEXTURE0)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, tid)
+        state.values["texture"] = tid
+    gen = unit.texgen
+    if gen is not None and gen.mode >= 2 and not lit:  # normal-based texgen on an unlit shape
+        normals, renormalize = normal_matrix(frame.V @ pose)
+        GL.glUniformMatrix3fv(loc("normal_matrix"), 1, GL.GL_TRUE, normals)
+        GL.glUniform1i(loc("normalize_normals"), int(renormalize))
+    if program.unit == unit:
+        return
+    program.unit = unit
+    data = unit.texture
+    GL.glUniform1i(loc("tex_mode"), unit.mode)
+    GL.glUniform1i(loc("tex_format"), data.format)
+    GL.glUniform4f(loc("tex_blend_color"), *unit.blend_color)
+    GL.glUniform2i(loc("tex_clamp"), int(data.wrap_s == _CLAMP), int(data.wrap_t == _CLAMP))
+    transform = _IDENTITY16 if unit.transform is None else np.array(unit.transform, np.float32).reshape(4, 4)
+    GL.glUniformMatrix4fv(loc("tex_transform"), 1, GL.GL_TRUE, transform)
+    if gen is None:
+        GL.glUniform1i(loc("texgen_mode"), -1)
+    else:
+        GL.glUniform1i(loc("texgen_mode"), gen.mode)
+        GL.glUniform1i(loc("texgen_count"), gen.count)
+        GL.glUniformMatrix4fv(loc("texgen_planes"), 1, GL.GL_TRUE, np.array(gen.planes, np.float32))
+    if unit.mode == _COMBINE:
+        rgb_mode, alpha_mode, rgb_src, alpha_src, rgb_fn, alpha_fn, rgb_scale, alpha_scale = (
+            unit.combine or _NO_COMBINE
+        )
+        GL.glUniform4i(loc("combine_mode"), rgb_mode, alpha_mode, rgb_scale, alpha_scale)
+        GL.glUniform3i(loc("combine_rgb_src"), *rgb_src)
+        GL.glUniform3i(loc("combine_rgb_op"), *rgb_fn)
+        GL.glUniform3i(loc("combine_alpha_src"), *alpha_src)
+        GL.glUniform3i(loc("combine_alpha_op"), *alpha_fn)
 
 
 def _gl_state(renderer, state, app, prim, frozen) -> None:

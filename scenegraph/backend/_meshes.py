@@ -25,6 +25,17 @@ Rules (FACTS §2.3, §14)
     * ``appearance.pbr_material`` (a pyrender material, from a glTF model):
       the primitive keeps that material and is drawn by pyrender's own PBR
       shader (``prim.sg_pbr``).
+    * **Textured** (``appearance.texture``, texture unit 0): the texture
+      coordinates of the set that ``texCoordSetMap[0]`` names are uploaded -
+      ``(s, t)`` as ``TEXCOORD_0`` and, for TEXTURE_COORDINATE_3/4, ``(r, 1)``
+      / ``(r, q)`` as ``TEXCOORD_1`` (pyrender's two 2-component slots carry
+      the 4 coordinates); without them the shader uses GL's current texture
+      coordinate (0, 0, 0, 1).  Normals are uploaded for SPHERE_MAP,
+      NORMAL_MAP and REFLECTION_MAP generation even when the shape is unlit.
+      The texture itself (a :class:`._textures.GLTexture` from the scene's
+      :class:`._textures.TextureCache`, shared by every mesh using it) is the
+      material's ``baseColorTexture`` - pyrender uploads and frees it with the
+      meshes - and ``prim.sg_texture``.
 
 Differences from Java3D
     * POLYGON_POINT draws every vertex used by a triangle: culling does not
@@ -69,7 +80,30 @@ def _topology(geometry, appearance: ResolvedAppearance) -> tuple[int, np.ndarray
     return _TRIANGLES, tris
 
 
-def build_mesh(geometry, appearance: ResolvedAppearance):
+_NORMAL_TEXGEN = (2, 3, 4)  # SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP use the eye-space normal
+
+
+def _texcoords(geometry, data) -> tuple:
+    """``(TEXCOORD_0, TEXCOORD_1)`` for texture unit 0 (each (n, 2) float32 or None)."""
+    tmap = getattr(geometry, "_tmap", None) or ()
+    sets = data["texcoords"]
+    index = tmap[0] if tmap else 0
+    if not sets or not 0 <= index < len(sets):
+        return None, None
+    tc = np.asarray(sets[index], np.float32)
+    if tc.ndim != 2 or len(tc) == 0:
+        return None, None
+    st = np.ascontiguousarray(tc[:, :2])
+    if tc.shape[1] == 2:
+        return st, None
+    rq = np.ones((len(tc), 2), np.float32)
+    rq[:, 0] = tc[:, 2]
+    if tc.shape[1] >= 4:
+        rq[:, 1] = tc[:, 3]
+    return st, rq
+
+
+def build_mesh(geometry, appearance: ResolvedAppearance, textures=None):
     """Build the pyrender Mesh drawing ``geometry`` with ``appearance``.
 
     Parameters
@@ -79,13 +113,18 @@ def build_mesh(geometry, appearance: ResolvedAppearance):
         ``_segments()`` / ``_points()``.
     appearance : ResolvedAppearance
         The drawing state.
+    textures : TextureCache, optional
+        Where a textured appearance gets its shared GL texture
+        (``textures.get(TextureData)``); without one a private
+        :class:`._textures.GLTexture` is made.
 
     Returns
     -------
     pyrender.Mesh or None
         None when there is nothing to draw (no vertices or no primitives).
         Its one primitive carries ``sg_appearance``, ``sg_lit``, ``sg_pbr``,
-        ``sg_point_size`` and ``sg_line_width`` for the draw loop.
+        ``sg_texture`` (a GLTexture or None), ``sg_point_size`` and
+        ``sg_line_width`` for the draw loop.
     """
     compact = geometry._compact()  # indexed geometry: upload each vertex once (None: de-index)
     data = compact[0] if compact is not None else geometry._expanded()
@@ -103,6 +142,21 @@ def build_mesh(geometry, appearance: ResolvedAppearance):
     lit = (appearance.material is not None or pbr) and normals is not None
     colors = data["colors"] if appearance.use_vertex_colors else None
     base = (1.0, 1.0, 1.0) if colors is not None else tuple(float(c) for c in appearance.color)
+    unit = None if pbr else appearance.texture
+    texture = texcoord_0 = texcoord_1 = None
+    if unit is not None:
+        if textures is not None:
+            texture = textures.get(unit.texture)
+        else:
+            from ._textures import GLTexture
+
+            texture = GLTexture(unit.texture)
+        texcoord_0, texcoord_1 = _texcoords(geometry, data)
+        if texcoord_0 is not None and len(texcoord_0) != len(coords):
+            texcoord_0 = texcoord_1 = None
+    upload_normals = normals is not None and (
+        lit or (unit is not None and unit.texgen is not None and unit.texgen.mode in _NORMAL_TEXGEN)
+    )
     if pbr:
         material = appearance.pbr_material
     else:
@@ -112,6 +166,7 @@ def build_mesh(geometry, appearance: ResolvedAppearance):
             doubleSided=appearance.cull == _CULL_NONE,
             wireframe=mode == _TRIANGLES and appearance.polygon_mode == _POLYGON_LINE,
             alphaMode="BLEND" if alpha < 1.0 or appearance.blended else "OPAQUE",
+            baseColorTexture=texture,
         )
     if colors is not None:
         colors = np.asarray(colors, np.float32)
@@ -119,12 +174,14 @@ def build_mesh(geometry, appearance: ResolvedAppearance):
             colors = np.column_stack((colors, np.ones(len(colors), np.float32)))
     prim = pyrender.Primitive(
         positions=np.asarray(coords, np.float32),
-        normals=np.asarray(normals, np.float32) if lit else None,
+        normals=np.asarray(normals, np.float32) if upload_normals else None,
+        texcoord_0=texcoord_0, texcoord_1=texcoord_1,
         color_0=colors, indices=indices, mode=mode, material=material,
     )
     prim.sg_appearance = appearance
     prim.sg_lit = lit and not pbr
     prim.sg_pbr = pbr
+    prim.sg_texture = texture
     prim.sg_base_color = np.array([*base, alpha], np.float32)
     prim.sg_point_size = float(appearance.point_size)
     prim.sg_line_width = float(appearance.line_width)

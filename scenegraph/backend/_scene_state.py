@@ -10,7 +10,10 @@ A Node is in the Scene only while its instance is shown
 Nodes and Meshes aside, so showing them again builds nothing.
 
 Meshes are shared through :class:`MeshCache`, keyed by
-``(id(geometry), geometry.revision, appearance)``.  pyrender's
+``(id(geometry), geometry.revision, appearance)``; the GL textures of
+textured appearances through :class:`._textures.TextureCache`, keyed by
+their :class:`~scenegraph.render_data.TextureData` (one upload per texture
+state, shared by every mesh drawn with it; ``stats["texture_uploads"]``).  pyrender's
 ``Mesh.is_visible`` is per Mesh, hence never used for per-instance visibility.
 
 Each Node carries ``sg_item`` (its DrawItem: the lights and fog acting on it)
@@ -38,6 +41,7 @@ import pyrender  # noqa: E402
 
 from ._forward import FrameInfo  # noqa: E402
 from ._meshes import build_mesh  # noqa: E402
+from ._textures import TextureCache  # noqa: E402
 from .offscreen import STAT_NAMES  # noqa: E402
 
 __all__ = ["MeshCache", "SceneState"]
@@ -53,8 +57,9 @@ class MeshCache:
     reused while cached.
     """
 
-    def __init__(self, count, spare_limit: int = 256):
+    def __init__(self, count, spare_limit: int = 256, textures=None):
         self._count = count
+        self.textures = textures if textures is not None else TextureCache(count)
         self._entries: dict = {}  # key -> [mesh, users, geometry]
         self._spare: OrderedDict = OrderedDict()
         self._by_geometry: dict = {}  # id(geometry) -> set of keys
@@ -68,7 +73,7 @@ class MeshCache:
         key = (id(geometry), geometry.revision, appearance)
         entry = self._entries.get(key)
         if entry is None:
-            entry = self._entries[key] = [build_mesh(geometry, appearance), 0, geometry]
+            entry = self._entries[key] = [build_mesh(geometry, appearance, self.textures), 0, geometry]
             self._by_geometry.setdefault(key[0], set()).add(key)
             self._count("mesh_builds")
             self._evict_stale(geometry)
@@ -132,7 +137,8 @@ class SceneState:
         self.scene = pyrender.Scene(bg_color=(0.0, 0.0, 0.0, 1.0), ambient_light=(0.0, 0.0, 0.0))
         self.stats = dict.fromkeys(STAT_NAMES, 0)
         self._totals = totals
-        self.meshes = MeshCache(self._count)
+        self.textures = TextureCache(self._count)
+        self.meshes = MeshCache(self._count, textures=self.textures)
         self.instances: dict = {}
         self._camera_node = None
         self._camera_key = None

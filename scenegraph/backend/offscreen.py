@@ -29,7 +29,6 @@ Antialiasing
     :mod:`._renderer`.
 
 Differences from Java3D
-    * Textures are not drawn yet.
     * Depth is the eye-space distance along the view axis (world units), 0
       where nothing was drawn.
     * Rendering the scenes of two compilers alternately re-uploads their
@@ -49,7 +48,7 @@ __all__ = ["OffscreenRenderer", "get_offscreen_renderer", "STAT_NAMES"]
 #: The work counters in ``OffscreenRenderer.stats`` and each scene's stats.
 STAT_NAMES = (
     "mesh_builds", "mesh_evictions", "nodes_added", "nodes_removed",
-    "pose_updates", "visibility_toggles", "restyles", "frames",
+    "pose_updates", "visibility_toggles", "restyles", "frames", "texture_uploads",
 )
 
 _PYRENDER = None  # the one pyrender.OffscreenRenderer of this process
@@ -79,7 +78,9 @@ class OffscreenRenderer:
         Counters summed over every compiler rendered by this object:
         ``mesh_builds``, ``mesh_evictions``, ``nodes_added``,
         ``nodes_removed``, ``pose_updates``, ``visibility_toggles``,
-        ``restyles``, ``frames``.  :meth:`scene_stats` gives one compiler's.
+        ``restyles``, ``frames``, ``texture_uploads`` (GL texture objects
+        created: one per texture state entering a scene, shared by the
+        meshes using it).  :meth:`scene_stats` gives one compiler's.
 
     Notes
     -----

@@ -1,6 +1,19 @@
 #version 330 core
-// Java3D's fixed-function pipeline, per fragment: colour sum (primary + separate specular), fog from
-// the planar eye-space depth, screen-door stipple, alpha test.  No gamma.  See j3d.vert for the defines.
+// Java3D's fixed-function pipeline, per fragment: texture environment (J3D_TEXTURE) on the primary colour,
+// colour sum (+ separate specular, added after texturing), fog from the planar eye-space depth,
+// screen-door stipple, alpha test.  No gamma.  See j3d.vert for the defines.
+//
+// Texture environment (GL 1.x, table 3.22/3.23; Cf, Af the fragment colour, Ct, At the texel, Cc, Ac
+// the blend colour), by texture format as OpenGL stores it (texels arrive expanded to RGBA: L -> (L,L,L,1),
+// I -> (I,I,I,I), ALPHA -> (1,1,1,A); RGB and LUMINANCE have no alpha, At = 1):
+//   REPLACE   C = Ct (ALPHA: Cf),                  A = At (RGB, LUMINANCE: Af)
+//   MODULATE  C = Cf Ct,                           A = Af At
+//   DECAL     C = Cf (1 - At) + Ct At,             A = Af
+//   BLEND     C = Cf (1 - Ct) + Cc Ct (ALPHA: Cf), A = Af At (INTENSITY: Af (1 - At) + Ac At)
+//   COMBINE   GL_COMBINE with the TextureAttributes sources, operands, functions and scales (unit 0:
+//             PREVIOUS_TEXTURE_UNIT_STATE = the fragment colour).
+// Texture.CLAMP (GL_CLAMP, absent from the core profile) clamps the coordinate to [0, 1] before a
+// CLAMP_TO_BORDER (or, point-sampled, CLAMP_TO_EDGE) lookup, level of detail from the unclamped coordinate.
 
 #ifdef J3D_FLAT
 #define J3D_INTERP flat
@@ -18,6 +31,84 @@ J3D_INTERP in vec3 v_specular_back;
 #endif
 #else
 uniform vec4 base_color;            // unlit colour (ColoringAttributes or white), alpha = 1 - transparency
+#endif
+
+#ifdef J3D_TEXTURE
+smooth in vec4 v_texcoord;          // (s, t, r, q)
+uniform sampler2D tex;              // texture unit 0
+uniform int tex_mode;               // TextureAttributes: 2 MODULATE, 3 DECAL, 4 BLEND, 5 REPLACE, 6 COMBINE
+uniform int tex_format;             // Texture: 1 INTENSITY, 2 LUMINANCE, 3 ALPHA, 4 LUMINANCE_ALPHA, 5 RGB, 6 RGBA
+uniform vec4 tex_blend_color;       // GL_TEXTURE_ENV_COLOR
+uniform ivec2 tex_clamp;            // 1 where the boundary mode (s, t) is CLAMP
+uniform ivec4 combine_mode;         // COMBINE: rgb mode, alpha mode, rgb scale, alpha scale
+uniform ivec3 combine_rgb_src;      // COMBINE_OBJECT_COLOR 0, _TEXTURE_COLOR 1, _CONSTANT_COLOR 2, _PREVIOUS 3
+uniform ivec3 combine_rgb_op;       // COMBINE_SRC_COLOR 0, ONE_MINUS_SRC_COLOR 1, SRC_ALPHA 2, ONE_MINUS_SRC_ALPHA 3
+uniform ivec3 combine_alpha_src;
+uniform ivec3 combine_alpha_op;
+
+vec4 texel()
+{
+    vec4 t;
+    if (tex_clamp.x != 0 || tex_clamp.y != 0) {
+        vec2 st = v_texcoord.xy / v_texcoord.w;
+        vec2 c = vec2(tex_clamp.x != 0 ? clamp(st.x, 0.0, 1.0) : st.x,
+                      tex_clamp.y != 0 ? clamp(st.y, 0.0, 1.0) : st.y);
+        t = textureGrad(tex, c, dFdx(st), dFdy(st));
+    } else {
+        t = textureProj(tex, v_texcoord);
+    }
+    if (tex_format == 2 || tex_format == 5) t.a = 1.0;
+    return t;
+}
+
+vec4 combine_source(int src, vec4 cf, vec4 ct)
+{
+    if (src == 1) return ct;
+    if (src == 2) return tex_blend_color;
+    return cf;  // OBJECT_COLOR, and PREVIOUS_TEXTURE_UNIT_STATE on unit 0
+}
+
+vec3 combine_rgb_arg(int i, vec4 cf, vec4 ct)
+{
+    vec4 s = combine_source(combine_rgb_src[i], cf, ct);
+    int op = combine_rgb_op[i];
+    if (op == 1) return 1.0 - s.rgb;
+    if (op == 2) return vec3(s.a);
+    if (op == 3) return vec3(1.0 - s.a);
+    return s.rgb;
+}
+
+float combine_alpha_arg(int i, vec4 cf, vec4 ct)
+{
+    float a = combine_source(combine_alpha_src[i], cf, ct).a;
+    return combine_alpha_op[i] == 3 ? 1.0 - a : a;  // GL takes only SRC_ALPHA / ONE_MINUS_SRC_ALPHA here
+}
+
+vec4 texture_environment(vec4 cf)
+{
+    vec4 ct = texel();
+    bool alpha_texel = tex_format == 1 || tex_format == 3 || tex_format == 4 || tex_format == 6;
+    if (tex_mode == 5) return vec4(tex_format == 3 ? cf.rgb : ct.rgb, alpha_texel ? ct.a : cf.a);
+    if (tex_mode == 2) return cf * ct;
+    if (tex_mode == 3) return vec4(cf.rgb * (1.0 - ct.a) + ct.rgb * ct.a, cf.a);
+    if (tex_mode == 4) {
+        vec3 c = tex_format == 3 ? cf.rgb : cf.rgb * (1.0 - ct.rgb) + tex_blend_color.rgb * ct.rgb;
+        float a = tex_format == 1 ? cf.a * (1.0 - ct.a) + tex_blend_color.a * ct.a : cf.a * ct.a;
+        return vec4(c, a);
+    }
+    // COMBINE
+    vec3 r0 = combine_rgb_arg(0, cf, ct), r1 = combine_rgb_arg(1, cf, ct), r2 = combine_rgb_arg(2, cf, ct);
+    float a0 = combine_alpha_arg(0, cf, ct), a1 = combine_alpha_arg(1, cf, ct), a2 = combine_alpha_arg(2, cf, ct);
+    int m = combine_mode.x;
+    vec3 rgb = m == 0 ? r0 : m == 1 ? r0 * r1 : m == 2 ? r0 + r1 : m == 3 ? r0 + r1 - 0.5
+             : m == 4 ? r0 - r1 : m == 5 ? r0 * r2 + r1 * (1.0 - r2)
+             : vec3(4.0 * dot(r0 - 0.5, r1 - 0.5));
+    int n = combine_mode.y;
+    float alpha = n == 1 ? a0 * a1 : n == 2 ? a0 + a1 : n == 3 ? a0 + a1 - 0.5 : n == 4 ? a0 - a1
+                : n == 5 ? a0 * a2 + a1 * (1.0 - a2) : a0;  // REPLACE, and DOT3 without an RGB DOT3
+    if (m == 6 && n == 6) alpha = rgb.r;  // DOT3_RGBA
+    return clamp(vec4(rgb * float(combine_mode.z), alpha * float(combine_mode.w)), 0.0, 1.0);
+}
 #endif
 
 uniform int fog_mode;               // 0 none, 1 LinearFog, 2 ExponentialFog
@@ -54,9 +145,15 @@ void main()
         s = v_specular_back;
     }
 #endif
+#ifdef J3D_TEXTURE
+    c = texture_environment(c);
+#endif
     c = vec4(clamp(c.rgb + s, 0.0, 1.0), c.a);
 #else
     vec4 c = clamp(base_color * v_color, 0.0, 1.0);
+#ifdef J3D_TEXTURE
+    c = texture_environment(c);
+#endif
 #endif
     if (screen_door >= 0) {
         ivec2 p = ivec2(gl_FragCoord.xy) & 3;

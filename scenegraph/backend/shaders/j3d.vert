@@ -6,7 +6,15 @@
 // Defines (pyrender's ShaderProgramCache substitutes them): NORMAL_LOC, COLOR_0_LOC, INST_M_LOC (vertex
 // layout), J3D_LIT (lighting on), J3D_FLAT (SHADE_FLAT: colours not interpolated, GL's last vertex
 // provokes), J3D_TWO_SIDED (two-sided lighting: back faces lit with the flipped normal),
-// J3D_MAX_LIGHTS (size of the light arrays).
+// J3D_MAX_LIGHTS (size of the light arrays), J3D_TEXTURE (texture unit 0 on), TEXCOORD_0_LOC /
+// TEXCOORD_1_LOC (the geometry's (s, t) and (r, q) texture coordinates).
+// Texture coordinates (J3D_TEXTURE) as GL's fixed-function vertex stage makes them: the geometry's
+// (s, t, r, q) - GL's current (0, 0, 0, 1) where it has none - with the coordinates TexCoordGeneration
+// generates replaced (GL's texgen formulas: OBJECT_LINEAR plane . object position, EYE_LINEAR
+// plane . eye position with the plane given in virtual-world coordinates as Java3D loads it (so plane .
+// world position), SPHERE_MAP / NORMAL_MAP / REFLECTION_MAP from the eye-space position and normal),
+// then multiplied by the texture transform (GL_TEXTURE matrix).  Interpolated perspective-correctly as
+// a vec4; the fragment shader divides by q.
 
 layout(location = 0) in vec3 position;
 #ifdef NORMAL_LOC
@@ -14,6 +22,12 @@ layout(location = NORMAL_LOC) in vec3 normal;
 #endif
 #ifdef COLOR_0_LOC
 layout(location = COLOR_0_LOC) in vec4 color_0;
+#endif
+#ifdef TEXCOORD_0_LOC
+layout(location = TEXCOORD_0_LOC) in vec2 texcoord_0;
+#endif
+#ifdef TEXCOORD_1_LOC
+layout(location = TEXCOORD_1_LOC) in vec2 texcoord_1;
 #endif
 layout(location = INST_M_LOC) in mat4 inst_m;
 
@@ -30,14 +44,74 @@ uniform mat4 P;
 out float v_eye_depth;              // planar eye-space depth, for fog
 J3D_INTERP out vec4 v_color;        // unlit: the vertex colour; lit: primary colour + alpha
 #ifdef J3D_LIT
+uniform mat3 normal_matrix;         // eye-space normal transform (inverse transpose, GL_RESCALE_NORMAL factor)
+uniform int normalize_normals;      // 1 under a non-uniform scale (GL_NORMALIZE)
+#else
+#ifdef J3D_TEXTURE
+uniform mat3 normal_matrix;         // (texgen SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP)
+uniform int normalize_normals;
+#endif
+#endif
+#ifdef J3D_TEXTURE
+smooth out vec4 v_texcoord;         // (s, t, r, q) after texgen and the texture transform
+uniform mat4 tex_transform;         // TextureAttributes' texture transform
+uniform int texgen_mode;            // -1 off; TexCoordGeneration OBJECT_LINEAR=0 ... REFLECTION_MAP=4
+uniform int texgen_count;           // coordinates generated: 2 (s, t), 3 (+ r), 4 (+ q)
+uniform mat4 texgen_planes;         // row i: plane S, T, R, Q (so texgen_planes * p = the 4 dot products)
+
+vec3 eye_normal()
+{
+#ifdef NORMAL_LOC
+    vec3 n = normal_matrix * normal;
+#else
+    vec3 n = normal_matrix * vec3(0.0, 0.0, 1.0);  // GL's current normal
+#endif
+    return normalize_normals != 0 ? normalize(n) : n;
+}
+
+vec4 texture_coordinates(vec4 world, vec4 eye)
+{
+    vec4 tc = vec4(0.0, 0.0, 0.0, 1.0);
+#ifdef TEXCOORD_0_LOC
+    tc.xy = texcoord_0;
+#endif
+#ifdef TEXCOORD_1_LOC
+    tc.zw = texcoord_1;
+#endif
+    if (texgen_mode >= 0) {
+        vec4 g;
+        int count = texgen_count;
+        if (texgen_mode == 0) {
+            g = texgen_planes * vec4(position, 1.0);
+        } else if (texgen_mode == 1) {
+            g = texgen_planes * world;
+        } else {
+            vec3 n = eye_normal();
+            vec3 u = normalize(eye.xyz / eye.w);
+            vec3 r = u - 2.0 * dot(n, u) * n;
+            if (texgen_mode == 2) {
+                float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
+                g = vec4(r.x / m + 0.5, r.y / m + 0.5, 0.0, 0.0);
+                count = 2;  // GL accepts SPHERE_MAP for S and T only
+            } else {
+                g = vec4(texgen_mode == 3 ? n : r, 0.0);
+                count = min(count, 3);  // NORMAL_MAP / REFLECTION_MAP: S, T and R only
+            }
+        }
+        tc.xy = g.xy;
+        if (count >= 3) tc.z = g.z;
+        if (count == 4) tc.w = g.w;
+    }
+    return tex_transform * tc;
+}
+#endif
+#ifdef J3D_LIT
 J3D_INTERP out vec3 v_specular;     // lit: the separate specular colour
 #ifdef J3D_TWO_SIDED
 J3D_INTERP out vec4 v_color_back;
 J3D_INTERP out vec3 v_specular_back;
 #endif
 
-uniform mat3 normal_matrix;         // eye-space normal transform (inverse transpose, GL_RESCALE_NORMAL factor)
-uniform int normalize_normals;      // 1 under a non-uniform scale (GL_NORMALIZE)
 uniform vec3 mat_emissive;
 uniform vec3 mat_ambient;
 uniform vec4 mat_diffuse;           // alpha = 1 - transparency
@@ -96,6 +170,9 @@ void main()
     gl_Position = P * V * M * inst_m * vec4(position, 1);
     vec4 eye = V * M * inst_m * vec4(position, 1.0);
     v_eye_depth = abs(eye.z / eye.w);
+#ifdef J3D_TEXTURE
+    v_texcoord = texture_coordinates(M * inst_m * vec4(position, 1.0), eye);
+#endif
 #ifdef J3D_LIT
     vec3 emissive = mat_emissive;
     vec3 ambient = mat_ambient;
