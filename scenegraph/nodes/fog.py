@@ -25,9 +25,7 @@ import numbers
 
 import numpy as np
 
-from ..vecmath import Color3f
-from .bounding_leaf import region_accessors
-from .light import ScopedLeaf, fill3, vector_args
+from .light import ScopedLeaf, vector_args
 from .scene_graph_object import describe
 
 __all__ = ["Fog", "LinearFog", "ExponentialFog"]
@@ -64,34 +62,6 @@ class Fog(ScopedLeaf):
         if color:
             self._color = vector_args(self, f"{type(self).__name__}(color)", color)
 
-    def set_color(self, *color) -> None:
-        """Java3D ``setColor``: ``(Color3f)`` or ``(r, g, b)``."""
-        self._check_cap(Fog.ALLOW_COLOR_WRITE, "setColor")
-        self._color = vector_args(self, "setColor", color)
-        self._changed()
-
-    def get_color(self, color=None) -> Color3f:
-        """Java3D ``getColor(Color3f)``: fills ``color`` when given; returns the colour."""
-        self._check_cap(Fog.ALLOW_COLOR_READ, "getColor")
-        return fill3(color, self._color, Color3f)
-
-    (
-        set_influencing_bounds,
-        get_influencing_bounds,
-        set_influencing_bounding_leaf,
-        get_influencing_bounding_leaf,
-    ) = region_accessors(
-        "influencing", "ALLOW_INFLUENCING_BOUNDS_READ", "ALLOW_INFLUENCING_BOUNDS_WRITE", "influencing region"
-    )
-
-    color = property(lambda self: self.get_color(), lambda self, v: self.set_color(v))
-    influencing_bounds = property(
-        lambda self: self.get_influencing_bounds(), lambda self, v: self.set_influencing_bounds(v)
-    )
-    influencing_bounding_leaf = property(
-        lambda self: self.get_influencing_bounding_leaf(),
-        lambda self, v: self.set_influencing_bounding_leaf(v),
-    )
 
 
 def _split_color(args) -> tuple[tuple, tuple]:

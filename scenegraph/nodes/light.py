@@ -57,11 +57,45 @@ def fill3(target, values, new):
 
 
 class ScopedLeaf(Leaf):
-    """The scope list shared by Light and Fog (``setScope``, ``addScope`` ... ``removeAllScopes``).
+    """What Light and Fog share: a colour, an influencing region, and a scope list.
 
-    Subclasses define ``ALLOW_SCOPE_READ`` / ``ALLOW_SCOPE_WRITE``.  An empty
-    list means universe scope (only the influencing region limits the leaf).
+    ``setColor``/``getColor``, ``set/getInfluencingBounds``,
+    ``set/getInfluencingBoundingLeaf`` and the scope list (``setScope``,
+    ``addScope`` ... ``removeAllScopes``).  Subclasses define the
+    ``ALLOW_COLOR_*``, ``ALLOW_INFLUENCING_BOUNDS_*`` and ``ALLOW_SCOPE_*``
+    bits (their values differ between Light and Fog) and set ``_color``,
+    ``_region`` and ``_bounding_leaf``.  An empty scope list means universe
+    scope (only the influencing region limits the leaf).
     """
+
+    def set_color(self, *color) -> None:
+        """Java3D ``setColor``: ``(Color3f)`` or ``(r, g, b)``."""
+        self._check_cap(self.ALLOW_COLOR_WRITE, "setColor")
+        self._color = vector_args(self, "setColor", color)
+        self._changed()
+
+    def get_color(self, color=None) -> Color3f:
+        """Java3D ``getColor(Color3f)``: fills ``color`` when given; returns the colour."""
+        self._check_cap(self.ALLOW_COLOR_READ, "getColor")
+        return fill3(color, self._color, Color3f)
+
+    (
+        set_influencing_bounds,
+        get_influencing_bounds,
+        set_influencing_bounding_leaf,
+        get_influencing_bounding_leaf,
+    ) = region_accessors(
+        "influencing", "ALLOW_INFLUENCING_BOUNDS_READ", "ALLOW_INFLUENCING_BOUNDS_WRITE", "influencing region"
+    )
+
+    color = property(lambda self: self.get_color(), lambda self, v: self.set_color(v))
+    influencing_bounds = property(
+        lambda self: self.get_influencing_bounds(), lambda self, v: self.set_influencing_bounds(v)
+    )
+    influencing_bounding_leaf = property(
+        lambda self: self.get_influencing_bounding_leaf(),
+        lambda self, v: self.set_influencing_bounding_leaf(v),
+    )
 
     def __init__(self) -> None:
         super().__init__()
@@ -200,35 +234,7 @@ class Light(ScopedLeaf):
         self._check_cap(Light.ALLOW_STATE_READ, "getEnable")
         return self._enable
 
-    def set_color(self, *color) -> None:
-        """Java3D ``setColor``: the light's colour, ``(Color3f)`` or ``(r, g, b)``."""
-        self._check_cap(Light.ALLOW_COLOR_WRITE, "setColor")
-        self._color = vector_args(self, "setColor", color)
-        self._changed()
-
-    def get_color(self, color=None) -> Color3f:
-        """Java3D ``getColor(Color3f)``: fills ``color`` when given; returns the colour."""
-        self._check_cap(Light.ALLOW_COLOR_READ, "getColor")
-        return fill3(color, self._color, Color3f)
-
-    (
-        set_influencing_bounds,
-        get_influencing_bounds,
-        set_influencing_bounding_leaf,
-        get_influencing_bounding_leaf,
-    ) = region_accessors(
-        "influencing", "ALLOW_INFLUENCING_BOUNDS_READ", "ALLOW_INFLUENCING_BOUNDS_WRITE", "influencing region"
-    )
-
     enable = property(lambda self: self.get_enable(), lambda self, v: self.set_enable(v))
-    color = property(lambda self: self.get_color(), lambda self, v: self.set_color(v))
-    influencing_bounds = property(
-        lambda self: self.get_influencing_bounds(), lambda self, v: self.set_influencing_bounds(v)
-    )
-    influencing_bounding_leaf = property(
-        lambda self: self.get_influencing_bounding_leaf(),
-        lambda self, v: self.set_influencing_bounding_leaf(v),
-    )
 
 
 class AmbientLight(Light):
