@@ -16,6 +16,7 @@ from .nodes import *  # noqa: F401,F403
 from .nodes import __all__ as _nodes_all
 from .transform3d import Transform3D
 from .universe import Locale, VirtualUniverse
+from .scene_graph_path import SceneGraphPath
 from .view import PhysicalBody, PhysicalEnvironment, Screen3D, View
 from .image_component import ImageComponent, ImageComponent2D
 from .canvas import Canvas3D, GraphicsConfigTemplate3D, GraphicsConfiguration
@@ -29,7 +30,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "Transform3D", "Bounds", "BoundingSphere", "BoundingBox", "BoundingPolytope",
-    "VirtualUniverse", "Locale", "vecmath",
+    "VirtualUniverse", "Locale", "SceneGraphPath", "vecmath",
     "View", "PhysicalBody", "PhysicalEnvironment", "Screen3D", "ImageComponent", "ImageComponent2D",
     "Canvas3D", "GraphicsConfiguration", "GraphicsConfigTemplate3D",
     "SimpleUniverse", "ViewingPlatform", "Viewer", "MultiTransformGroup",

@@ -9,7 +9,9 @@ overrides ``add_child`` is reached through ``addChild`` too.
 The reverse also holds: a user subclass written the Java way, overriding
 ``processStimulus`` or ``initialize``, gets a snake_case dispatcher pointing at
 its override, so the engine (which always calls the snake_case name) runs the
-user's code whichever spelling they chose.
+user's code whichever spelling they chose.  Such an override may call
+``super().addChild(...)`` (Java's ``super.addChild``): a twin reached that way
+runs the implementation it stands for instead of coming back to the override.
 """
 
 from __future__ import annotations
@@ -58,9 +60,16 @@ def snake_name(camel: str) -> str:
     return re.sub(r"(?<=[a-z0-9])([A-Z])", lambda m: "_" + m.group(1).lower(), camel)
 
 
-def _dispatcher(target: str, spelling: str):
+def _dispatcher(target: str, spelling: str, implementation=None):
     def method(self, *args, **kwargs):
-        return getattr(self, target)(*args, **kwargs)
+        bound = getattr(self, target)
+        alias = getattr(getattr(bound, "__func__", None), "_alias_of", None)
+        if implementation is not None and alias == spelling:
+            # The instance's class overrides ``spelling`` itself (Java style) and this twin was
+            # reached from that override, as ``super().spelling(...)``: run the implementation this
+            # twin stands for, not the override again.
+            return implementation(self, *args, **kwargs)
+        return bound(*args, **kwargs)
 
     method.__name__ = spelling
     method.__qualname__ = spelling
@@ -107,10 +116,10 @@ class JavaNames:
                     if isinstance(value, (staticmethod, classmethod)):
                         setattr(cls, twin, value)  # no instance to dispatch on
                     else:
-                        setattr(cls, twin, _dispatcher(name, twin))
+                        setattr(cls, twin, _dispatcher(name, twin, value))
             elif _CAMEL_RE.match(name):
                 twin = snake_name(name)
                 if twin not in own and hasattr(cls, twin) and not isinstance(value, (staticmethod, classmethod)):
                     # A subclass written the Java way overrides the camelCase name:
                     # route the snake_case name (which the engine calls) to it.
-                    setattr(cls, twin, _dispatcher(name, twin))
+                    setattr(cls, twin, _dispatcher(name, twin, value))

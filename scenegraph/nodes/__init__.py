@@ -21,6 +21,7 @@ from .bounding_leaf import BoundingLeaf
 from .light import AmbientLight, DirectionalLight, Light, PointLight, SpotLight
 from .fog import ExponentialFog, Fog, LinearFog
 from .background import Background
+from .clone import NodeReferenceTable
 from .geometry_array import *  # noqa: F401,F403  (GeometryArray and its family)
 from .geometry_array import __all__ as _geometry_all
 
@@ -32,7 +33,7 @@ __all__ = [
 ]
 __all__ += [
     "BoundingLeaf", "Light", "AmbientLight", "DirectionalLight", "PointLight", "SpotLight",
-    "Fog", "LinearFog", "ExponentialFog", "Background",
+    "Fog", "LinearFog", "ExponentialFog", "Background", "NodeReferenceTable",
 ]
 from .texture import TexCoordGeneration, Texture, Texture2D, TextureAttributes, TextureUnitState  # noqa: E402
 

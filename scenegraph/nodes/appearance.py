@@ -950,6 +950,25 @@ class Appearance(NodeComponent):
     def _live_refs(self):
         return tuple(getattr(self, "_" + stem) for stem in self._SLOTS) + (self._texture_unit_state or ())
 
+    # -- cloneTree ------------------------------------------------------------
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        """Each component (and texture unit state) is shared or copied by the cloneTree rules."""
+        from .clone import get_node_component
+
+        super()._duplicate_attributes(original, force_duplicate)
+        for stem in self._SLOTS:
+            setattr(self, "_" + stem, get_node_component(getattr(original, "_" + stem), force_duplicate))
+        units = original._texture_unit_state
+        if units is not None:
+            self._texture_unit_state = tuple(get_node_component(u, force_duplicate) for u in units)
+
+    def _duplicate_child(self) -> bool:
+        """Copied when its own flag is set, or any component's (Java3D forgets two: see docs/core.md)."""
+        if self._duplicate_on_clone_tree:
+            return True
+        parts = [getattr(self, "_" + stem) for stem in self._SLOTS] + list(self._texture_unit_state or ())
+        return any(part is not None and part._duplicate_child() for part in parts)
+
     def _no_unit_array(self, component, what) -> None:
         """IllegalStateException
     If ``component`` is not None and the Appearance uses a texture unit state array."""

@@ -163,6 +163,32 @@ class Background(Leaf):
     def _live_refs(self):
         return (self._image,)
 
+    # -- cloneTree ------------------------------------------------------------
+    def clone_node(self, force_duplicate: bool = False) -> "Background":
+        """Java3D ``cloneNode``: a new Background with this one's state.
+
+        The image is shared or copied by the cloneTree rules; the geometry
+        branch, if any, is copied with ``cloneTree(True)`` (Java3D issue 563).
+        """
+        return self._clone_as(Background, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        from .clone import get_node_component
+
+        super()._duplicate_attributes(original, force_duplicate)
+        self._color = original._color
+        self._region = original._region.clone() if original._region is not None else None
+        self._image = get_node_component(original._image, force_duplicate)
+        self._image_scale_mode = original._image_scale_mode
+        self._geometry = original._geometry.clone_tree(True) if original._geometry is not None else None
+        self._bounding_leaf = original._bounding_leaf  # moved to its copy by update_node_references
+
+    def update_node_references(self, reference_table) -> None:
+        """Java3D ``updateNodeReferences``: the application bounding leaf becomes its copy (cloneTree)."""
+        super().update_node_references(reference_table)
+        if self._bounding_leaf is not None:
+            self._bounding_leaf = reference_table.get_new_object_reference(self._bounding_leaf)
+
     color = property(lambda self: self.get_color(), lambda self, v: self.set_color(v))
     image = property(lambda self: self.get_image(), lambda self, v: self.set_image(v))
     image_scale_mode = property(

@@ -56,6 +56,18 @@ class BoundingLeaf(Leaf):
 
     region = property(lambda self: self.get_region(), lambda self, v: self.set_region(v))
 
+    def clone_node(self, force_duplicate: bool = False) -> "BoundingLeaf":
+        """Java3D ``cloneNode``: a new BoundingLeaf with a copy of this one's region.
+
+        cloneTree moves the references of copied lights, fogs and backgrounds
+        to the copy of a BoundingLeaf that is copied with them.
+        """
+        return self._clone_as(BoundingLeaf, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._region = original._region.clone() if original._region is not None else None
+
 
 def _copy_bounds(owner, bounds, what: str):
     if bounds is None:

@@ -120,6 +120,15 @@ class LinearFog(Fog):
         self._check_cap(LinearFog.ALLOW_DISTANCE_READ, "getBackDistance")
         return self._back_distance
 
+    def clone_node(self, force_duplicate: bool = False) -> "LinearFog":
+        """Java3D ``cloneNode``: a new LinearFog with this one's state."""
+        return self._clone_as(LinearFog, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._front_distance = original._front_distance
+        self._back_distance = original._back_distance
+
     front_distance = property(
         lambda self: self.get_front_distance(), lambda self, v: self.set_front_distance(v)
     )
@@ -157,5 +166,13 @@ class ExponentialFog(Fog):
         """Java3D ``getDensity``."""
         self._check_cap(ExponentialFog.ALLOW_DENSITY_READ, "getDensity")
         return self._density
+
+    def clone_node(self, force_duplicate: bool = False) -> "ExponentialFog":
+        """Java3D ``cloneNode``: a new ExponentialFog with this one's state."""
+        return self._clone_as(ExponentialFog, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._density = original._density
 
     density = property(lambda self: self.get_density(), lambda self, v: self.set_density(v))

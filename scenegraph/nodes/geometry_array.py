@@ -921,6 +921,11 @@ class GeometryArray(Geometry):
                 out[key[kind]] = arr
         return out
 
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        """Copy the vertex data; by-reference arrays stay shared with the original (as in Java3D)."""
+        super()._duplicate_attributes(original, force_duplicate)
+        self._refs = dict(original._refs)
+
     def _compute_bounds(self) -> BoundingBox | None:
         rows = self._source_rows("coord", 0)
         if rows is None:

@@ -276,6 +276,32 @@ class Group(Node):
     def get_alternate_collision_target(self) -> bool:
         return self._alternate_collision_target
 
+    # -- cloneTree -----------------------------------------------------------
+    def clone_node(self, force_duplicate: bool = False) -> "Group":
+        """Java3D ``cloneNode``: a new Group with this one's state, without children (cloneTree adds them)."""
+        return self._clone_as(Group, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        bounds = original._collision_bounds
+        self._collision_bounds = bounds.clone() if bounds is not None else None
+        self._alternate_collision_target = original._alternate_collision_target
+        # as Java3D: drop any child the constructor made (a Primitive builds its parts)
+        for child in self._children:
+            if child is not None:
+                child._set_parent(None)
+        self._children = []
+        self._invalidate_bounds()
+
+    def _clone_children(self):
+        return self._children
+
+    def _append_cloned_child(self, child) -> None:
+        self._children.append(child)
+        if child is not None:
+            child._set_parent(self)
+            self._invalidate_bounds()
+
     # -- internals used by bounds, liveness, traversal ------------------------
     def _graph_children(self):
         return self._children
@@ -315,6 +341,10 @@ class BranchGroup(Group):
         """
         _compile_root(self, "BranchGroup")
 
+    def clone_node(self, force_duplicate: bool = False) -> "BranchGroup":
+        """Java3D ``cloneNode``: a new BranchGroup with this one's state (not attached anywhere)."""
+        return self._clone_as(BranchGroup, force_duplicate)
+
     def detach(self) -> None:
         """Remove this branch from its parent Group or Locale.
 
@@ -350,6 +380,10 @@ class SharedGroup(Group):
     def compile(self) -> None:
         """Same rules as :meth:`BranchGroup.compile`."""
         _compile_root(self, "SharedGroup")
+
+    def clone_node(self, force_duplicate: bool = False) -> "SharedGroup":
+        """Java3D ``cloneNode``: a new SharedGroup with this one's state (no Link references it yet)."""
+        return self._clone_as(SharedGroup, force_duplicate)
 
     def get_links(self) -> tuple:
         """The Links that reference this SharedGroup (ALLOW_LINK_READ when live)."""

@@ -93,6 +93,11 @@ class IndexedGeometryArray(GeometryArray):
             if (kind == "coord" and not self._fmt & BY_REFERENCE_INDICES) or (kind != "coord" and not ucio):
                 self._idx[(kind, tset)] = np.zeros(ic, dtype=np.int32)
 
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        """Copy the index arrays; a by-reference coordinate index array stays shared (Java3D)."""
+        super()._duplicate_attributes(original, force_duplicate)
+        self._coord_idx_ref = original._coord_idx_ref
+
     def _validate_counts(self) -> None:
         super()._validate_counts()
         ic, lo, mult = self._ic, self._min_indices, self._index_multiple

@@ -181,6 +181,32 @@ class Shape3D(Leaf):
         self._check_cap(Shape3D.ALLOW_COLLISION_BOUNDS_READ, "getCollisionBounds")
         return self._collision_bounds.clone() if self._collision_bounds is not None else None
 
+    # -- cloneTree ----------------------------------------------------------
+    def clone_node(self, force_duplicate: bool = False) -> "Shape3D":
+        """Java3D ``cloneNode``: a new Shape3D with this one's geometry list and appearance.
+
+        The geometries and the appearance are shared unless ``force_duplicate``
+        or their ``duplicateOnCloneTree`` asks for copies (FACTS §3.4).
+        """
+        return self._clone_as(Shape3D, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        from .clone import get_node_component
+
+        super()._duplicate_attributes(original, force_duplicate)
+        for geometry in self._geometries:
+            if geometry is not None:
+                geometry._shapes.discard(self)
+        self._geometries = [get_node_component(g, force_duplicate) for g in original._geometries]
+        for geometry in self._geometries:
+            if geometry is not None:
+                geometry._shapes.add(self)
+        self._appearance = get_node_component(original._appearance, force_duplicate)
+        bounds = original._collision_bounds
+        self._collision_bounds = bounds.clone() if bounds is not None else None
+        self._appearance_override = original._appearance_override
+        self._invalidate_bounds()
+
     # -- internals ----------------------------------------------------------
     def _live_refs(self):
         return [*self._geometries, self._appearance]
@@ -258,6 +284,15 @@ class Link(Leaf):
 
     shared_group = property(lambda self: self.get_shared_group(), lambda self, v: self.set_shared_group(v))
 
+    def clone_node(self, force_duplicate: bool = False) -> "Link":
+        """Java3D ``cloneNode``: a new Link to the *same* SharedGroup (cloneTree never copies it)."""
+        return self._clone_as(Link, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._link_to(original._shared)
+        self._invalidate_bounds()
+
     def __del__(self):
         if getattr(self, "_shared", None) is not None:
             Link._targeted -= 1
@@ -318,6 +353,15 @@ class ViewPlatform(Leaf):
 
     def get_activation_radius(self) -> float:
         return self._activation_radius
+
+    def clone_node(self, force_duplicate: bool = False) -> "ViewPlatform":
+        """Java3D ``cloneNode``: a new ViewPlatform with this one's policy and activation radius (no View)."""
+        return self._clone_as(ViewPlatform, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._attach_policy = original._attach_policy
+        self._activation_radius = original._activation_radius
 
     view_attach_policy = property(
         lambda self: self.get_view_attach_policy(), lambda self, v: self.set_view_attach_policy(v)

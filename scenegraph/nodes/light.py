@@ -173,6 +173,29 @@ class ScopedLeaf(Leaf):
         self._check_cap(self.ALLOW_SCOPE_READ, "indexOfScope")
         return next((i for i, s in enumerate(self._scopes) if s is scope), -1)
 
+    # -- cloneTree ------------------------------------------------------------
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._color = original._color
+        self._region = original._region.clone() if original._region is not None else None
+        # references to other nodes: moved to their copies by update_node_references
+        self._bounding_leaf = original._bounding_leaf
+        self._scopes = list(original._scopes)
+
+    def update_node_references(self, reference_table) -> None:
+        """Java3D ``updateNodeReferences``: the bounding leaf and scope Groups become their copies.
+
+        Called by cloneTree.  A bounding leaf or scope outside the cloned
+        subgraph raises DanglingReferenceException, unless the cloneTree allows
+        dangling references (then the original is kept).
+        """
+        super().update_node_references(reference_table)
+        if self._bounding_leaf is not None:
+            self._bounding_leaf = reference_table.get_new_object_reference(self._bounding_leaf)
+        self._scopes = [
+            reference_table.get_new_object_reference(s) if s is not None else None for s in self._scopes
+        ]
+
 
 class Light(ScopedLeaf):
     """Java3D ``Light`` (abstract): enable flag, colour, influencing region and scope.
@@ -236,6 +259,10 @@ class Light(ScopedLeaf):
 
     enable = property(lambda self: self.get_enable(), lambda self, v: self.set_enable(v))
 
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._enable = original._enable
+
 
 class AmbientLight(Light):
     """Java3D ``AmbientLight``: light from no direction, ``AmbientLight([light_on,] [color])``.
@@ -244,6 +271,10 @@ class AmbientLight(Light):
     to 1 (the OpenGL scene ambient Java3D sets); they light every surface
     equally, scaled by the Material's ambient colour.
     """
+
+    def clone_node(self, force_duplicate: bool = False) -> "AmbientLight":
+        """Java3D ``cloneNode``: a new AmbientLight with this one's state."""
+        return self._clone_as(AmbientLight, force_duplicate)
 
 
 class DirectionalLight(Light):
@@ -277,6 +308,14 @@ class DirectionalLight(Light):
         return fill3(direction, self._direction, Vector3f)
 
     direction = property(lambda self: self.get_direction(), lambda self, v: self.set_direction(v))
+
+    def clone_node(self, force_duplicate: bool = False) -> "DirectionalLight":
+        """Java3D ``cloneNode``: a new DirectionalLight with this one's state."""
+        return self._clone_as(DirectionalLight, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._direction = original._direction
 
 
 class PointLight(Light):
@@ -335,6 +374,15 @@ class PointLight(Light):
 
     position = property(lambda self: self.get_position(), lambda self, v: self.set_position(v))
     attenuation = property(lambda self: self.get_attenuation(), lambda self, v: self.set_attenuation(v))
+
+    def clone_node(self, force_duplicate: bool = False) -> "PointLight":
+        """Java3D ``cloneNode``: a new PointLight with this one's state."""
+        return self._clone_as(PointLight, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._position = original._position
+        self._attenuation = original._attenuation
 
 
 def _spread(value) -> float:
@@ -424,6 +472,16 @@ class SpotLight(PointLight):
         """Java3D ``getDirection(Vector3f)``."""
         self._check_cap(SpotLight.ALLOW_DIRECTION_READ, "getDirection")
         return fill3(direction, self._direction, Vector3f)
+
+    def clone_node(self, force_duplicate: bool = False) -> "SpotLight":
+        """Java3D ``cloneNode``: a new SpotLight with this one's state."""
+        return self._clone_as(SpotLight, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._direction = original._direction
+        self._spread_angle = original._spread_angle
+        self._concentration = original._concentration
 
     spread_angle = property(lambda self: self.get_spread_angle(), lambda self, v: self.set_spread_angle(v))
     concentration = property(lambda self: self.get_concentration(), lambda self, v: self.set_concentration(v))

@@ -16,6 +16,7 @@ import numpy as np
 
 from ..bounds import Bounds, BoundingSphere
 from ..exceptions import (
+    IllegalArgumentException,
     IllegalSharingException,
     RestrictedAccessException,
     SceneGraphCycleException,
@@ -223,16 +224,43 @@ class Node(SceneGraphObject):
             )
         return matrix
 
-    def get_local_to_vworld(self, t: Transform3D | None = None) -> Transform3D:
+    def get_local_to_vworld(self, path_or_t=None, t: Transform3D | None = None) -> Transform3D:
         """The composite transform from this node's coordinates to the virtual world.
 
-        Fills ``t`` when given and returns it (or a new Transform3D).  For a
-        node that is not live it is computed as if the graph were attached at a
-        Locale's origin (Java3D 1.4+).  Raises RestrictedAccessException for a
-        compiled node that is not live, IllegalSharingException under a
-        SharedGroup.  A TransformGroup's own transform is not included (it
-        applies to its children).
+        ``get_local_to_vworld([t])``: fills ``t`` when given and returns it (or
+        a new Transform3D).  For a node that is not live it is computed as if
+        the graph were attached at a Locale's origin (Java3D 1.4+).  Raises
+        RestrictedAccessException for a compiled node that is not live,
+        IllegalSharingException under a SharedGroup.  A TransformGroup's own
+        transform is not included (it applies to its children).
+
+        ``get_local_to_vworld(path[, t])`` (Java's ``getLocalToVworld(SceneGraphPath,
+        Transform3D)``): the transform along one particular path, for a node
+        under a SharedGroup.  ``path`` is a :class:`~scenegraph.SceneGraphPath`
+        whose Locale is the one the graph is attached to, whose terminal node
+        is this node, and whose nodes list the Links followed from the Locale
+        (other nodes of the path may be listed too, in order).  Raises
+        RestrictedAccessException if this node is not live,
+        CapabilityNotSetException without ALLOW_LOCAL_TO_VWORLD_READ,
+        IllegalSharingException if this node is not under a SharedGroup, and
+        IllegalArgumentException if the path does not lead from its Locale to
+        this node.
         """
+        from ..scene_graph_path import SceneGraphPath
+
+        if isinstance(path_or_t, SceneGraphPath):
+            return self._path_local_to_vworld(path_or_t, t)
+        if path_or_t is not None:
+            if t is not None:
+                raise TypeError(
+                    "getLocalToVworld takes (t) or (SceneGraphPath, t), "
+                    f"got a {type(path_or_t).__name__} first"
+                )
+            t = path_or_t
+        if t is not None and not isinstance(t, Transform3D):
+            raise TypeError(
+                f"getLocalToVworld: t must be a Transform3D or a SceneGraphPath, got {type(t).__name__}"
+            )
         self._check_cap(Node.ALLOW_LOCAL_TO_VWORLD_READ, "getLocalToVworld")
         if self._compiled and not self._live_count:
             raise RestrictedAccessException(
@@ -246,6 +274,111 @@ class Node(SceneGraphObject):
         return t
 
     local_to_vworld = property(lambda self: self.get_local_to_vworld(), doc="Read-only.")
+
+    def _path_local_to_vworld(self, path, t: Transform3D | None) -> Transform3D:
+        if not self._live_count:
+            raise RestrictedAccessException(
+                f"{describe(self)}: getLocalToVworld(SceneGraphPath, t) needs a live node"
+            )
+        self._require_cap(Node.ALLOW_LOCAL_TO_VWORLD_READ, "getLocalToVworld")
+        if t is not None and not isinstance(t, Transform3D):
+            raise TypeError(f"getLocalToVworld(path, t): t must be a Transform3D, got {type(t).__name__}")
+        if getattr(self._root(), "_links", None) is None:
+            raise IllegalSharingException(
+                f"{describe(self)} is not under a SharedGroup: use getLocalToVworld(t) without a path"
+            )
+        matrix = Transform3D(path_matrix(self, path))
+        if t is None:
+            return matrix
+        t.set(matrix)
+        return t
+
+    # -- cloneTree (see clone.py) -----------------------------------------------------------
+    def clone_tree(self, *args, **kwargs) -> "Node":
+        """Java3D ``cloneTree``: a copy of the subgraph below (and including) this node.
+
+        The overloads of Java3D: ``clone_tree()`` (= ``clone_tree(False, False)``),
+        ``clone_tree(force_duplicate)``, ``clone_tree(force_duplicate,
+        allow_dangling_references)``, and each of these with a
+        :class:`NodeReferenceTable` first.  Node components are shared by the
+        copies unless ``force_duplicate`` or their ``duplicateOnCloneTree`` flag
+        asks for a copy; capability bits, user data and names are copied; a
+        Link's SharedGroup is kept (not copied); references to nodes (light and
+        fog scopes, bounding leaves) are moved to the copies of those nodes.
+        The copy is neither live nor compiled.
+
+        Raises
+        ------
+        RestrictedAccessException
+            If this node is live or compiled (or a node below it is compiled).
+        SceneGraphCycleException
+            If the subgraph has a cycle (through Links).
+        DanglingReferenceException
+            If a copied node refers to a node outside the subgraph and
+            ``allow_dangling_references`` is false (with it, the copy keeps
+            referring to the original node).
+        """
+        from .clone import clone_tree
+
+        return clone_tree(self, args, kwargs)
+
+    def clone_node(self, force_duplicate: bool = False) -> "Node":
+        """Java3D ``cloneNode``: a new node of this kind with this node's state (not its children).
+
+        cloneTree calls it for every node; every concrete node class defines
+        it (a user subclass overrides it to make an instance of its own class
+        and call :meth:`duplicate_node` on it).  Applications call
+        :meth:`clone_tree` instead.
+        """
+        raise NotImplementedError(
+            f"{type(self).__name__}: cloneNode must be defined in every Node subclass "
+            "(make the new node, call its duplicateNode(this, forceDuplicate), return it)"
+        )
+
+    def duplicate_node(self, original_node: "Node", force_duplicate: bool = False) -> None:
+        """Java3D ``duplicateNode``: copy ``original_node``'s state into this (new) node.
+
+        Capability bits (with their isFrequent hints), user data, name,
+        pickable and collidable flags, bounds and bounds auto-compute, and what
+        the class adds; node components are shared or copied by the cloneTree
+        rules.  Children are not copied (cloneTree adds the copies of the
+        children).  A user subclass that overrides it calls
+        ``super().duplicate_node(original_node, force_duplicate)`` first.
+
+        Raises RestrictedAccessException if ``original_node`` (or this node) is
+        live or compiled, TypeError if it is not of this node's kind.
+        """
+        from .clone import as_flag, check_duplicable, scope
+
+        check_duplicable(self, original_node, "duplicateNode")
+        force = as_flag(force_duplicate, "duplicateNode: forceDuplicate")
+        with scope():
+            self._duplicate_attributes(original_node, force)
+
+    def _duplicate_attributes(self, original: "Node", force_duplicate: bool) -> None:
+        """Copy ``original``'s state into this node; each class extends it with its own."""
+        if original._live_count or original._compiled:
+            state = "live" if original._live_count else "compiled"
+            raise RestrictedAccessException(f"{describe(original)}: cannot clone a {state} node")
+        self._duplicate_scene_graph_object(original)
+        self._pickable = original._pickable
+        self._collidable = original._collidable
+        self._bounds_auto = original._bounds_auto
+        self._user_bounds = original._user_bounds.clone() if original._user_bounds is not None else None
+        self._invalidate_bounds()
+
+    def _clone_as(self, cls, force_duplicate) -> "Node":
+        """``cloneNode`` of the library classes: ``cls()``, then :meth:`duplicate_node`."""
+        node = cls()
+        node.duplicate_node(self, force_duplicate)
+        return node
+
+    def _clone_children(self):
+        """The children cloneTree copies below this node's copy (a Link's SharedGroup is not one)."""
+        return ()
+
+    def _append_cloned_child(self, child) -> None:
+        raise TypeError(f"{describe(self)}: a {type(self).__name__} cannot take the copies of children")
 
 
 class Leaf(Node):
@@ -275,6 +408,63 @@ def _local_bounds(node: Node) -> Bounds | None:
         current._bounds_cache = current._compute_local_bounds([k._contribution() for k in kids])
         current._bounds_valid = True
     return node._bounds_cache
+
+
+def path_matrix(node: Node, path) -> np.ndarray:
+    """The local-to-vworld matrix of ``node`` along ``path`` (a SceneGraphPath ending at ``node``).
+
+    Walks up from ``node``; at the top of a SharedGroup it continues at the
+    next Link of the path (from its end) that references that SharedGroup.
+    The other nodes of the path must be met on the way, in order, and the
+    walk must end at a BranchGroup attached to the path's Locale
+    (IllegalArgumentException otherwise).
+    """
+    from .group import SharedGroup
+    from .leaf import Link
+
+    locale = path._locale
+    if locale is None:
+        raise IllegalArgumentException("getLocalToVworld(path, t): the SceneGraphPath has no Locale")
+    if path._object is not node:
+        end = describe(path._object) if path._object is not None else None
+        raise IllegalArgumentException(
+            f"getLocalToVworld(path, t): the path ends at {end}, not at {describe(node)}"
+        )
+    interior = path._nodes or ()
+    for n in interior:
+        if not isinstance(n, Node) or not n._live_count:
+            raise IllegalArgumentException(f"getLocalToVworld(path, t): path node {n!r} is not a live node")
+    idx = len(interior) - 1
+    matrix = _IDENTITY
+    current = node
+    while True:
+        parent = current._parent_node()
+        if parent is None:
+            if not isinstance(current, SharedGroup):
+                break
+            if idx < 0 or not (isinstance(interior[idx], Link) and interior[idx]._shared is current):
+                found = "no Link left" if idx < 0 else f"{describe(interior[idx])}, which is not a Link to it"
+                raise IllegalArgumentException(
+                    f"getLocalToVworld(path, t): {describe(current)} is reached through a Link, and the path "
+                    f"gives {found}; list the Links from the Locale to the node in the path"
+                )
+            parent = interior[idx]
+        if idx >= 0 and parent is interior[idx]:
+            idx -= 1
+        tg = getattr(parent, "_transform", None)
+        if tg is not None:
+            matrix = tg._m @ matrix
+        current = parent
+    if idx >= 0:
+        raise IllegalArgumentException(
+            f"getLocalToVworld(path, t): path node {describe(interior[idx])} is not on the way from the "
+            f"Locale to {describe(node)} (or the path's nodes are out of order)"
+        )
+    if getattr(current, "_locale", None) is not locale:
+        raise IllegalArgumentException(
+            f"getLocalToVworld(path, t): {describe(node)} is not attached to the path's Locale"
+        )
+    return matrix
 
 
 def combine_into_sphere(contributions) -> BoundingSphere:

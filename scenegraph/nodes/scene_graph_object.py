@@ -263,6 +263,25 @@ class SceneGraphObject(JavaNames):
         if self._compiled and new is not None:
             _mark_compiled(new)
 
+    # -- cloneTree support (see clone.py) -----------------------------------
+    def _duplicate_scene_graph_object(self, original: "SceneGraphObject") -> None:
+        """Java3D ``duplicateSceneGraphObject``: take over the capability bits, user data and name.
+
+        The isFrequent hints are copied too (Java3D copies the bits only).
+        """
+        self._caps = original._caps
+        self._caps_infrequent = original._caps_infrequent
+        self._user_data = original._user_data
+        self._name = original._name
+
+    def update_node_references(self, reference_table) -> None:
+        """Java3D ``updateNodeReferences``: called on every copy a cloneTree made, once all exist.
+
+        A copy that refers to other nodes replaces each reference ``old`` with
+        ``reference_table.get_new_object_reference(old)``.  Does nothing here;
+        Light, Fog and Background override it.  Applications do not call it.
+        """
+
     def __str__(self) -> str:
         base = f"<{type(self).__name__} at {id(self):#x}>"
         return f"[{self._name}] {base}" if self._name else base
@@ -346,4 +365,60 @@ class NodeComponent(SceneGraphObject):
         self._duplicate_on_clone_tree = bool(duplicate)
 
     def get_duplicate_on_clone_tree(self) -> bool:
+        """Whether cloneTree copies this component (True) or lets the copies share it (False, the default)."""
+        return self._duplicate_on_clone_tree
+
+    def clone_node_component(self, force_duplicate: bool = False) -> "NodeComponent":
+        """Java3D ``cloneNodeComponent(forceDuplicate)``: a new component of this class with this state.
+
+        Called by cloneTree for a component it copies.  The copy has this
+        component's capability bits, user data, name, duplicateOnCloneTree
+        flag and data (arrays are copied; by-reference data stays shared, as in
+        Java3D); its own sub-components (an Appearance's Material, a
+        Texture's images ...) are shared or copied by the same rules as a
+        node's.  It is neither live nor compiled.
+
+        Raises RestrictedAccessException if ``force_duplicate`` is set and this
+        component is compiled (Java3D).
+        """
+        from .clone import as_flag, blank
+
+        copy = blank(type(self))
+        copy.duplicate_node_component(self, as_flag(force_duplicate, "cloneNodeComponent: forceDuplicate"))
+        return copy
+
+    def duplicate_node_component(
+        self, original_node_component: "NodeComponent", force_duplicate: bool = False
+    ) -> None:
+        """Java3D ``duplicateNodeComponent(original, forceDuplicate)``: copy the original's state in here.
+
+        Called from :meth:`clone_node_component`; a user subclass that overrides
+        it calls ``super().duplicate_node_component(original, force_duplicate)``
+        first.  Raises RestrictedAccessException if ``force_duplicate`` is set
+        and ``original`` is compiled, TypeError for a component of another class.
+        """
+        from .clone import as_flag, check_duplicable, scope
+
+        check_duplicable(self, original_node_component, "duplicateNodeComponent")
+        force = as_flag(force_duplicate, "duplicateNodeComponent: forceDuplicate")
+        with scope():
+            self._duplicate_attributes(original_node_component, force)
+        self._changed()
+
+    def _duplicate_attributes(self, original: "NodeComponent", force_duplicate: bool) -> None:
+        """Copy the state (see :meth:`clone_node_component`); subclasses with sub-components extend it."""
+        if force_duplicate and original._compiled:
+            raise RestrictedAccessException(
+                f"{describe(original)}: cannot force the duplication of a compiled node component"
+            )
+        from .clone import copy_component_state
+
+        self._duplicate_scene_graph_object(original)
+        self._live_count = 0
+        self._compiled = False
+        self._duplicate_on_clone_tree = original._duplicate_on_clone_tree
+        copy_component_state(self, original)
+
+    def _duplicate_child(self) -> bool:
+        """Java3D ``duplicateChild``: must cloneTree copy this component (its flag, or a sub-component's)?"""
         return self._duplicate_on_clone_tree

@@ -147,6 +147,15 @@ class Switch(Group):
     which_child = property(lambda self: self.get_which_child(), lambda self, v: self.set_which_child(v))
     child_mask = property(lambda self: self.get_child_mask(), lambda self, v: self.set_child_mask(v))
 
+    def clone_node(self, force_duplicate: bool = False) -> "Switch":
+        """Java3D ``cloneNode``: a new Switch with this one's whichChild and child mask."""
+        return self._clone_as(Switch, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._which = original._which
+        self._mask = BitSet.coerce(original._mask, "cloneNode")
+
     def current_child(self):
         """The child at whichChild, or None when whichChild < 0 or past the last child."""
         self._check_cap(Group.ALLOW_CHILDREN_READ, "currentChild")
@@ -210,6 +219,14 @@ class OrderedGroup(Group):
     child_index_order = property(
         lambda self: self.get_child_index_order(), lambda self, v: self.set_child_index_order(v)
     )
+
+    def clone_node(self, force_duplicate: bool = False) -> "OrderedGroup":
+        """Java3D ``cloneNode``: a new OrderedGroup with this one's childIndexOrder."""
+        return self._clone_as(OrderedGroup, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._order = list(original._order) if original._order is not None else None
 
     def add_child(self, child, child_index_order=None) -> None:
         """Append a child; with ``childIndexOrder`` (Java3D 1.3) also set the new order."""

@@ -373,6 +373,19 @@ class Texture(NodeComponent):
     def _live_refs(self):
         return tuple(img for img in (self._images or ()) if img is not None)
 
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        """The images are shared or copied by the cloneTree rules."""
+        from .clone import get_node_component
+
+        super()._duplicate_attributes(original, force_duplicate)
+        if original._images is not None:
+            self._images = [get_node_component(img, force_duplicate) for img in original._images]
+
+    def _duplicate_child(self) -> bool:
+        return self._duplicate_on_clone_tree or any(
+            img is not None and img._duplicate_child() for img in self._live_refs()
+        )
+
     # -- enable, boundary modes, filters --------------------------------------------------------
     get_enable, set_enable = _accessors("enable", "ENABLE", _bool, "whether texture mapping is enabled")
     get_boundary_mode_s, set_boundary_mode_s = _fixed_accessors(
@@ -1022,6 +1035,12 @@ class Texture2D(Texture):
         refs = super()._live_refs()
         return refs + (self._detail_image,) if self._detail_image is not None else refs
 
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        from .clone import get_node_component
+
+        super()._duplicate_attributes(original, force_duplicate)
+        self._detail_image = get_node_component(original._detail_image, force_duplicate)
+
     def set_detail_image(self, detail_texture) -> None:
         """Java3D ``setDetailImage(ImageComponent2D)`` (deprecated in Java3D 1.5, kept as data).
 
@@ -1574,6 +1593,19 @@ class TextureUnitState(NodeComponent):
 
     def _live_refs(self):
         return (self._texture, self._texture_attributes, self._tex_coord_generation)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        """The texture, attributes and coordinate generation are shared or copied by the cloneTree rules."""
+        from .clone import get_node_component
+
+        super()._duplicate_attributes(original, force_duplicate)
+        for stem in self._KINDS:
+            setattr(self, "_" + stem, get_node_component(getattr(original, "_" + stem), force_duplicate))
+
+    def _duplicate_child(self) -> bool:
+        return self._duplicate_on_clone_tree or any(
+            part is not None and part._duplicate_child() for part in self._live_refs()
+        )
 
     def _put(self, stem: str, component, what: str) -> None:
         kind = self._KINDS[stem]

@@ -61,6 +61,14 @@ class TransformGroup(Group):
 
     transform = property(lambda self: self.get_transform(), lambda self, v: self.set_transform(v))
 
+    def clone_node(self, force_duplicate: bool = False) -> "TransformGroup":
+        """Java3D ``cloneNode``: a new TransformGroup with a copy of this one's transform."""
+        return self._clone_as(TransformGroup, force_duplicate)
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._transform = Transform3D(original._transform)
+
     def _contribution(self):
         """The children's bounds moved by this group's transform (cached with the bounds)."""
         if self._contrib_cache is None and self._bounds_cache is not None:

@@ -147,6 +147,17 @@ def check_appearance(what: str, appearance):
     return appearance
 
 
+_BARE_GROUP_KEYS: frozenset | None = None
+
+
+def _bare_group_keys() -> frozenset:
+    """The attributes every Group has (what is not one of them is a primitive's own parameter)."""
+    global _BARE_GROUP_KEYS
+    if _BARE_GROUP_KEYS is None:
+        _BARE_GROUP_KEYS = frozenset(Group().__dict__)
+    return _BARE_GROUP_KEYS
+
+
 class Primitive(Group):
     """Java3D ``Primitive`` (abstract): a Group of Shape3D parts with shared, cached geometry.
 
@@ -250,6 +261,34 @@ class Primitive(Group):
             self.set_appearance()
         else:
             self.set_appearance(appearance)
+
+    # -- cloneTree ---------------------------------------------------------------------------
+    def clone_node(self, force_duplicate: bool = False) -> "Primitive":
+        """Java3D ``cloneNode``: a new primitive of this kind (Box, Cone ...) with the same parameters.
+
+        The copy builds no parts of its own: cloneTree adds the copies of this
+        primitive's Shape3D parts as its children, so it draws the same (the
+        parts share their geometry and appearance with the original's unless
+        ``force_duplicate`` or ``duplicateOnCloneTree`` asks for copies), and
+        ``get_shape(part_id)`` finds them.  The geometry cache is not touched.
+        """
+        cls = next(
+            k
+            for k in type(self).__mro__
+            if k.__module__.startswith("scenegraph.primitives") and k is not Primitive
+        )
+        node = cls.__new__(cls)
+        Group.__init__(node)
+        node.duplicate_node(self, force_duplicate)
+        return node
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        # the primitive's own parameters (flags, counts, sizes, divisions): plain values
+        bare = _bare_group_keys()
+        for key, value in original.__dict__.items():
+            if key not in bare:
+                self.__dict__[key] = value
 
     # -- counts and flags --------------------------------------------------------------------
     def get_num_triangles(self) -> int:
