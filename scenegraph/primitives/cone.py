@@ -6,6 +6,7 @@ import numpy as np
 
 from . import _quadrics
 from .primitive import (
+    RoundPrimitive,
     BOTTOM_DISK, CONE, CONE_DIVISIONS, Primitive, bind_args, check_appearance, check_int, check_size,
 )  # fmt: skip
 
@@ -29,7 +30,7 @@ def _fdiv(a: float, n: int) -> float:
     return float(np.float32(a) / np.float32(n))
 
 
-class Cone(Primitive):
+class Cone(RoundPrimitive):
     """Java3D ``Cone``: a capped cone along +y, centred on its bounding box.
 
     Constructors (Java's overloads; keywords of the same names work too)::
@@ -124,23 +125,3 @@ class Cone(Primitive):
         self.add_child(self._new_part(cap_geometry))
         self._finish(appearance)
 
-    def get_radius(self) -> float:
-        """The base radius, as Java's float (Java ``getRadius``, Java3D 1.2.1)."""
-        return self._radius
-
-    def get_height(self) -> float:
-        """The height, as Java's float (Java ``getHeight``)."""
-        return self._height
-
-    def get_xdivisions(self) -> int:
-        """Divisions around the axis (Java ``getXdivisions``)."""
-        return self._xdivisions
-
-    def get_ydivisions(self) -> int:
-        """Divisions along the height (Java ``getYdivisions``)."""
-        return self._ydivisions
-
-    radius = property(lambda self: self.get_radius(), doc="Read-only: get_radius().")
-    height = property(lambda self: self.get_height(), doc="Read-only: get_height().")
-    xdivisions = property(lambda self: self.get_xdivisions(), doc="Read-only: get_xdivisions().")
-    ydivisions = property(lambda self: self.get_ydivisions(), doc="Read-only: get_ydivisions().")

@@ -6,6 +6,7 @@ import numpy as np
 
 from . import _quadrics
 from .primitive import (
+    RoundPrimitive,
     BOTTOM_DISK, CYLINDER, TOP_DISK, Primitive, bind_args, check_appearance, check_int, check_size,
 )  # fmt: skip
 
@@ -24,7 +25,7 @@ _DEFAULTS = {
 }  # fmt: skip
 
 
-class Cylinder(Primitive):
+class Cylinder(RoundPrimitive):
     """Java3D ``Cylinder``: a capped cylinder along +y, centred at the origin.
 
     Constructors (Java's overloads; keywords of the same names work too)::
@@ -110,23 +111,3 @@ class Cylinder(Primitive):
             self.add_child(self._new_part(self._part_geometry(*key_and_builder)))
         self._finish(appearance)
 
-    def get_radius(self) -> float:
-        """The radius, as Java's float (Java ``getRadius``, Java3D 1.2.1)."""
-        return self._radius
-
-    def get_height(self) -> float:
-        """The height, as Java's float (Java ``getHeight``)."""
-        return self._height
-
-    def get_xdivisions(self) -> int:
-        """Divisions around the axis (Java ``getXdivisions``)."""
-        return self._xdivisions
-
-    def get_ydivisions(self) -> int:
-        """Divisions along the height (Java ``getYdivisions``)."""
-        return self._ydivisions
-
-    radius = property(lambda self: self.get_radius(), doc="Read-only: get_radius().")
-    height = property(lambda self: self.get_height(), doc="Read-only: get_height().")
-    xdivisions = property(lambda self: self.get_xdivisions(), doc="Read-only: get_xdivisions().")
-    ydivisions = property(lambda self: self.get_ydivisions(), doc="Read-only: get_ydivisions().")

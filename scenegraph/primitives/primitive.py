@@ -403,3 +403,36 @@ class Primitive(Group):
     primitive_flags = property(
         lambda self: self.get_primitive_flags(), doc="Read-only: get_primitive_flags()."
     )
+
+
+class RoundPrimitive(Primitive):
+    """What Cone and Cylinder share: a radius, a height, and divisions around and along the axis.
+
+    Subclasses set ``_radius``, ``_height`` (Java floats), ``_xdivisions`` and ``_ydivisions``.
+    """
+
+    def __init__(self, *args, **kwargs) -> None:
+        if type(self) is RoundPrimitive:
+            raise TypeError("RoundPrimitive is abstract: use Cone or Cylinder")
+        super().__init__(*args, **kwargs)
+
+    def get_radius(self) -> float:
+        """The (base) radius, as Java's float (Java ``getRadius``, Java3D 1.2.1)."""
+        return self._radius
+
+    def get_height(self) -> float:
+        """The height, as Java's float (Java ``getHeight``)."""
+        return self._height
+
+    def get_xdivisions(self) -> int:
+        """Divisions around the axis (Java ``getXdivisions``)."""
+        return self._xdivisions
+
+    def get_ydivisions(self) -> int:
+        """Divisions along the height (Java ``getYdivisions``)."""
+        return self._ydivisions
+
+    radius = property(lambda self: self.get_radius(), doc="Read-only: get_radius().")
+    height = property(lambda self: self.get_height(), doc="Read-only: get_height().")
+    xdivisions = property(lambda self: self.get_xdivisions(), doc="Read-only: get_xdivisions().")
+    ydivisions = property(lambda self: self.get_ydivisions(), doc="Read-only: get_ydivisions().")
