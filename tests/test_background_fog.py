@@ -15,6 +15,7 @@ import math
 import numpy as np
 import pytest
 
+from scenegraph import snapshot
 from scenegraph import (
     Appearance,
     Background,
@@ -79,15 +80,11 @@ def bounded(node, bounds=WIDE):
 
 
 def render(*nodes, size=N) -> np.ndarray:
-    universe = offscreen_universe((size, size))
-    try:
-        root = BranchGroup()
-        for node in nodes:
-            root.addChild(node)
-        universe.addBranchGraph(root)
-        return np.asarray(render_offscreen(universe.getCanvas())).astype(int)
-    finally:
-        universe.cleanup()
+    """One frame of ``nodes`` under one root, through ``scenegraph.snapshot`` (the reference set-up)."""
+    root = BranchGroup()
+    for node in nodes:
+        root.addChild(node)
+    return np.asarray(snapshot(root, size=(size, size))).astype(int)
 
 
 def close(actual, expected, tol=1) -> bool:

@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from scenegraph import snapshot
 from scenegraph import (
     AmbientLight,
     Appearance,
@@ -53,7 +54,6 @@ from scenegraph import (
 from scenegraph.compile import SceneCompiler
 from scenegraph.render_data import CameraData, DrawItem, Environment, FrameDiff, LightData, MaterialData
 from scenegraph.render_data import ResolvedAppearance
-from scenegraph.snapshot import offscreen_universe, render_offscreen
 
 N = 64
 EYE = 1.0 / math.tan(math.pi / 8)
@@ -173,15 +173,11 @@ def bounded(light, bounds=WIDE):
 
 
 def render(*nodes, size=N) -> np.ndarray:
-    universe = offscreen_universe((size, size))
-    try:
-        root = BranchGroup()
-        for node in nodes:
-            root.addChild(node)
-        universe.addBranchGraph(root)
-        return np.asarray(render_offscreen(universe.getCanvas())).astype(int)
-    finally:
-        universe.cleanup()
+    """One frame of ``nodes`` under one root, through ``scenegraph.snapshot`` (the reference set-up)."""
+    root = BranchGroup()
+    for node in nodes:
+        root.addChild(node)
+    return np.asarray(snapshot(root, size=(size, size))).astype(int)
 
 
 def at(frame, x, y) -> np.ndarray:
