@@ -1,17 +1,22 @@
 # The two commands of the README: `make demo` and `make test`.
+# Both install from the lock (constraints/lock.txt: exact versions that pass); `make lock` refreshes it.
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+LOCK   := constraints/lock.txt
+ALT    := constraints/pyopengl-3.1.txt
 
-.PHONY: demo test bench install clean
+.PHONY: demo test bench install lock clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 
-$(STAMP): $(PY) pyproject.toml
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[test]'
+$(STAMP): $(PY) pyproject.toml $(LOCK) $(ALT)
+	$(PY) -m pip install --quiet --disable-pip-version-check -c $(LOCK) pip
+	$(PY) -m pip install --quiet -c $(LOCK) -e '.[test]'
+	rm -rf $(VENV)/pyopengl-3.1
+	$(PY) -m pip install --quiet --no-deps --target $(VENV)/pyopengl-3.1 -r $(ALT)
 	touch $(STAMP)
 
 install: $(STAMP)
@@ -27,6 +32,11 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_render.py
 	$(PY) benchmarks/bench_geometry.py
 	$(PY) benchmarks/bench_lighting.py
+	$(PY) benchmarks/bench_mesh_cache.py
+
+# Re-resolve the newest releases pyproject.toml allows, run the suite on them, and write the lock only if it passes.
+lock:
+	tools/refresh_lock.sh
 
 clean:
-	rm -rf $(VENV) build *.egg-info
+	rm -rf $(VENV) .venv-newest build *.egg-info

@@ -14,6 +14,17 @@ ini option
     ``assert_snapshot`` looks up golden *names*; default: ``data/golden`` next
     to the test file.
 
+Marker ``gl``
+    ``@pytest.mark.gl`` marks a test that needs an OpenGL context (it renders,
+    or reads GL state).  Where no context can be made (no EGL/OSMesa library,
+    a broken driver) the test is skipped, with the reason; with the
+    environment variable ``SCENEGRAPH_REQUIRE_GL=1`` (set by the project's CI)
+    that skip is a failure instead, so a CI machine that lost its GL cannot
+    pass by skipping.  ``@pytest.mark.gl(renderer="llvmpipe")`` also skips
+    unless the GL renderer string contains ``llvmpipe``: use it for
+    pixel-exact expectations that hold only on Mesa's llvmpipe rasteriser
+    (a renderer mismatch is always a skip, never a failure).
+
 Fixtures
     ``update_goldens``
         bool, whether ``--update-goldens`` is on.
@@ -36,6 +47,7 @@ the view classes only when a test uses it, and rendering loads the backend.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
@@ -43,6 +55,7 @@ import pytest
 from . import testing
 
 _STATE_KEY = pytest.StashKey[dict]()
+_GL_PROBE: dict = {}  # "reason" (None: a context can be made) and "info", computed at the first gl test
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:
@@ -79,6 +92,35 @@ def pytest_configure(config: pytest.Config) -> None:
     state = {"update": bool(config.getoption("update_goldens", False)), "output_root": output_root}
     config.stash[_STATE_KEY] = state
     testing._plugin_states.append(state)
+    config.addinivalue_line(
+        "markers",
+        "gl(renderer=None): needs an OpenGL context; skipped where none can be made (SCENEGRAPH_REQUIRE_GL=1: "
+        "fails instead); renderer='llvmpipe': also skipped unless the GL renderer string contains it",
+    )
+
+
+def _gl_probe() -> dict:
+    if not _GL_PROBE:
+        from .backend import gl_info, gl_unavailable_reason
+
+        _GL_PROBE["reason"] = gl_unavailable_reason()
+        _GL_PROBE["info"] = gl_info() if _GL_PROBE["reason"] is None else {}
+    return _GL_PROBE
+
+
+def pytest_runtest_setup(item: pytest.Item) -> None:
+    marker = item.get_closest_marker("gl")
+    if marker is None:
+        return
+    probe = _gl_probe()
+    if probe["reason"] is not None:
+        if os.environ.get("SCENEGRAPH_REQUIRE_GL", "").strip() not in ("", "0"):
+            pytest.fail(f"SCENEGRAPH_REQUIRE_GL is set and {probe['reason']}", pytrace=False)
+        pytest.skip(probe["reason"])
+    wanted = marker.kwargs.get("renderer")
+    renderer = probe["info"].get("renderer", "?")
+    if wanted and wanted.lower() not in renderer.lower():
+        pytest.skip(f"expected to hold only on a {wanted} GL renderer; this one is {renderer!r}")
 
 
 def pytest_unconfigure(config: pytest.Config) -> None:
@@ -87,10 +129,13 @@ def pytest_unconfigure(config: pytest.Config) -> None:
         testing._plugin_states.remove(state)
 
 
-def pytest_report_header(config: pytest.Config) -> str | None:
+def pytest_report_header(config: pytest.Config) -> list[str]:
+    lines = []
+    if os.environ.get("SCENEGRAPH_REQUIRE_GL", "").strip() not in ("", "0"):
+        lines.append("scenegraph: SCENEGRAPH_REQUIRE_GL is set: gl tests fail where no GL context can be made")
     if config.getoption("update_goldens", False):
-        return "scenegraph: --update-goldens is on: golden images are rewritten, not compared"
-    return None
+        lines.append("scenegraph: --update-goldens is on: golden images are rewritten, not compared")
+    return lines
 
 
 def _golden_path(request: pytest.FixtureRequest, golden) -> Path:

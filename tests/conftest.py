@@ -22,3 +22,20 @@ def make_live(locale):
         return node
 
     return attach
+
+
+@pytest.fixture(autouse=True)
+def _gl_only_with_the_marker(request, monkeypatch):
+    """A test that draws must carry ``@pytest.mark.gl`` (so it is skipped, not failed, where there is no GL).
+
+    For a test without the marker, the backend's one entry to the GL context
+    raises instead of creating or using the context.
+    """
+    if request.node.get_closest_marker("gl") is not None:
+        return
+    from scenegraph.backend import offscreen
+
+    def refuse(width, height):
+        raise AssertionError(f"{request.node.nodeid} draws with OpenGL but has no @pytest.mark.gl marker")
+
+    monkeypatch.setattr(offscreen, "_pyrender_offscreen", refuse)

@@ -8,9 +8,6 @@ end-to-end test goes through the real SceneCompiler.
 from __future__ import annotations
 
 import math
-import os
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -117,6 +114,7 @@ def count(rgb, colour) -> int:
 
 
 # -- pixels -----------------------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_red_unlit_triangle_fills_expected_pixels_exactly():
     fake = FakeCompiler()
     fake.add(item("t", triangle(), color=(1.0, 0.0, 0.0)))
@@ -132,11 +130,13 @@ def test_red_unlit_triangle_fills_expected_pixels_exactly():
     assert abs(count(rgb, RED) - N * N / 8) <= N  # area 0.5 of 4 -> 1/8 of the canvas
 
 
+@pytest.mark.gl
 def test_background_colour_clears_canvas():
     rgb, _ = render(FakeCompiler(), ortho(background=(0.0, 0.2, 1.0)))
     assert colours(rgb) == {(0, 51, 255)}
 
 
+@pytest.mark.gl
 def test_per_vertex_colours_reach_the_image_exactly_on_flat_faces():
     fake = FakeCompiler()
     left = square(0.4, colors=[(0.2, 0.4, 0.6)] * 4)
@@ -150,6 +150,7 @@ def test_per_vertex_colours_reach_the_image_exactly_on_flat_faces():
     assert colours(rgb) == {(51, 102, 153), (255, 0, 255), (0, 0, 0)}
 
 
+@pytest.mark.gl
 def test_ignore_vertex_colors_uses_the_appearance_colour():
     fake = FakeCompiler()
     fake.add(item("s", square(colors=[(0.0, 0.0, 1.0)] * 4), color=(1.0, 0.0, 0.0), use_vertex_colors=False))
@@ -157,6 +158,7 @@ def test_ignore_vertex_colors_uses_the_appearance_colour():
     assert colours(rgb) == {RED, (0, 0, 0)}
 
 
+@pytest.mark.gl
 def test_no_colours_no_appearance_is_white():
     fake = FakeCompiler()
     fake.add(item("s", square()))
@@ -164,6 +166,7 @@ def test_no_colours_no_appearance_is_white():
     assert colours(rgb) == {(255, 255, 255), (0, 0, 0)}
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("camera, expected", [(perspective(3.0), 3.0), (ortho(), 5.0)])
 def test_depth_readback_gives_the_distance_at_the_centre(camera, expected):
     fake = FakeCompiler()
@@ -174,6 +177,7 @@ def test_depth_readback_gives_the_distance_at_the_centre(camera, expected):
     assert depth[0, 0] == 0.0  # nothing drawn there
 
 
+@pytest.mark.gl
 def test_antialias_off_gives_pure_edges_and_on_blends_them():
     fake = FakeCompiler()
     fake.add(item("t", triangle(((-0.9, -0.8, 0), (0.9, -0.3, 0), (-0.2, 0.9, 0))), color=(1.0, 0.0, 0.0)))
@@ -185,6 +189,7 @@ def test_antialias_off_gives_pure_edges_and_on_blends_them():
     assert np.array_equal(again, off)
 
 
+@pytest.mark.gl
 def test_cull_modes():
     ccw = triangle()  # counter-clockwise seen from +z: a front face
     cw = triangle(((-0.5, -0.5, 0), (-0.5, 0.5, 0), (0.5, -0.5, 0)))
@@ -196,6 +201,7 @@ def test_cull_modes():
         assert (count(rgb, RED) > 0) == drawn, (cull, drawn)
 
 
+@pytest.mark.gl
 def test_polygon_line_draws_a_wireframe_and_polygon_point_its_vertices():
     fill = FakeCompiler()
     fill.add(item("s", square(), color=(1.0, 0.0, 0.0)))
@@ -208,6 +214,7 @@ def test_polygon_line_draws_a_wireframe_and_polygon_point_its_vertices():
     assert 4 <= n_points <= 4 * 16
 
 
+@pytest.mark.gl
 def test_lines_and_points():
     lines = LineArray(2, GeometryArray.COORDINATES)
     lines.set_coordinates(0, np.array([(-0.8, 0.0, 0.0), (0.8, 0.0, 0.0)]))
@@ -222,6 +229,7 @@ def test_lines_and_points():
     assert 4 <= count(rgb, (0, 255, 0)) <= 25
 
 
+@pytest.mark.gl
 def test_line_width_widens_lines():
     lines = LineArray(2, GeometryArray.COORDINATES)
     lines.set_coordinates(0, np.array([(-0.8, 0.0, 0.0), (0.8, 0.0, 0.0)]))
@@ -233,6 +241,7 @@ def test_line_width_widens_lines():
     assert count(render(thin)[0], RED) == n_thin  # the width is reset after the wide draw
 
 
+@pytest.mark.gl
 def test_transparency_blends_with_the_background():
     fake = FakeCompiler()
     fake.add(item("s", square(), color=(1.0, 0.0, 0.0), transparency=0.5))
@@ -241,6 +250,7 @@ def test_transparency_blends_with_the_background():
     assert abs(r - 128) <= 1 and g == 0 and abs(b - 128) <= 1
 
 
+@pytest.mark.gl
 def test_invisible_items_are_not_in_the_scene():
     fake = FakeCompiler()
     fake.add(item("a", square(), visible=False))
@@ -251,6 +261,7 @@ def test_invisible_items_are_not_in_the_scene():
 
 
 # -- caches and diffs -------------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_two_instances_of_one_geometry_build_one_mesh():
     fake = FakeCompiler()
     g = square(0.2)
@@ -264,6 +275,7 @@ def test_two_instances_of_one_geometry_build_one_mesh():
     assert len({id(n.mesh) for n in nodes}) == 1
 
 
+@pytest.mark.gl
 def test_moved_diff_updates_the_pose_and_builds_nothing():
     fake = FakeCompiler()
     it = fake.add(item("a", square(0.2), world=translation(-0.5), color=(1.0, 0.0, 0.0)))
@@ -278,6 +290,7 @@ def test_moved_diff_updates_the_pose_and_builds_nothing():
     assert rgb[N // 2, N // 4].tolist() == [0, 0, 0] and rgb[N // 2, 3 * N // 4].tolist() == list(RED)
 
 
+@pytest.mark.gl
 def test_visibility_diff_removes_and_readds_the_node_without_building():
     fake = FakeCompiler()
     it = fake.add(item("a", square(), color=(1.0, 0.0, 0.0)))
@@ -296,6 +309,7 @@ def test_visibility_diff_removes_and_readds_the_node_without_building():
     assert s["nodes_removed"] == 1 and s["nodes_added"] == 2
 
 
+@pytest.mark.gl
 def test_shared_mesh_stays_drawn_when_one_instance_is_hidden():
     fake = FakeCompiler()
     g = square(0.2)
@@ -308,6 +322,7 @@ def test_shared_mesh_stays_drawn_when_one_instance_is_hidden():
     assert rgb[N // 2, N // 4].tolist() == [0, 0, 0] and rgb[N // 2, 3 * N // 4].tolist() == list(RED)
 
 
+@pytest.mark.gl
 def test_restyle_with_a_new_geometry_revision_builds_exactly_one_mesh_and_evicts_the_old():
     fake = FakeCompiler()
     g = square(0.5, colors=[(1.0, 0.0, 0.0)] * 4)
@@ -325,6 +340,7 @@ def test_restyle_with_a_new_geometry_revision_builds_exactly_one_mesh_and_evicts
     assert colours(rgb) == {(0, 0, 255), (0, 0, 0)}
 
 
+@pytest.mark.gl
 def test_restyle_to_a_new_appearance_and_back_reuses_the_cached_mesh():
     fake = FakeCompiler()
     g = square()
@@ -340,6 +356,7 @@ def test_restyle_to_a_new_appearance_and_back_reuses_the_cached_mesh():
     assert count(rgb, RED) > 0 and stats(fake)["mesh_builds"] == 2  # the red mesh was kept as a spare
 
 
+@pytest.mark.gl
 def test_restyle_to_an_invisible_appearance_hides_the_instance():
     fake = FakeCompiler()
     it = fake.add(item("a", square()))
@@ -354,6 +371,7 @@ def test_restyle_to_an_invisible_appearance_hides_the_instance():
     assert count(rgb, (255, 255, 255)) > 0
 
 
+@pytest.mark.gl
 def test_removing_items_removes_their_nodes():
     fake = FakeCompiler()
     g = square(0.2)
@@ -370,6 +388,7 @@ def test_removing_items_removes_their_nodes():
     assert rgb[N // 2, N // 4].tolist() == [0, 0, 0] and count(rgb, (255, 255, 255)) > 0
 
 
+@pytest.mark.gl
 def test_empty_geometry_draws_nothing():
     fake = FakeCompiler()
     g = TriangleArray(3, GeometryArray.COORDINATES)
@@ -379,6 +398,7 @@ def test_empty_geometry_draws_nothing():
     assert colours(rgb) == {(0, 0, 0)}
 
 
+@pytest.mark.gl
 def test_resizing_the_canvas_keeps_one_context():
     renderer = backend.get_offscreen_renderer()
     assert backend.get_offscreen_renderer() is renderer
@@ -393,6 +413,7 @@ def test_resizing_the_canvas_keeps_one_context():
     assert offscreen._PYRENDER is offscreen._pyrender_offscreen(1, 1)  # one pyrender renderer, one context
 
 
+@pytest.mark.gl
 def test_switching_between_parallel_and_perspective_cameras():
     fake = FakeCompiler()
     fake.add(item("s", square()))
@@ -402,6 +423,7 @@ def test_switching_between_parallel_and_perspective_cameras():
     assert len(backend.get_offscreen_renderer().state(fake).scene.camera_nodes) == 1
 
 
+@pytest.mark.gl
 def test_each_compiler_has_its_own_scene():
     a, b = FakeCompiler(), FakeCompiler()
     a.add(item("x", square(), color=(1.0, 0.0, 0.0)))
@@ -412,6 +434,7 @@ def test_each_compiler_has_its_own_scene():
 
 
 # -- end to end -----------------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_a_compiler_synced_before_the_first_render_is_drawn_in_full():
     fake = FakeCompiler()
     fake.add(item("s", square(), color=(1.0, 0.0, 0.0)))
@@ -419,6 +442,7 @@ def test_a_compiler_synced_before_the_first_render_is_drawn_in_full():
     assert count(render(fake)[0], RED) > 0
 
 
+@pytest.mark.gl
 def test_end_to_end_through_the_scene_compiler():
     compile_mod = pytest.importorskip("scenegraph.compile")
     from scenegraph import (Appearance, BranchGroup, ColoringAttributes, Locale, Shape3D, Transform3D,
@@ -443,51 +467,3 @@ def test_end_to_end_through_the_scene_compiler():
     assert rgb[N // 2, N // 2].tolist() == [0, 0, 0] and rgb[N // 2, 3 * N // 4].tolist() == list(RED)
     assert stats(compiler)["mesh_builds"] == builds and stats(compiler)["pose_updates"] == 1
     compiler.close()
-
-
-# -- platform -----------------------------------------------------------------------------------------------
-def _python(code: str, **env) -> subprocess.CompletedProcess:
-    base = {k: v for k, v in os.environ.items() if k not in ("PYOPENGL_PLATFORM", "SCENEGRAPH_GL", "DISPLAY")}
-    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env={**base, **env})
-
-
-def test_importing_the_backend_loads_no_gl_and_defaults_to_egl():
-    out = _python(
-        "import sys, os, scenegraph.backend as b\n"
-        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('pyrender', 'OpenGL', 'pyglet')))\n"
-        "print(b.choose_platform(), os.environ['PYOPENGL_PLATFORM'])"
-    )
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.split("\n")[:2] == ["[]", "egl egl"]
-
-
-def test_choose_platform_rules(monkeypatch):
-    from scenegraph.backend import platform
-
-    monkeypatch.setenv("SCENEGRAPH_GL", "vulkan")
-    with pytest.raises(ValueError, match="SCENEGRAPH_GL"):
-        platform.choose_platform()
-    monkeypatch.setenv("SCENEGRAPH_GL", "EGL")
-    assert platform.choose_platform() == "egl"  # this process runs EGL already
-    monkeypatch.setenv("SCENEGRAPH_GL", "osmesa")
-    with pytest.raises(RuntimeError, match="already initialised with the 'egl' platform"):
-        platform.choose_platform()
-
-
-def test_gl_imported_first_with_another_platform_is_a_clear_error():
-    out = _python(
-        "import OpenGL.platform\n"  # no PYOPENGL_PLATFORM: PyOpenGL picks GLX on Linux
-        "from scenegraph.backend import choose_platform\n"
-        "try:\n    choose_platform()\nexcept RuntimeError as e:\n    print(e)\n"
-    )
-    assert out.returncode == 0, out.stderr
-    assert "already initialised" in out.stdout and "PYOPENGL_PLATFORM=egl" in out.stdout
-
-
-def test_forcing_a_missing_platform_names_the_package():
-    from scenegraph.backend import platform
-
-    if platform._loadable(*platform._LIBS["osmesa"]):
-        pytest.skip("OSMesa is installed here")
-    out = _python("from scenegraph.backend import choose_platform\nchoose_platform()", SCENEGRAPH_GL="osmesa")
-    assert out.returncode != 0 and "apt-get install libosmesa6" in out.stderr

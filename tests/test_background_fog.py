@@ -108,6 +108,7 @@ def pixel(frame, x, y, z=0.0):
 
 
 # -- fog ------------------------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_linear_fog_at_known_depths_gives_the_formulas_colour():
     fog = bounded(LinearFog(Color3f(0.0, 0.0, 1.0), 2.0, 4.0))
     near = Shape3D(square(0.3, z=0.0, center=(-0.5, 0)), coloured((1.0, 0.0, 0.0)))
@@ -117,6 +118,7 @@ def test_linear_fog_at_known_depths_gives_the_formulas_colour():
     assert close(pixel(frame, 0.5, 0.0, -1.0), fogged((1, 0, 0), (4.0 - EYE - 1.0) / 2.0, (0, 0, 1)))
 
 
+@pytest.mark.gl
 def test_fog_uses_planar_eye_depth_not_the_distance():
     fog = bounded(LinearFog(Color3f(0.0, 1.0, 0.0), 2.0, 3.0))
     frame = render(Shape3D(square(0.95), coloured((1.0, 0.0, 0.0))), fog)
@@ -124,12 +126,14 @@ def test_fog_uses_planar_eye_depth_not_the_distance():
     assert close(pixel(frame, 0.0, 0.0), expected) and close(pixel(frame, 0.9, 0.9), expected)
 
 
+@pytest.mark.gl
 def test_exponential_fog_gives_the_formulas_colour():
     fog = bounded(ExponentialFog(Color3f(0.5, 0.5, 0.5), 0.3))
     frame = render(Shape3D(square(0.5), coloured((1.0, 0.0, 0.0))), fog)
     assert close(pixel(frame, 0, 0), fogged((1, 0, 0), math.exp(-fog.getDensity() * EYE), (0.5, 0.5, 0.5)))
 
 
+@pytest.mark.gl
 def test_fog_distances_are_in_the_fog_nodes_local_units():
     t = Transform3D()
     t.setScale(2.0)
@@ -143,6 +147,7 @@ def test_fog_distances_are_in_the_fog_nodes_local_units():
     assert close(pixel(frame, 0, 0), fogged((1, 0, 0), math.exp(-0.3 * EYE), (0, 0, 1)))
 
 
+@pytest.mark.gl
 def test_fog_applies_to_lit_shapes_after_lighting():
     light = bounded(DirectionalLight(Color3f(1, 1, 1), Vector3f(0, 0, -1)))
     ap = Appearance(
@@ -153,6 +158,7 @@ def test_fog_applies_to_lit_shapes_after_lighting():
     assert close(pixel(frame, 0, 0), fogged((0.8, 0.4, 0.0), (4.0 - EYE) / 2.0, (0, 0, 1)))
 
 
+@pytest.mark.gl
 def test_fog_without_bounds_or_out_of_bounds_has_no_effect():
     shape = Shape3D(square(0.5), coloured((1.0, 0.0, 0.0)))
     assert pixel(render(shape, LinearFog(Color3f(0, 0, 1), 0.0, 1.0)), 0, 0).tolist() == [255, 0, 0]
@@ -160,6 +166,7 @@ def test_fog_without_bounds_or_out_of_bounds_has_no_effect():
     assert pixel(render(Shape3D(square(0.5), coloured((1.0, 0.0, 0.0))), far), 0, 0).tolist() == [255, 0, 0]
 
 
+@pytest.mark.gl
 def test_scoped_fog_acts_only_on_its_scope():
     a, b = Group(), Group()
     a.addChild(Shape3D(square(0.3, center=(-0.5, 0)), coloured((1.0, 0.0, 0.0))))
@@ -170,6 +177,7 @@ def test_scoped_fog_acts_only_on_its_scope():
     assert pixel(frame, -0.5, 0).tolist() == [255, 0, 0] and pixel(frame, 0.5, 0).tolist() == [0, 0, 255]
 
 
+@pytest.mark.gl
 def test_of_several_fogs_the_closest_region_wins():
     shape = Shape3D(square(0.2, center=(0.5, 0)), coloured((1.0, 0.0, 0.0)))
     big = bounded(LinearFog(Color3f(0, 1, 0), 0.0, 1.0), BoundingSphere(Point3d(0, 0, 0), 50.0))
@@ -178,6 +186,7 @@ def test_of_several_fogs_the_closest_region_wins():
 
 
 # -- background -------------------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_an_active_background_clears_the_canvas():
     frame = render(bounded(Background(Color3f(0.2, 0.4, 0.6))), Shape3D(square(0.2), coloured((1, 0, 0))))
     assert close(frame[2, 2], np.round(np.array([0.2, 0.4, 0.6]) * 255)) and pixel(frame, 0, 0).tolist() == [
@@ -187,6 +196,7 @@ def test_an_active_background_clears_the_canvas():
     ]
 
 
+@pytest.mark.gl
 def test_a_background_without_application_bounds_or_out_of_reach_is_not_used():
     assert (render(Background(Color3f(1, 1, 1))) == 0).all()
     out_of_reach = bounded(Background(Color3f(1, 1, 1)), BoundingSphere(Point3d(200, 0, 0), 10.0))
@@ -196,6 +206,7 @@ def test_a_background_without_application_bounds_or_out_of_reach_is_not_used():
     assert (render(switch) == 0).all()
 
 
+@pytest.mark.gl
 def test_of_several_backgrounds_the_closest_region_wins():
     everywhere = bounded(Background(Color3f(0, 1, 0)), BoundingSphere(Point3d(0, 0, 0), 1000.0))
     here = bounded(Background(Color3f(0, 0, 1)), BoundingSphere(Point3d(0, 0, 2.4), 1.0))
@@ -203,6 +214,7 @@ def test_of_several_backgrounds_the_closest_region_wins():
     assert render(everywhere)[0, 0].tolist() == [0, 255, 0]
 
 
+@pytest.mark.gl
 def test_a_background_bounding_leaf_overrides_its_bounds():
     leaf = BoundingLeaf(BoundingSphere(Point3d(500, 0, 0), 1.0))
     bg = bounded(Background(Color3f(1, 1, 1)))
@@ -234,6 +246,7 @@ def _image(w=16, h=8) -> ImageComponent2D:
     return ImageComponent2D(ImageComponent.FORMAT_RGB, pixels), pixels
 
 
+@pytest.mark.gl
 def test_a_background_image_is_drawn_at_the_top_left_over_the_colour():
     component, pixels = _image()
     bg = bounded(Background(component))
@@ -253,6 +266,7 @@ def test_a_background_image_is_drawn_at_the_top_left_over_the_colour():
         Background.SCALE_FIT_MAX,
     ],
 )
+@pytest.mark.gl
 def test_background_image_scale_modes(mode):
     component, pixels = _image()
     bg = bounded(Background(component))
@@ -270,6 +284,7 @@ def test_background_image_scale_modes(mode):
         assert (frame[0, 0] == pixels[0, 0]).all() and frame[63, 63].any()
 
 
+@pytest.mark.gl
 def test_geometry_is_drawn_over_the_background_image():
     component, _ = _image()
     bg = bounded(Background(component))
@@ -278,6 +293,7 @@ def test_geometry_is_drawn_over_the_background_image():
     assert pixel(frame, 0, 0).tolist() == [255, 255, 255]
 
 
+@pytest.mark.gl
 def test_background_changes_reach_the_next_frame():
     universe = offscreen_universe((N, N))
     try:

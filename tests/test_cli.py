@@ -14,6 +14,7 @@ ROOT = Path(__file__).resolve().parent.parent
 SOLAR = str(ROOT / "examples" / "solar_system.py")
 
 
+@pytest.mark.gl
 def test_snapshot_writes_png_of_requested_size(tmp_path, capsys):
     out = tmp_path / "solar.png"
     assert main(["snapshot", SOLAR, "--size", "320x240", "--out", str(out)]) == 0
@@ -46,6 +47,7 @@ def test_bad_inputs_give_clear_errors(tmp_path):
     assert bad.returncode == 2 and "size must look like 256x256" in bad.stderr
 
 
+@pytest.mark.gl
 def test_demo_program_prints_tree_and_writes_png(tmp_path):
     done = subprocess.run(
         [sys.executable, SOLAR], cwd=tmp_path, capture_output=True, text=True, check=True

@@ -658,6 +658,7 @@ def _lit_scene(node):
     return root
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("make", [lambda: Sphere(0.6), lambda: Box(0.4, 0.4, 0.4, None)])
 def test_cloned_primitive_draws_the_same(make, fresh_cache):
     prim = make()

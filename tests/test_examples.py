@@ -63,6 +63,7 @@ def test_build_scene_is_a_compiled_branch(name):
     assert scene.isCompiled() and not scene.isLive()
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("name", RENDERED)
 def test_frame_is_not_blank_and_matches_its_golden(name, frames, assert_snapshot):
     frame = frames[name]
@@ -73,6 +74,7 @@ def test_frame_is_not_blank_and_matches_its_golden(name, frames, assert_snapshot
     assert_snapshot(frame, name)
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("name", RENDERED)
 def test_main_writes_the_png_and_prints_its_path(name, tmp_path, capsys, frames):
     path = load_example(name).main(out_dir=tmp_path / "out")
@@ -81,12 +83,14 @@ def test_main_writes_the_png_and_prints_its_path(name, tmp_path, capsys, frames)
     np.testing.assert_array_equal(load_image(path), frames[name])
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("name", ["hello_universe", "transform", "multiple"])
 def test_snapshot_of_the_scene_gives_the_same_frame(name, frames):
     """scenegraph.snapshot builds the examples' SimpleUniverse (reference Screen3D, nominal view)."""
     np.testing.assert_array_equal(np.asarray(snapshot(load_example(name).build_scene())), frames[name])
 
 
+@pytest.mark.gl
 def test_hello_universe_shows_only_the_red_front_face(frames):
     frame = frames["hello_universe"]
     red = (frame == (255, 0, 0)).all(axis=2)
@@ -97,6 +101,7 @@ def test_hello_universe_shows_only_the_red_front_face(frames):
     assert red.sum() == 122 * 122
 
 
+@pytest.mark.gl
 def test_hand_built_view_branch_equals_simple_universe(frames):
     """HelloViewBranch (its View built by hand) draws what SimpleUniverse + ColorCube(0.2) does."""
     hello = load_example("hello_view_branch")
@@ -114,6 +119,7 @@ def test_hand_built_view_branch_equals_simple_universe(frames):
         universe.removeAllLocales()
 
 
+@pytest.mark.gl
 def test_multiple_as_two_branch_graphs_equals_one_root(frames):
     multiple = load_example("multiple")
     branches = multiple.build_branches()

@@ -116,6 +116,7 @@ def render_like_java3d(name: str):
         universe.cleanup()
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("name", sorted(SCENES))
 def test_matches_java3d(name, tmp_path):
     image = render_like_java3d(name)
@@ -131,6 +132,7 @@ def test_matches_java3d(name, tmp_path):
     )
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("name", sorted(SCENES))
 def test_measured_figures(name, record_property):
     """Record the figures (``-rP`` or the junit XML shows them); the bounds are the ones above."""
@@ -165,6 +167,7 @@ def _renderer_string() -> str:
     return f"{renderer.decode()} {version.decode()}"
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("name", sorted(SCENES))
 def test_exact_on_llvmpipe(name):
     """On Mesa llvmpipe, the rasteriser Java3D used for the references, the frames are pixel-identical."""

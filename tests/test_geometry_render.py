@@ -78,6 +78,7 @@ POLYGONS = {
 }
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("name", POLYGONS)
 def test_polygon_classes_fill_the_square(name):
     assert_square_drawn(render(POLYGONS[name]()))
@@ -100,6 +101,7 @@ def red(image, row, col, reach=1):
     return bool((patch == (255, 0, 0)).all(axis=-1).any())
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("name", LINES)
 def test_line_classes_draw_their_segments(name):
     image = render(LINES[name]())
@@ -122,6 +124,7 @@ POINTS = [(-0.5, -0.5, 0), (0.5, 0.5, 0), (0.25, -0.5, 0)]
     ],
     ids=["PointArray", "IndexedPointArray"],
 )
+@pytest.mark.gl
 def test_point_classes_draw_their_points(make):
     image = render(make())
     for x, y, _ in POINTS:
@@ -130,6 +133,7 @@ def test_point_classes_draw_their_points(make):
     assert not red(image, *pixel(0, 0))
 
 
+@pytest.mark.gl
 def test_use_coord_index_only_and_per_vertex_colours():
     fmt = FMT | GeometryArray.USE_COORD_INDEX_ONLY
     geom = IndexedTriangleArray(4, fmt, 6)

@@ -193,6 +193,7 @@ def close(actual, expected, tol=1) -> bool:
 
 
 # -- the equation ------------------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_directional_light_matches_the_fixed_function_equation():
     m = material()
     light = bounded(DirectionalLight(Color3f(1.0, 0.9, 0.8), Vector3f(-1.0, -1.0, -1.0)))
@@ -205,6 +206,7 @@ def test_directional_light_matches_the_fixed_function_equation():
     assert close(at(frame, 0.7, -0.6), level(expected))  # non-local viewer: constant on a flat face
 
 
+@pytest.mark.gl
 def test_point_light_attenuates_per_vertex():
     m = material(diffuse=(0.9, 0.9, 0.9), specular=(0.5, 0.5, 0.5))
     position, atten = (0.2, 0.3, 0.8), (1.0, 0.5, 0.25)
@@ -216,6 +218,7 @@ def test_point_light_attenuates_per_vertex():
     assert close(at(frame, 0.0, -0.2), level(expected))
 
 
+@pytest.mark.gl
 def test_point_light_attenuation_is_in_the_lights_local_units():
     """Java3D divides the linear (quadratic) attenuation by the light's local-to-world scale (squared)."""
     m = material(diffuse=(1, 1, 1), specular=(0, 0, 0))
@@ -237,6 +240,7 @@ def test_point_light_attenuation_is_in_the_lights_local_units():
     assert close(at(frame, 0.0, -0.2), level(expected))
 
 
+@pytest.mark.gl
 def test_spot_light_cut_off_and_concentration():
     m = material(ambient=(0.2, 0.2, 0.2), diffuse=(1, 1, 1), specular=(0, 0, 0))
     spot = bounded(
@@ -270,6 +274,7 @@ def test_spot_spread_angle_is_clamped_like_java3d():
     assert light.getSpreadAngle() == pytest.approx(1.0)
 
 
+@pytest.mark.gl
 def test_eight_lights_of_each_kind_act_together():
     m = material(
         emissive=(0.02, 0.02, 0.02),
@@ -309,6 +314,7 @@ def test_eight_lights_of_each_kind_act_together():
     assert len(lights) == 24 and close(at(frame, 0.0, -0.3), level(expected))
 
 
+@pytest.mark.gl
 def test_ambient_lights_are_summed_and_clamped():
     m = material(ambient=(0.5, 0.5, 0.5), diffuse=(0, 0, 0), specular=(0, 0, 0))
     frame = render(
@@ -319,6 +325,7 @@ def test_ambient_lights_are_summed_and_clamped():
     assert close(at(frame, 0, 0), level([0.5, 0.4, 0.35]))  # min(1.4, 1) * 0.5, 0.8 * 0.5, 0.7 * 0.5
 
 
+@pytest.mark.gl
 def test_a_light_moves_with_its_transform_group():
     m = material()
     t = Transform3D()
@@ -331,6 +338,7 @@ def test_a_light_moves_with_its_transform_group():
     assert close(at(frame, 0.2, 0.1), level(expected))
 
 
+@pytest.mark.gl
 def test_vertex_colours_replace_the_material_colour_target():
     m = material(ambient=(0, 0, 0), diffuse=(1, 1, 1), specular=(0, 0, 0))
     colours = [(0.2, 0.6, 0.4)] * 4
@@ -347,6 +355,7 @@ def test_vertex_colours_replace_the_material_colour_target():
     assert close(at(frame, 0, 0), level([0.1, 0.3, 0.2]))  # the ambient term takes the vertex colour
 
 
+@pytest.mark.gl
 def test_gouraud_interpolates_and_flat_takes_the_last_vertex():
     m = material(ambient=(0, 0, 0), diffuse=(1, 1, 1), specular=(0, 0, 0))
     coords = [(-0.9, -0.9, 0.0), (0.9, -0.9, 0.0), (0.0, 0.9, 0.0)]
@@ -360,6 +369,7 @@ def test_gouraud_interpolates_and_flat_takes_the_last_vertex():
     assert values.min() < 180 and values.max() > 240  # interpolated from 0.6 (corners) to 1 (apex)
 
 
+@pytest.mark.gl
 def test_back_face_normal_flip_gives_two_sided_lighting():
     m = material(ambient=(0, 0, 0), diffuse=(1, 1, 1), specular=(0, 0, 0))
     light = bounded(DirectionalLight(Color3f(1, 1, 1), Vector3f(0, 0, -1)))
@@ -383,6 +393,7 @@ def test_back_face_normal_flip_gives_two_sided_lighting():
 
 
 # -- what is lit ---------------------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_a_missing_material_gives_the_unlit_colour():
     light = bounded(DirectionalLight(Color3f(1, 1, 1), Vector3f(0, 0, -1)))
     red = Appearance(
@@ -392,6 +403,7 @@ def test_a_missing_material_gives_the_unlit_colour():
     assert at(render(Shape3D(quad(), None), light), 0, 0).tolist() == [255, 255, 255]
 
 
+@pytest.mark.gl
 def test_lighting_disabled_or_no_normals_gives_the_unlit_colour():
     light = bounded(DirectionalLight(Color3f(1, 1, 1), Vector3f(0, 0, -1)))
     coloring = ColoringAttributes(Color3f(0, 1, 0), ColoringAttributes.SHADE_GOURAUD)
@@ -404,11 +416,13 @@ def test_lighting_disabled_or_no_normals_gives_the_unlit_colour():
     assert at(render(Shape3D(quad(), enabled), light), 0, 0).tolist() != [0, 255, 0]  # lit, with normals
 
 
+@pytest.mark.gl
 def test_a_lit_shape_without_lights_shows_only_its_emissive_colour():
     m = material(emissive=(0.2, 0.1, 0.0))
     assert close(at(render(Shape3D(quad(), lit_appearance(m))), 0, 0), level([0.2, 0.1, 0.0]))
 
 
+@pytest.mark.gl
 def test_a_light_outside_a_shapes_bounds_does_not_light_it():
     m = material(ambient=(0, 0, 0), diffuse=(1, 1, 1), specular=(0, 0, 0))
     ap = lit_appearance(m)
@@ -425,6 +439,7 @@ def test_a_light_outside_a_shapes_bounds_does_not_light_it():
     assert at(frame, -0.5, 0).tolist() == [0, 0, 0] and at(frame, 0.5, 0).tolist() == [255, 255, 255]
 
 
+@pytest.mark.gl
 def test_a_light_with_no_bounds_lights_nothing():
     ap = lit_appearance(material(ambient=(1, 1, 1), diffuse=(1, 1, 1)))
     frame = render(
@@ -435,6 +450,7 @@ def test_a_light_with_no_bounds_lights_nothing():
     assert at(frame, 0, 0).tolist() == [0, 0, 0]
 
 
+@pytest.mark.gl
 def test_disabled_and_switched_off_lights_do_not_light():
     ap = lit_appearance(material(ambient=(0, 0, 0), diffuse=(1, 1, 1), specular=(0, 0, 0)))
     off = bounded(DirectionalLight(False, Color3f(1, 1, 1), Vector3f(0, 0, -1)))
@@ -446,6 +462,7 @@ def test_disabled_and_switched_off_lights_do_not_light():
     assert at(render(Shape3D(quad(), ap), switch), 0, 0).tolist() == [255, 255, 255]
 
 
+@pytest.mark.gl
 def test_scoped_lights_act_only_on_their_scope():
     ap = lit_appearance(material(ambient=(0, 0, 0), diffuse=(1, 1, 1), specular=(0, 0, 0)))
     group_a, group_b = Group(), Group()
@@ -458,6 +475,7 @@ def test_scoped_lights_act_only_on_their_scope():
     assert light.numScopes() == 1 and light.indexOfScope(group_a) == 0 and light.indexOfScope(group_b) == -1
 
 
+@pytest.mark.gl
 def test_a_bounding_leaf_overrides_the_bounds_and_follows_its_transform():
     ap = lit_appearance(material(ambient=(0, 0, 0), diffuse=(1, 1, 1), specular=(0, 0, 0)))
     leaf = BoundingLeaf(BoundingSphere(Point3d(0, 0, 0), 0.5))
@@ -474,6 +492,7 @@ def test_a_bounding_leaf_overrides_the_bounds_and_follows_its_transform():
     assert at(render(Shape3D(quad(), ap), light2, here), 0, 0).tolist() == [255, 255, 255]
 
 
+@pytest.mark.gl
 def test_a_light_under_a_shared_group_is_one_light_per_link():
     shared = SharedGroup()
     shared.addChild(bounded(AmbientLight(Color3f(0.25, 0.25, 0.25))))
@@ -595,6 +614,7 @@ def _ortho():
     return CameraData("parallel", 0.0, 1.0, 1.0, 1.0, 0.1, 10.0, pose, N, N)
 
 
+@pytest.mark.gl
 def test_a_pbr_material_is_drawn_by_pyrenders_pbr_shader(monkeypatch):
     backend = pytest.importorskip("scenegraph.backend")
     import pyrender
@@ -645,6 +665,7 @@ def _example():
     return sys.modules[name]
 
 
+@pytest.mark.gl
 def test_the_appearance_example_renders_a_lit_sphere_and_a_red_cone(tmp_path, capsys):
     example = _example()
     scene = example.build_scene()

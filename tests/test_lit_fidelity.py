@@ -126,6 +126,7 @@ def frames():
     return {name: render_like_java3d(name) for name in SCENES}
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("name", SCENES)
 def test_matches_java3d(name, frames, tmp_path):
     assert frames[name].shape == (256, 256, 3)
@@ -140,6 +141,7 @@ def test_matches_java3d(name, frames, tmp_path):
     )
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("name", SCENES)
 def test_measured_figures(name, frames, record_property):
     reference = load_image(JAVA3D / f"{name}.png")
@@ -154,6 +156,7 @@ def test_measured_figures(name, frames, record_property):
     assert loose.mean_abs_error <= MAX_MEAN_ERROR and loose.differing_fraction <= MAX_FRACTION
 
 
+@pytest.mark.gl
 def test_the_scenes_are_lit_not_blank(frames):
     """Guards against a trivially matching frame: both show a shaded red object with a highlight."""
     for name in SCENES:
@@ -172,6 +175,7 @@ def _renderer_string() -> str:
     return renderer.decode()
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("name", SCENES)
 def test_near_exact_on_llvmpipe(name, frames):
     renderer = _renderer_string()

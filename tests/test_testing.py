@@ -222,6 +222,7 @@ def red_square(image) -> tuple:
     return rows.min(), cols.min(), rows.max() - rows.min() + 1, cols.max() - cols.min() + 1
 
 
+@pytest.mark.gl
 def test_snapshot_of_a_node_renders_it_and_detaches_it():
     from scenegraph import BranchGroup, ColorCube, snapshot
 
@@ -233,6 +234,7 @@ def test_snapshot_of_a_node_renders_it_and_detaches_it():
     BranchGroup().addChild(cube)  # free to be used again
 
 
+@pytest.mark.gl
 def test_snapshot_of_a_branch_group_needs_no_allow_detach(locale):
     from scenegraph import BranchGroup, ColorCube, snapshot
 
@@ -245,6 +247,7 @@ def test_snapshot_of_a_branch_group_needs_no_allow_detach(locale):
     locale.addBranchGraph(root)  # can go live again
 
 
+@pytest.mark.gl
 def test_snapshot_size_and_depth():
     from scenegraph import ColorCube, snapshot
 
@@ -257,6 +260,7 @@ def test_snapshot_size_and_depth():
     assert red_square(image) == (100, 100, 56, 56)
 
 
+@pytest.mark.gl
 def test_snapshot_of_universes(offscreen_universe):
     from scenegraph import BranchGroup, ColorCube, Locale, Transform3D, TransformGroup, Vector3d, ViewPlatform
     from scenegraph import VirtualUniverse, snapshot

@@ -92,6 +92,7 @@ def frame():
     return render_like_java3d()
 
 
+@pytest.mark.gl
 def test_matches_java3d(frame, tmp_path):
     assert frame.shape == (256, 256, 3)
     assert_image_matches(
@@ -105,6 +106,7 @@ def test_matches_java3d(frame, tmp_path):
     )
 
 
+@pytest.mark.gl
 def test_measured_figures(frame, record_property):
     reference = load_image(JAVA3D / f"{NAME}.png")
     loose = image_difference(frame, reference, TOLERANCE)
@@ -118,6 +120,7 @@ def test_measured_figures(frame, record_property):
     assert loose.mean_abs_error <= MAX_MEAN_ERROR and loose.differing_fraction <= MAX_FRACTION
 
 
+@pytest.mark.gl
 def test_the_frame_shows_the_checker(frame):
     """Guards against a trivially matching frame: red and white squares, black around the sphere."""
     pixels = frame.reshape(-1, 3).astype(int)
@@ -135,6 +138,7 @@ def _renderer_string() -> str:
     return renderer.decode()
 
 
+@pytest.mark.gl
 def test_near_exact_on_llvmpipe(frame):
     renderer = _renderer_string()
     if "llvmpipe" not in renderer:

@@ -211,12 +211,14 @@ def live():
 
 
 # -- REPLACE and orientation ---------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_replace_shows_the_texels_upright():
     image = render(Shape3D(quad(), appearance(make_texture(QUADRANTS), TextureAttributes.REPLACE)))
     for (row, col), colour in {(0, 0): R, (0, 1): G, (1, 0): B, (1, 1): W}.items():
         assert (quadrant(image, row, col) == colour).all(), (row, col)
 
 
+@pytest.mark.gl
 def test_png_top_left_lands_at_the_quad_top_left(tmp_path):
     """TextureLoader(png): the PNG's first row is the top of the texture (t = 1), as in Java3D."""
     from PIL import Image
@@ -232,6 +234,7 @@ def test_png_top_left_lands_at_the_quad_top_left(tmp_path):
     assert (quadrant(image, 1, 1) == K).all() and (quadrant(image, 0, 1) == K).all()
 
 
+@pytest.mark.gl
 def test_checker_png_top_left_square_is_red():
     tex = TextureLoader(str(DATA / "checker.png"), None).getTexture()  # 8x8 squares, top-left red
     image = render(Shape3D(quad(), appearance(tex)), size=256)
@@ -239,12 +242,14 @@ def test_checker_png_top_left_square_is_red():
     assert tuple(image[251, 251]) == R  # 8 squares: the bottom-right one is red too
 
 
+@pytest.mark.gl
 def test_no_texture_attributes_means_replace():
     """FACTS §2.3 point 7: a texture without TextureAttributes replaces the object colour."""
     image = render(Shape3D(quad(), appearance(make_texture(QUADRANTS), coloring=(0.0, 0.0, 0.0))))
     assert (quadrant(image, 0, 0) == R).all() and (quadrant(image, 1, 1) == W).all()
 
 
+@pytest.mark.gl
 def test_disabled_texture_draws_untextured():
     tex = make_texture(QUADRANTS)
     tex.setEnable(False)
@@ -252,12 +257,14 @@ def test_disabled_texture_draws_untextured():
     assert (image[2:-2, 2:-2].reshape(-1, 3) == (0, 255, 255)).all()
 
 
+@pytest.mark.gl
 def test_incomplete_texture_draws_untextured():
     tex = Texture2D(Texture.BASE_LEVEL, Texture.RGB, 2, 2)  # no image: Java3D disables it
     image = render(Shape3D(quad(), appearance(tex, coloring=(1.0, 1.0, 0.0))))
     assert (image[2:-2, 2:-2].reshape(-1, 3) == (255, 255, 0)).all()
 
 
+@pytest.mark.gl
 def test_geometry_without_texture_coordinates_samples_s_t_zero():
     """GL's current texture coordinate (0, 0, 0, 1): every fragment shows texel (0, 0), the bottom-left."""
     image = render(Shape3D(quad(st=None), appearance(make_texture(QUADRANTS), TextureAttributes.REPLACE)))
@@ -265,6 +272,7 @@ def test_geometry_without_texture_coordinates_samples_s_t_zero():
 
 
 # -- MODULATE, DECAL, BLEND ----------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_modulate_multiplies_the_coloring_attributes_colour():
     tex = make_texture([[(255, 128, 0), (100, 200, 50)]])
     image = render(Shape3D(quad(), appearance(tex, TextureAttributes.MODULATE, coloring=(0.5, 1.0, 0.2))))
@@ -272,6 +280,7 @@ def test_modulate_multiplies_the_coloring_attributes_colour():
     assert close(left, (127.5, 128, 0)) and close(right, (50, 200, 10.0))
 
 
+@pytest.mark.gl
 def test_modulate_multiplies_vertex_colours():
     tex = make_texture([[(200, 200, 200)]])
     colors = [(1, 0, 0), (1, 0, 0), (0, 0, 1), (0, 0, 1)]  # red bottom, blue top
@@ -280,6 +289,7 @@ def test_modulate_multiplies_vertex_colours():
     assert close(image[1, 32], (200 * 1.5 / 64, 0, 200 * (1 - 1.5 / 64)), tol=2)
 
 
+@pytest.mark.gl
 def test_modulate_multiplies_the_lit_colour():
     """Lit + MODULATE: the lit primary colour times the texel (white texture = the untextured frame)."""
     material = Material(Color3f(0, 0, 0), Color3f(0, 0, 0), Color3f(0.5, 0.5, 0.5), Color3f(0, 0, 0), 1.0)
@@ -297,6 +307,7 @@ def test_modulate_multiplies_the_lit_colour():
     assert close(image[32, 32], (127.5, 64, 0))
 
 
+@pytest.mark.gl
 def test_replace_replaces_the_lit_colour_and_specular_is_added_after_texturing():
     """Java3D's separate specular colour: C = texenv(primary) + specular (FACTS §2.3)."""
     material = Material(Color3f(0, 0, 0), Color3f(0, 0, 0), Color3f(1, 1, 1), Color3f(0.25, 0.25, 0.25), 64.0)
@@ -310,6 +321,7 @@ def test_replace_replaces_the_lit_colour_and_specular_is_added_after_texturing()
     assert close(modulated[32, 32], (63.75, 63.75, 63.75))  # only the highlight survives a black texture
 
 
+@pytest.mark.gl
 def test_decal_blends_an_rgba_texture_over_the_object_colour():
     tex = make_texture([[(200, 100, 0, 128)]])
     image = render(Shape3D(quad(), appearance(tex, TextureAttributes.DECAL, coloring=(0.0, 0.0, 1.0))))
@@ -317,12 +329,14 @@ def test_decal_blends_an_rgba_texture_over_the_object_colour():
     assert close(image[32, 32], (200 * a, 100 * a, 255 * (1 - a)))
 
 
+@pytest.mark.gl
 def test_decal_with_an_rgb_texture_is_the_texture():
     tex = make_texture([[(10, 20, 30)]])
     image = render(Shape3D(quad(), appearance(tex, TextureAttributes.DECAL, coloring=(1.0, 1.0, 1.0))))
     assert tuple(image[32, 32]) == (10, 20, 30)
 
 
+@pytest.mark.gl
 def test_blend_mixes_object_and_blend_colour_by_the_texel():
     """BLEND on an RGBA texture: C = Cf (1 - Ct) + Cc Ct per channel, A = Af At."""
     tex = make_texture([[(255, 0, 128, 128)]])
@@ -336,6 +350,7 @@ def test_blend_mixes_object_and_blend_colour_by_the_texel():
     assert close(image[32, 32], expected * 128 / 255)
 
 
+@pytest.mark.gl
 def test_decal_keeps_the_object_alpha():
     tex = make_texture([[(200, 100, 0, 128)]])
     ap = appearance(tex, TextureAttributes.DECAL, coloring=(0.0, 0.0, 1.0), transparency=0.5)
@@ -343,6 +358,7 @@ def test_decal_keeps_the_object_alpha():
     assert close(render(Shape3D(quad(), ap))[32, 32], np.array((200 * a, 100 * a, 255 * (1 - a))) * 0.5)
 
 
+@pytest.mark.gl
 def test_modulate_alpha_is_object_alpha_times_texel_alpha():
     """Seen through blending over the black background: the frame is colour x (Af x At)."""
     tex = make_texture([[(255, 255, 255, 128)]])
@@ -354,6 +370,7 @@ def test_modulate_alpha_is_object_alpha_times_texel_alpha():
     assert close(image[32, 32], (127.5,) * 3)
 
 
+@pytest.mark.gl
 def test_luminance_alpha_and_intensity_formats():
     pixels = [[(200, 10, 10, 128)]]
     lum_tex = make_texture(pixels, Texture.LUMINANCE)
@@ -368,6 +385,7 @@ def test_luminance_alpha_and_intensity_formats():
     assert close(intensity[32, 32], (200, 100, 0))
 
 
+@pytest.mark.gl
 def test_combine_modulate_equals_modulate():
     tex = make_texture([[(255, 128, 0), (100, 200, 50)]])
     ta = TextureAttributes()
@@ -390,23 +408,27 @@ def _columns(image, row=8):
     return [tuple(image[row, c]) for c in (8, 24, 40, 56)]
 
 
+@pytest.mark.gl
 def test_wrap_repeats_beyond_the_unit_square():
     image = render(Shape3D(quad(BEYOND), appearance(make_texture(QUADRANTS, wrap=Texture.WRAP))))
     assert _columns(image, row=8) == [W, B, W, B]  # t in (1, 1.5): wraps to the bottom row
     assert _columns(image, row=24) == [G, R, G, R]
 
 
+@pytest.mark.gl
 def test_clamp_to_edge_stretches_the_edge_texels():
     image = render(Shape3D(quad(BEYOND), appearance(make_texture(QUADRANTS, wrap=Texture.CLAMP_TO_EDGE))))
     assert _columns(image, row=8) == [R, R, G, G]
     assert _columns(image, row=56) == [B, B, W, W]
 
 
+@pytest.mark.gl
 def test_clamp_point_sampled_uses_the_edge_texel():
     image = render(Shape3D(quad(BEYOND), appearance(make_texture(QUADRANTS, wrap=Texture.CLAMP))))
     assert _columns(image, row=8) == [R, R, G, G]
 
 
+@pytest.mark.gl
 def test_clamp_linear_blends_the_edge_with_the_boundary_colour():
     """GL_CLAMP: coordinates clamped to [0, 1], so the linear filter takes half its weight from the border."""
     tex = make_texture([[R, R], [R, R]], filt=LINEAR, wrap=Texture.CLAMP)
@@ -417,6 +439,7 @@ def test_clamp_linear_blends_the_edge_with_the_boundary_colour():
     assert close(image[4, 4], (63.75, 0, 191.25), tol=2)  # corner: a quarter texel
 
 
+@pytest.mark.gl
 def test_clamp_to_boundary_uses_the_boundary_colour_only_with_a_clamp_axis():
     """Java3D's updateTextureBoundary sets GL's border colour only when a mode is CLAMP.
 
@@ -435,6 +458,7 @@ def test_clamp_to_boundary_uses_the_boundary_colour_only_with_a_clamp_axis():
 
 
 # -- filters and mipmaps -------------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_point_magnification_keeps_texels_square():
     tex = make_texture(QUADRANTS, filt=POINT, wrap=Texture.CLAMP_TO_EDGE)
     image = render(Shape3D(quad(), appearance(tex)))
@@ -443,6 +467,7 @@ def test_point_magnification_keeps_texels_square():
     assert tuple(image[31, 31]) == R and tuple(image[32, 32]) == W
 
 
+@pytest.mark.gl
 def test_linear_magnification_interpolates_bilinearly():
     tex = make_texture(QUADRANTS, filt=LINEAR, wrap=Texture.CLAMP_TO_EDGE)
     image = render(Shape3D(quad(), appearance(tex)))
@@ -470,22 +495,26 @@ def _mipmapped(min_filter):
 SMALL = ((0, 0, 0), (0.125, 0, 0), (0.125, 0.125, 0), (0, 0.125, 0))  # a 4x4-pixel quad: 16 texels on 4 px
 
 
+@pytest.mark.gl
 def test_multi_level_point_picks_the_mipmap_level_given():
     image = render(Shape3D(quad(corners=SMALL), appearance(_mipmapped(Texture.MULTI_LEVEL_POINT))))
     assert (image[28:32, 32:36].reshape(-1, 3) == B).all()  # lambda = log2(16 / 4) = 2: level 2
 
 
+@pytest.mark.gl
 def test_multi_level_linear_uses_the_levels():
     image = render(Shape3D(quad(corners=SMALL), appearance(_mipmapped(Texture.MULTI_LEVEL_LINEAR))))
     patch = image[28:32, 32:36].reshape(-1, 3)
     assert (patch[:, 2] >= 200).all() and (patch[:, 0] <= 60).all()
 
 
+@pytest.mark.gl
 def test_base_level_filter_ignores_the_mipmaps():
     image = render(Shape3D(quad(corners=SMALL), appearance(_mipmapped(POINT))))
     assert (image[28:32, 32:36].reshape(-1, 3) == R).all()
 
 
+@pytest.mark.gl
 def test_base_level_texture_with_a_mipmap_filter_gets_generated_mipmaps():
     """Java3D asks GL to generate the mipmaps (GL_GENERATE_MIPMAP) for BASE_LEVEL + a multi-level filter."""
     checker = np.zeros((16, 16, 3), np.uint8)
@@ -499,6 +528,7 @@ def test_base_level_texture_with_a_mipmap_filter_gets_generated_mipmaps():
     assert set(map(tuple, point[28:32, 32:36].reshape(-1, 3))) <= {R, B}
 
 
+@pytest.mark.gl
 def test_anisotropic_texture_draws_like_an_isotropic_one():
     tex = make_texture(QUADRANTS)
     tex.setAnisotropicFilterMode(Texture.ANISOTROPIC_SINGLE_VALUE)
@@ -508,6 +538,7 @@ def test_anisotropic_texture_draws_like_an_isotropic_one():
     assert (quadrant(image, 0, 0) == R).all() and (quadrant(image, 1, 1) == W).all()
 
 
+@pytest.mark.gl
 def test_boundary_texels_are_dropped():
     tex = Texture2D(Texture.BASE_LEVEL, Texture.RGB, 2, 2, 1)  # boundary width 1: 4x4 images
     pixels = np.full((4, 4, 3), 90, np.uint8)
@@ -519,6 +550,7 @@ def test_boundary_texels_are_dropped():
 
 
 # -- texture transform, coordinates --------------------------------------------------------------------------
+@pytest.mark.gl
 def test_texture_transform_scale_repeats_the_texture():
     scale = Transform3D()
     scale.setScale(2.0)
@@ -529,6 +561,7 @@ def test_texture_transform_scale_repeats_the_texture():
     assert _columns(image, row=40) == [R, G, R, G]
 
 
+@pytest.mark.gl
 def test_texture_transform_translation_shifts_the_texture():
     shift = Transform3D()
     shift.setTranslation(Vector3d(0.5, 0.0, 0.0))
@@ -537,6 +570,7 @@ def test_texture_transform_translation_shifts_the_texture():
     assert (quadrant(image, 0, 0) == G).all() and (quadrant(image, 0, 1) == R).all()
 
 
+@pytest.mark.gl
 def test_four_component_coordinates_are_divided_by_q():
     strq = [(2 * s, 2 * t, 0.0, 2.0) for s, t in UNIT_ST]  # (2s, 2t) / 2: the plain mapping
     image = render(Shape3D(quad(strq=strq), appearance(make_texture(QUADRANTS))))
@@ -544,6 +578,7 @@ def test_four_component_coordinates_are_divided_by_q():
         assert (quadrant(image, row, col) == colour).all()
 
 
+@pytest.mark.gl
 def test_tex_coord_set_map_picks_the_set_for_unit_0():
     flipped = [(1 - s, t) for s, t in UNIT_ST]
     geometry = quad(st=None, sets=[UNIT_ST, flipped], tmap=[1])
@@ -551,6 +586,7 @@ def test_tex_coord_set_map_picks_the_set_for_unit_0():
     assert (quadrant(image, 0, 0) == G).all() and (quadrant(image, 0, 1) == R).all()
 
 
+@pytest.mark.gl
 def test_texture_unit_state_zero_is_drawn():
     ap = Appearance()
     unit = TextureUnitState(make_texture(QUADRANTS), attributes(TextureAttributes.REPLACE), None)
@@ -569,6 +605,7 @@ def _planes(mode, s=(0.5, 0.0, 0.0, 0.5), t=(0.0, 0.5, 0.0, 0.5)):
     return TexCoordGeneration(mode, TexCoordGeneration.TEXTURE_COORDINATE_2, Vector4f(*s), Vector4f(*t))
 
 
+@pytest.mark.gl
 def test_object_linear_planes_map_the_quad_onto_the_texture():
     """s = 0.5 x + 0.5, t = 0.5 y + 0.5: the same picture as explicit (0..1) coordinates."""
     image = render(Shape3D(quad(st=None), appearance(make_texture(QUADRANTS),
@@ -577,6 +614,7 @@ def test_object_linear_planes_map_the_quad_onto_the_texture():
         assert (quadrant(image, row, col) == colour).all()
 
 
+@pytest.mark.gl
 def test_object_linear_default_planes_are_s_x_t_y():
     image = render(Shape3D(quad(st=None), appearance(make_texture(QUADRANTS), texgen=TexCoordGeneration())))
     assert _columns(image, row=8) == [R, G, R, G]  # s = x in [-1, 1]: the texture twice across
@@ -590,6 +628,7 @@ def _moved(node, x):
     return tg
 
 
+@pytest.mark.gl
 def test_object_linear_moves_with_the_object_eye_linear_stays_in_the_world():
     """Java3D loads EYE_LINEAR planes under the vworld-to-eye matrix: s = plane . virtual-world position."""
     def moved_quad(mode):
@@ -605,6 +644,7 @@ def _sphere(ap):
     return Sphere(0.5, Primitive.GENERATE_NORMALS, 32, ap)
 
 
+@pytest.mark.gl
 def test_sphere_map_centre_looks_at_the_middle_texel():
     """At the sphere's centre n = (0, 0, 1), u = (0, 0, -1): r = (0, 0, 1), m = 4, (s, t) = (0.5, 0.5)."""
     pixels = [[R, R, R], [R, G, R], [R, R, R]]
@@ -620,12 +660,14 @@ def test_sphere_map_centre_looks_at_the_middle_texel():
 )
 @pytest.mark.parametrize("mode", [TexCoordGeneration.SPHERE_MAP, TexCoordGeneration.NORMAL_MAP,
                                   TexCoordGeneration.REFLECTION_MAP, TexCoordGeneration.EYE_LINEAR])
+@pytest.mark.gl
 def test_generation_modes_and_formats_draw(mode, fmt):
     gen = TexCoordGeneration(mode, fmt)
     image = render(_sphere(appearance(make_texture(QUADRANTS), texgen=gen)))
     assert image[32, 32].sum() > 0 and tuple(image[2, 2]) == K
 
 
+@pytest.mark.gl
 @pytest.mark.parametrize("mode", [TexCoordGeneration.NORMAL_MAP, TexCoordGeneration.REFLECTION_MAP])
 def test_normal_and_reflection_maps_follow_the_normal(mode):
     """s = n.x (NORMAL_MAP) or r.x (REFLECTION_MAP): red where it is below 0.5, green above."""
@@ -634,6 +676,7 @@ def test_normal_and_reflection_maps_follow_the_normal(mode):
     assert tuple(image[32, 17]) == R and tuple(image[32, 47]) == G
 
 
+@pytest.mark.gl
 def test_lit_sphere_map_modulates():
     gen = TexCoordGeneration(TexCoordGeneration.SPHERE_MAP, TexCoordGeneration.TEXTURE_COORDINATE_2)
     material = Material(Color3f(0, 0, 0), Color3f(0, 0, 0), Color3f(1, 1, 1), Color3f(0, 0, 0), 1.0)
@@ -643,6 +686,7 @@ def test_lit_sphere_map_modulates():
 
 
 # -- textured primitives -------------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_sphere_with_texture_coordinates_shows_the_texture_front_half():
     """Sphere's texture coordinates: s = 0.5 faces the viewer (+z), t = 1 at the top."""
     pixels = np.zeros((2, 4, 3), np.uint8)
@@ -656,6 +700,7 @@ def test_sphere_with_texture_coordinates_shows_the_texture_front_half():
 
 
 # -- live changes and uploads --------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_a_new_image_reaches_the_next_frame_with_one_upload(live):
     tex = make_texture([[R]], caps=(Texture.ALLOW_IMAGE_WRITE,))
     scene = live(Shape3D(quad(), appearance(tex)))
@@ -668,6 +713,7 @@ def test_a_new_image_reaches_the_next_frame_with_one_upload(live):
     assert tuple(scene.frame()[32, 32]) == G and uploads() == before  # nothing new: no upload
 
 
+@pytest.mark.gl
 def test_image_component_set_reaches_the_next_frame(live):
     image = ImageComponent2D(ImageComponent.FORMAT_RGB, np.full((2, 2, 3), R, np.uint8))
     image.setCapability(ImageComponent.ALLOW_IMAGE_WRITE)
@@ -680,6 +726,7 @@ def test_image_component_set_reaches_the_next_frame(live):
     assert tuple(scene.frame()[32, 32]) == B and uploads() - before == 1
 
 
+@pytest.mark.gl
 def test_a_new_texture_and_an_enable_flip_reach_the_frame(live):
     first = make_texture([[R]], caps=(Texture.ALLOW_ENABLE_WRITE,))
     ap = appearance(first, coloring=(0.0, 0.0, 1.0))
@@ -696,6 +743,7 @@ def test_a_new_texture_and_an_enable_flip_reach_the_frame(live):
     assert tuple(scene.frame()[32, 32]) == W and uploads() - before == 1
 
 
+@pytest.mark.gl
 def test_texture_attributes_change_reuses_the_uploaded_texture(live):
     ta = attributes(TextureAttributes.REPLACE)
     ta.setCapability(TextureAttributes.ALLOW_MODE_WRITE)
@@ -706,6 +754,7 @@ def test_texture_attributes_change_reuses_the_uploaded_texture(live):
     assert close(scene.frame()[32, 32], (100, 100, 100)) and uploads() == before
 
 
+@pytest.mark.gl
 def test_a_geometry_change_keeps_the_uploaded_texture(live):
     geometry = quad()
     geometry.setCapability(GeometryArray.ALLOW_COORDINATE_WRITE)
@@ -717,6 +766,7 @@ def test_a_geometry_change_keeps_the_uploaded_texture(live):
     assert tuple(image[40, 8]) == R and tuple(image[8, 8]) == K and uploads() == before
 
 
+@pytest.mark.gl
 def test_meshes_sharing_a_texture_upload_it_once(live):
     tex = make_texture(QUADRANTS)
     left = ((-1, -1, 0), (0, -1, 0), (0, 1, 0), (-1, 1, 0))
@@ -794,6 +844,7 @@ def test_image_changes_restyle_the_shapes_using_the_texture():
 
 
 # -- the example ---------------------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_texture_sphere_example(tmp_path, capsys):
     import importlib.util
 
@@ -817,6 +868,7 @@ def test_texture_sphere_example(tmp_path, capsys):
 
 
 # -- other geometry ------------------------------------------------------------------------------------------
+@pytest.mark.gl
 def test_indexed_geometry_with_shared_indices_is_textured():
     from scenegraph import IndexedTriangleArray
 
@@ -830,6 +882,7 @@ def test_indexed_geometry_with_shared_indices_is_textured():
         assert (quadrant(image, row, col) == colour).all()
 
 
+@pytest.mark.gl
 def test_flat_shaded_two_sided_lit_textured_box_draws():
     from scenegraph import Box, PolygonAttributes
 

@@ -85,6 +85,7 @@ def blend(src, a, dst) -> np.ndarray:
     return np.round((np.asarray(src) * a + np.asarray(dst) * (1.0 - a)) * 255).astype(int)
 
 
+@pytest.mark.gl
 def test_half_transparent_over_opaque_blends_src_alpha_plus_dst_one_minus_alpha():
     opaque = Shape3D(square(0.6, z=-0.3), coloured((0.0, 0.2, 1.0)))
     glass = Shape3D(square(0.4, z=0.2), coloured((1.0, 0.5, 0.0), transparency=0.5))
@@ -95,6 +96,7 @@ def test_half_transparent_over_opaque_blends_src_alpha_plus_dst_one_minus_alpha(
     assert close(frame[N // 2, 16], np.round(np.array([0.0, 0.2, 1.0]) * 255))  # outside the glass: opaque
 
 
+@pytest.mark.gl
 def test_transparent_shapes_are_drawn_after_opaque_ones_whatever_the_scene_order():
     glass = Shape3D(square(0.4, z=0.2), coloured((1.0, 0.0, 0.0), transparency=0.5))
     opaque = Shape3D(square(0.6, z=-0.3), coloured((0.0, 0.0, 1.0)))
@@ -108,6 +110,7 @@ def _two_panes():
     return near, far  # scene order: near first
 
 
+@pytest.mark.gl
 def test_depth_writes_are_frozen_for_transparent_shapes_by_default():
     near, far = _two_panes()
     frame = render(near, far)  # Java3D's defaults: freeze on, no sorting -> scene order
@@ -118,6 +121,7 @@ def test_depth_writes_are_frozen_for_transparent_shapes_by_default():
     assert close(centre(frame), blend((1, 0, 0), 0.5, (0, 0, 0)))
 
 
+@pytest.mark.gl
 def test_transparency_sort_geometry_draws_back_to_front():
     near, far = _two_panes()
     frame = render(near, far, sort=View.TRANSPARENCY_SORT_GEOMETRY)
@@ -128,6 +132,7 @@ def test_transparency_sort_geometry_draws_back_to_front():
     assert close(centre(frame), blend((1, 0, 0), 0.5, over_black))
 
 
+@pytest.mark.gl
 def test_blend_functions_are_the_transparency_attributes_ones():
     base = Shape3D(square(0.6, z=-0.3), coloured((0.2, 0.2, 0.2)))
     add = Shape3D(
@@ -139,6 +144,7 @@ def test_blend_functions_are_the_transparency_attributes_ones():
     assert close(centre(render(base, add)), np.round(np.array([0.7, 0.45, 0.2]) * 255))
 
 
+@pytest.mark.gl
 def test_blended_mode_with_zero_transparency_is_still_in_the_transparent_pass():
     glass = Shape3D(square(0.4, z=0.2), coloured((1.0, 0.0, 0.0), transparency=0.0))
     behind = Shape3D(square(0.6, z=-0.3), coloured((0.0, 0.0, 1.0), transparency=0.5))
@@ -146,6 +152,7 @@ def test_blended_mode_with_zero_transparency_is_still_in_the_transparent_pass():
     assert close(centre(frame), blend((0, 0, 1), 0.5, (1, 0, 0)))
 
 
+@pytest.mark.gl
 def test_transparency_mode_none_and_screen_door():
     frame = render(Shape3D(square(0.6), coloured((1.0, 0.0, 0.0), 0.5, mode=TransparencyAttributes.NONE)))
     assert centre(frame).tolist() == [255, 0, 0]  # NONE: opaque
@@ -157,6 +164,7 @@ def test_transparency_mode_none_and_screen_door():
     assert set(np.unique(frame[..., 0])) == {0, 255}  # drawn or not, never blended
 
 
+@pytest.mark.gl
 def test_a_transparent_lit_shape_blends_its_lit_colour():
     from scenegraph import BoundingSphere, DirectionalLight, Material, Point3d, Vector3f
 
@@ -192,6 +200,7 @@ def test_the_view_settings_reach_the_camera():
         universe.cleanup()
 
 
+@pytest.mark.gl
 def test_rendering_attributes_alpha_test_and_depth_test():
     from scenegraph import RenderingAttributes
 

@@ -8,10 +8,11 @@ OSMesa as fallback; ``SCENEGRAPH_GL=egl|osmesa`` forces one).
 Public API
     :func:`get_offscreen_renderer` -> the process-wide :class:`OffscreenRenderer`;
     ``renderer.render(compiler, camera, depth=False) -> (rgb, depth | None)``;
-    :func:`choose_platform`.
+    :func:`choose_platform`; :func:`gl_info` (GL renderer/version strings) and
+    :func:`gl_unavailable_reason` (None, or why no context can be made).
 """
 
-from .offscreen import OffscreenRenderer, get_offscreen_renderer
+from .offscreen import OffscreenRenderer, get_offscreen_renderer, gl_info, gl_unavailable_reason
 from .platform import choose_platform
 
-__all__ = ["OffscreenRenderer", "choose_platform", "get_offscreen_renderer"]
+__all__ = ["OffscreenRenderer", "choose_platform", "get_offscreen_renderer", "gl_info", "gl_unavailable_reason"]

@@ -33,9 +33,11 @@ installed on the project's machines).
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
-from .platform import choose_platform
+from .platform import check_context_current, choose_platform
 
 choose_platform()  # before pyrender imports OpenGL
 
@@ -161,6 +163,7 @@ class _PyrenderOffscreen(pyrender.OffscreenRenderer):
 
     def _create(self):
         super()._create()
+        check_context_current(os.environ.get("PYOPENGL_PLATFORM", "egl"))
         self._renderer = SampledRenderer(self.viewport_width, self.viewport_height)
 
 

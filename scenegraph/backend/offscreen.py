@@ -43,7 +43,7 @@ import numpy as np
 
 from ..render_data import CameraData, FrameDiff
 
-__all__ = ["OffscreenRenderer", "get_offscreen_renderer", "STAT_NAMES"]
+__all__ = ["OffscreenRenderer", "get_offscreen_renderer", "gl_info", "gl_unavailable_reason", "STAT_NAMES"]
 
 #: The work counters in ``OffscreenRenderer.stats`` and each scene's stats.
 STAT_NAMES = (
@@ -174,6 +174,36 @@ class OffscreenRenderer:
         color, depth_im = out if isinstance(out, tuple) else (out, None)
         color = np.array(color[..., :3], np.uint8)
         return color, (np.array(depth_im, np.float32) if depth and depth_im is not None else None)
+
+
+def gl_info() -> dict:
+    """What draws here: ``platform`` ("egl"/"osmesa"), ``renderer``, ``version``, ``vendor`` (GL strings), ``pyopengl``.
+
+    Creates the process's GL context if there is none yet.  Pixel-exact
+    expectations hold on Mesa llvmpipe only; tests check ``renderer``
+    (``@pytest.mark.gl(renderer="llvmpipe")``, see :mod:`scenegraph.pytest_plugin`).
+    """
+    import os
+
+    _pyrender_offscreen(1, 1)
+    import OpenGL
+    from OpenGL import GL
+
+    def text(name):
+        value = GL.glGetString(name)
+        return value.decode("ascii", "replace") if value else "?"
+
+    return {"platform": os.environ.get("PYOPENGL_PLATFORM", "?"), "renderer": text(GL.GL_RENDERER),
+            "version": text(GL.GL_VERSION), "vendor": text(GL.GL_VENDOR), "pyopengl": OpenGL.__version__}
+
+
+def gl_unavailable_reason() -> str | None:
+    """None when an OpenGL context can be made in this process, else why not (one line)."""
+    try:
+        gl_info()
+    except Exception as exc:  # noqa: BLE001 - any failure to make a context is the answer
+        return f"no OpenGL context can be made here: {type(exc).__name__}: {exc}"
+    return None
 
 
 def get_offscreen_renderer() -> OffscreenRenderer:
