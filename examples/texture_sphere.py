@@ -43,7 +43,7 @@ With MODULATE the texel colour multiplies the lit Material colour, so the
 squares are shaded by the light; the Material's white specular highlight is
 added after texturing (Java3D's separate specular colour).  Without the
 ``TextureAttributes`` the mode would be REPLACE and the sphere would look
-unlit (FACTS §12 item 12).  As in the other examples, the canvas is
+unlit (Java3D's ``JoglPipeline.resetTextureAttributes`` sets GL_REPLACE).  As in the other examples, the canvas is
 off-screen (``Canvas3D(config, True)`` with a 256x256 buffer) and ``main()``
 writes ``out/texture_sphere.png``.
 """

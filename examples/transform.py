@@ -1,7 +1,7 @@
 """Transform: a ColorCube moved and turned by a TransformGroup.
 
 The Java3D program it ports: the ``transform`` scene of the Java3D reference
-images (``shared/java3d/reference/SCENES.md``), written the way the textbook
+images (rendered by the real Java3D; ``tests/data/java3d/``), written the way the textbook
 programs are, in brief::
 
     public BranchGroup createSceneGraph() {

@@ -9,14 +9,24 @@ viewing transform would show it, and writes a PNG:
 
 ``tree`` attaches it to a new VirtualUniverse's Locale (so it is live, as in a
 Java3D program) and prints the universe as a tree with each node's bounds.
+
+Output into a pipe that closes early (``scenegraph tree FILE | head``) ends
+the command quietly, as a Unix tool killed by SIGPIPE would: no traceback,
+nothing more written, exit status 141 (128 + SIGPIPE, what a shell reports for
+``yes | head``).  A file given with ``--out`` is written before anything is
+printed, so it is complete even then.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib.util
+import os
 import sys
 from pathlib import Path
+
+#: The exit status when stdout is closed before the output is written (128 + SIGPIPE, as a shell reports).
+EXIT_BROKEN_PIPE = 141
 
 
 def load_example(path: str):
@@ -42,11 +52,13 @@ def _cmd_tree(args) -> int:
         Locale(universe).add_branch_graph(scene)
         scene = universe
     text = format_tree(scene, with_bounds=not args.no_bounds)
-    print(text)
-    if args.out:
+    out = None
+    if args.out:  # written before printing, so a closed pipe cannot leave it unwritten
         out = Path(args.out)
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(text + "\n")
+    print(text)
+    if out is not None:
         print(f"\nwrote {out.resolve()}")
     return 0
 
@@ -85,8 +97,31 @@ def main(argv: list[str] | None = None) -> int:
     tree.add_argument("--out", help="also write the tree to this file")
     tree.add_argument("--no-bounds", action="store_true", help="leave out each node's bounds")
     tree.set_defaults(func=_cmd_tree)
-    args = parser.parse_args(argv)
-    return args.func(args)
+    try:
+        args = parser.parse_args(argv)  # inside: --help into a closed pipe fails here
+        status = args.func(args)
+        sys.stdout.flush()  # a closed pipe shows here, not in the interpreter's exit flush
+    except BrokenPipeError:
+        _discard_stdout()
+        return EXIT_BROKEN_PIPE
+    return status
+
+
+def _discard_stdout() -> None:
+    """Point stdout's file descriptor at the null device, so the exit flush does not fail again.
+
+    (The recipe of the Python documentation, "Note on SIGPIPE".)  A stdout
+    without a file descriptor (captured in-process) is left alone.
+    """
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, fd)
+    finally:
+        os.close(devnull)
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@ an :class:`~scenegraph.render_data.Environment` (plain data for a backend) plus
 the world regions the per-shape tests need; :func:`assign` then picks, for one
 draw item, the lights and the fog that act on it; :func:`active_background`
 picks the Background a camera sees.  The rules are Java3D's
-(``RenderingEnvironmentStructure.java``, FACTS §2.3-2.4):
+(Java3D's ``RenderingEnvironmentStructure`` and ``EnvironmentSet``):
 
 * a light acts on a shape when it is enabled, not switched off, its
   influencing region (its BoundingLeaf's region if it has one, else its

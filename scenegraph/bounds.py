@@ -143,6 +143,31 @@ def _xyz(value, what: str):
     return to_floats(value, 3, what)
 
 
+def _no_nan(values, what: str):
+    """``values`` (floats), or IllegalArgumentException if one is NaN."""
+    if any(v != v for v in values):
+        raise IllegalArgumentException(f"{what}: {tuple(values)} has a NaN component")
+    return values
+
+
+def _finite_xyz(value, what: str):
+    """Three finite floats from a point-like value (NaN or infinity: IllegalArgumentException)."""
+    xyz = _xyz(value, what)
+    if not all(math.isfinite(v) for v in xyz):
+        raise IllegalArgumentException(f"{what}: {xyz} is not finite (NaN or infinity)")
+    return xyz
+
+
+def _radius(value, what: str) -> float:
+    """A radius: any number but NaN (negative: empty; +inf: infinite)."""
+    if not _is_number(value):
+        raise TypeError(f"{what}: radius must be a number, got {_describe(value)}")
+    value = float(value)
+    if value != value:
+        raise IllegalArgumentException(f"{what}: the radius is NaN")
+    return value
+
+
 def _is_number(value) -> bool:
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
@@ -787,6 +812,11 @@ class BoundingSphere(Bounds):
 
     Differences from Java3D
     -----------------------
+    * A NaN radius, or a NaN or infinite center component, given to the
+      constructor, ``set_radius`` or ``set_center`` raises
+      IllegalArgumentException (the sphere is left as it was); Java3D makes
+      the sphere empty.  NaN reached by arithmetic (a transform holding NaN)
+      still makes it empty.
     * ``BoundingSphere(emptyBox)`` / ``BoundingSphere(emptyPolytope)`` give an
       empty sphere; Java3D builds a sphere around the empty box's corner data
       (radius 1.73 for a default-empty box) or fails on a polytope without
@@ -835,10 +865,8 @@ class BoundingSphere(Bounds):
             )
         if n == 2:
             center, radius = args
-            self._cx, self._cy, self._cz = _xyz(center, "BoundingSphere center")
-            if not _is_number(radius):
-                raise TypeError(f"BoundingSphere radius must be a number, got {_describe(radius)}")
-            self._r = float(radius)
+            self._cx, self._cy, self._cz = _finite_xyz(center, "BoundingSphere center")
+            self._r = _radius(radius, "BoundingSphere")
             self._update()
             return
         raise TypeError(f"BoundingSphere() takes at most 2 arguments ({n} given)")
@@ -1040,9 +1068,7 @@ class BoundingSphere(Bounds):
         ----------
         r : float
         """
-        if not _is_number(r):
-            raise TypeError(f"BoundingSphere.set_radius: radius must be a number, got {_describe(r)}")
-        self._r = float(r)
+        self._r = _radius(r, "BoundingSphere.set_radius")
         self._update()
 
     def set_center(self, center) -> None:
@@ -1055,11 +1081,11 @@ class BoundingSphere(Bounds):
 
         Notes
         -----
-        Differences from Java3D: the empty/infinite state is refreshed (a NaN
-        center empties the sphere); Java3D's ``setCenter`` tests for NaN but
-        keeps the old state.
+        Differences from Java3D: a NaN or infinite component raises
+        IllegalArgumentException and leaves the sphere as it was; Java3D's
+        ``setCenter`` stores it (its NaN test keeps the old empty/infinite state).
         """
-        self._cx, self._cy, self._cz = _xyz(center, "BoundingSphere.set_center")
+        self._cx, self._cy, self._cz = _finite_xyz(center, "BoundingSphere.set_center")
         self._update()
 
     # -- set ----------------------------------------------------------------------
@@ -1466,6 +1492,9 @@ class BoundingBox(Bounds):
 
     Differences from Java3D
     -----------------------
+    * A NaN corner component given to the constructor, ``set_lower`` or
+      ``set_upper`` raises IllegalArgumentException (the box is left as it
+      was); Java3D makes the box empty.  Infinite components are allowed.
     * ``BoundingBox(polytope)`` of a polytope without vertices is empty;
       Java3D returns the default (-1..1) box.
     * Combining a box with a polytope uses all the polytope's vertices
@@ -1509,8 +1538,8 @@ class BoundingBox(Bounds):
                 f"BoundingBox: expected a Bounds, a list of Bounds or (lower, upper), got {_describe(a)}"
             )
         if n == 2:
-            self._lx, self._ly, self._lz = _xyz(args[0], "BoundingBox lower")
-            self._ux, self._uy, self._uz = _xyz(args[1], "BoundingBox upper")
+            self._lx, self._ly, self._lz = _no_nan(_xyz(args[0], "BoundingBox lower"), "BoundingBox lower")
+            self._ux, self._uy, self._uz = _no_nan(_xyz(args[1], "BoundingBox upper"), "BoundingBox upper")
             self._update()
             return
         raise TypeError(f"BoundingBox() takes at most 2 arguments ({n} given)")
@@ -1731,9 +1760,9 @@ class BoundingBox(Bounds):
     @staticmethod
     def _corner_args(args, what):
         if len(args) == 1:
-            return _xyz(args[0], what)
+            return _no_nan(_xyz(args[0], what), what)
         if len(args) == 3:
-            return _xyz(args, what)
+            return _no_nan(_xyz(args, what), what)
         raise TypeError(f"{what} takes a point or three numbers ({len(args)} arguments given)")
 
     # -- set ----------------------------------------------------------------------

@@ -497,11 +497,25 @@ class Canvas3D(JavaNames):
         locale = getattr(root, "_locale", None)
         return getattr(locale, "_universe", None)
 
+    def _check_buffer_size(self) -> None:
+        """IllegalArgumentException when the off-screen buffer is larger than the GL context can draw.
+
+        Departure from Java3D, which does not check (its native off-screen
+        buffer creation fails later): the size is checked against the GL
+        limits (GL_MAX_RENDERBUFFER_SIZE, GL_MAX_VIEWPORT_DIMS) before
+        anything is drawn.
+        """
+        if self._off_screen and self._buffer is not None:
+            from scenegraph.backend.offscreen import check_canvas_size
+
+            check_canvas_size(*self._pixel_size(), "Canvas3D: the off-screen buffer (ImageComponent2D)")
+
     def _draw(self, universe, depth: bool):
         from scenegraph.backend import get_offscreen_renderer
         from scenegraph.compile import SceneCompiler
 
         self._view._check_view()
+        self._check_buffer_size()
         hook = getattr(universe, "_before_frame", None)
         if hook is not None:
             hook()

@@ -53,7 +53,7 @@ _BLENDED_MODES = (TransparencyAttributes.FASTEST, TransparencyAttributes.NICEST,
 
 
 def resolve_appearance(appearance: Appearance | None) -> ResolvedAppearance:
-    """Java3D's drawing state of an Appearance, defaults filled in (FACTS §2.3).
+    """Java3D's drawing state of an Appearance, defaults filled in (Java3D's ``RenderMolecule`` and ``JoglPipeline``).
 
     A Material with lighting enabled gives ``material`` (the shape is lit
     when its geometry also has normals); without one the shape is drawn with
@@ -199,7 +199,7 @@ def resolve_texture(appearance: Appearance | None) -> TextureUnitData | None:
     is no texture, or it is disabled or incomplete (``Texture._is_complete``:
     Java3D then disables texture mapping).  Without TextureAttributes the mode
     is REPLACE with an identity texture transform and a (0, 0, 0, 0) blend
-    colour (``JoglPipeline.resetTextureAttributes``, FACTS §2.3 point 7).
+    colour (``JoglPipeline.resetTextureAttributes``).
     """
     if appearance is None:
         return None

@@ -5,21 +5,22 @@ from the Python exception a Python user would catch for the same mistake, so
 ``except ValueError`` catches a :class:`MultipleParentException` and
 ``except RuntimeError`` catches a :class:`CapabilityNotSetException`.
 
-=============================  ==============================  ==========================
-Java3D exception               extends (Java3D)                Python base(s)
-=============================  ==============================  ==========================
-RestrictedAccessException      RuntimeException                RuntimeError
-CapabilityNotSetException      RestrictedAccessException       RuntimeError
-IllegalSceneGraphException     RuntimeException                RuntimeError
-IllegalSharingException        IllegalSceneGraphException      RuntimeError
-MultipleParentException        IllegalSharingException         RuntimeError, ValueError
-SceneGraphCycleException       IllegalSceneGraphException      RuntimeError, ValueError
-BadTransformException          RuntimeException                ValueError
-SingularMatrixException        RuntimeException (vecmath)      ArithmeticError
-DanglingReferenceException     RuntimeException                RuntimeError
-IllegalArgumentException       java.lang                       ValueError
-IllegalStateException          java.lang                       RuntimeError
-=============================  ==============================  ==========================
+==============================  ==============================  ==========================
+Java3D exception                extends (Java3D)                Python base(s)
+==============================  ==============================  ==========================
+RestrictedAccessException       RuntimeException                RuntimeError
+CapabilityNotSetException       RestrictedAccessException       RuntimeError
+IllegalSceneGraphException      RuntimeException                RuntimeError
+IllegalSharingException         IllegalSceneGraphException      RuntimeError
+MultipleParentException         IllegalSharingException         RuntimeError, ValueError
+SceneGraphCycleException        IllegalSceneGraphException      RuntimeError, ValueError
+BadTransformException           RuntimeException                ValueError
+SingularMatrixException         RuntimeException (vecmath)      ArithmeticError
+DanglingReferenceException      RuntimeException                RuntimeError
+IllegalArgumentException        java.lang                       ValueError
+IllegalStateException           java.lang                       RuntimeError
+IllegalRenderingStateException  IllegalStateException           RuntimeError
+==============================  ==============================  ==========================
 """
 
 from __future__ import annotations
@@ -36,6 +37,7 @@ __all__ = [
     "DanglingReferenceException",
     "IllegalArgumentException",
     "IllegalStateException",
+    "IllegalRenderingStateException",
 ]
 
 
@@ -81,3 +83,7 @@ class IllegalArgumentException(ValueError):
 
 class IllegalStateException(RuntimeError):
     """Java's ``IllegalStateException``: the call is not valid in the object's current state."""
+
+
+class IllegalRenderingStateException(IllegalStateException):
+    """A resource or graphics device error while rendering (Java3D's meaning); the frame was not drawn."""

@@ -16,6 +16,12 @@ Differences from Java3D
   frame reads upright); ``yUp`` is kept for the texture code to interpret.
 * There is no RenderedImage/NioImageBuffer distinction: the image class is
   always ``ImageClass.BUFFERED_IMAGE``.
+
+Memory
+------
+A PIL image takes 4 bytes a pixel in memory for RGB and RGBA (Pillow pads RGB
+to 32 bits), 4 for LA and 1 for L.  A by-copy component holds one such image;
+``get_image()`` makes a new one each call.
 """
 
 from __future__ import annotations
@@ -202,13 +208,28 @@ class ImageComponent2D(ImageComponent):
             )
         return Image.fromarray(array)
 
-    def _store(self, image) -> None:
+    @classmethod
+    def _adopting(cls, format: int, image, y_up: bool = False) -> "ImageComponent2D":
+        """A by-copy ImageComponent2D that stores ``image`` itself when it already has the format's mode.
+
+        Package-internal, for a PIL image nobody else can change (one that
+        TextureLoader decoded or scaled itself): it saves the copy a by-copy
+        component otherwise makes.  Safe to share between components, because
+        a by-copy component never changes its image in place (``set`` and a
+        rendered frame replace it, ``get_image`` returns a copy).
+        """
+        component = cls(format, image.size[0], image.size[1], False, y_up)
+        component._store(image, adopt=True)
+        return component
+
+    def _store(self, image, adopt: bool = False) -> None:
         if image.size != (self._width, self._height):
             raise IllegalArgumentException(
                 f"{describe(self)}: the image is {image.size[0]}x{image.size[1]}, "
                 f"the ImageComponent2D is {self._width}x{self._height}"
             )
-        self._image = image if self._by_reference else image.convert(self._mode())
+        keep = self._by_reference or (adopt and image.mode == self._mode())
+        self._image = image if keep else image.convert(self._mode())
         self._changed()
 
     def set(self, image) -> None:

@@ -109,7 +109,7 @@ class TextureUnitData:
 
     ``mode`` is the TextureAttributes mode (MODULATE=2, DECAL=3, BLEND=4,
     REPLACE=5, COMBINE=6; REPLACE when the Appearance has no
-    TextureAttributes, FACTS §2.3 point 7); ``blend_color`` the BLEND /
+    TextureAttributes, as Java3D's ``JoglPipeline.resetTextureAttributes``); ``blend_color`` the BLEND /
     COMBINE constant colour; ``transform`` the texture transform as 16
     row-major floats, or None for the identity; ``combine`` (COMBINE only)
     ``(rgb mode, alpha mode, rgb sources, alpha sources, rgb functions, alpha
@@ -239,7 +239,7 @@ class FrameDiff:
 
 @dataclass(frozen=True)
 class CameraData:
-    """Java3D's effective camera for one canvas (FACTS §8.3), ready for pyrender.
+    """Java3D's effective camera for one canvas (Java3D's ``CanvasViewCache``), ready for pyrender.
 
     ``projection`` is "perspective" or "parallel".  Perspective: ``yfov``
     (vertical, radians, = 2·atan(tan(fov/2)·H/W)) and ``aspect`` = W/H.

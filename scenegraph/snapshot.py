@@ -11,7 +11,7 @@ set-up, written with the Java3D API::
     canvas.setOffScreenBuffer(ImageComponent2D(ImageComponent.FORMAT_RGB, w, h))
 
 The Screen3D matters: under Java3D's default PHYSICAL_EYE clip policies the
-near and far planes depend on the screen's physical width (FACTS §8.3), so a
+near and far planes depend on the screen's physical width (``CanvasViewCache``), so a
 canvas on a differently sized screen clips differently.
 
 Functions
@@ -37,7 +37,7 @@ __all__ = [
     "REFERENCE_SCREEN_PHYSICAL_SIZE",
 ]
 
-#: Pixel size of the screen of the Java3D reference images (``shared/java3d/reference/SCENES.md``).
+#: Pixel size of the screen of the Java3D reference images (``tests/data/java3d/SCENES.md``).
 REFERENCE_SCREEN_SIZE = (1280, 1024)
 #: Its physical size in meters: pixels x 0.0254 / 90 (Java3D's 90 dpi assumption).
 REFERENCE_SCREEN_PHYSICAL_SIZE = (1280 * 0.0254 / 90, 1024 * 0.0254 / 90)

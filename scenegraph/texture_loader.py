@@ -59,21 +59,48 @@ Errors
 Every failure to read an image raises a subclass of :class:`ImageException`
 (Java's ``ImageException``) whose message names the file:
 :class:`ImageFileNotFoundError` (also ``FileNotFoundError``) for a missing
-path, :class:`ImageFileError` (also ``OSError``) for a directory, a file that
-cannot be opened, or data that is not a readable image (unknown format,
-corrupt, truncated), :class:`ImageTooLargeError` (also ``ValueError``) for an
-image over the size limit, and :class:`ImageURLError` (also ``ValueError``) for
-a string that looks like a URL (``http://``, ``https://``, ``ftp://``,
-``file://``, any ``scheme://``): nothing is ever fetched from the network.
+path, :class:`ImageFileError` (also ``OSError``) for a path that is not a
+regular file (a directory, a FIFO, a character or block device, a socket;
+checked before the file is opened and again on what was opened, which is
+opened non-blocking so that it cannot hang), a file that cannot be opened, or
+data that is not a readable image (unknown format, corrupt, truncated),
+:class:`ImageTooLargeError` (also ``ValueError``) for an image over the size
+limit, and :class:`ImageURLError` (also ``ValueError``) for a string that
+looks like a URL (``http://``, ``https://``, ``ftp://``, ``file://``, any
+``scheme://``): nothing is ever fetched from the network.
 
 Size limit: at most :data:`MAX_IMAGE_SIDE` (16384) pixels a side and
 :data:`MAX_IMAGE_PIXELS` (2**26 = 67,108,864, e.g. 8192 x 8192; 256 MiB as
-RGBA) pixels in all.  A file's size is checked from its header, before its
-pixels are decoded.  (Pillow's own decompression-bomb guard is kept out of the
-way: its warning is silenced and its error reported as ImageTooLargeError.)
+RGBA, see Memory) pixels in all.  A file's size is checked from its header,
+before its pixels are decoded.  (Pillow's own decompression-bomb guard is kept
+out of the way: its warning is silenced and its error reported as
+ImageTooLargeError.)
+
+Memory
+------
+An image costs 4 bytes a pixel in memory (PIL holds RGB, RGBA and LA images
+at 32 bits a pixel) or 1 byte for the single-channel formats ("LUMINANCE",
+"ALPHA", "INTENSITY"); a mipmap chain (``GENERATE_MIPMAP``) adds a third
+(1/4 + 1/16 + ... of the base level).  A file is decoded once, and when the
+decoded image already has the format's layout (an RGB or RGBA file with the
+default format) that one image is shared by the loader, ``get_image()`` and
+the texture's level 0: by-copy components never change their image in place,
+so no copy is needed.  A power-of-two rescale adds the scaled image; a PIL
+image or numpy array given by the caller is copied into each by-copy
+component, as Java3D copies a BufferedImage (``BY_REFERENCE`` keeps it).
+Once drawn, the GL driver holds its own RGBA8 copy, 4 bytes a texel (+1/3
+with mipmaps, uploaded or GL-generated): in the process's memory with a
+software renderer (Mesa's llvmpipe), in video memory on a GPU; the upload
+converts the images band by band and adds only a few MiB.  So the largest
+texture, 8192 x 8192 RGBA (256 MiB of texels), takes 256 MiB loaded (341 MiB
+with mipmaps), and drawn with llvmpipe a peak of about 2.0x (2.7x) that above
+the process's GL baseline (``benchmarks/bench_texture_memory.py``).
 
 Differences from Java3D
 -----------------------
+* A path that is not a regular file (a directory, a FIFO, a device, a socket)
+  raises ImageFileError at once: reading a FIFO or ``/dev/zero`` could block
+  or never end.  Java3D's TextureLoader does not check the kind of file.
 * An unknown format string raises IllegalArgumentException (Java silently
   keeps RGBA), and so do flag bits other than the four above (Java ignores them).
 * Java's ``TextureLoader(URL, ...)`` constructors have no equivalent: URLs are
@@ -89,6 +116,7 @@ from __future__ import annotations
 import numbers
 import os
 import re
+import stat
 import warnings
 
 import numpy as np
@@ -137,7 +165,7 @@ class ImageFileNotFoundError(ImageException, FileNotFoundError):
 
 
 class ImageFileError(ImageException, OSError):
-    """The path is a directory, cannot be opened, or does not hold a readable image."""
+    """The path is not a regular file, cannot be opened, or does not hold a readable image."""
 
 
 class ImageTooLargeError(ImageException, ValueError):
@@ -202,7 +230,8 @@ def _check_size(width: int, height: int, label: str, filename: str | None = None
             ImageTooLargeError,
             f"TextureLoader: image {label} is {width}x{height} pixels, over the limit of {MAX_IMAGE_SIDE} "
             f"pixels a side and {MAX_IMAGE_PIXELS} pixels in all (scenegraph.texture_loader.MAX_IMAGE_SIDE / "
-            "MAX_IMAGE_PIXELS)",
+            f"MAX_IMAGE_PIXELS); as a texture it would take {width * height * 4 / 2**20:,.0f} MiB of RGBA "
+            "texels in memory, and as much again in the GL driver",
             label if filename is None else filename,
         )
 
@@ -213,9 +242,10 @@ def _normalised(image, label: str, filename: str | None = None):
     if mode in _KEEP_MODES:
         return image
     try:
-        if mode.startswith("I;16") or mode == "I":
-            data = np.asarray(image).astype(np.int64)
-            return _pil().fromarray(np.clip(data >> 8, 0, 255).astype(np.uint8), "L")
+        if mode.startswith("I;16"):
+            return _pil().fromarray((np.asarray(image) >> 8).astype(np.uint8), "L")
+        if mode == "I":
+            return _pil().fromarray(np.clip(np.asarray(image) >> 8, 0, 255).astype(np.uint8), "L")
         if mode == "F":
             return _pil().fromarray(np.clip(np.asarray(image), 0, 255).astype(np.uint8), "L")
         if mode in ("PA", "RGBa", "La"):
@@ -227,6 +257,28 @@ def _normalised(image, label: str, filename: str | None = None):
             f"TextureLoader: image {label} has pixel mode {mode!r}, which cannot be converted: {exc}",
             label if filename is None else filename,
         ) from exc
+
+
+_NOT_REGULAR = (
+    (stat.S_ISDIR, "a directory"),
+    (stat.S_ISFIFO, "a FIFO (named pipe)"),
+    (stat.S_ISCHR, "a character device"),
+    (stat.S_ISBLK, "a block device"),
+    (stat.S_ISSOCK, "a socket"),
+)
+
+
+def _check_regular(mode: int, name: str) -> None:
+    """ImageFileError naming ``name`` unless ``mode`` (an ``st_mode``) is a regular file's."""
+    if stat.S_ISREG(mode):
+        return
+    kind = next((what for test, what in _NOT_REGULAR if test(mode)), "not a regular file")
+    raise _make(
+        ImageFileError,
+        f"TextureLoader: {name!r} is {kind}, not an image file; TextureLoader reads regular files only "
+        "(reading anything else could block forever or never end)",
+        name,
+    )
 
 
 class TextureLoader(JavaNames):
@@ -248,7 +300,7 @@ class TextureLoader(JavaNames):
         self._by_reference = bool(flg & self.BY_REFERENCE)
         self._y_up = bool(flg & self.Y_UP)
         self._force_power_of_two = not flg & self.ALLOW_NON_POWER_OF_TWO
-        self._image, self._label = self._read(source)
+        self._image, self._label, self._owned = self._read(source)
         if fmt is None:
             fmt = "RGB" if self._image.mode == "RGB" else "RGBA"
         self._format_name = fmt
@@ -316,7 +368,8 @@ class TextureLoader(JavaNames):
                 source.load()
             except (OSError, ValueError, SyntaxError, EOFError) as exc:
                 raise _make(ImageFileError, f"TextureLoader: cannot decode {label}: {exc}", label) from exc
-            return _normalised(source, label), label
+            image = _normalised(source, label)
+            return image, label, image is not source
         if source is None:
             raise TypeError("TextureLoader: the image source is None (Java: NullPointerException)")
         raise TypeError(
@@ -338,7 +391,7 @@ class TextureLoader(JavaNames):
             raise IllegalArgumentException(f"TextureLoader: {label} is empty")
         _check_size(w, h, label)
         mode = "L" if array.ndim == 2 else ("RGB" if array.shape[2] == 3 else "RGBA")
-        return _pil().fromarray(np.ascontiguousarray(array), mode), label
+        return _pil().fromarray(np.ascontiguousarray(array), mode), label, False  # may share the array
 
     @staticmethod
     def _read_file(path):
@@ -352,17 +405,22 @@ class TextureLoader(JavaNames):
             )
         if not name:
             raise _make(ImageFileNotFoundError, "TextureLoader: the image file name is empty", name)
-        if not os.path.exists(name):
+        try:
+            info = os.stat(name)
+        except FileNotFoundError:
             raise _make(
                 ImageFileNotFoundError,
                 f"TextureLoader: image file not found: {name!r} (looked for {os.path.abspath(name)!r})",
                 name,
-            )
-        if os.path.isdir(name):
-            raise _make(ImageFileError, f"TextureLoader: {name!r} is a directory, not an image file", name)
+            ) from None
+        except (OSError, ValueError) as exc:  # ValueError: a NUL byte in the name
+            raise _make(
+                ImageFileError, f"TextureLoader: cannot read image file {name!r}: {exc}", name
+            ) from exc
+        _check_regular(info.st_mode, name)
         Image = _pil()
-        try:
-            fp = open(name, "rb")  # opened here so that it is closed whatever Pillow raises
+        try:  # O_NONBLOCK: a FIFO swapped in after the stat must not block the open (no effect on files)
+            fd = os.open(name, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0))
         except PermissionError as exc:
             raise _make(
                 ImageFileError, f"TextureLoader: cannot read image file {name!r}: permission denied", name
@@ -371,6 +429,12 @@ class TextureLoader(JavaNames):
             raise _make(
                 ImageFileError, f"TextureLoader: cannot open image file {name!r}: {exc}", name
             ) from exc
+        fp = os.fdopen(fd, "rb")  # closed by the `with` below, whatever Pillow raises
+        try:
+            _check_regular(os.fstat(fd).st_mode, name)  # what was opened, not what the path named before
+        except ImageFileError:
+            fp.close()
+            raise
         with fp, warnings.catch_warnings():
             warnings.simplefilter("ignore", Image.DecompressionBombWarning)
             try:
@@ -404,11 +468,16 @@ class TextureLoader(JavaNames):
                     f"{exc}",
                     name,
                 ) from exc
-            return _normalised(image, repr(name), name), name
+            return _normalised(image, repr(name), name), name, True
 
     # -- results --------------------------------------------------------------------------------
     def _component(self, image) -> ImageComponent2D:
-        return ImageComponent2D(self._image_format, image, by_reference=self._by_reference, y_up=self._y_up)
+        """The ImageComponent2D of ``image``: by reference, by copy, or adopting an image only we hold."""
+        if self._by_reference:
+            return ImageComponent2D(self._image_format, image, by_reference=True, y_up=self._y_up)
+        if image is not self._image or self._owned:  # decoded or scaled here: nobody else can change it
+            return ImageComponent2D._adopting(self._image_format, image, y_up=self._y_up)
+        return ImageComponent2D(self._image_format, image, by_reference=False, y_up=self._y_up)
 
     @staticmethod
     def _scaled(image, width: int, height: int):

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from ._naming import JavaNames
 from .exceptions import IllegalStateException, MultipleParentException
-from .nodes.group import BranchGroup, make_live, make_not_live
+from .nodes.group import BranchGroup, check_can_go_live, make_live, make_not_live
 from .nodes.scene_graph_object import Enumeration, describe, notify
 
 __all__ = ["VirtualUniverse", "Locale"]
@@ -67,17 +67,32 @@ class Locale(JavaNames):
         return self._hires
 
     def add_branch_graph(self, branch_group: BranchGroup) -> None:
-        """Attach a branch graph: it and everything below it become live."""
+        """Attach a branch graph: it and everything below it become live.
+
+        Raises IllegalStateException for a removed Locale, TypeError for
+        anything but a BranchGroup, MultipleParentException for a branch that
+        has a parent or is live, SceneGraphCycleException for a cycle through
+        a Link and IllegalSharingException for a node that may not be under a
+        SharedGroup; then nothing is attached.
+        """
         self._check_usable("addBranchGraph")
+        self._check_new_branch(branch_group, "addBranchGraph")
+        self._insert(branch_group, len(self._branches))
+
+    def _check_new_branch(self, branch_group, what: str) -> None:
         if not isinstance(branch_group, BranchGroup):
-            raise TypeError(f"addBranchGraph takes a BranchGroup, got {type(branch_group).__name__}")
+            raise TypeError(f"{what} takes a BranchGroup, got {type(branch_group).__name__}")
         if branch_group._parent_node() is not None or branch_group._locale is not None or branch_group._live_count:
             raise MultipleParentException(
-                f"addBranchGraph({describe(branch_group)}): the BranchGroup already has a parent or is attached to a Locale"
+                f"{what}({describe(branch_group)}): the BranchGroup already has a parent "
+                "or is attached to a Locale"
             )
+
+    def _insert(self, branch_group: BranchGroup, index: int) -> None:
+        """Make ``branch_group`` live at ``index`` (make_live checks before it changes anything)."""
         make_live(branch_group)
         branch_group._locale = self
-        self._branches.append(branch_group)
+        self._branches.insert(index, branch_group)
         notify("attached", branch_group, self)
 
     def remove_branch_graph(self, branch_group: BranchGroup) -> None:
@@ -91,14 +106,23 @@ class Locale(JavaNames):
         self._remove(branch_group)
 
     def replace_branch_graph(self, old: BranchGroup, new: BranchGroup) -> None:
-        """Swap a branch graph for another, keeping its place."""
+        """Swap a branch graph for another, keeping its place.
+
+        ``old`` needs ALLOW_DETACH and must be attached here; ``new`` is
+        checked as by :meth:`add_branch_graph`.  Everything is checked before
+        ``old`` is detached: a refused replacement leaves both as they were.
+        """
         self._check_usable("replaceBranchGraph")
+        if not isinstance(old, BranchGroup):
+            raise TypeError(f"replaceBranchGraph takes a BranchGroup to replace, got {type(old).__name__}")
+        old._require_cap(BranchGroup.ALLOW_DETACH, "replaceBranchGraph")
         index = self._branches.index(old) if old in self._branches else -1
         if index < 0:
             raise ValueError(f"replaceBranchGraph: {describe(old)} is not attached to this Locale")
-        self.remove_branch_graph(old)
-        self.add_branch_graph(new)
-        self._branches.insert(index, self._branches.pop())
+        self._check_new_branch(new, "replaceBranchGraph")
+        check_can_go_live(new)
+        self._remove(old)
+        self._insert(new, index)
 
     def get_all_branch_graphs(self) -> Enumeration:
         return Enumeration(self._branches)

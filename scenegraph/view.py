@@ -3,7 +3,7 @@
 Java3D does not take a camera: it derives one, per Canvas3D, from the View's
 policies, the physical screen (Screen3D), the user's body and environment and
 the ViewPlatform's place in the scene (``CanvasViewCache.java``).
-:func:`compute_camera` follows that derivation (FACTS §8.3) and hands the
+:func:`compute_camera` follows that derivation (``CanvasViewCache``) and hands the
 result to a backend as plain :class:`~scenegraph.render_data.CameraData`;
 :meth:`Canvas3D.get_vworld_projection` exposes Java3D's own projection matrix.
 
@@ -25,6 +25,13 @@ Differences from Java3D
 * Policy setters raise IllegalArgumentException for values outside the
   documented constants (Java3D stores any int, except for the view and
   projection policies).
+* ``setFieldOfView`` takes only angles in (0, π) and the clip distance
+  setters only finite distances, > 0 when the plane's policy measures from
+  the eye (PHYSICAL_EYE, VIRTUAL_EYE): IllegalArgumentException.  A front
+  plane that ends up at or behind the back plane (or behind the eye) raises
+  IllegalStateException, naming both distances, at the render that uses
+  them.  Java3D stores any value and calls the result "undefined behavior"
+  (``View.setFrontClipDistance``); in practice nothing is drawn.
 * The Java3D names spelled with ``3D`` (``addCanvas3D``, ``getScreen3D``...)
   are listed in :mod:`scenegraph._naming`, so that the snake_case
   method ``add_canvas3d`` gets the exact Java twin ``addCanvas3D``.
@@ -73,6 +80,41 @@ def _float(owner, what, value) -> float:
             f"{type(owner).__name__}.{what} expects a float, got {type(value).__name__} {value!r}"
         )
     return float(value)
+
+
+def _field_of_view(owner, what, value) -> float:
+    """A field of view in (0, π) radians (NaN fails too)."""
+    value = _float(owner, what, value)
+    if not 0.0 < value < math.pi:
+        raise IllegalArgumentException(
+            f"{type(owner).__name__}.{what}({value!r}): the field of view must be in (0, π) radians"
+        )
+    return value
+
+
+_field_of_view.doc = "radians, in (0, π)"
+
+
+def _clip_distance(plane: str):
+    """Coercion of the ``plane`` ('front' / 'back') clip distance: finite, > 0 under an eye policy."""
+
+    def coerce(owner, what, value):
+        value = _float(owner, what, value)
+        if not math.isfinite(value):
+            raise IllegalArgumentException(f"{type(owner).__name__}.{what}({value!r}): must be finite")
+        policy = getattr(owner, f"_{plane}_clip_policy")
+        if value <= 0.0 and policy in (View.PHYSICAL_EYE, View.VIRTUAL_EYE):
+            raise IllegalArgumentException(
+                f"{type(owner).__name__}.{what}({value!r}): must be > 0 under the {plane} clip policy "
+                f"{_POLICY_NAMES[policy]}, which measures from the eye"
+            )
+        return value
+
+    coerce.doc = "finite; > 0 when measured from the eye"
+    return coerce
+
+
+_POLICY_NAMES = {0: "VIRTUAL_SCREEN", 1: "PHYSICAL_SCREEN", 2: "VIRTUAL_EYE", 3: "PHYSICAL_EYE"}
 
 
 def _bool(owner, what, value) -> bool:
@@ -437,7 +479,7 @@ class PhysicalEnvironment(JavaNames):
 class View(JavaNames):
     """Java3D ``View``: how a ViewPlatform's view of the universe reaches its Canvas3Ds.
 
-    Defaults (FACTS §8.2): SCREEN_VIEW, PERSPECTIVE_PROJECTION, SCALE_SCREEN_SIZE
+    Defaults (Java3D's ``View()``): SCREEN_VIEW, PERSPECTIVE_PROJECTION, SCALE_SCREEN_SIZE
     with screen scale 1.0, window resize and movement PHYSICAL_WORLD, window
     eyepoint RELATIVE_TO_FIELD_OF_VIEW, monoscopic CYCLOPEAN_EYE_VIEW, field of
     view π/4 (horizontal), front clip 0.1 and back clip 10.0 both PHYSICAL_EYE,
@@ -536,13 +578,17 @@ class View(JavaNames):
         "the (deprecated, use Canvas3D's) monoscopic view policy",
     )
     get_field_of_view, set_field_of_view = _pair(
-        "field_of_view", _float, "the horizontal field of view in radians"
+        "field_of_view", _field_of_view, "the horizontal field of view in radians"
     )
     get_front_clip_distance, set_front_clip_distance = _pair(
-        "front_clip_distance", _float, "the front clip distance (units per the front clip policy)"
+        "front_clip_distance",
+        _clip_distance("front"),
+        "the front clip distance (units per the front clip policy)",
     )
     get_back_clip_distance, set_back_clip_distance = _pair(
-        "back_clip_distance", _float, "the back clip distance (units per the back clip policy)"
+        "back_clip_distance",
+        _clip_distance("back"),
+        "the back clip distance (units per the back clip policy)",
     )
     _clip_policies = _choice("VIRTUAL_SCREEN", "PHYSICAL_SCREEN", "VIRTUAL_EYE", "PHYSICAL_EYE")
     get_front_clip_policy, set_front_clip_policy = _pair(
@@ -981,7 +1027,7 @@ def _view_geometry(view: View, canvas, clip_back_distance: float | None = None) 
 
 
 def compute_camera(view: View, canvas, *, clip_back_distance: float | None = None) -> CameraData:
-    """Java3D's effective camera for ``canvas`` seen through ``view`` (FACTS §8.3, ``CanvasViewCache``).
+    """Java3D's effective camera for ``canvas`` seen through ``view`` (``CanvasViewCache``).
 
     ``clip_back_distance`` is an active Clip node's back distance in
     virtual-world units (it replaces the View's back clip, as VIRTUAL_EYE).
@@ -1018,6 +1064,7 @@ def compute_camera(view: View, canvas, *, clip_back_distance: float | None = Non
         )
     if g.perspective and not ez > 0.0:
         raise IllegalStateException(f"the eye is not in front of the image plate (eye z = {ez})")
+    _check_clip_planes(view, g.perspective, ez - g.front, ez - g.back, clip_back_distance)
     ec_to_vworld = g.vpc_to_vworld @ _inverse(g.vpc_to_ec)
     scale = abs(np.linalg.det(ec_to_vworld[:3, :3])) ** (1.0 / 3.0)
     pose = ec_to_vworld.copy()
@@ -1038,6 +1085,26 @@ def compute_camera(view: View, canvas, *, clip_back_distance: float | None = Non
         transparency_sort=view._transparency_sorting_policy,
         depth_freeze_transparent=bool(view._depth_buffer_freeze_transparent),
         activation=_activation_sphere(g.vpc_to_vworld, view._view_platform._activation_radius),
+    )
+
+
+def _check_clip_planes(view: View, perspective: bool, near: float, far: float, clip_back) -> None:
+    """IllegalStateException unless 0 < near < far (0 <= near for a parallel projection), eye distances.
+
+    The message names both clip distances with their policies (the back one
+    may be an active Clip node's ``clip_back`` distance, VIRTUAL_EYE).
+    """
+    if (0.0 < near or (near == 0.0 and not perspective)) and near < far and math.isfinite(far):
+        return
+    back = (
+        f"back clip distance {view._back_clip_distance!r} ({_POLICY_NAMES[view._back_clip_policy]})"
+        if clip_back is None
+        else f"Clip node back distance {clip_back!r} (VIRTUAL_EYE)"
+    )
+    raise IllegalStateException(
+        f"View: the front clip distance {view._front_clip_distance!r} "
+        f"({_POLICY_NAMES[view._front_clip_policy]}) and the {back} put the near plane at "
+        f"{near:.6g} and the far plane at {far:.6g} from the eye; need 0 < near < far"
     )
 
 

@@ -44,7 +44,7 @@ def plain(value):
     return rgb(value) if hasattr(value, "x") else value
 
 
-# -- defaults (FACTS §2.2) -------------------------------------------------------------------
+# -- defaults (each Java3D class's constructor) -------------------------------------------------------------------
 
 
 def test_appearance_defaults():
@@ -122,7 +122,7 @@ def test_rendering_attributes_defaults():
     assert ra.get_stencil_write_mask() == ~0
 
 
-# -- constants and capability bits (FACTS §1.3, §1.4) ----------------------------------------
+# -- constants and capability bits (Java3D's CapabilityBits) ----------------------------------------
 
 BITS = {
     Appearance: dict(
@@ -204,7 +204,7 @@ def test_enumerated_constants():
             RA.STENCIL_INVERT) == (1, 2, 3, 4, 5, 6)  # fmt: skip
 
 
-# -- constructors (FACTS §1.2) ---------------------------------------------------------------
+# -- constructors (each Java3D class) ---------------------------------------------------------------
 
 
 def test_material_five_argument_constructor_order_is_a_e_d_s():
@@ -398,8 +398,9 @@ def test_material_shininess_clamped():
         assert m.get_shininess() == expected
     assert Material(Color3f(), Color3f(), Color3f(), Color3f(), 300.0).get_shininess() == 128.0
     assert Material(Color3f(), Color3f(), Color3f(), Color3f(), 0.5).get_shininess() == 1.0
-    m.set_shininess(math.nan)  # Java's comparisons let NaN through
-    assert math.isnan(m.get_shininess())
+    with pytest.raises(IllegalArgumentException, match="setShininess"):
+        m.set_shininess(math.nan)  # Java's comparisons let NaN through; refused here
+    assert m.get_shininess() == 128.0
 
 
 def test_line_pattern_scale_factor_clamped():
@@ -473,7 +474,7 @@ def test_color_getter_fills_argument_and_returns_a_copy():
     assert list(arr) == [0.5, 0.5, 0.5]
 
 
-# -- capabilities when live or compiled (FACTS §3.1) -----------------------------------------
+# -- capabilities when live or compiled (Java3D's SceneGraphObject) -----------------------------------------
 
 # (class, stem, a valid new value, capability stem) for every guarded getter/setter pair.
 GUARDED = [

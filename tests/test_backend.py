@@ -141,7 +141,7 @@ def test_per_vertex_colours_reach_the_image_exactly_on_flat_faces():
     fake = FakeCompiler()
     left = square(0.4, colors=[(0.2, 0.4, 0.6)] * 4)
     right = square(0.4, colors=[(1.0, 0.0, 1.0)] * 4)
-    # the ColoringAttributes colour is replaced by the vertex colours (FACTS §2.3)
+    # the ColoringAttributes colour is replaced by the vertex colours (Java3D's RenderMolecule: vertex colours win unless ignoreVertexColors)
     fake.add(item("l", left, world=translation(-0.5), color=(0.0, 1.0, 0.0)))
     fake.add(item("r", right, world=translation(0.5)))
     rgb, _ = render(fake)

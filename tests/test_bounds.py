@@ -372,21 +372,24 @@ def test_sphere_emptiness():
     assert BoundingSphere((0, 0, 0), -0.5).is_empty()  # a negative radius is allowed: empty
     assert BoundingSphere((0, 0, 0), -0.5).get_radius() == -0.5
     assert not BoundingSphere((0, 0, 0), 0.0).is_empty()  # zero volume is not empty
-    assert BoundingSphere((0, 0, 0), math.nan).is_empty()
+    with pytest.raises(IllegalArgumentException, match="radius is NaN"):
+        BoundingSphere((0, 0, 0), math.nan)  # Java3D: empty; refused here
     s = BoundingSphere()
     s.set_radius(-1)
     assert s.is_empty()
     s.set_radius(3)
     assert not s.is_empty()
-    s.set_center((math.nan, 0, 0))
-    assert s.is_empty()
+    with pytest.raises(IllegalArgumentException, match="set_center"):
+        s.set_center((math.nan, 0, 0))
+    assert sphere_data(s) == (0.0, 0.0, 0.0, 3.0) and not s.is_empty()
     assert not BoundingSphere((0, 0, 0), INF).is_empty()
 
 
 def test_box_emptiness():
     assert BoundingBox((1, 0, 0), (0, 1, 1)).is_empty()
     assert not BoundingBox((1, 1, 1), (1, 1, 1)).is_empty()  # a point box is not empty
-    assert BoundingBox((math.nan, 0, 0), (1, 1, 1)).is_empty()
+    with pytest.raises(IllegalArgumentException, match="lower"):
+        BoundingBox((math.nan, 0, 0), (1, 1, 1))  # Java3D: empty; refused here
     assert not BoundingBox((-INF,) * 3, (INF,) * 3).is_empty()
 
 

@@ -1,4 +1,4 @@
-"""Capability bits and the live/compiled rules of SceneGraphObject (FACTS §3.1, §13)."""
+"""Capability bits and the live/compiled rules of SceneGraphObject (Java3D's SceneGraphObject)."""
 
 import pytest
 

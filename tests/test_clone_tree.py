@@ -1,4 +1,4 @@
-"""cloneTree, cloneNode, duplicateNode, NodeReferenceTable (FACTS §3.4; Java3D Node/NodeComponent.java)."""
+"""cloneTree, cloneNode, duplicateNode, NodeReferenceTable (Java3D's Node.cloneTree, NodeComponent)."""
 
 import numpy as np
 import pytest

@@ -12,6 +12,16 @@ These goldens were produced by this project's own renderer, so they are a
 picture is what Java3D draws): that is ``tests/test_fidelity.py``, against
 images rendered by the real Java3D.  Rewrite them with
 ``pytest --update-goldens`` after an intended change, and look at them first.
+
+The goldens were rendered on Mesa llvmpipe and are compared with a small
+tolerance (2 levels, 0.3 % of the pixels), which another rasteriser's edge
+rules may exceed, and the exact pixel counts of
+``test_hello_universe_front_face_is_exactly_122_px_square`` are llvmpipe's
+edge coverage too.  Those tests carry
+``@pytest.mark.gl(renderer="llvmpipe")``: the plugin checks the GL renderer
+string and skips them, with the reason, elsewhere.  The rest (not blank,
+frames equal to each other, the colours drawn) hold on any conformant
+OpenGL.
 """
 
 import importlib.util
@@ -65,13 +75,18 @@ def test_build_scene_is_a_compiled_branch(name):
 
 @pytest.mark.gl
 @pytest.mark.parametrize("name", RENDERED)
-def test_frame_is_not_blank_and_matches_its_golden(name, frames, assert_snapshot):
+def test_frame_is_not_blank(name, frames):
     frame = frames[name]
     assert frame.shape == (256, 256, 3) and frame.dtype == np.uint8
     colours = np.unique(frame.reshape(-1, 3), axis=0)
     assert len(colours) >= 2, f"{name}: the frame has one colour"
     assert np.count_nonzero(frame.any(axis=2)) > 1000, f"{name}: almost nothing was drawn"
-    assert_snapshot(frame, name)
+
+
+@pytest.mark.gl(renderer="llvmpipe")  # goldens rendered on llvmpipe, small tolerance: its edge rules
+@pytest.mark.parametrize("name", RENDERED)
+def test_frame_matches_its_golden(name, frames, assert_snapshot):
+    assert_snapshot(frames[name], name)
 
 
 @pytest.mark.gl
@@ -93,8 +108,15 @@ def test_snapshot_of_the_scene_gives_the_same_frame(name, frames):
 @pytest.mark.gl
 def test_hello_universe_shows_only_the_red_front_face(frames):
     frame = frames["hello_universe"]
-    red = (frame == (255, 0, 0)).all(axis=2)
     assert set(map(tuple, np.unique(frame.reshape(-1, 3), axis=0))) == {(0, 0, 0), (255, 0, 0)}
+    red = (frame == (255, 0, 0)).all(axis=2)
+    assert abs(int(red.sum()) - 122 * 122) <= 4 * 123  # about 122.7 px a side, give or take an edge pixel
+
+
+# exact edge coverage: llvmpipe's rasteriser (the face's edges pass 0.13 px from pixel centres)
+@pytest.mark.gl(renderer="llvmpipe")
+def test_hello_universe_front_face_is_exactly_122_px_square(frames):
+    red = (frames["hello_universe"] == (255, 0, 0)).all(axis=2)
     rows, cols = np.nonzero(red)
     # ColorCube(0.4): front face at z = 0.4, eye at 2.414: 0.8 * 2.414/2.014 * 128 px = 122.7 px wide
     assert rows.max() - rows.min() + 1 == 122 and cols.max() - cols.min() + 1 == 122

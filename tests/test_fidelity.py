@@ -1,7 +1,7 @@
 """Fidelity: our frames against PNGs rendered by the real Java3D 1.5.2.
 
-The reference images (``tests/data/java3d/``, copied from
-``shared/java3d/reference/``; set-up in its ``SCENES.md``) were rendered by
+The reference images (``tests/data/java3d/``, each scene's set-up in
+``tests/data/java3d/SCENES.md``) were rendered by the real
 Java3D off-screen at 256x256 RGB.  Each scene is rebuilt here exactly as
 SCENES.md describes, through the Java3D-style API: ``Canvas3D(
 SimpleUniverse.getPreferredConfiguration(), True)``, its Screen3D set to
@@ -44,7 +44,12 @@ What the bounds do not catch: small misplacements.  Shifting the
 passes; 2 px (224 px, 0.34 %) passes; 3 px (336 px, 0.51 %) fails.  A face
 in the wrong colour (>= 850 px in these scenes) fails.  On the standard
 machine the match is exact, so ``test_exact_on_llvmpipe`` also asserts
-0 differing pixels there, which catches a 1 px error.
+0 differing pixels there, which catches a 1 px error.  That exactness holds
+on Mesa llvmpipe only (its rasteriser's edge rules): the test carries
+``@pytest.mark.gl(renderer="llvmpipe")``, and the plugin skips it, with the
+reason, where the GL renderer string does not contain "llvmpipe".  The
+bounds above (``test_matches_java3d``, ``test_measured_figures``) are meant
+for any conformant OpenGL and carry a plain ``@pytest.mark.gl``.
 """
 
 import math
@@ -143,8 +148,13 @@ def test_measured_figures(name, record_property):
     record_property(f"{name}_mae", loose.mean_abs_error)
     record_property(f"{name}_pixels_over_32", loose.differing_pixels)
     record_property(f"{name}_pixels_differing", exact.differing_pixels)
+    from scenegraph.backend import gl_info
+
+    info = gl_info()
+    record_property("gl_renderer", f"{info['renderer']} {info['version']}")
     print(f"{name}: MAE {loose.mean_abs_error:.4f}, {loose.differing_pixels} px > 32 "
-          f"({100 * loose.differing_fraction:.3f} %), {exact.differing_pixels} px differ at all")
+          f"({100 * loose.differing_fraction:.3f} %), {exact.differing_pixels} px differ at all "
+          f"[{info['renderer']}, {info['version']}]")
     assert loose.mean_abs_error <= MAX_MEAN_ERROR
     assert loose.differing_fraction <= MAX_FRACTION
 
@@ -159,20 +169,9 @@ def test_reference_images_are_what_scenes_md_says():
     assert (reference[~red] == 0).all()
 
 
-def _renderer_string() -> str:
-    render_like_java3d("colorcube")  # makes sure a GL context exists
-    from OpenGL import GL
-
-    renderer, version = GL.glGetString(GL.GL_RENDERER) or b"?", GL.glGetString(GL.GL_VERSION) or b"?"
-    return f"{renderer.decode()} {version.decode()}"
-
-
-@pytest.mark.gl
+@pytest.mark.gl(renderer="llvmpipe")  # 0 pixels different: llvmpipe's edge rules, as for the references
 @pytest.mark.parametrize("name", sorted(SCENES))
 def test_exact_on_llvmpipe(name):
     """On Mesa llvmpipe, the rasteriser Java3D used for the references, the frames are pixel-identical."""
-    renderer = _renderer_string()
-    if "llvmpipe" not in renderer:
-        pytest.skip(f"exactness is only expected on Mesa llvmpipe; this is {renderer}")
     diff = image_difference(render_like_java3d(name), load_image(JAVA3D / f"{name}.png"), 0.0)
-    assert diff.differing_pixels == 0, f"{renderer}: {diff.summary()}"
+    assert diff.differing_pixels == 0, diff.summary()

@@ -1,4 +1,4 @@
-"""GeometryArray family: constructors, data access, by-reference data, renderer arrays (FACTS §1.5)."""
+"""GeometryArray family: constructors, data access, by-reference data, renderer arrays (Java3D's GeometryArray)."""
 
 import numpy as np
 import pytest
@@ -115,7 +115,7 @@ def test_equivalence_classes():
         assert cls._equivalence == "polygon"
 
 
-# -- constructor rules (FACTS §1.5) ------------------------------------------------
+# -- constructor rules (Java3D's GeometryArray, GeometryStripArrayRetained) ------------------------------------------------
 @pytest.mark.parametrize(
     "args, text",
     [
@@ -1001,7 +1001,7 @@ def test_indexed_count_rules_and_unsupported_methods():
             call()
 
 
-# -- capabilities when live or compiled (FACTS §3.1) ---------------------------------------
+# -- capabilities when live or compiled (Java3D's SceneGraphObject) ---------------------------------------
 WRITES = [
     (lambda g: g.set_coordinate(0, (0, 0, 0)), "ALLOW_COORDINATE_WRITE"),
     (lambda g: g.set_coordinates(0, [0, 0, 0]), "ALLOW_COORDINATE_WRITE"),

@@ -1,4 +1,4 @@
-"""Group, BranchGroup, Switch, OrderedGroup, SharedGroup/Link rules (FACTS §3.2-3.4)."""
+"""Group, BranchGroup, Switch, OrderedGroup, SharedGroup/Link rules (Java3D's Group, GroupRetained.checkValidChild, BranchGroup, Locale)."""
 
 import pytest
 

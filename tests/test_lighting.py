@@ -5,7 +5,7 @@ off-screen Canvas3D on the reference Screen3D): the z = 0 plane spans
 x, y in [-1, 1] and the eye sits at z = 1/tan(π/8) looking down -z, so eye
 space is world space shifted by that distance.  Expected colours come from
 :func:`fixed_function`, a numpy transcription of the OpenGL 1.x equation Java3D
-relies on (FACTS §2.3), compared within 1 level of 255 (8-bit rounding).
+relies on (Java3D's RenderMolecule and JoglPipeline), compared within 1 level of 255 (8-bit rounding).
 Flat-shaded triangles take the colour of their last vertex (GL's provoking
 vertex), which pins point and spot lights to one known vertex.
 """

@@ -1,6 +1,6 @@
 """Lit fidelity: cone_lit and sphere_lit against the PNGs rendered by the real Java3D 1.5.2.
 
-The scenes (``shared/java3d/reference/SCENES.md``) are rebuilt through the
+The scenes (``tests/data/java3d/SCENES.md``) are rebuilt through the
 Java3D-style API exactly as the references were made: ``Canvas3D(
 SimpleUniverse.getPreferredConfiguration(), True)`` on a 1280x1024 px /
 0.361244 m x 0.288996 m Screen3D, a 256x256 ``FORMAT_RGB`` off-screen buffer,
@@ -31,7 +31,12 @@ llvmpipe under Xvfb), 256x256 = 65,536 pixels:
 ``test_near_exact_on_llvmpipe`` also holds the frames to at most 0.1 % of the
 pixels differing at all, by at most 2 levels, which catches shading errors
 far below the issue's bounds (a wrong specular exponent, a gamma, a missing
-ambient term or per-pixel instead of per-vertex lighting all fail it).
+ambient term or per-pixel instead of per-vertex lighting all fail it).  That
+near-exactness holds on Mesa llvmpipe only (another GPU's lighting arithmetic
+and rounding can move many pixels by a level or more): the test carries
+``@pytest.mark.gl(renderer="llvmpipe")``, and the plugin skips it, with the
+reason, where the GL renderer string does not contain "llvmpipe".  The
+issue's bounds hold on any conformant OpenGL (plain ``@pytest.mark.gl``).
 """
 
 import math
@@ -149,9 +154,14 @@ def test_measured_figures(name, frames, record_property):
     exact = image_difference(frames[name], reference, 0.0)
     record_property(f"{name}_mae", loose.mean_abs_error)
     record_property(f"{name}_pixels_over_32", loose.differing_pixels)
+    from scenegraph.backend import gl_info
+
+    info = gl_info()
+    record_property("gl_renderer", f"{info['renderer']} {info['version']}")
     print(
         f"{name}: MAE {loose.mean_abs_error:.5f}, {loose.differing_pixels} px > 32 "
-        f"({100 * loose.differing_fraction:.3f} %), {exact.differing_pixels} px differ at all"
+        f"({100 * loose.differing_fraction:.3f} %), {exact.differing_pixels} px differ at all "
+        f"[{info['renderer']}, {info['version']}]"
     )
     assert loose.mean_abs_error <= MAX_MEAN_ERROR and loose.differing_fraction <= MAX_FRACTION
 
@@ -168,19 +178,9 @@ def test_the_scenes_are_lit_not_blank(frames):
     assert frames["sphere_lit"].max() == 255  # the specular highlight saturates red
 
 
-def _renderer_string() -> str:
-    from OpenGL import GL
-
-    renderer = GL.glGetString(GL.GL_RENDERER) or b"?"
-    return renderer.decode()
-
-
-@pytest.mark.gl
+@pytest.mark.gl(renderer="llvmpipe")  # near-exact lit colours: llvmpipe's per-vertex lighting and rounding
 @pytest.mark.parametrize("name", SCENES)
 def test_near_exact_on_llvmpipe(name, frames):
-    renderer = _renderer_string()
-    if "llvmpipe" not in renderer:
-        pytest.skip(f"near-exactness is only expected on Mesa llvmpipe; this is {renderer}")
     reference = load_image(JAVA3D / f"{name}.png")
     diff = np.abs(frames[name].astype(int) - reference.astype(int))
     assert (diff.max(axis=2) > 0).mean() <= 0.001 and diff.max() <= 2, image_difference(

@@ -1,4 +1,4 @@
-"""Auto-computed bounds of shapes and groups, local and world, and localToVworld (FACTS §3.4)."""
+"""Auto-computed bounds of shapes and groups, local and world, and localToVworld (Java3D's GroupRetained, TransformGroupRetained, Shape3DRetained)."""
 
 import math
 

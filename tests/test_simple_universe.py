@@ -1,4 +1,4 @@
-"""SimpleUniverse, ViewingPlatform, Viewer and MultiTransformGroup (FACTS §8.1), without drawing."""
+"""SimpleUniverse, ViewingPlatform, Viewer and MultiTransformGroup (Java3D's com.sun.j3d.utils.universe), without drawing."""
 
 import gc
 import math

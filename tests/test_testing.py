@@ -229,9 +229,17 @@ def test_snapshot_of_a_node_renders_it_and_detaches_it():
     cube = ColorCube(0.2)
     image = snapshot(cube)
     assert isinstance(image, Image.Image) and image.size == (256, 256) and image.mode == "RGB"
-    assert image_difference(image, testing.load_image(JAVA3D / "colorcube.png"), 0).differing_pixels == 0
+    assert red_square(image) == (100, 100, 56, 56)  # the front face (see test_snapshot_size_and_depth)
     assert cube.getParent() is None and not cube.isLive()
     BranchGroup().addChild(cube)  # free to be used again
+
+
+@pytest.mark.gl(renderer="llvmpipe")  # 0 pixels different: llvmpipe's rasteriser, which drew the reference
+def test_snapshot_of_a_node_is_java3ds_colorcube_to_the_pixel():
+    from scenegraph import ColorCube, snapshot
+
+    image = snapshot(ColorCube(0.2))
+    assert image_difference(image, testing.load_image(JAVA3D / "colorcube.png"), 0).differing_pixels == 0
 
 
 @pytest.mark.gl
@@ -257,6 +265,8 @@ def test_snapshot_size_and_depth():
     assert depth.shape == (256, 256) and depth.dtype == np.float32
     assert depth[128, 128] == pytest.approx(1 / np.tan(np.pi / 8) - 0.2, abs=1e-4)  # eye to the front face
     assert depth[0, 0] == 0  # nothing drawn there
+    # the front face's edges lie at 100.08 and 155.92 px, about midway between pixel centres, so any
+    # conformant rasteriser covers the same 56 x 56 pixels (no llvmpipe-only exactness here)
     assert red_square(image) == (100, 100, 56, 56)
 
 

@@ -1,6 +1,6 @@
 """Texture fidelity: texture_0 against the PNG rendered by the real Java3D 1.5.2.
 
-The scene (``shared/java3d/reference/SCENES.md``) is rebuilt through the
+The scene (``tests/data/java3d/SCENES.md``) is rebuilt through the
 Java3D-style API exactly as the reference was made: ``Canvas3D(
 SimpleUniverse.getPreferredConfiguration(), True)`` on a 1280x1024 px /
 0.361244 m x 0.288996 m Screen3D, a 256x256 ``FORMAT_RGB`` off-screen buffer,
@@ -36,7 +36,12 @@ llvmpipe under Xvfb), 256x256 = 65,536 pixels:
 ``test_near_exact_on_llvmpipe`` also holds the frame to at most 0.1 % of the
 pixels differing at all, by at most 2 levels: a flipped image (t = 0 at the
 top), nearest instead of linear filtering, clamping instead of wrapping or
-a half-texel offset all fail it.
+a half-texel offset all fail it.  That near-exactness holds on Mesa llvmpipe
+only (another GPU's filter weights round differently on every red/white
+edge): the test carries ``@pytest.mark.gl(renderer="llvmpipe")``, and the
+plugin skips it, with the reason, where the GL renderer string does not
+contain "llvmpipe".  The issue's bounds hold on any conformant OpenGL
+(plain ``@pytest.mark.gl``).
 """
 
 from pathlib import Path
@@ -113,9 +118,14 @@ def test_measured_figures(frame, record_property):
     exact = image_difference(frame, reference, 0.0)
     record_property(f"{NAME}_mae", loose.mean_abs_error)
     record_property(f"{NAME}_pixels_over_32", loose.differing_pixels)
+    from scenegraph.backend import gl_info
+
+    info = gl_info()
+    record_property("gl_renderer", f"{info['renderer']} {info['version']}")
     print(
         f"{NAME}: MAE {loose.mean_abs_error:.5f}, {loose.differing_pixels} px > 32 "
-        f"({100 * loose.differing_fraction:.3f} %), {exact.differing_pixels} px differ at all"
+        f"({100 * loose.differing_fraction:.3f} %), {exact.differing_pixels} px differ at all "
+        f"[{info['renderer']}, {info['version']}]"
     )
     assert loose.mean_abs_error <= MAX_MEAN_ERROR and loose.differing_fraction <= MAX_FRACTION
 
@@ -131,18 +141,8 @@ def test_the_frame_shows_the_checker(frame):
     assert tuple(frame[2, 2]) == (0, 0, 0)
 
 
-def _renderer_string() -> str:
-    from OpenGL import GL
-
-    renderer = GL.glGetString(GL.GL_RENDERER) or b"?"
-    return renderer.decode()
-
-
-@pytest.mark.gl
+@pytest.mark.gl(renderer="llvmpipe")  # near-exact filtered texels: llvmpipe's bilinear weights and rounding
 def test_near_exact_on_llvmpipe(frame):
-    renderer = _renderer_string()
-    if "llvmpipe" not in renderer:
-        pytest.skip(f"near-exactness is only expected on Mesa llvmpipe; this is {renderer}")
     reference = load_image(JAVA3D / f"{NAME}.png")
     diff = np.abs(frame.astype(int) - reference.astype(int))
     assert (diff.max(axis=2) > 0).mean() <= 0.001 and diff.max() <= 2, image_difference(

@@ -11,6 +11,12 @@ appears upright.
 Where a value is a product or a blend of 8-bit values, the expected colour is
 computed in floating point and allowed one level of rounding (the
 rasteriser's); filtering checks allow two (llvmpipe's 8-bit filter weights).
+Where the filter weights are exact (a half or a quarter, at a clamped edge)
+that holds on any conformant OpenGL; where they are arbitrary
+(``test_linear_magnification_interpolates_bilinearly``) it holds on Mesa
+llvmpipe, whose sub-texel precision it was fitted to, so that test carries
+``@pytest.mark.gl(renderer="llvmpipe")``: the plugin checks the GL renderer
+string and skips it, with the reason, elsewhere.
 """
 
 from __future__ import annotations
@@ -244,7 +250,7 @@ def test_checker_png_top_left_square_is_red():
 
 @pytest.mark.gl
 def test_no_texture_attributes_means_replace():
-    """FACTS §2.3 point 7: a texture without TextureAttributes replaces the object colour."""
+    """Java3D's JoglPipeline.resetTextureAttributes: a texture without TextureAttributes replaces the object colour."""
     image = render(Shape3D(quad(), appearance(make_texture(QUADRANTS), coloring=(0.0, 0.0, 0.0))))
     assert (quadrant(image, 0, 0) == R).all() and (quadrant(image, 1, 1) == W).all()
 
@@ -309,7 +315,7 @@ def test_modulate_multiplies_the_lit_colour():
 
 @pytest.mark.gl
 def test_replace_replaces_the_lit_colour_and_specular_is_added_after_texturing():
-    """Java3D's separate specular colour: C = texenv(primary) + specular (FACTS §2.3)."""
+    """Java3D's separate specular colour: C = texenv(primary) + specular (Java3D's RenderingAttributes / JoglPipeline)."""
     material = Material(Color3f(0, 0, 0), Color3f(0, 0, 0), Color3f(1, 1, 1), Color3f(0.25, 0.25, 0.25), 64.0)
     tex = make_texture([[(100, 0, 0)]])
     replaced = render(Shape3D(quad(normals=True), appearance(tex, TextureAttributes.REPLACE,
@@ -467,7 +473,7 @@ def test_point_magnification_keeps_texels_square():
     assert tuple(image[31, 31]) == R and tuple(image[32, 32]) == W
 
 
-@pytest.mark.gl
+@pytest.mark.gl(renderer="llvmpipe")  # filtered texels within 2 levels: llvmpipe's 8-bit filter weights
 def test_linear_magnification_interpolates_bilinearly():
     tex = make_texture(QUADRANTS, filt=LINEAR, wrap=Texture.CLAMP_TO_EDGE)
     image = render(Shape3D(quad(), appearance(tex)))

@@ -1,6 +1,6 @@
-"""Transform3D: FACTS §4 vectors, analytic identities and Java3D-verified regressions.
+"""Transform3D: vectors computed by running Java3D's Transform3D, analytic identities and Java3D-verified regressions.
 
-Figures from FACTS §4 carry ~6 significant digits and are compared at 1e-5;
+Those figures carry ~6 significant digits and are compared at 1e-5;
 analytically derived values are compared at 1e-12.  The "JAVA" vectors were
 produced by running javax.media.j3d.Transform3D / javax.vecmath (Java3D
 1.5.2, whose Transform3D classification and SVD code is the 1.6.2 code) on
@@ -73,7 +73,7 @@ TYPE_TABLE = [
     ("ortho", made(("ortho", -1, 1, -1, 1, 1, 10)), AF, AF),
     ("lookAt", made(("look_at", Point3d(0, 0, 5), Point3d(0, 0, 0), Vector3d(0, 1, 0))),
      TR | RI | CO | AF, TR),
-    # verified quirks (FACTS §4)
+    # quirks verified against Java3D's Transform3D
     ("diag(-1,1,1)", T(np.diag([-1.0, 1, 1, 1])), 0x1F0, OR),
     ("diag(-1,-1,1)", T(np.diag([-1.0, -1, 1, 1])), 0xF0, OR),
     ("diag(-1,-1,1)+t", T([-1, 0, 0, 5, 0, -1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]), 0xE8, TR),
@@ -104,7 +104,7 @@ def test_is_affine_tolerance():
     assert not T([1, 0, 0, float("inf"), 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]).is_affine()
 
 
-# -- FACTS numeric vectors ----------------------------------------------------------------------
+# -- Java3D numeric vectors ----------------------------------------------------------------------
 def test_perspective_vector():
     t = made(("perspective", math.pi / 4, 4 / 3, 0.1, 10))
     m = t.to_array()

@@ -1,6 +1,6 @@
 """The view model: View/PhysicalBody/PhysicalEnvironment/Screen3D defaults, the effective camera, Canvas3D rules.
 
-Reference numbers come from the real Java3D (shared/java3d/reference/SCENES.md): on a 1280x1024
+Reference numbers come from the real Java3D (tests/data/java3d/SCENES.md): on a 1280x1024
 Screen3D of 0.361244 m x 0.288996 m, a 256-px canvas at the nominal viewing distance has near
 0.553642 and far 55.3642, and ``Canvas3D.getVworldProjection`` is the matrix below.  Nothing
 here draws: the render wiring is checked with a stand-in backend.

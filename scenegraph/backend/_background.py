@@ -10,10 +10,14 @@ window's upper-left, except NONE_CENTER): NONE (unscaled), FIT_MIN / FIT_MAX
 FIT_ALL (stretched to the window), REPEAT (tiled, unscaled), NONE_CENTER
 (unscaled, centred).  Where the image does not reach, the Background colour
 shows.  Unscaled modes sample texel centres exactly (nearest filtering),
-scaled ones filter linearly.  Textures are cached by (image, revision).
+scaled ones filter linearly.  Textures are cached by (image, revision); the
+image component is held weakly, and the texture of a collected one is
+deleted at the next Background draw.
 """
 
 from __future__ import annotations
+
+import weakref
 
 import numpy as np
 
@@ -54,14 +58,23 @@ class BackgroundDrawer:
     def __init__(self) -> None:
         self._cache = pyrender.shader_program.ShaderProgramCache(shader_dir=SHADER_DIR)
         self._vao = None
-        self._textures: dict = {}  # id(image component) -> (revision, texture id, (w, h), component)
+        # id(image component) -> (revision, texture id, (w, h), weak reference to the component)
+        self._textures: dict = {}
+
+    def _drop_dead(self) -> None:
+        """Delete the textures of image components that were garbage collected (in the GL context)."""
+        dead = [key for key, entry in self._textures.items() if entry[3]() is None]
+        for key in dead:
+            GL.glDeleteTextures(np.array([self._textures.pop(key)[1]], np.uint32))
 
     def _texture(self, component, revision: int):
+        self._drop_dead()
         entry = self._textures.get(id(component))
-        if entry is not None and entry[0] == revision:
+        if entry is not None and entry[3]() is component and entry[0] == revision:
             return entry[1], entry[2]
         if entry is not None:
-            GL.glDeleteTextures([entry[1]])
+            del self._textures[id(component)]
+            GL.glDeleteTextures(np.array([entry[1]], np.uint32))
         image = component._image
         if image is None:
             return None, None
@@ -73,7 +86,7 @@ class BackgroundDrawer:
         GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, w, h, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, rgba)
         GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE)
         GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_T, GL.GL_CLAMP_TO_EDGE)
-        self._textures[id(component)] = (revision, tex, (w, h), component)
+        self._textures[id(component)] = (revision, tex, (w, h), weakref.ref(component))
         return tex, (w, h)
 
     def draw(self, spec, width: int, height: int) -> None:

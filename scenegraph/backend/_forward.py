@@ -63,7 +63,7 @@ from pyrender.constants import GLTF, BufFlags, ProgramFlags, RenderFlags  # noqa
 
 from ._lighting import MAX_LIGHTS, LightSet, fog_uniforms, normal_matrix, pack_lights  # noqa: E402
 
-__all__ = ["FrameInfo", "Programs", "draw_frame", "SHADER_DIR"]
+__all__ = ["FrameInfo", "Programs", "draw_frame", "reset_gl_state", "SHADER_DIR"]
 
 SHADER_DIR = os.path.join(os.path.dirname(__file__), "shaders")
 
@@ -289,6 +289,33 @@ def draw_frame(renderer, scene, info, flags):
     GL.glDisable(GL.GL_POLYGON_OFFSET_POINT)
     GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
     GL.glFlush()
+
+
+def reset_gl_state(renderer) -> None:
+    """Put the GL state a frame may change back to its defaults (after a failed frame; see :mod:`._renderer`).
+
+    Unbinds framebuffer, program, vertex array and texture; depth test on
+    with writes on, no blending, no culling, filled polygons without
+    offset, line width and point size 1; forgets what ``renderer.sg_state``
+    and the programs remember.
+    """
+    renderer.sg_state.forget()
+    renderer.sg_programs.forget_units()
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+    GL.glUseProgram(0)
+    GL.glBindVertexArray(0)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDepthMask(GL.GL_TRUE)
+    GL.glDepthFunc(GL.GL_LESS)
+    GL.glDisable(GL.GL_BLEND)
+    GL.glDisable(GL.GL_CULL_FACE)
+    for cap in (GL.GL_POLYGON_OFFSET_FILL, GL.GL_POLYGON_OFFSET_LINE, GL.GL_POLYGON_OFFSET_POINT):
+        GL.glDisable(cap)
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+    GL.glLineWidth(1.0)
+    GL.glPointSize(1.0)
 
 
 def _pose(scene, node) -> np.ndarray:

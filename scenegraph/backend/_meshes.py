@@ -2,7 +2,7 @@
 
 Imported lazily, after :func:`choose_platform` (see :mod:`._renderer`).
 
-Rules (FACTS §2.3, §14)
+Rules (Java3D's RenderMolecule and JoglPipeline, as pyrender can draw them)
     * Polygon classes -> GLTF TRIANGLES, line classes -> LINES, point classes
       -> POINTS, indexed by the geometry's ``_triangles()`` / ``_segments()`` /
       ``_points()``.  Indexed geometry whose components share one index list

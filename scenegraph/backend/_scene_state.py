@@ -10,7 +10,8 @@ A Node is in the Scene only while its instance is shown
 Nodes and Meshes aside, so showing them again builds nothing.
 
 Meshes are shared through :class:`MeshCache`, keyed by
-``(id(geometry), geometry.revision, appearance)``; the GL textures of
+``(id(geometry), geometry.revision, appearance)`` (geometry held weakly,
+unused meshes kept as spares up to a count and a byte bound); the GL textures of
 textured appearances through :class:`._textures.TextureCache`, keyed by
 their :class:`~scenegraph.render_data.TextureData` (one upload per texture
 state, shared by every mesh drawn with it; ``stats["texture_uploads"]``).  pyrender's
@@ -27,7 +28,8 @@ light nodes for pyrender's own shader (:meth:`SceneState._mirror_lights`).
 
 from __future__ import annotations
 
-from collections import OrderedDict
+import weakref
+from collections import OrderedDict, deque
 
 import numpy as np
 
@@ -47,67 +49,211 @@ from .offscreen import STAT_NAMES  # noqa: E402
 __all__ = ["MeshCache", "SceneState"]
 
 
+#: Default bound on the bytes of spare meshes (their vertex and index arrays) kept by one scene: 64 MiB.
+DEFAULT_MAX_SPARE_BYTES = 64 * 2**20
+#: Default bound on their number.
+DEFAULT_SPARE_LIMIT = 256
+
+_ARRAYS = ("positions", "normals", "tangents", "texcoord_0", "texcoord_1", "color_0", "joints_0", "weights_0",
+           "indices", "poses")
+
+
+def mesh_bytes(mesh) -> int:
+    """The bytes of ``mesh``'s vertex, index and instance arrays (0 for None)."""
+    if mesh is None:
+        return 0
+    total = 0
+    for prim in mesh.primitives:
+        for name in _ARRAYS:
+            array = getattr(prim, name, None)
+            if array is not None:
+                total += np.asarray(array).nbytes
+    return total
+
+
+class _Entry:
+    """One cached mesh: ``users`` Nodes use it; ``nbytes`` = :func:`mesh_bytes`."""
+
+    __slots__ = ("mesh", "users", "nbytes")
+
+    def __init__(self, mesh) -> None:
+        self.mesh, self.users, self.nbytes = mesh, 0, mesh_bytes(mesh)
+
+
 class MeshCache:
     """Meshes by ``(id(geometry), revision, appearance)``, reference-counted by the Nodes using them.
 
-    An entry nobody uses is kept as a spare (up to ``spare_limit``, oldest
-    dropped first) so that switching back to a previous appearance or showing
-    an instance again is free; a spare whose geometry revision is stale is
-    evicted at once.  Entries hold the geometry, so its ``id`` cannot be
-    reused while cached.
+    An entry nobody uses is kept as a spare so that switching back to a
+    previous appearance or showing an instance again is free.  Spares are
+    bounded by number (``spare_limit``, default 256) and by the bytes of their
+    vertex and index arrays (``max_spare_bytes``, default
+    :data:`DEFAULT_MAX_SPARE_BYTES` = 64 MiB; None: no byte bound); past
+    either bound the oldest spares are evicted first.  A spare whose geometry
+    revision is stale is evicted at once.
+
+    The geometry is held weakly: the DrawItems using an entry keep its
+    geometry alive, and once a geometry is gone (its branch detached and
+    dropped) its spares are evicted, so the cache never keeps geometry
+    alive.  An entry is only handed out for the very geometry object it was
+    built from (checked through the weak reference), so a new geometry that
+    reuses a dead one's ``id`` never gets its meshes.
+
+    Evicted meshes are dropped from the cache at once; their GL buffers are
+    deleted by the renderer at the next frame (a mesh that left the scene is
+    deleted from the context by pyrender's ``Renderer._update_context``).
+
     """
 
-    def __init__(self, count, spare_limit: int = 256, textures=None):
+    def __init__(self, count, spare_limit: int = DEFAULT_SPARE_LIMIT, textures=None,
+                 max_spare_bytes: int | None = DEFAULT_MAX_SPARE_BYTES):
         self._count = count
         self.textures = textures if textures is not None else TextureCache(count)
-        self._entries: dict = {}  # key -> [mesh, users, geometry]
+        self._entries: dict = {}  # key -> _Entry
         self._spare: OrderedDict = OrderedDict()
-        self._by_geometry: dict = {}  # id(geometry) -> set of keys
+        self._by_geometry: dict = {}  # id(geometry) -> [weakref to the geometry, set of keys]
+        self._dead: deque = deque()  # ids of collected geometries (appended by weakref callbacks, any thread)
+        self._spare_bytes = 0
+        self._spare_limit, self._max_spare_bytes = DEFAULT_SPARE_LIMIT, None
         self.spare_limit = spare_limit
+        self.max_spare_bytes = max_spare_bytes
+
+    @property
+    def spare_limit(self) -> int:
+        """The most spares kept (int >= 0)."""
+        return self._spare_limit
+
+    @spare_limit.setter
+    def spare_limit(self, value) -> None:
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 0:
+            raise ValueError(f"MeshCache.spare_limit must be an int >= 0, got {value!r}")
+        self._spare_limit = int(value)
+        self._trim()
+
+    @property
+    def max_spare_bytes(self) -> int | None:
+        """The most bytes of vertex and index arrays kept in spares (int >= 0), or None for no bound."""
+        return self._max_spare_bytes
+
+    @max_spare_bytes.setter
+    def max_spare_bytes(self, value) -> None:
+        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, np.integer))
+                                  or value < 0):
+            raise ValueError(f"MeshCache.max_spare_bytes must be an int >= 0 or None, got {value!r}")
+        self._max_spare_bytes = None if value is None else int(value)
+        self._trim()
 
     def __len__(self) -> int:
+        self._reap()
         return len(self._entries)
+
+    @property
+    def spares(self) -> int:
+        """How many unused meshes are kept now."""
+        self._reap()
+        return len(self._spare)
+
+    @property
+    def spare_bytes(self) -> int:
+        """Bytes of the vertex and index arrays of the spares now (never above ``max_spare_bytes``)."""
+        self._reap()
+        return self._spare_bytes
+
+    @property
+    def nbytes(self) -> int:
+        """Bytes of the vertex and index arrays of every cached mesh, used or spare."""
+        self._reap()
+        return sum(entry.nbytes for entry in self._entries.values())
 
     def acquire(self, geometry, appearance):
         """Return ``(key, mesh)`` for this geometry state and appearance, building the mesh if needed."""
-        key = (id(geometry), geometry.revision, appearance)
+        self._reap()
+        gid = id(geometry)
+        record = self._by_geometry.get(gid)
+        if record is not None and record[0]() is not geometry:  # a dead geometry's id, reused
+            self._purge(gid)
+            record = None
+        key = (gid, geometry.revision, appearance)
         entry = self._entries.get(key)
         if entry is None:
-            entry = self._entries[key] = [build_mesh(geometry, appearance, self.textures), 0, geometry]
-            self._by_geometry.setdefault(key[0], set()).add(key)
+            entry = _Entry(build_mesh(geometry, appearance, self.textures))
+            if record is None:
+                ref = weakref.ref(geometry, _on_collected(self._dead, gid))
+                record = self._by_geometry[gid] = [ref, set()]
+            self._entries[key] = entry
+            record[1].add(key)
             self._count("mesh_builds")
             self._evict_stale(geometry)
-        elif entry[1] == 0:
+        elif entry.users == 0:
             self._spare.pop(key, None)
-        entry[1] += 1
-        return key, entry[0]
+            self._spare_bytes -= entry.nbytes
+        entry.users += 1
+        return key, entry.mesh
 
     def release(self, key) -> None:
-        """One user fewer for ``key``; unused entries become spares or, when stale, are evicted."""
+        """One user fewer for ``key``; unused, it becomes a spare, or is evicted when stale or orphaned."""
         entry = self._entries[key]
-        entry[1] -= 1
-        if entry[1]:
+        entry.users -= 1
+        if entry.users:
             return
-        if entry[2].revision != key[1]:
+        record = self._by_geometry.get(key[0])
+        geometry = record[0]() if record is not None else None
+        if geometry is None or geometry.revision != key[1]:
             self._evict(key)
             return
         self._spare[key] = None
-        while len(self._spare) > self.spare_limit:
+        self._spare_bytes += entry.nbytes
+        self._trim()
+        self._reap()
+
+    def _trim(self) -> None:
+        limit = self._max_spare_bytes
+        while self._spare and (len(self._spare) > self._spare_limit
+                               or (limit is not None and self._spare_bytes > limit)):
             self._evict(next(iter(self._spare)))
 
+    def collect(self) -> None:
+        """Evict now the spares of geometries that were garbage collected (done by every other call too)."""
+        self._reap()
+
+    def _reap(self) -> None:
+        """Evict the spares of geometries that were garbage collected (queued by their weakref callbacks)."""
+        while self._dead:
+            gid = self._dead.popleft()
+            record = self._by_geometry.get(gid)
+            if record is not None and record[0]() is None:
+                self._purge(gid)
+
+    def _purge(self, gid) -> None:
+        """Drop every unused entry of the dead geometry ``gid``; entries still in use go at their release."""
+        record = self._by_geometry.pop(gid)
+        for key in list(record[1]):
+            if self._entries[key].users == 0:
+                self._evict(key, record)
+        if record[1]:  # still in use: keep them findable until released (they are evicted then)
+            self._by_geometry[gid] = record
+
     def _evict_stale(self, geometry) -> None:
-        for key in [k for k in self._by_geometry[id(geometry)] if k[1] != geometry.revision]:
-            if self._entries[key][1] == 0:
+        for key in [k for k in self._by_geometry[id(geometry)][1] if k[1] != geometry.revision]:
+            if self._entries[key].users == 0:
                 self._evict(key)
 
-    def _evict(self, key) -> None:
-        del self._entries[key]
-        self._spare.pop(key, None)
-        keys = self._by_geometry[key[0]]
-        keys.discard(key)
-        if not keys:
+    def _evict(self, key, record=None) -> None:
+        entry = self._entries.pop(key)
+        if self._spare.pop(key, _NOT_SPARE) is not _NOT_SPARE:
+            self._spare_bytes -= entry.nbytes
+        record = record if record is not None else self._by_geometry[key[0]]
+        record[1].discard(key)
+        if not record[1] and self._by_geometry.get(key[0]) is record:
             del self._by_geometry[key[0]]
         self._count("mesh_evictions")
+
+
+_NOT_SPARE = object()
+
+
+def _on_collected(dead: deque, gid: int):
+    """The weakref callback for geometry ``gid``: queue it for :meth:`MeshCache._reap` (no other work)."""
+    return lambda _ref: dead.append(gid)
 
 
 class _Instance:
@@ -159,6 +305,7 @@ class SceneState:
         def item(entry) -> DrawItem:
             return entry if isinstance(entry, DrawItem) else items[entry]
 
+        self.meshes.collect()  # spares of collected geometry go at the next frame even if nothing changed
         for entry in diff.removed:
             self._remove(entry.key if isinstance(entry, DrawItem) else entry)
         for entry in diff.added:

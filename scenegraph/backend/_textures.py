@@ -15,7 +15,9 @@ The upload reproduces the GL state Java3D sets (``TextureRetained``,
 ``updateTextureBoundary`` / ``updateTextureLodRange``):
 
 * the level images from ``Texture._level_rgba`` (row 0 = t = 0, so an
-  ImageComponent with ``yUp`` false shows its first row at t = 1), levels
+  ImageComponent with ``yUp`` false shows its first row at t = 1), stored
+  with ``glTexStorage2D`` where the context has it (else ``glTexImage2D`` per
+  level) and uploaded in bands of rows with ``glTexSubImage2D``, levels
   ``base_level .. max_level`` of a MULTI_LEVEL_MIPMAP texture; a BASE_LEVEL
   texture with a multi-level min filter gets GL-generated mipmaps
   (Java3D's ``GL_GENERATE_MIPMAP``, here ``glGenerateMipmap``);
@@ -57,7 +59,7 @@ choose_platform()  # before pyrender imports OpenGL
 import pyrender  # noqa: E402
 from OpenGL import GL  # noqa: E402
 
-__all__ = ["GLTexture", "TextureCache", "CLAMP"]
+__all__ = ["GLTexture", "TextureCache", "CLAMP", "UPLOAD_BAND_BYTES"]
 
 CLAMP, WRAP, CLAMP_TO_EDGE, CLAMP_TO_BOUNDARY = 2, 3, 4, 5
 _POINT = (2, 4)  # BASE_LEVEL_POINT, MULTI_LEVEL_POINT
@@ -96,32 +98,111 @@ def gl_wrap(mode: int, data) -> int:
     return GL.GL_CLAMP_TO_BORDER
 
 
-def level_images(data) -> list:
-    """``[(level, (H, W, 4) uint8 bottom row first)]`` to upload for ``data`` (boundary texels dropped)."""
+#: The most bytes of RGBA texels converted at once when a level is uploaded (see GLTexture).
+UPLOAD_BAND_BYTES = 2 * 2**20
+
+
+def level_sizes(data) -> list:
+    """``[(level, width, height)]`` of the levels to upload for ``data`` (boundary texels dropped)."""
     texture = data.source
+    border = 2 * data.boundary_width
     out = []
     for level, _img_id, _revision in data.levels:
-        rgba = texture._level_rgba(level)
-        if rgba is None:
+        images = texture._images
+        ic = images[level] if images is not None and level < len(images) else None
+        if ic is None or ic._image is None:
             continue
-        if data.boundary_width:
-            rgba = rgba[1:-1, 1:-1]
-        out.append((level, np.ascontiguousarray(rgba, np.uint8)))
+        width, height = ic._image.size
+        out.append((level, width - border, height - border))
     return out
+
+
+def level_bands(data, level: int, width: int, height: int, band_bytes: int = UPLOAD_BAND_BYTES):
+    """Yield ``(row, rgba)``: the level's texels in bands of rows, bottom first, ready for glTexSubImage2D.
+
+    ``rgba`` is a C-contiguous ``(rows, width, 4) uint8`` array holding GL rows
+    ``row .. row + rows - 1``, at most ``band_bytes`` of them (at least one
+    row), converted from the level's ImageComponent2D only when asked for.
+    """
+    texture, bw = data.source, data.boundary_width
+    step = max(1, band_bytes // max(1, 4 * width))
+    for row in range(0, height, step):
+        rgba = texture._level_rgba(level, (row + bw, min(row + step, height) + bw))
+        if bw:
+            rgba = np.ascontiguousarray(rgba[:, bw:-bw])
+        yield row, rgba
+
+
+def level_images(data) -> list:
+    """``[(level, (H, W, 4) uint8, bottom row first)]`` for ``data``, whole (boundary texels dropped).
+
+    For inspection and tests; the upload itself goes band by band
+    (:func:`level_bands`), so that it never holds a whole level's copy.
+    """
+    out = []
+    for level, width, height in level_sizes(data):
+        rgba = np.empty((height, width, 4), np.uint8)
+        for row, band in level_bands(data, level, width, height):
+            rgba[row:row + len(band)] = band
+        out.append((level, rgba))
+    return out
+
+
+_TEXTURE_STORAGE: list = []  # [bool] once known: the process draws through one GL implementation
+
+
+def _has_texture_storage() -> bool:
+    """Whether the current context has glTexStorage2D: GL 4.2, or the ARB_texture_storage extension."""
+    if not _TEXTURE_STORAGE:
+        try:
+            version = (int(GL.glGetIntegerv(GL.GL_MAJOR_VERSION)), int(GL.glGetIntegerv(GL.GL_MINOR_VERSION)))
+            found = version >= (4, 2) or any(
+                GL.glGetStringi(GL.GL_EXTENSIONS, i) == b"GL_ARB_texture_storage"
+                for i in range(int(GL.glGetIntegerv(GL.GL_NUM_EXTENSIONS)))
+            )
+        except GL.GLError:
+            found = False
+        _TEXTURE_STORAGE.append(found and bool(GL.glTexStorage2D))
+    return _TEXTURE_STORAGE[0]
+
+
+def _storage_levels(data, sizes) -> int:
+    """How many levels to allocate with glTexStorage2D (immutable storage), or 0 to define them one by one.
+
+    Immutable storage is used when the context has it (GL 4.2 or
+    ARB_texture_storage) and the uploaded levels start at level 0 and follow
+    the mip chain (a Texture's levels always do); it covers the levels up to
+    ``max_level`` (those GL generates included), at most the whole chain.
+    Defined one by one instead, Mesa gathers the levels into one mip-chain
+    allocation at the first draw, holding the texture twice for a moment.
+    """
+    if not sizes or sizes[0][0] != 0 or data.base_level != 0 or not _has_texture_storage():
+        return 0
+    chain = max(sizes[0][1], sizes[0][2]).bit_length()  # floor(log2(max(w, h))) + 1
+    for level, width, height in sizes:
+        if (width, height) != (max(sizes[0][1] >> level, 1), max(sizes[0][2] >> level, 1)):
+            return 0
+    top = max(data.max_level, sizes[-1][0]) if data.generate_mipmaps else sizes[-1][0]
+    return min(top + 1, chain)
 
 
 class GLTexture(pyrender.Texture):
     """One Java3D texture's GL texture object (see the module docstring); ``sg_data`` is its TextureData.
 
-    The level images are read from the Texture when the GLTexture is made
-    (during the scene update, so they match ``sg_data``) and kept, so pyrender
-    can upload the texture again after it left and re-entered the scene.
+    Memory: the level images are read from the Texture's ImageComponent2Ds
+    when the texture is uploaded (in the frame whose scene update made this
+    GLTexture, so they match ``sg_data``), in bands of at most
+    :data:`UPLOAD_BAND_BYTES` converted to RGBA and passed to
+    ``glTexSubImage2D`` one at a time; nothing is kept after the upload.  The
+    texture's cost is therefore the ImageComponent2Ds' own images plus the GL
+    driver's copy (4 bytes a texel, +1/3 with mipmaps; in the process's memory
+    with a software renderer such as llvmpipe).  An upload after the texture
+    left and re-entered the scene reads the images again.
     """
 
     def __init__(self, data, count=None) -> None:
         super().__init__(name=f"j3d-texture-{data.texture_id:#x}", width=data.width, height=data.height)
         self.sg_data = data
-        self.sg_levels = level_images(data)
         self._count = count
 
     def is_transparent(self, cutoff=1.0):  # pyrender's PBR pass only; Java3D decides transparency itself
@@ -135,9 +216,19 @@ class GLTexture(pyrender.Texture):
         self._texid = int(GL.glGenTextures(1))
         GL.glBindTexture(target, self._texid)
         GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
-        for level, rgba in self.sg_levels:
-            h, w = rgba.shape[:2]
-            GL.glTexImage2D(target, level, GL.GL_RGBA8, w, h, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, rgba)
+        sizes = level_sizes(data)
+        storage = _storage_levels(data, sizes)
+        if storage:  # every level allocated at once: the driver never copies them into a new mip chain
+            GL.glTexStorage2D(target, storage, GL.GL_RGBA8, sizes[0][1], sizes[0][2])
+        for level, width, height in sizes:
+            if not storage:
+                GL.glTexImage2D(
+                    target, level, GL.GL_RGBA8, width, height, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, None
+                )
+            for row, rgba in level_bands(data, level, width, height):
+                GL.glTexSubImage2D(
+                    target, level, 0, row, width, len(rgba), GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, rgba
+                )
         GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4)
         GL.glTexParameteri(target, GL.GL_TEXTURE_BASE_LEVEL, data.base_level)
         GL.glTexParameteri(target, GL.GL_TEXTURE_MAX_LEVEL, data.max_level)
@@ -154,7 +245,6 @@ class GLTexture(pyrender.Texture):
         GL.glBindTexture(target, 0)
         if self._count is not None:
             self._count("texture_uploads")
-
 
     def _remove_from_context(self):
         # a numpy array, not pyrender's list: PyOpenGL's list handler cannot be imported any more when

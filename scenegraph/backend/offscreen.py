@@ -19,8 +19,8 @@ Per frame (:meth:`OffscreenRenderer.render`)
     Java3D forward pass (:mod:`._forward`: fixed-function lighting per vertex,
     fog, Background image, opaque then transparent passes).  Unlit shapes are
     ``base colour × vertex colour`` with no lighting and no gamma, the same
-    arithmetic as pyrender's ``RenderFlags.FLAT`` shader (Java3D's unlit path,
-    FACTS §14).
+    arithmetic as pyrender's ``RenderFlags.FLAT`` shader (Java3D's unlit path:
+    ``JoglPipeline.updateMaterialColor`` disables GL_LIGHTING when there is no Material).
 
 Antialiasing
     ``camera.antialias`` False (Java3D's default, View.sceneAntialiasingEnable
@@ -28,22 +28,57 @@ Antialiasing
     ``antialias_samples`` samples (4, pyrender's stock count).  See
     :mod:`._renderer`.
 
+Threads
+    Any thread may render, one frame at a time: :data:`GL_LOCK` (a
+    process-wide re-entrant lock) is held for a whole :meth:`OffscreenRenderer.render`
+    (scene update and draw) and for every other use of the GL context
+    (:func:`gl_context`), and the context is made current on the calling
+    thread when a frame starts and released (no context current) when it
+    ends, so a thread that rendered, or exited, never keeps it.  Scene-graph
+    edits may come from any thread: the compiler picks up what was queued
+    since the last frame when the next one starts (the core takes no locks,
+    so an edit made while another thread's frame is compiled lands in that
+    frame or the next).
+
+Limits and errors
+    A canvas larger than the context allows (:func:`gl_limits`:
+    ``GL_MAX_RENDERBUFFER_SIZE`` and ``GL_MAX_VIEWPORT_DIMS``, read once), or
+    more MSAA samples than ``GL_MAX_SAMPLES``, raises
+    :class:`~scenegraph.exceptions.IllegalArgumentException` before any GL
+    work.  Any error while a frame is drawn (a GL error, a failed upload)
+    abandons the frame, resets the shared renderer (framebuffer, uploaded
+    meshes and textures, GL state: :meth:`._renderer.SampledRenderer.sg_recover`)
+    and raises :class:`~scenegraph.exceptions.IllegalRenderingStateException`
+    (Java3D's exception for a graphics error during rendering) chained to the
+    cause; the next frame, of any universe, draws normally.
+
 Differences from Java3D
     * Depth is the eye-space distance along the view axis (world units), 0
       where nothing was drawn.
     * Rendering the scenes of two compilers alternately re-uploads their
       meshes each time (pyrender's Renderer tracks one scene's meshes).
+    * Java3D does not check an off-screen buffer's size against the GL
+      limits (the native buffer creation fails later); here the frame is
+      refused up front with IllegalArgumentException.
+    * Java3D renders on its own renderer thread; here the frame is drawn on
+      the thread that asks for it (serialised by :data:`GL_LOCK`).
 """
 
 from __future__ import annotations
 
+import threading
 import weakref
+from contextlib import contextmanager
 
 import numpy as np
 
+from ..exceptions import IllegalArgumentException
 from ..render_data import CameraData, FrameDiff
 
-__all__ = ["OffscreenRenderer", "get_offscreen_renderer", "gl_info", "gl_unavailable_reason", "STAT_NAMES"]
+__all__ = [
+    "OffscreenRenderer", "get_offscreen_renderer", "gl_info", "gl_unavailable_reason", "gl_limits",
+    "gl_context", "check_canvas_size", "GL_LOCK", "STAT_NAMES",
+]
 
 #: The work counters in ``OffscreenRenderer.stats`` and each scene's stats.
 STAT_NAMES = (
@@ -51,17 +86,91 @@ STAT_NAMES = (
     "pose_updates", "visibility_toggles", "restyles", "frames", "texture_uploads",
 )
 
+#: Serialises every use of the process's GL context and of the renderer's scenes (re-entrant).
+GL_LOCK = threading.RLock()
+
 _PYRENDER = None  # the one pyrender.OffscreenRenderer of this process
 _SHARED = None  # what get_offscreen_renderer() returns
+_LIMITS = None  # gl_limits(), read once
 
 
 def _pyrender_offscreen(width: int, height: int):
+    """The process's pyrender renderer (the one entry to the GL context), created on first call.
+
+    The context is created released (current on no thread): use it inside
+    :func:`gl_context`, or through its ``render`` (which does the same).
+    """
     global _PYRENDER
     if _PYRENDER is None:
-        from ._renderer import make_pyrender_offscreen
+        with GL_LOCK:
+            if _PYRENDER is None:
+                from ._renderer import make_pyrender_offscreen
 
-        _PYRENDER = make_pyrender_offscreen(width, height)
+                _PYRENDER = make_pyrender_offscreen(width, height)
     return _PYRENDER
+
+
+@contextmanager
+def gl_context():
+    """Hold :data:`GL_LOCK` with the GL context current on this thread; yields the pyrender renderer.
+
+    Re-entrant.  The context is released again (current on no thread) when
+    the outermost block ends, so any thread can use it next.
+
+    Raises
+    ------
+    IllegalRenderingStateException
+        The context cannot be made current on this thread.
+    """
+    with GL_LOCK:
+        gl = _pyrender_offscreen(1, 1)
+        gl.acquire()
+        try:
+            yield gl
+        finally:
+            gl.release()
+
+
+def gl_limits() -> dict:
+    """The size limits of the GL context, read from it once (creates the context if there is none yet).
+
+    Returns
+    -------
+    dict
+        ``max_renderbuffer_size`` (GL_MAX_RENDERBUFFER_SIZE), ``max_viewport_dims``
+        ((w, h), GL_MAX_VIEWPORT_DIMS), ``max_samples`` (GL_MAX_SAMPLES) and
+        ``max_canvas`` ((w, h), the largest canvas that can be drawn: the
+        smaller of the two size limits on each axis).
+    """
+    global _LIMITS
+    if _LIMITS is None:
+        with gl_context():
+            if _LIMITS is None:
+                from ._renderer import read_gl_limits
+
+                _LIMITS = read_gl_limits()
+    return dict(_LIMITS)
+
+
+def check_canvas_size(width, height, what: str = "OffscreenRenderer.render") -> tuple[int, int]:
+    """``(width, height)`` as ints if a canvas of that size can be drawn here, else IllegalArgumentException.
+
+    ``what`` names the caller in the message.  Sizes are checked against
+    :func:`gl_limits` (which creates the GL context on first use); nothing
+    else is done with GL.
+    """
+    w, h = int(width), int(height)
+    if w <= 0 or h <= 0:
+        raise IllegalArgumentException(f"{what}: the canvas size must be positive, got {w}x{h}")
+    limits = gl_limits()
+    max_w, max_h = limits["max_canvas"]
+    if w > max_w or h > max_h:
+        vw, vh = limits["max_viewport_dims"]
+        raise IllegalArgumentException(
+            f"{what}: a {w}x{h} canvas is larger than this GL context can draw, at most {max_w}x{max_h} "
+            f"(GL_MAX_RENDERBUFFER_SIZE {limits['max_renderbuffer_size']}, GL_MAX_VIEWPORT_DIMS {vw}x{vh})"
+        )
+    return w, h
 
 
 class OffscreenRenderer:
@@ -90,6 +199,11 @@ class OffscreenRenderer:
     """
 
     def __init__(self, antialias_samples: int = 4):
+        if isinstance(antialias_samples, bool) or not isinstance(antialias_samples, (int, np.integer)) \
+                or antialias_samples < 0:
+            raise IllegalArgumentException(
+                f"OffscreenRenderer: antialias_samples must be an int >= 0, got {antialias_samples!r}"
+            )
         self.antialias_samples = int(antialias_samples)
         self.stats = dict.fromkeys(STAT_NAMES, 0)
         self._states: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -121,14 +235,15 @@ class OffscreenRenderer:
         FrameDiff
             The diff that was applied.
         """
-        fresh = compiler not in self._states
-        state = self.state(compiler)
-        diff = compiler.sync()
-        if fresh:  # build from the full item set, even if someone else consumed the first diff
-            state.apply(FrameDiff(added=list(compiler.items.values())), compiler.items)
-        else:
-            state.apply(diff, compiler.items)
-        return diff
+        with GL_LOCK:
+            fresh = compiler not in self._states
+            state = self.state(compiler)
+            diff = compiler.sync()
+            if fresh:  # build from the full item set, even if someone else consumed the first diff
+                state.apply(FrameDiff(added=list(compiler.items.values())), compiler.items)
+            else:
+                state.apply(diff, compiler.items)
+            return diff
 
     def render(self, compiler, camera: CameraData, depth: bool = False):
         """Sync ``compiler``, then draw its scene seen by ``camera``.
@@ -149,28 +264,47 @@ class OffscreenRenderer:
         depth : (H, W) float32 or None
             Eye-space distance along the view axis in world units (0 where
             nothing was drawn), or None unless ``depth``.
+
+        Raises
+        ------
+        IllegalArgumentException
+            The canvas is empty or larger than the GL limits, or
+            ``antialias_samples`` exceeds GL_MAX_SAMPLES (nothing is done).
+        IllegalRenderingStateException
+            Drawing failed in OpenGL; the renderer was reset (see the module doc).
         """
-        self.update(compiler)
-        return self.draw(compiler, camera, depth)
+        self._check_frame(camera, "OffscreenRenderer.render")
+        with GL_LOCK:
+            self.update(compiler)
+            return self.draw(compiler, camera, depth)
+
+    def _check_frame(self, camera: CameraData, what: str) -> tuple[int, int]:
+        size = check_canvas_size(camera.width, camera.height, what)
+        if camera.antialias and self.antialias_samples:
+            most = gl_limits()["max_samples"]
+            if self.antialias_samples > most:
+                raise IllegalArgumentException(
+                    f"{what}: antialias_samples={self.antialias_samples} is more than this GL context "
+                    f"supports (GL_MAX_SAMPLES {most})"
+                )
+        return size
 
     def draw(self, compiler, camera: CameraData, depth: bool = False):
-        """Draw ``compiler``'s scene as it stands (no sync); same returns as :meth:`render`."""
+        """Draw ``compiler``'s scene as it stands (no sync); same returns and errors as :meth:`render`."""
         from ._renderer import FLAT
 
-        state = self.state(compiler)
-        state.set_camera(camera)
-        state.prepare(camera, getattr(compiler, "environment", None))
-        width, height = int(camera.width), int(camera.height)
-        if width <= 0 or height <= 0:
-            raise ValueError(f"canvas size must be positive, got {width}x{height}")
-        gl = _pyrender_offscreen(width, height)
-        gl.viewport_width, gl.viewport_height = width, height
-        inner = gl._renderer
-        inner.samples = self.antialias_samples if camera.antialias else 0
-        inner.read_depth = bool(depth)
-        inner.orthographic = camera.projection == "parallel"
-        out = gl.render(state.scene, FLAT)
-        state._count("frames")
+        width, height = self._check_frame(camera, "OffscreenRenderer.draw")
+        with gl_context() as gl:
+            state = self.state(compiler)
+            state.set_camera(camera)
+            state.prepare(camera, getattr(compiler, "environment", None))
+            gl.viewport_width, gl.viewport_height = width, height
+            inner = gl._renderer
+            inner.samples = self.antialias_samples if camera.antialias else 0
+            inner.read_depth = bool(depth)
+            inner.orthographic = camera.projection == "parallel"
+            out = gl.render(state.scene, FLAT)
+            state._count("frames")
         color, depth_im = out if isinstance(out, tuple) else (out, None)
         color = np.array(color[..., :3], np.uint8)
         return color, (np.array(depth_im, np.float32) if depth and depth_im is not None else None)
@@ -185,16 +319,16 @@ def gl_info() -> dict:
     """
     import os
 
-    _pyrender_offscreen(1, 1)
-    import OpenGL
-    from OpenGL import GL
+    with gl_context():
+        import OpenGL
+        from OpenGL import GL
 
-    def text(name):
-        value = GL.glGetString(name)
-        return value.decode("ascii", "replace") if value else "?"
+        def text(name):
+            value = GL.glGetString(name)
+            return value.decode("ascii", "replace") if value else "?"
 
-    return {"platform": os.environ.get("PYOPENGL_PLATFORM", "?"), "renderer": text(GL.GL_RENDERER),
-            "version": text(GL.GL_VERSION), "vendor": text(GL.GL_VENDOR), "pyopengl": OpenGL.__version__}
+        return {"platform": os.environ.get("PYOPENGL_PLATFORM", "?"), "renderer": text(GL.GL_RENDERER),
+                "version": text(GL.GL_VERSION), "vendor": text(GL.GL_VENDOR), "pyopengl": OpenGL.__version__}
 
 
 def gl_unavailable_reason() -> str | None:

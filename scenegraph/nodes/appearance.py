@@ -1,6 +1,6 @@
 """Appearance and its attribute components (Java3D ``Appearance``, ``Material``, ``*Attributes``).
 
-Every component follows the capability rule of FACTS §3.1: on a fresh object
+Every component follows Java3D's capability rule: on a fresh object
 each getter and setter works; once the component is live (used by a live
 Appearance/Shape3D) or compiled, a getter needs its READ bit (set by default)
 and a setter its WRITE bit (clear by default), else
@@ -18,8 +18,12 @@ Differences from Java3D (all classes)
   ColoringAttributes' shade model, Material's colour target and
   RenderingAttributes' test functions, raster op and stencil ops it stores any
   int and leaves the result undefined.
-* Colours are stored rounded to float32 (they are ``Color3f`` in Java3D); other
-  float values are stored as Python floats, not rounded to float32.
+* Colours and float values (Java ``float`` parameters: shininess,
+  transparency, sizes, offsets, the alpha test value) are stored rounded to
+  float32, as Java3D stores them, and clamps compare in float32, as Java's
+  do.  A NaN or infinite colour component or float value (after that
+  rounding: ``1e39`` overflows a float) raises ``IllegalArgumentException``;
+  Java3D stores it and renders black or nothing.
 * Colour getters fill the colour given (as Java does) and also return it; with
   no argument they return a new ``Color3f``.  The returned colour is a copy:
   changing it does not change the component.
@@ -33,6 +37,7 @@ import operator
 import numpy as np
 
 from .._naming import camel_name, java_property
+from .._validate import finite_float, finite_floats
 from ..exceptions import IllegalArgumentException, IllegalStateException
 from ..vecmath import Color3f, to_floats
 from .scene_graph_object import NodeComponent, describe
@@ -62,6 +67,11 @@ def _float(obj, what, value) -> float:
     return float(value)
 
 
+def _jfloat(obj, what, value) -> float:
+    """A Java ``float`` parameter: rounded to float32, finite (else IllegalArgumentException)."""
+    return finite_float(_float(obj, what, value), f"{describe(obj)}: {what}")
+
+
 def _int(obj, what, value) -> int:
     if isinstance(value, (bool, np.bool_)):
         raise _type_error(obj, what, "an int", value)
@@ -82,7 +92,7 @@ def _bool(obj, what, value) -> bool:
     raise _type_error(obj, what, "a bool", value)
 
 
-_float.kind, _int.kind, _int32.kind, _bool.kind = "float", "int", "int", "bool"
+_float.kind, _jfloat.kind, _int.kind, _int32.kind, _bool.kind = "float", "float", "int", "int", "bool"
 
 
 def _choice(*names: str):
@@ -101,12 +111,21 @@ def _choice(*names: str):
     return coerce
 
 
-def _clamped(lo, hi, base=_float):
-    """Coercion that clamps into [lo, hi] with Java's comparisons (NaN passes through)."""
+def _clamped(lo, hi, base=_jfloat):
+    """Coercion that clamps into [lo, hi] with Java's comparisons, ``v < lo ? lo : v > hi ? hi : v``.
+
+    With the default ``base`` the value is a float32 (Java's float) and so are
+    the bounds, so the comparison is Java's float comparison
+    (``MaterialRetained.initShininess``); NaN is refused by ``base``.
+    """
+
+    low, high = (float(np.float32(lo)), float(np.float32(hi))) if base.kind == "float" else (lo, hi)
 
     def coerce(obj, what, value):
         value = base(obj, what, value)
-        return lo if value < lo else min(value, hi)
+        if value < low:
+            return low
+        return high if value > high else value
 
     coerce.kind = base.kind
     coerce.doc = f"clamped to [{lo}, {hi}]"
@@ -174,7 +193,7 @@ def _color_values(obj, what, args, alpha=False) -> tuple[float, float, float]:
     else:
         forms = "a colour, 3 floats or 4 floats" if alpha else "a colour or 3 floats"
         raise TypeError(f"{label} takes {forms}, got {len(args)} arguments")
-    return _rgb(*values[:3])
+    return finite_floats(values[:3], label)
 
 
 def _rgb(*values) -> tuple[float, float, float]:
@@ -427,7 +446,7 @@ class TransparencyAttributes(NodeComponent):
         "the transparency mode",
     )
     get_transparency, set_transparency = _accessors(
-        "transparency", "VALUE", _float, "the transparency, 0.0 (opaque) to 1.0 (fully transparent)"
+        "transparency", "VALUE", _jfloat, "the transparency, 0.0 (opaque) to 1.0 (fully transparent)"
     )
     get_src_blend_function, set_src_blend_function = _accessors(
         "src_blend_function",
@@ -502,10 +521,10 @@ class PolygonAttributes(NodeComponent):
         "the polygon rasterization mode",
     )
     get_polygon_offset, set_polygon_offset = _accessors(
-        "polygon_offset", "OFFSET", _float, "the constant depth offset"
+        "polygon_offset", "OFFSET", _jfloat, "the constant depth offset"
     )
     get_polygon_offset_factor, set_polygon_offset_factor = _accessors(
-        "polygon_offset_factor", "OFFSET", _float, "the slope-scaled depth offset factor"
+        "polygon_offset_factor", "OFFSET", _jfloat, "the slope-scaled depth offset factor"
     )
     get_back_face_normal_flip, set_back_face_normal_flip = _accessors(
         "back_face_normal_flip", "NORMAL_FLIP", _bool, "whether back-face normals are flipped before lighting"
@@ -560,7 +579,7 @@ class LineAttributes(NodeComponent):
             )
         _init_from(self, params, (0, 3), args, kwargs)
 
-    get_line_width, set_line_width = _accessors("line_width", "WIDTH", _float, "the line width in pixels")
+    get_line_width, set_line_width = _accessors("line_width", "WIDTH", _jfloat, "the line width in pixels")
     get_line_pattern, set_line_pattern = _accessors(
         "line_pattern",
         "PATTERN",
@@ -604,7 +623,7 @@ class PointAttributes(NodeComponent):
         self._point_antialiasing_enable = False
         _init_from(self, ("point_size", "point_antialiasing_enable"), (0, 2), args, kwargs)
 
-    get_point_size, set_point_size = _accessors("point_size", "SIZE", _float, "the point size in pixels")
+    get_point_size, set_point_size = _accessors("point_size", "SIZE", _jfloat, "the point size in pixels")
     get_point_antialiasing_enable, set_point_antialiasing_enable = _accessors(
         "point_antialiasing_enable", "ANTIALIASING", _bool, "whether points are antialiased"
     )
@@ -698,7 +717,7 @@ class RenderingAttributes(NodeComponent):
         "depth_buffer_write_enable", "DEPTH_ENABLE", _bool, "whether the depth buffer is written"
     )
     get_alpha_test_value, set_alpha_test_value = _accessors(
-        "alpha_test_value", "ALPHA_TEST_VALUE", _float, "the value the alpha test compares with"
+        "alpha_test_value", "ALPHA_TEST_VALUE", _jfloat, "the value the alpha test compares with"
     )
     get_alpha_test_function, set_alpha_test_function = _accessors(
         "alpha_test_function", "ALPHA_TEST_FUNCTION", _TEST_FUNCTION, "the alpha test function"
@@ -895,7 +914,8 @@ class Appearance(NodeComponent):
     goes live (and is compiled) with the Appearance and obeys its own bits; the
     Appearance guards each slot with ALLOW_TEXTURE_*, ALLOW_TEXGEN_*,
     ALLOW_TEXTURE_ATTRIBUTES_* and ALLOW_TEXTURE_UNIT_STATE_*.  A texture with
-    no TextureAttributes is drawn in REPLACE mode (FACTS §2.3 point 7).
+    no TextureAttributes is drawn in REPLACE mode (Java3D's
+    ``JoglPipeline.resetTextureAttributes`` sets ``GL_REPLACE``).
 
     Differences from Java3D
     -----------------------

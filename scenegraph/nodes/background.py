@@ -13,6 +13,8 @@ Drawn: the colour, then the image (if any) with its scale mode on top.
 Differences from Java3D
 -----------------------
 * Background geometry (``setGeometry``) is stored and returned but not drawn.
+* A NaN or infinite colour component (as the float32 Java stores) raises
+  IllegalArgumentException; Java3D stores it and clears to an undefined colour.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """cloneTree: Java3D's machinery for copying a subgraph (``Node.cloneTree`` and friends).
 
-``node.clone_tree()`` copies the subgraph below ``node`` (FACTS §3.4):
+``node.clone_tree()`` copies the subgraph below ``node`` (Java3D ``Node.cloneTree``):
 
 1. It refuses a live or compiled subgraph (RestrictedAccessException) and one
    with a cycle through Links (SceneGraphCycleException).
@@ -26,7 +26,10 @@
    or - with ``allowDanglingReferences`` - is kept as it is.
 
 A Link's SharedGroup is not copied: the copy references the same SharedGroup
-(as in Java3D).  The copies are neither live nor compiled.
+(as in Java3D).  The copies are neither live nor compiled.  A cloneTree that
+raises part way (a compiled node below, a dangling reference) leaves the
+originals as they were: the copies made so far drop what they registered on
+shared objects (a SharedGroup's Links, a Geometry's Shape3Ds).
 
 For user subclasses the Java3D protocol carries over: override ``clone_node``
 (or ``cloneNode``) to make an instance of your class and call
@@ -224,7 +227,7 @@ def blank(cls):
 # -- cloneTree itself ---------------------------------------------------------------------------------
 def clone_tree(root, args: tuple, kwargs: dict):
     """``Node.clone_tree`` with Java's six overloads; see the module docstring."""
-    from .node import Node, check_cycles
+    from .node import check_cycles
     from .scene_graph_object import describe
 
     table = None
@@ -265,6 +268,31 @@ def clone_tree(root, args: tuple, kwargs: dict):
 
     mapping: dict[int, tuple] = {}
     table._set(allow, mapping)
+    try:
+        return _copy_subgraph(root, force, table, mapping)
+    except BaseException:
+        _release([pair[1] for pair in mapping.values()])
+        raise
+
+
+def _release(copies) -> None:
+    """Undo what the copies of a failed cloneTree registered on the objects they share with the originals."""
+    from .leaf import Link, Shape3D
+
+    for copy in copies:
+        if isinstance(copy, Link):
+            copy._link_to(None)
+        elif isinstance(copy, Shape3D):
+            for geometry in copy._geometries:
+                if geometry is not None:
+                    geometry._shapes.discard(copy)
+
+
+def _copy_subgraph(root, force: bool, table: NodeReferenceTable, mapping: dict):
+    """Steps 2 to 4 of the module docstring: copy every node, then update their references."""
+    from .node import Node
+    from .scene_graph_object import describe
+
     result = None
     with scope(mapping):
         stack = [(root, None)]

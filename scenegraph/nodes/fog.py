@@ -17,6 +17,11 @@ a non-empty scope list - the shape is below a scope Group; when several do,
 the one whose region is closest (``Bounds.closestIntersection``) wins.  **A fog
 with no influencing region has no effect** (Java3D's default).  Fog has no
 enable flag (Java3D).
+
+Differences from Java3D: a NaN or infinite colour component, distance or
+density raises IllegalArgumentException (a colour or density is checked as
+the Java float it is stored as, so ``1e39`` is infinite); Java3D stores them
+and fogs with NaN.
 """
 
 from __future__ import annotations
@@ -25,6 +30,7 @@ import numbers
 
 import numpy as np
 
+from .._validate import finite_double, finite_float
 from .light import ScopedLeaf, vector_args
 from .scene_graph_object import describe
 
@@ -35,6 +41,16 @@ def _number(owner, what: str, value) -> float:
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise TypeError(f"{describe(owner)}: {what} expects a float, got {type(value).__name__}")
     return float(value)
+
+
+def _distance(owner, what: str, value) -> float:
+    """A fog distance: a finite Java double."""
+    return finite_double(_number(owner, what, value), f"{describe(owner)}: {what}")
+
+
+def _density(owner, what: str, value) -> float:
+    """The exponential density: a finite Java float."""
+    return finite_float(_number(owner, what, value), f"{describe(owner)}: {what}")
 
 
 class Fog(ScopedLeaf):
@@ -93,15 +109,15 @@ class LinearFog(Fog):
         self._front_distance = 0.1
         self._back_distance = 1.0
         if len(rest) == 2:
-            self._front_distance = _number(self, "LinearFog(frontDistance)", rest[0])
-            self._back_distance = _number(self, "LinearFog(backDistance)", rest[1])
+            self._front_distance = _distance(self, "LinearFog(frontDistance)", rest[0])
+            self._back_distance = _distance(self, "LinearFog(backDistance)", rest[1])
         elif rest:
             raise TypeError("LinearFog() takes (), (color[, front, back]) or (r, g, b[, front, back])")
 
     def set_front_distance(self, distance: float) -> None:
         """Java3D ``setFrontDistance``: where the fog starts (f = 1), local units."""
         self._check_cap(LinearFog.ALLOW_DISTANCE_WRITE, "setFrontDistance")
-        self._front_distance = _number(self, "setFrontDistance", distance)
+        self._front_distance = _distance(self, "setFrontDistance", distance)
         self._changed()
 
     def get_front_distance(self) -> float:
@@ -112,7 +128,7 @@ class LinearFog(Fog):
     def set_back_distance(self, distance: float) -> None:
         """Java3D ``setBackDistance``: where the fog is complete (f = 0), local units."""
         self._check_cap(LinearFog.ALLOW_DISTANCE_WRITE, "setBackDistance")
-        self._back_distance = _number(self, "setBackDistance", distance)
+        self._back_distance = _distance(self, "setBackDistance", distance)
         self._changed()
 
     def get_back_distance(self) -> float:
@@ -152,14 +168,14 @@ class ExponentialFog(Fog):
         super().__init__(*color)
         self._density = 1.0
         if len(rest) == 1:
-            self._density = float(np.float32(_number(self, "ExponentialFog(density)", rest[0])))
+            self._density = _density(self, "ExponentialFog(density)", rest[0])
         elif rest:
             raise TypeError("ExponentialFog() takes (), (color[, density]) or (r, g, b[, density])")
 
     def set_density(self, density: float) -> None:
         """Java3D ``setDensity``."""
         self._check_cap(ExponentialFog.ALLOW_DENSITY_WRITE, "setDensity")
-        self._density = float(np.float32(_number(self, "setDensity", density)))
+        self._density = _density(self, "setDensity", density)
         self._changed()
 
     def get_density(self) -> float:

@@ -32,9 +32,24 @@ Renderer interface (package-internal)
     classes) ``(m, 2) int64``, ``_points()`` (point classes) ``(m,) int64``: indices
     into those expanded arrays.  Front faces are counter-clockwise as given.
 
+Limits
+    A by-copy array keeps its vertex data (and an indexed one its index
+    arrays) in memory from the constructor on; a constructor whose arrays would
+    need more than :attr:`GeometryArray.MAX_DATA_BYTES` (2 GiB) raises
+    ``IllegalArgumentException`` naming vertexCount (indexCount) before
+    allocating anything.  Counts beyond Java's ``int`` are refused the same way.
+
 Differences from Java3D
-    * Non-finite (NaN/inf) coordinates raise ``IllegalArgumentException`` when set
-      (Java leaves such geometry "undefined").
+    * A NaN or infinite coordinate, colour, normal or texture coordinate raises
+      ``IllegalArgumentException`` naming the call, the vertex and its values:
+      by copy when set, by reference when the array is given to
+      ``set*Ref*`` and again after each ``updateData`` (see
+      :meth:`GeometryArray.update_data`).  Values are checked as the float32
+      that Java3D stores and GL draws, so ``1e39`` counts as infinite (also for
+      coordinates, kept here as float64).  Java3D stores them and leaves the
+      geometry "undefined": the shape renders black or vanishes.
+    * The :attr:`GeometryArray.MAX_DATA_BYTES` limit above (Java3D tries to
+      allocate and fails with an OutOfMemoryError).
     * ``ArrayIndexOutOfBoundsException`` is ``IndexError``; ``UnsupportedOperationException``
       is ``NotImplementedError``.
     * Not provided: vertex attributes (``VERTEX_ATTRIBUTES`` is accepted, with
@@ -53,6 +68,7 @@ import re
 import numpy as np
 
 from .._naming import JavaNames, java_property
+from .._validate import check_finite_rows
 from ..bounds import BoundingBox
 from ..exceptions import IllegalArgumentException, IllegalStateException
 from .geometry import Geometry
@@ -96,6 +112,8 @@ _VARIANTS = {
     "normal": ("float",),
     "tex": ("float",),
 }
+_REF_NAME = {"coord": "Coord", "color": "Color", "normal": "Normal", "tex": "TexCoord"}
+_JAVA_INT_MAX = 2**31 - 1
 _TUPLE_RE = re.compile(r"^(?:Point|Vector|Color|TexCoord|Tuple)([234])([fdb])$")
 _MISSING_ARG = object()
 
@@ -218,7 +236,8 @@ def _ref_flat(data, variant: str) -> np.ndarray:
     if variant == "byte":
         a = np.frombuffer(bytes(data), np.uint8) if isinstance(data, (bytes, bytearray)) else np.asarray(data)
         return (a.reshape(-1).astype(np.int64) & 0xFF).astype(np.float32) / np.float32(255.0)
-    return np.asarray(data, dtype=np.float32 if variant == "float" else np.float64).reshape(-1)
+    with np.errstate(over="ignore"):  # doubles beyond float32 become infinity, as Java's cast makes them
+        return np.asarray(data, dtype=np.float32 if variant == "float" else np.float64).reshape(-1)
 
 
 def _overload(args, kwargs, names, cls: str):
@@ -337,6 +356,14 @@ class GeometryArray(Geometry):
     USE_COORD_INDEX_ONLY, USE_NIO_BUFFER = USE_COORD_INDEX_ONLY, USE_NIO_BUFFER
     VERTEX_ATTRIBUTES, BY_REFERENCE_INDICES = VERTEX_ATTRIBUTES, BY_REFERENCE_INDICES
 
+    MAX_DATA_BYTES = 2**31
+    """Most bytes the by-copy vertex and index arrays of one GeometryArray may take (2 GiB).
+
+    Coordinates take 24 bytes a vertex (float64), normals 12, colours 12 or 16,
+    each texture coordinate set 8, 12 or 16, each index array 4 an index; a
+    constructor past the limit raises IllegalArgumentException before allocating.
+    """
+
     _abstract = True
     _indexed = False
     _extra_args: tuple = ()
@@ -356,6 +383,7 @@ class GeometryArray(Geometry):
         self._vc, self._fmt, self._tcs, self._tmap = vc, fmt, tcs, tmap
         self._cw = 4 if fmt & _WITH_ALPHA else 3
         self._tw = 2 if fmt & TEXTURE_COORDINATE_2 else 3 if fmt & TEXTURE_COORDINATE_3 else 4
+        self._check_storage("vertexCount", vc, self._vertex_bytes())
         self._valid, self._iv = vc, 0
         self._init = {"coord": 0, "color": 0, "normal": 0}
         self._init_tex = [0] * (tcs if fmt & _TEXTURE else 0)
@@ -418,6 +446,25 @@ class GeometryArray(Geometry):
 
     def _init_extra(self) -> None:
         """Hook for the trailing constructor arguments (strip counts, index count)."""
+
+    def _vertex_bytes(self) -> int:
+        """Bytes the by-copy vertex arrays take (0 by reference: the caller's arrays hold the data)."""
+        if self._fmt & BY_REFERENCE:
+            return 0
+        sizes = {"coord": 8, "color": 4, "normal": 4, "tex": 4}
+        return self._vc * sum(sizes[kind] * self._width(kind) for kind, _ in self._components())
+
+    def _check_storage(self, name: str, count: int, nbytes: int) -> None:
+        """Refuse, before allocating, a count past Java's int or arrays past MAX_DATA_BYTES."""
+        if count > _JAVA_INT_MAX:
+            raise IllegalArgumentException(
+                f"{type(self).__name__}: {name} {count} does not fit Java's int (max {_JAVA_INT_MAX})"
+            )
+        if nbytes > self.MAX_DATA_BYTES:
+            raise IllegalArgumentException(
+                f"{type(self).__name__}: {name} {count} needs {nbytes:,} bytes of by-copy arrays, "
+                f"more than GeometryArray.MAX_DATA_BYTES = {self.MAX_DATA_BYTES:,}"
+            )
 
     def _validate_counts(self) -> None:
         if self._vc < self._min_vertices or self._vc % self._multiple:
@@ -653,16 +700,15 @@ class GeometryArray(Geometry):
                 )
             rows = rows[start : start + length]
         index = self._check_range(index, len(rows), self._vc, what)
-        if kind == "coord" and not np.isfinite(rows).all():
-            bad = int(np.argwhere(~np.isfinite(rows))[0, 0])
-            raise self._fail(
-                IllegalArgumentException,
-                what,
-                f"coordinate {rows[bad].tolist()} for vertex "
-                f"{index + bad} is not finite (Java3D would leave the geometry undefined)",
-            )
+        noun = self._element_noun(kind, tset)
+        check_finite_rows(rows, f"{describe(self)}: {what}", noun, index, float32=True)
         store[index : index + len(rows)] = rows
         self._data_changed()
+
+    def _element_noun(self, kind: str, tset: int) -> str:
+        """How messages name one element: ``normal of vertex``, ``texture coordinate (set 1) of vertex``."""
+        noun = _NOUN[kind] + (f" (set {tset})" if kind == "tex" and self._tcs > 1 else "")
+        return f"{noun} of vertex"
 
     def _set1(self, kind: str, index, value: tuple, what: str) -> None:
         """One element from ``(obj,)`` or separate floats ``(x, y, z)``."""
@@ -789,8 +835,10 @@ class GeometryArray(Geometry):
                     what,
                     f"{_NOUN[kind]} array length {flat.size} is too small: {need} values needed",
                 )
-            if kind == "coord" and not np.isfinite(flat).all():
-                raise self._fail(IllegalArgumentException, what, "coordinates are not all finite (NaN/inf)")
+            if variant != "byte":
+                rows = _chunk(flat, self._width(kind))
+                label = f"{describe(self)}: {what}"
+                check_finite_rows(rows, label, f"{_NOUN[kind]} array element", float32=True)
         self._refs[(kind, tset, variant)] = data
         self._data_changed()
 
@@ -855,6 +903,17 @@ class GeometryArray(Geometry):
 
         Needs ALLOW_REF_DATA_WRITE when BY_REFERENCE and live/compiled.  Bumps
         ``revision`` once and invalidates the cached bounds afterwards.
+
+        Raises
+        ------
+        IllegalArgumentException
+            BY_REFERENCE only: when, after the updater ran, a referenced array
+            holds a NaN or an infinity; the message names the array
+            (``setNormalRefFloat`` ...) and its first bad element.  The array
+            is the caller's and stays as the updater left it, but the geometry
+            is not marked changed (``revision`` and the bounds stay), so
+            renderers keep drawing the last data that passed; fix the array
+            and call ``update_data`` again.  Java3D does not check.
         """
         fn = getattr(updater, "update_data", None) or getattr(updater, "updateData", None)
         if fn is None and callable(updater):
@@ -868,9 +927,26 @@ class GeometryArray(Geometry):
         self._in_updater = True
         try:
             fn(self)
-        finally:
+        except BaseException:
             self._in_updater = False
             self._geometry_changed()
+            raise
+        self._in_updater = False
+        if self._fmt & BY_REFERENCE:
+            self._check_refs_finite("updateData")
+        self._geometry_changed()
+
+    def _check_refs_finite(self, what: str) -> None:
+        """IllegalArgumentException naming the first referenced array holding a NaN or an infinity."""
+        for kind, tset in self._components():
+            for variant in _VARIANTS[kind]:
+                data = self._refs.get((kind, tset, variant))
+                if data is None or variant == "byte":
+                    continue
+                setter = f"set{_REF_NAME[kind]}Ref{variant.title()}" + (f"({tset})" if kind == "tex" else "")
+                rows = _chunk(_ref_flat(data, variant), self._width(kind))
+                label = f"{describe(self)}: {what}: the array of {setter}"
+                check_finite_rows(rows, label, f"{_NOUN[kind]} array element", float32=True)
 
     # -- renderer interface ----------------------------------------------------
     def _source_rows(self, kind: str, tset: int):

@@ -1,16 +1,29 @@
 """Group, BranchGroup and SharedGroup: children, and Java3D's rules for changing them.
 
-The rules (FACTS §3.2): a node has at most one parent
-(:class:`MultipleParentException`); a SharedGroup is never a child (reference
-it through a :class:`~scenegraph.nodes.leaf.Link`); once a group is live or
+The rules (Java3D ``Group``, ``GroupRetained.checkValidChild``): a node has at
+most one parent (:class:`MultipleParentException`); a SharedGroup is never a
+child (reference it through a :class:`~scenegraph.nodes.leaf.Link`); once a group is live or
 compiled only BranchGroups may be added, inserted, replaced or removed, and
 only with the group's ALLOW_CHILDREN_EXTEND / ALLOW_CHILDREN_WRITE bit and the
 BranchGroup's ALLOW_DETACH bit.
 
-Differences from Java3D: adding an ancestor of a group as its child raises
-:class:`SceneGraphCycleException` at once, where Java3D raises it later (at
-compile, getBounds or when the graph goes live).  ``None`` children are kept,
-as in Java3D, and skipped by every traversal.
+Every operation checks everything first and changes nothing when it raises:
+the children, parents, live and compiled states, cached bounds and the change
+notifications a renderer sees are as they were (``moveTo`` included: the
+branch stays where it was when the move is refused).
+
+Differences from Java3D: adding a group to itself or to one of its
+descendants (``addChild``, ``insertChild``, ``setChild``, ``moveTo``) raises
+:class:`SceneGraphCycleException` at once; Java3D's
+``GroupRetained.checkValidChild`` only refuses a child that already has a
+parent (:class:`MultipleParentException`, which is still raised first here, as
+for a group that is added to itself while it has a parent) and lets the
+cycle be found later, at compile, getBounds or when the graph goes live.  A
+cycle through a Link is accepted while the graph is not live, as in Java3D,
+and found at compile, getBounds, cloneTree or when it goes live.  ``None``
+children are kept, as in Java3D, and skipped by every traversal; as in Java3D
+a live or compiled group takes only BranchGroups, so there None can be neither
+added nor removed (RestrictedAccessException).
 """
 
 from __future__ import annotations
@@ -27,25 +40,46 @@ from ..exceptions import (
 from .node import Node, check_cycles, combine_into_sphere
 from .scene_graph_object import Enumeration, _change_live, _mark_compiled, describe, notify
 
-__all__ = ["Group", "BranchGroup", "SharedGroup", "make_live", "make_not_live"]
+__all__ = ["Group", "BranchGroup", "SharedGroup", "make_live", "make_not_live", "check_can_go_live"]
 
 
 def make_live(node: Node) -> None:
     """Make ``node``'s subgraph live: check it first (cycles, shared-group rules)."""
+    check_can_go_live(node)
+    _change_live(node, +1)
+
+
+def check_can_go_live(node: Node) -> None:
+    """What :func:`make_live` refuses (SceneGraphCycleException, IllegalSharingException); changes nothing."""
     check_cycles(node)
     _check_sharing(node)
-    _change_live(node, +1)
 
 
 def make_not_live(node: Node) -> None:
     _change_live(node, -1)
 
 
-def _check_sharing(root: Node) -> None:
-    """Java3D forbids some leaves under a SharedGroup (IllegalSharingException)."""
+def _reaches(start: Node, target: Node) -> bool:
+    """Whether ``target`` is ``start`` or below it (through children and Links)."""
+    stack, seen = [start], set()
+    while stack:
+        node = stack.pop()
+        if node is target:
+            return True
+        if id(node) not in seen:
+            seen.add(id(node))
+            stack.extend(c for c in node._graph_children() if c is not None)
+    return False
+
+
+def _check_sharing(root: Node, shared: bool = False) -> None:
+    """Java3D forbids some leaves under a SharedGroup (IllegalSharingException).
+
+    ``shared``: ``root`` is to be placed below a SharedGroup.
+    """
     from .leaf import ViewPlatform
 
-    stack = [(root, isinstance(root, SharedGroup))]
+    stack = [(root, shared or isinstance(root, SharedGroup))]
     seen = set()
     while stack:
         node, shared = stack.pop()
@@ -75,45 +109,68 @@ class Group(Node):
         self._collision_bounds = None
         self._alternate_collision_target = False
 
-    # -- validation --------------------------------------------------------
-    def _check_new_child(self, child, what: str) -> None:
-        if child is None:
-            return
-        if not isinstance(child, Node):
+    # -- validation (Java3D's order: Group's checks, then GroupRetained.checkValidChild) --------
+    def _check_new_child(self, child, what: str, cap: int, moving: bool = False) -> None:
+        """The checks that need no graph walk; ``moving``: a moveTo, the child may have a parent."""
+        if child is not None and not isinstance(child, Node):
             raise TypeError(f"{describe(self)}: {what} takes a Node, got {type(child).__name__}")
         if isinstance(child, SharedGroup):
             raise IllegalArgumentException(
                 f"{describe(self)}: {what}({describe(child)}): a SharedGroup must be referenced through a Link node"
             )
-        if child._parent_node() is not None or getattr(child, "_locale", None) is not None:
+        if self._live_count or self._compiled:
+            if not isinstance(child, BranchGroup):
+                got = describe(child) if child is not None else "None"
+                raise RestrictedAccessException(
+                    f"{describe(self)} is {'live' if self._live_count else 'compiled'}: {what} "
+                    f"accepts only a BranchGroup, got {got}"
+                )
+            self._check_cap(cap, what)
+        if child is None:
+            return
+        if not moving and (child._parent_node() is not None or getattr(child, "_locale", None) is not None):
             where = describe(child._parent_node()) if child._parent_node() is not None else "a Locale"
             raise MultipleParentException(
                 f"{describe(self)}: {what}({describe(child)}): the child already has a parent ({where}); "
                 "detach it first, or share it with SharedGroup + Link"
             )
-        # only a group with children can be an ancestor of this group
-        ancestor = self if getattr(child, "_children", None) else None
+        self._check_not_ancestor(child, what)
+
+    def _check_not_ancestor(self, child, what: str) -> None:
+        """SceneGraphCycleException if ``child`` is this group or one of its ancestors."""
+        # a node without children has no descendants: only this group itself can be it
+        ancestor = self if child is self or getattr(child, "_children", None) else None
         while ancestor is not None:
             if ancestor is child:
+                why = "a group cannot be its own child" if child is self else "it is an ancestor of the group"
                 raise SceneGraphCycleException(
-                    f"{describe(self)}: {what}({describe(child)}) would make a node its own descendant"
+                    f"{describe(self)}: {what}({describe(child)}) would make a cycle: {why}"
                 )
             ancestor = ancestor._parent_node()
-        if self._live_count or self._compiled:
-            if not isinstance(child, BranchGroup):
-                raise RestrictedAccessException(
-                    f"{describe(self)} is {'live' if self._live_count else 'compiled'}: {what} "
-                    f"accepts only a BranchGroup, got {describe(child)}"
-                )
+
+    def _check_goes_live(self, child, what: str) -> None:
+        """What making ``child`` live below this live group would refuse, checked before anything changes."""
+        from .leaf import Link
+
+        check_cycles(child)
+        if Link._targeted and _reaches(child, self):
+            raise SceneGraphCycleException(
+                f"{describe(self)}: {what}({describe(child)}) would close a cycle: this group is reached "
+                "again from the new child through a Link"
+            )
+        _check_sharing(child, shared=getattr(self._root(), "_links", None) is not None)
 
     def _check_removable(self, child, what: str) -> None:
-        if child is None or not (self._live_count or self._compiled):
+        """Live or compiled: a BranchGroup child with ALLOW_DETACH, and this group's ALLOW_CHILDREN_WRITE."""
+        if not (self._live_count or self._compiled):
             return
         if not isinstance(child, BranchGroup):
+            got = describe(child) if child is not None else "a None child"
             raise RestrictedAccessException(
                 f"{describe(self)} is {'live' if self._live_count else 'compiled'}: {what} can only "
-                f"remove a BranchGroup, not {describe(child)}"
+                f"remove a BranchGroup, not {got}"
             )
+        self._check_cap(Group.ALLOW_CHILDREN_WRITE, what)
         child._check_cap(BranchGroup.ALLOW_DETACH, f"{what} (removing this BranchGroup from its parent)")
 
     def _index(self, index, what: str, extra: int = 0) -> int:
@@ -126,7 +183,14 @@ class Group(Node):
         return index
 
     # -- attach / detach (the one place that links and unlinks) -------------
-    def _attach(self, child, index: int, replace: bool) -> None:
+    def _attach(self, child, index: int, replace: bool, what: str) -> None:
+        """Check that ``child`` may go live here (when this group is live), then link it."""
+        if child is not None and self._live_count:
+            self._check_goes_live(child, what)
+        self._link(child, index, replace)
+
+    def _link(self, child, index: int, replace: bool) -> None:
+        """Put ``child`` at ``index`` (every check done: nothing here can fail)."""
         old = self._children[index] if replace else None
         if replace:
             self._children[index] = child
@@ -137,20 +201,8 @@ class Group(Node):
         if child is not None:
             child._set_parent(self)
             if self._live_count:
-                try:
-                    make_live(child)
-                    notify("attached", child, self)
-                except Exception:
-                    child._set_parent(None)
-                    if replace:
-                        self._children[index] = old
-                        if old is not None:
-                            old._set_parent(self)
-                            if self._live_count:
-                                _change_live(old, +1)
-                    else:
-                        del self._children[index]
-                    raise
+                _change_live(child, +1)
+                notify("attached", child, self)
         self._invalidate_bounds()
 
     def _detach_child(self, child) -> None:
@@ -162,30 +214,25 @@ class Group(Node):
     # -- Java3D API --------------------------------------------------------
     def add_child(self, child: Node | None) -> None:
         """Append a child (ALLOW_CHILDREN_EXTEND and a BranchGroup child when live/compiled)."""
-        self._check_new_child(child, "addChild")
-        if self._live_count or self._compiled:
-            self._check_cap(Group.ALLOW_CHILDREN_EXTEND, "addChild")
-        self._attach(child, len(self._children), replace=False)
+        self._check_new_child(child, "addChild", Group.ALLOW_CHILDREN_EXTEND)
+        self._attach(child, len(self._children), replace=False, what="addChild")
 
     def insert_child(self, child: Node | None, index: int) -> None:
         """Insert a child before ``index`` (0..numChildren)."""
         index = self._index(index, "insertChild", extra=1)
-        self._check_new_child(child, "insertChild")
-        if self._live_count or self._compiled:
-            self._check_cap(Group.ALLOW_CHILDREN_WRITE, "insertChild")
-        self._attach(child, index, replace=False)
+        self._check_new_child(child, "insertChild", Group.ALLOW_CHILDREN_WRITE)
+        self._attach(child, index, replace=False, what="insertChild")
 
     def set_child(self, child: Node | None, index: int) -> None:
-        """Replace the child at ``index``."""
+        """Replace the child at ``index`` (live or compiled: the old child is checked as by removeChild)."""
         index = self._index(index, "setChild")
         old = self._children[index]
         if old is child:
             return
-        self._check_new_child(child, "setChild")
-        if self._live_count or self._compiled:
-            self._check_cap(Group.ALLOW_CHILDREN_WRITE, "setChild")
+        self._check_new_child(child, "setChild", Group.ALLOW_CHILDREN_WRITE)
+        if old is not None:
             self._check_removable(old, "setChild")
-        self._attach(child, index, replace=True)
+        self._attach(child, index, replace=True, what="setChild")
 
     def remove_child(self, index_or_child) -> None:
         """Remove a child by index, or by node (Java3D 1.3; a node that is not a child is ignored)."""
@@ -195,10 +242,7 @@ class Group(Node):
                 return
         else:
             index = self._index(index_or_child, "removeChild")
-        child = self._children[index]
-        if self._live_count or self._compiled:
-            self._check_cap(Group.ALLOW_CHILDREN_WRITE, "removeChild")
-            self._check_removable(child, "removeChild")
+        self._check_removable(self._children[index], "removeChild")
         self._remove_at(index)
 
     def _remove_at(self, index: int) -> None:
@@ -209,11 +253,12 @@ class Group(Node):
         self._invalidate_bounds()
 
     def remove_all_children(self) -> None:
-        """Remove every child (each must be a detachable BranchGroup when live/compiled)."""
-        if self._live_count or self._compiled:
-            self._check_cap(Group.ALLOW_CHILDREN_WRITE, "removeAllChildren")
-            for child in self._children:
-                self._check_removable(child, "removeAllChildren")
+        """Remove every child (each must be a detachable BranchGroup when live/compiled).
+
+        Every child is checked before the first is removed.
+        """
+        for child in self._children:
+            self._check_removable(child, "removeAllChildren")
         children, self._children = self._children, []
         for child in children:
             if child is not None:
@@ -221,13 +266,26 @@ class Group(Node):
         self._invalidate_bounds()
 
     def move_to(self, branch_group: "BranchGroup") -> None:
-        """Detach ``branch_group`` from wherever it is and append it to this group."""
+        """Detach ``branch_group`` from wherever it is and append it to this group.
+
+        Everything is checked before the branch is detached: this group's
+        ALLOW_CHILDREN_EXTEND and the branch's ALLOW_DETACH when this group is
+        live or compiled (Java3D ``Group.moveTo``), what ``detach`` needs, and
+        that the branch is not this group or an ancestor of it
+        (SceneGraphCycleException, see the module docstring).  A refused move
+        leaves the branch where it was.
+        """
         if not isinstance(branch_group, BranchGroup):
             raise TypeError(f"{describe(self)}: moveTo takes a BranchGroup, got {type(branch_group).__name__}")
         if self._live_count or self._compiled:
             self._check_cap(Group.ALLOW_CHILDREN_EXTEND, "moveTo")
-        branch_group.detach()
-        self.add_child(branch_group)
+            branch_group._require_cap(BranchGroup.ALLOW_DETACH, "moveTo (detaching this BranchGroup)")
+        branch_group._check_detach("moveTo")
+        self._check_new_child(branch_group, "moveTo", Group.ALLOW_CHILDREN_EXTEND, moving=True)
+        if self._live_count:
+            self._check_goes_live(branch_group, "moveTo")
+        branch_group._unlink()
+        self._link(branch_group, len(self._children), replace=False)
 
     def get_child(self, index: int) -> Node | None:
         self._check_cap(Group.ALLOW_CHILDREN_READ, "getChild")
@@ -263,7 +321,7 @@ class Group(Node):
 
     def set_collision_bounds(self, bounds) -> None:
         self._check_cap(Group.ALLOW_COLLISION_BOUNDS_WRITE, "setCollisionBounds")
-        self._collision_bounds = bounds.clone() if bounds is not None else None
+        self._collision_bounds = _valid_bounds(self, bounds, "setCollisionBounds")
         self._changed()
 
     def get_collision_bounds(self):
@@ -351,12 +409,20 @@ class BranchGroup(Group):
         When live (or compiled) this needs ALLOW_DETACH, and a live parent Group
         needs ALLOW_CHILDREN_WRITE.  A branch with no parent is left as it is.
         """
+        self._check_detach("detach")
+        self._unlink()
+
+    def _check_detach(self, what: str) -> None:
         if self._live_count or self._compiled:
-            self._check_cap(BranchGroup.ALLOW_DETACH, "detach")
+            self._check_cap(BranchGroup.ALLOW_DETACH, what)
+        parent = self._parent_node()
+        if parent is not None and (parent._live_count or parent._compiled):
+            parent._check_cap(Group.ALLOW_CHILDREN_WRITE, f"{what} (of a child BranchGroup)")
+
+    def _unlink(self) -> None:
+        """Take this branch from its parent Group or Locale (checks are the caller's)."""
         parent = self._parent_node()
         if parent is not None:
-            if parent._live_count or parent._compiled:
-                parent._check_cap(Group.ALLOW_CHILDREN_WRITE, "detach (of a child BranchGroup)")
             parent._remove_at(parent._index_of(self))
         elif self._locale is not None:
             self._locale._remove(self)
@@ -391,6 +457,17 @@ class SharedGroup(Group):
         return tuple(self._links)
 
     links = property(lambda self: self.get_links(), doc="Read-only: get_links().")
+
+
+def _valid_bounds(node: Node, bounds, what: str):
+    """A copy of ``bounds`` (None allowed); TypeError naming ``node`` for anything but a Bounds."""
+    from ..bounds import Bounds
+
+    if bounds is None:
+        return None
+    if not isinstance(bounds, Bounds):
+        raise TypeError(f"{describe(node)}: {what} takes a Bounds or None, got {type(bounds).__name__}")
+    return bounds.clone()
 
 
 def _compile_root(root: Group, kind: str) -> None:

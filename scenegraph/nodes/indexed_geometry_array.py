@@ -14,6 +14,9 @@ of each component, for k < validIndexCount.  ``_triangles()`` / ``_segments()`` 
 non-indexed classes.
 
 Differences from Java3D
+    * An indexCount whose index arrays, with the vertex data, would take more
+      than ``GeometryArray.MAX_DATA_BYTES`` raises IllegalArgumentException
+      naming indexCount, before anything is allocated.
     * Index values are checked against vertexCount when set (``IndexError``) for
       every position; Java checks only positions inside the valid index range, and
       for by-reference data against the referenced array's length.
@@ -85,13 +88,17 @@ class IndexedGeometryArray(GeometryArray):
         ic = _int(index_count, "indexCount")
         if ic < 0:
             raise self._fail(IllegalArgumentException, type(self).__name__, f"indexCount {ic} < 0")
-        self._ic, self._valid_ic, self._iii = ic, ic, 0
-        self._idx: dict = {}
-        self._coord_idx_ref = None
         ucio = self._fmt & USE_COORD_INDEX_ONLY
-        for kind, tset in self._components():
-            if (kind == "coord" and not self._fmt & BY_REFERENCE_INDICES) or (kind != "coord" and not ucio):
-                self._idx[(kind, tset)] = np.zeros(ic, dtype=np.int32)
+        by_ref_indices = self._fmt & BY_REFERENCE_INDICES
+        stored = [
+            key
+            for key in self._components()
+            if (key[0] == "coord" and not by_ref_indices) or (key[0] != "coord" and not ucio)
+        ]
+        self._check_storage("indexCount", ic, self._vertex_bytes() + 4 * ic * len(stored))
+        self._ic, self._valid_ic, self._iii = ic, ic, 0
+        self._idx = {key: np.zeros(ic, dtype=np.int32) for key in stored}
+        self._coord_idx_ref = None
 
     def _duplicate_attributes(self, original, force_duplicate) -> None:
         """Copy the index arrays; a by-reference coordinate index array stays shared (Java3D)."""

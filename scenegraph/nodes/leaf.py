@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 from ..bounds import BoundingBox
-from ..exceptions import IllegalArgumentException
+from ..exceptions import IllegalArgumentException, SceneGraphCycleException
 from .geometry import Geometry
-from .group import SharedGroup, make_live, make_not_live
+from .group import SharedGroup, _reaches, _valid_bounds, check_can_go_live, make_not_live
 from .node import Leaf
-from .scene_graph_object import Enumeration, describe, notify
+from .scene_graph_object import Enumeration, _change_live, describe, notify
 
 __all__ = ["Shape3D", "Link", "ViewPlatform"]
 
@@ -174,7 +174,7 @@ class Shape3D(Leaf):
 
     def set_collision_bounds(self, bounds) -> None:
         self._check_cap(Shape3D.ALLOW_COLLISION_BOUNDS_WRITE, "setCollisionBounds")
-        self._collision_bounds = bounds.clone() if bounds is not None else None
+        self._collision_bounds = _valid_bounds(self, bounds, "setCollisionBounds")
         self._changed()
 
     def get_collision_bounds(self):
@@ -186,7 +186,7 @@ class Shape3D(Leaf):
         """Java3D ``cloneNode``: a new Shape3D with this one's geometry list and appearance.
 
         The geometries and the appearance are shared unless ``force_duplicate``
-        or their ``duplicateOnCloneTree`` asks for copies (FACTS §3.4).
+        or their ``duplicateOnCloneTree`` asks for copies (Java3D ``Node.cloneTree``).
         """
         return self._clone_as(Shape3D, force_duplicate)
 
@@ -231,7 +231,13 @@ class Shape3D(Leaf):
 
 
 class Link(Leaf):
-    """Java3D ``Link``: draws a SharedGroup at this place in the tree."""
+    """Java3D ``Link``: draws a SharedGroup at this place in the tree.
+
+    A Link may close a cycle (a Link below the SharedGroup it references)
+    while the graph is not live, as in Java3D; compile, getBounds, cloneTree
+    and going live then raise SceneGraphCycleException.
+    On a live Link, ``setSharedGroup`` refuses such a SharedGroup at once.
+    """
 
     ALLOW_SHARED_GROUP_READ = 12
     ALLOW_SHARED_GROUP_WRITE = 13
@@ -260,23 +266,35 @@ class Link(Leaf):
             Link._targeted += 1
 
     def set_shared_group(self, shared_group: SharedGroup | None) -> None:
+        """Reference another SharedGroup (or none); ALLOW_SHARED_GROUP_WRITE when live or compiled.
+
+        On a live Link the new SharedGroup is checked before anything changes:
+        SceneGraphCycleException if this Link is below it (or it holds a cycle),
+        IllegalSharingException if it holds a node that may not be shared.
+        """
         self._check_cap(Link.ALLOW_SHARED_GROUP_WRITE, "setSharedGroup")
         shared_group = self._valid(shared_group)
         old = self._shared
         if old is shared_group:
             return
+        if self._live_count and shared_group is not None:
+            self._check_goes_live(shared_group)
         self._link_to(shared_group)
         if self._live_count:
             if shared_group is not None:
-                try:
-                    make_live(shared_group)
-                except Exception:
-                    self._link_to(old)
-                    raise
+                _change_live(shared_group, +1)
             if old is not None:
                 make_not_live(old)
             notify("relinked", self, old)
         self._invalidate_bounds()
+
+    def _check_goes_live(self, shared_group: SharedGroup) -> None:
+        check_can_go_live(shared_group)
+        if _reaches(shared_group, self):
+            raise SceneGraphCycleException(
+                f"{describe(self)}: setSharedGroup({describe(shared_group)}) would close a cycle: "
+                "this Link is below that SharedGroup"
+            )
 
     def get_shared_group(self) -> SharedGroup | None:
         self._check_cap(Link.ALLOW_SHARED_GROUP_READ, "getSharedGroup")

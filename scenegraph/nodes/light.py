@@ -5,15 +5,19 @@ above it, its influencing region (``setInfluencingBounds``, or the region of
 ``setInfluencingBoundingLeaf``, which overrides it) intersects the shape's
 world bounds, and - when its scope list is not empty - the shape is below one
 of the scope Groups.  **A light with no influencing region lights nothing**
-(Java3D's default; FACTS §2.1, §2.3).  Positions and directions are in the
-light's local coordinates and follow its scene-graph path.
+(Java3D's default: ``LightRetained`` starts with a null region).  Positions
+and directions are in the light's local coordinates and follow its
+scene-graph path.
 
 Differences from Java3D
 -----------------------
 * Out-of-range arguments raise TypeError/IllegalArgumentException where Java
   would throw NullPointerException.
 * Colours, positions, directions and attenuations are stored rounded to
-  float32 (Java's ``Color3f``/``Point3f``/``Vector3f``).
+  float32 (Java's ``Color3f``/``Point3f``/``Vector3f``); a NaN or infinite
+  component (after that rounding: ``1e39`` overflows a float) raises
+  IllegalArgumentException, as do a NaN spread angle and a NaN or infinite
+  concentration.  Java3D stores them and lights the scene with NaN.
 """
 
 from __future__ import annotations
@@ -22,6 +26,7 @@ import math
 
 import numpy as np
 
+from .._validate import finite_float, finite_floats, to_float32
 from ..exceptions import IllegalArgumentException
 from ..vecmath import Color3f, Point3f, Vector3f, to_floats
 from .bounding_leaf import region_accessors
@@ -32,16 +37,16 @@ from .scene_graph_object import Enumeration, describe
 __all__ = ["Light", "AmbientLight", "DirectionalLight", "PointLight", "SpotLight"]
 
 
-def _f32(values) -> tuple[float, ...]:
-    return tuple(float(np.float32(v)) for v in values)
-
-
 def vector_args(owner, what: str, args) -> tuple[float, float, float]:
-    """``(tuple3)`` or ``(x, y, z)`` -> three float32-rounded floats."""
+    """``(tuple3)`` or ``(x, y, z)`` -> three float32-rounded floats, all finite.
+
+    A NaN or infinite component raises IllegalArgumentException naming ``what``.
+    """
+    label = f"{describe(owner)}: {what}"
     if len(args) == 1:
-        return _f32(to_floats(args[0], 3, f"{describe(owner)}: {what}"))
+        return finite_floats(to_floats(args[0], 3, label), label)
     if len(args) == 3:
-        return _f32(to_floats(args, 3, f"{describe(owner)}: {what}"))
+        return finite_floats(to_floats(args, 3, label), label)
     raise TypeError(f"{describe(owner)}: {what} takes a 3-tuple or 3 floats, got {len(args)} arguments")
 
 
@@ -385,14 +390,25 @@ class PointLight(Light):
         self._attenuation = original._attenuation
 
 
-def _spread(value) -> float:
-    """``SpotLightRetained.initSpreadAngle``: < 0 -> 0, > π/2 -> π, else unchanged (float)."""
-    value = float(np.float32(value))
-    if value < 0.0:
+_PI_F = np.float32(math.pi)
+_HALF_PI_F = _PI_F * np.float32(0.5)  # Java's (float) Math.PI * 0.5f = 1.5707964f
+
+
+def _spread(value: float, what: str) -> float:
+    """``SpotLightRetained.initSpreadAngle``: < 0 -> 0, > π/2 -> π, else unchanged, all in float.
+
+    Java compares the float angle with ``(float) Math.PI * 0.5f``, so
+    ``Math.PI / 2`` (rounded up to 1.5707964f) is not above it and keeps its
+    90° cone.  A NaN angle raises IllegalArgumentException (Java stores it).
+    """
+    angle = to_float32(value)
+    if math.isnan(angle):
+        raise IllegalArgumentException(f"{what}: the spread angle is NaN")
+    if angle < np.float32(0.0):
         return 0.0
-    if value > math.pi / 2:
-        return float(np.float32(math.pi))
-    return value
+    if angle > _HALF_PI_F:
+        return float(_PI_F)
+    return float(angle)
 
 
 class SpotLight(PointLight):
@@ -401,9 +417,11 @@ class SpotLight(PointLight):
     ``SpotLight()``, ``(color, position, attenuation, direction, spread_angle,
     concentration)`` and the same with a leading ``light_on``.  Defaults:
     direction (0, 0, -1), spread angle π (no cone), concentration 0.  The
-    spread angle is clamped as Java3D does: below 0 -> 0, above π/2 -> π (a
-    full sphere).  Inside the cone the light is scaled by
-    ``cos(angle to axis) ** concentration``; outside it is 0.
+    spread angle is clamped as Java3D's ``SpotLightRetained.initSpreadAngle``
+    does, comparing in float: below 0 -> 0, above ``(float) π/2`` -> π (a
+    full sphere); ``math.pi / 2`` itself keeps a 90° cone.  Inside the cone
+    the light is scaled by ``cos(angle to axis) ** concentration``; outside
+    it is 0.
     """
 
     ALLOW_SPREAD_ANGLE_WRITE = 22
@@ -417,15 +435,16 @@ class SpotLight(PointLight):
     def _defaults(self) -> None:
         super()._defaults()
         self._direction = (0.0, 0.0, -1.0)
-        self._spread_angle = float(np.float32(math.pi))
+        self._spread_angle = float(_PI_F)
         self._concentration = 0.0
 
     def _rest_args(self, rest: tuple, given: int) -> None:
         rest = self._point_args(rest)
         if len(rest) == 3:
             self._direction = vector_args(self, "SpotLight(direction)", rest[:1])
-            self._spread_angle = _spread(self._number(rest[1], "SpotLight(spreadAngle)"))
-            self._concentration = float(np.float32(self._number(rest[2], "SpotLight(concentration)")))
+            what = f"{describe(self)}: SpotLight(spreadAngle)"
+            self._spread_angle = _spread(self._number(rest[1], "SpotLight(spreadAngle)"), what)
+            self._concentration = self._exponent(rest[2], "SpotLight(concentration)")
         elif rest:
             raise TypeError(
                 "SpotLight() takes ([light_on,] color, position, attenuation, direction, spread_angle, "
@@ -437,10 +456,20 @@ class SpotLight(PointLight):
             raise TypeError(f"{describe(self)}: {what} expects a float, got {type(value).__name__}")
         return float(value)
 
+    def _exponent(self, value, what: str) -> float:
+        """The concentration: a finite Java float (not clamped, as in Java3D)."""
+        return finite_float(self._number(value, what), f"{describe(self)}: {what}")
+
     def set_spread_angle(self, angle: float) -> None:
-        """Java3D ``setSpreadAngle`` (radians): clamped, < 0 -> 0 and > π/2 -> π."""
+        """Java3D ``setSpreadAngle`` (radians): clamped, < 0 -> 0 and > π/2 -> π, compared in float.
+
+        ``math.pi / 2`` keeps a 90° cone (``get_spread_angle()`` is
+        ``np.float32(math.pi / 2)``, Java's 1.5707964); NaN raises
+        IllegalArgumentException.
+        """
         self._check_cap(SpotLight.ALLOW_SPREAD_ANGLE_WRITE, "setSpreadAngle")
-        self._spread_angle = _spread(self._number(angle, "setSpreadAngle"))
+        what = f"{describe(self)}: setSpreadAngle"
+        self._spread_angle = _spread(self._number(angle, "setSpreadAngle"), what)
         self._changed()
 
     def get_spread_angle(self) -> float:
@@ -449,12 +478,12 @@ class SpotLight(PointLight):
         return self._spread_angle
 
     def set_concentration(self, concentration: float) -> None:
-        """Java3D ``setConcentration``: the spot exponent (0 = even light in the cone; not clamped)."""
+        """Java3D ``setConcentration``: the spot exponent (0 = even light in the cone; not clamped).
+
+        NaN or infinity (as a Java float) raises IllegalArgumentException.
+        """
         self._check_cap(SpotLight.ALLOW_CONCENTRATION_WRITE, "setConcentration")
-        value = self._number(concentration, "setConcentration")
-        if math.isnan(value):
-            raise IllegalArgumentException(f"{describe(self)}: setConcentration: NaN")
-        self._concentration = float(np.float32(value))
+        self._concentration = self._exponent(concentration, "setConcentration")
         self._changed()
 
     def get_concentration(self) -> float:

@@ -188,22 +188,26 @@ class Node(SceneGraphObject):
         return self._bounds_cache
 
     def _invalidate_bounds(self) -> None:
-        """Mark this node's bounds stale, and every ancestor's (through Links too)."""
+        """Mark this node's bounds stale, and every ancestor's (through Links too).
+
+        An ancestor whose bounds are already stale is not walked past (its own
+        ancestors are stale too), so the walk ends even on a graph with a
+        cycle through a Link (Java3D accepts one until compile, getBounds or
+        going live).
+        """
         self._changed()
         stack = [self]
         while stack:
             node = stack.pop()
-            if not node._bounds_valid and node is not self:
-                continue
             node._bounds_valid = False
             node._bounds_cache = None
             node._contrib_cache = None
             parent = node._parent_node()
-            if parent is not None:
+            if parent is not None and parent._bounds_valid:
                 stack.append(parent)
             links = getattr(node, "_links", None)
             if links is not None:
-                stack.extend(links)
+                stack.extend(link for link in links if link._bounds_valid)
 
     # -- transforms ----------------------------------------------------------
     def _local_to_vworld_matrix(self) -> np.ndarray:

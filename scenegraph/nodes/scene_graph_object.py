@@ -1,11 +1,12 @@
 """SceneGraphObject and NodeComponent: capability bits, live and compiled state.
 
-Java3D's rule (FACTS §3.1): capability checks apply only while an object is
-live or compiled.  On a fresh object every getter and setter works whatever its
-bits; once it is live (reachable from a Locale) or compiled, a guarded access
-whose bit is not set raises :class:`CapabilityNotSetException`, and the bits
-themselves can no longer change (:class:`RestrictedAccessException`).  Since
-Java3D 1.4 every READ bit is set by a constructor and every WRITE bit is clear.
+Java3D's rule (``SceneGraphObject.isLiveOrCompiled``): capability checks apply
+only while an object is live or compiled.  On a fresh object every getter and
+setter works whatever its bits; once it is live (reachable from a Locale) or
+compiled, a guarded access whose bit is not set raises
+:class:`CapabilityNotSetException`, and the bits themselves can no longer
+change (:class:`RestrictedAccessException`).  Since Java3D 1.4 every READ bit
+is set by a constructor and every WRITE bit is clear.
 """
 
 from __future__ import annotations

@@ -184,7 +184,7 @@ class OrderedGroup(Group):
     """Java3D ``OrderedGroup``: children drawn in index order, or in ``childIndexOrder``.
 
     ``setChildIndexOrder`` takes None or a permutation of ``0..numChildren-1``.
-    With an order set, ``addChild`` appends the new index to it and
+    With an order set, ``addChild`` and ``moveTo`` append the new index to it and
     ``removeChild`` drops the index (renumbering the rest); ``insertChild``
     raises IllegalStateException (as in Java3D).
     """
@@ -241,6 +241,12 @@ class OrderedGroup(Group):
             if self._order is not None:
                 self._order.append(len(self._children) - 1)
         self._changed()
+
+    def move_to(self, branch_group) -> None:
+        """Java3D ``moveTo``: as Group's; with an order set, the new last index is appended to it."""
+        super().move_to(branch_group)
+        if self._order is not None:
+            self._order.append(len(self._children) - 1)
 
     def insert_child(self, child, index: int) -> None:
         if self._order is not None:

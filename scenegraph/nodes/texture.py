@@ -6,9 +6,10 @@ the renderer's job; it reads the state through the public getters or the
 package-internal helpers documented on :class:`Texture` (``_level_rgba``,
 ``_level0_rgba``, ``_is_rgba``, ``_is_complete``).
 
-Capability rule (FACTS §3.1): on a fresh object every getter and setter works.
-Once the object is live or compiled, a getter needs its READ bit (all READ bits
-are set by default) and a capability-guarded setter its WRITE bit, else
+Capability rule (Java3D's ``SceneGraphObject`` capability bits): on a fresh
+object every getter and setter works.  Once the object is live or compiled, a
+getter needs its READ bit (all READ bits are set by default) and a
+capability-guarded setter its WRITE bit, else
 :class:`~scenegraph.exceptions.CapabilityNotSetException`.  Several Texture and
 TexCoordGeneration setters have no WRITE bit at all in Java3D (boundary modes,
 filters, mipmap mode, boundary colour, anisotropy, generation mode and
@@ -203,7 +204,7 @@ class Texture(NodeComponent):
     with :meth:`set_image` / :meth:`set_images` (or use
     :class:`~scenegraph.texture_loader.TextureLoader`).
 
-    Defaults (FACTS §2.2): enable true, mipmap mode BASE_LEVEL, format RGB,
+    Defaults (Java3D's ``Texture`` constructor): enable true, mipmap mode BASE_LEVEL, format RGB,
     boundary modes WRAP/WRAP, min and mag filter BASE_LEVEL_POINT, boundary
     colour (0, 0, 0, 0), boundary width 0, base level 0, maximum level
     ``levels - 1`` with MULTI_LEVEL_MIPMAP (``floor(log2(max(w, h)))``) and 0 with
@@ -215,6 +216,14 @@ class Texture(NodeComponent):
     MULTI_LEVEL_MIPMAP there are ``max(levels(w), levels(h)) + 1`` where each level
     is ``floor`` of half the previous (min 1).  A level's image must be exactly
     that size plus ``2 * boundary_width`` in each dimension.
+
+    Memory: a texture costs what its level ImageComponent2Ds hold (4 bytes a
+    texel for RGB, RGBA and LUMINANCE_ALPHA images, 1 for single-channel ones;
+    a MULTI_LEVEL_MIPMAP chain adds a third), plus, once drawn, the GL driver's
+    RGBA8 copy: 4 bytes a texel, +1/3 with mipmaps (uploaded or generated).
+    With a software GL (Mesa's llvmpipe) that copy is in the process's memory.
+    The renderer uploads each level in bands of rows (``_level_rgba(level,
+    rows)``), so drawing adds no other full-size copy.
 
     Renderer contract (package-internal)
     ------------------------------------
@@ -889,11 +898,15 @@ class Texture(NodeComponent):
         return weights
 
     # -- renderer helpers (package-internal) ----------------------------------------------------
-    def _level_rgba(self, level: int = 0):
+    def _level_rgba(self, level: int = 0, rows=None):
         """The image of ``level`` as a new (H, W, 4) uint8 array, bottom row first; None if it has none.
 
         See the class docstring for the orientation and channel contract.  The
         array includes the boundary texels when the boundary width is 1.
+        ``rows=(start, stop)`` returns only the rows ``start:stop`` of that
+        array (bottom-first numbering, clipped to the image), converting no
+        more than those rows: the renderer uploads a large level band by band,
+        so that no full-size copy of it is ever made outside the GL driver.
         """
         if self._images is None or not 0 <= level < len(self._images):
             return None
@@ -901,16 +914,33 @@ class Texture(NodeComponent):
         if ic is None or ic._image is None:
             return None
         image = ic._image
+        width, height = image.size
+        start, stop = (0, height) if rows is None else (max(0, int(rows[0])), min(height, int(rows[1])))
+        stop = max(start, stop)
+        if not ic._y_up:  # bottom-first rows start:stop are the stored (top-first) rows h-stop:h-start
+            start, stop = height - stop, height - start
+        if (start, stop) != (0, height):
+            image = image.crop((0, start, width, stop))
         mode = ic._mode()
         if image.mode != mode:  # a by-reference image keeps its own mode
             image = image.convert(mode)
+        if self._format in (Texture.RGB, Texture.RGBA) and mode in ("RGB", "RGBA"):
+            # the common case, through Pillow's packers (several times faster than numpy's strided copies)
+            rgba = image if mode == "RGBA" else image.convert("RGBA")
+            rows = rgba.tobytes("raw", "RGBA", 0, 1 if ic._y_up else -1)  # orientation -1: bottom row first
+            del rgba
+            out = np.empty((image.size[1], image.size[0], 4), dtype=np.uint8)
+            out.reshape(-1)[:] = np.frombuffer(rows, dtype=np.uint8)
+            del rows
+            if self._format == Texture.RGB and mode == "RGBA":
+                out[..., 3] = 255
+            return out
         data = np.asarray(image, dtype=np.uint8)
         if data.ndim == 2:
             data = data[:, :, None]
-        out = _expand_rgba(data, self._format)
         if not ic._y_up:
-            out = out[::-1]
-        return np.ascontiguousarray(out)
+            data = data[::-1]  # a view: _expand_rgba writes the flipped rows into its new array
+        return _expand_rgba(data, self._format)
 
     def _level0_rgba(self):
         """``_level_rgba(0)``: the base image, (H, W, 4) uint8, row 0 = bottom (t = 0); None if unset."""
@@ -1115,7 +1145,7 @@ class Texture2D(Texture):
 class TextureAttributes(NodeComponent):
     """Java3D ``TextureAttributes``: how the texture colour combines with the object colour.
 
-    ``TextureAttributes()`` has mode **REPLACE** (FACTS §2.2), blend colour
+    ``TextureAttributes()`` has mode **REPLACE** (Java3D's default), blend colour
     (0, 0, 0, 0), identity texture transform, perspective correction NICEST,
     no colour table, combine RGB/alpha modes COMBINE_MODULATE, combine sources
     (C0, C1, C2) = (TEXTURE_COLOR, PREVIOUS_TEXTURE_UNIT_STATE, CONSTANT_COLOR)
@@ -1128,7 +1158,7 @@ class TextureAttributes(NodeComponent):
     REPLACE=5 (C' = Ct), COMBINE=6.  The texture transform is copied in and out
     (a Transform3D; any 4x4 matrix is allowed).  A live shape whose
     Appearance has a texture but no TextureAttributes is drawn as REPLACE
-    (FACTS §2.3 point 7).
+    (Java3D's ``JoglPipeline.resetTextureAttributes`` sets GL_REPLACE).
 
     Capabilities: MODE 0/1 (texture mode and perspective correction), BLEND_COLOR
     2/3, TRANSFORM 4/5, COLOR_TABLE 6/7, COMBINE 8/9.

@@ -8,6 +8,7 @@ from . import _quadrics
 from .primitive import (
     RoundPrimitive,
     BOTTOM_DISK, CONE, CONE_DIVISIONS, Primitive, bind_args, check_appearance, check_int, check_size,
+    check_triangles,
 )  # fmt: skip
 
 __all__ = ["Cone"]
@@ -23,6 +24,12 @@ _DEFAULTS = {
     "radius": 1.0, "height": 2.0, "primflags": Primitive.GENERATE_NORMALS,
     "xdivision": 15, "ydivision": 1, "appearance": None,
 }  # fmt: skip
+
+
+def cone_triangles(xdiv: int, ydiv: int) -> int:
+    """Triangles of a Cone: the tip fan, the strip of the lower rings (ydiv > 1) and the cap."""
+    rings = 2 * (ydiv - 1) * (xdiv + 1) - 2 if ydiv > 1 else 0
+    return 2 * xdiv + rings
 
 
 def _fdiv(a: float, n: int) -> float:
@@ -67,9 +74,11 @@ class Cone(RoundPrimitive):
     under the same key as a Cylinder's BOTTOM and is shared with it.
 
     Differences from Java3D: a negative radius, a height <= 0 (Java divides by
-    it and produces NaN normals) and divisions < 1 (Java fails with an
-    ArrayIndexOutOfBoundsException or builds infinite coordinates) raise
-    IllegalArgumentException.
+    it and produces NaN normals), divisions < 1 (Java fails with an
+    ArrayIndexOutOfBoundsException or builds infinite coordinates) and
+    divisions giving more than :attr:`Primitive.MAX_TRIANGLES` triangles
+    (``2 * xdivision + 2 * (ydivision - 1) * (xdivision + 1) - 2``) raise
+    IllegalArgumentException, before anything is built.
 
     Examples
     --------
@@ -90,6 +99,7 @@ class Cone(RoundPrimitive):
         flags = check_int("Cone", "primflags", p["primflags"])
         xdiv = check_int("Cone", "xdivision", p["xdivision"], minimum=1)
         ydiv = check_int("Cone", "ydivision", p["ydivision"], minimum=1)
+        check_triangles("Cone", f"xdivision {xdiv} x ydivision {ydiv}", cone_triangles(xdiv, ydiv))
         appearance = check_appearance("Cone", p["appearance"])
         super().__init__()
         self._radius, self._height = radius, height

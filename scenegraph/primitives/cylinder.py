@@ -8,9 +8,15 @@ from . import _quadrics
 from .primitive import (
     RoundPrimitive,
     BOTTOM_DISK, CYLINDER, TOP_DISK, Primitive, bind_args, check_appearance, check_int, check_size,
+    check_triangles,
 )  # fmt: skip
 
 __all__ = ["Cylinder"]
+
+
+def cylinder_triangles(xdiv: int, ydiv: int) -> int:
+    """Triangles of a Cylinder: the body strip of ``2 * ydiv * (xdiv + 1)`` vertices and two caps."""
+    return 2 * ydiv * (xdiv + 1) - 2 + 2 * xdiv
 
 _OVERLOADS = (
     (),
@@ -62,7 +68,10 @@ class Cylinder(RoundPrimitive):
     under the same key as a Cone's CAP and is shared with it.
 
     Differences from Java3D: negative sizes and divisions < 1 (Java fails with
-    an ArrayIndexOutOfBoundsException) raise IllegalArgumentException.
+    an ArrayIndexOutOfBoundsException) raise IllegalArgumentException, and so
+    do divisions giving more than :attr:`Primitive.MAX_TRIANGLES` triangles
+    (``2 * ydivision * (xdivision + 1) - 2 + 2 * xdivision``), before
+    anything is built; Java builds them, however long that takes.
 
     Examples
     --------
@@ -84,6 +93,8 @@ class Cylinder(RoundPrimitive):
         flags = check_int("Cylinder", "primflags", p["primflags"])
         xdiv = check_int("Cylinder", "xdivision", p["xdivision"], minimum=1)
         ydiv = check_int("Cylinder", "ydivision", p["ydivision"], minimum=1)
+        divisions = f"xdivision {xdiv} x ydivision {ydiv}"
+        check_triangles("Cylinder", divisions, cylinder_triangles(xdiv, ydiv))
         appearance = check_appearance("Cylinder", p["appearance"])
         super().__init__()
         self._radius, self._height = radius, height

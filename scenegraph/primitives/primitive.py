@@ -16,6 +16,12 @@ although both are built with 16 divisions (the key holds the divisions as given)
 
 Capability changes on a shared geometry affect every primitive using it, and
 once one of them is live the shared geometry's capability bits are frozen.
+
+Limits: a primitive whose divisions would give it more than
+:attr:`Primitive.MAX_TRIANGLES` (2,000,000) triangles raises
+IllegalArgumentException before building anything (Java3D builds it, at a few
+seconds per million triangles here, and ``Sphere(1, flags, 10**6)`` would
+never return).
 """
 
 from __future__ import annotations
@@ -81,10 +87,12 @@ def bind_args(what: str, args: tuple, kwargs: dict, overloads, defaults: dict) -
 
     Overloads of the same length are told apart by the type of their arguments
     (only Sphere has two: ``(radius, primflags, appearance)`` and
-    ``(radius, primflags, divisions)``).
+    ``(radius, primflags, divisions)``); when none fits, the closest one is
+    bound, so that its check names the bad argument (``Sphere(1, flags, 16.5)``
+    is told that divisions must be an int, not that 16.5 is no Appearance).
     """
     fitting = [names for names in overloads if len(names) == len(args)]
-    fitting = [names for names in fitting if all(_fits(n, v) for n, v in zip(names, args))] or fitting[:1]
+    fitting.sort(key=lambda names: -_fit_score(names, args))  # stable: ties keep the listed order
     if not fitting:
         forms = ", ".join(f"{what}({', '.join(names)})" for names in overloads)
         raise TypeError(f"{what}() takes one of {forms}; got {len(args)} positional arguments")
@@ -115,6 +123,12 @@ def _fits(name: str, value) -> bool:
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
 
+def _fit_score(names, args) -> int:
+    """2 per argument of the right type, 1 per number given where an int goes (``divisions=16.5``)."""
+    near = lambda n, v: n in _INT_PARAMS and isinstance(v, numbers.Real) and not isinstance(v, bool)
+    return sum(2 if _fits(n, v) else 1 if near(n, v) else 0 for n, v in zip(names, args))
+
+
 def check_size(what: str, name: str, value, positive: bool = False) -> float:
     """A finite size ``>= 0`` (``> 0`` with ``positive``), rounded to float32 as Java's float parameter."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
@@ -134,6 +148,15 @@ def check_int(what: str, name: str, value, minimum: int | None = None) -> int:
     if minimum is not None and value < minimum:
         raise IllegalArgumentException(f"{what}: {name} must be >= {minimum}, got {value}")
     return value
+
+
+def check_triangles(what: str, divisions: str, triangles: int) -> None:
+    """IllegalArgumentException when ``triangles`` (what ``divisions`` would build) passes MAX_TRIANGLES."""
+    if triangles > Primitive.MAX_TRIANGLES:
+        raise IllegalArgumentException(
+            f"{what}: {divisions} would make {triangles:,} triangles, more than "
+            f"Primitive.MAX_TRIANGLES = {Primitive.MAX_TRIANGLES:,}"
+        )
 
 
 def check_appearance(what: str, appearance):
@@ -195,6 +218,15 @@ class Primitive(Group):
     new Appearance whose Material has ambient (0.1, 0.1, 0.1), emissive black,
     diffuse (0.6, 0.6, 0.6), specular white, shininess 100 and lighting on,
     shared by all parts of that primitive.
+    """
+
+    MAX_TRIANGLES = 2_000_000
+    """Most triangles a primitive may have: larger divisions raise IllegalArgumentException.
+
+    The check counts every part (a Cylinder's body and both caps) and runs
+    before anything is built.  At the limit a Sphere (divisions 2000) takes
+    about 9 s and 330 MB to build, a 999 x 999 Cylinder about 5 s and 320 MB
+    (one CPU core, CPython).  Not in Java3D, which builds whatever it is asked.
     """
 
     GENERATE_NORMALS = 0x01

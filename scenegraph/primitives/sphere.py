@@ -5,7 +5,9 @@ from __future__ import annotations
 import math
 
 from ._geom_buffer import GeomBuffer
-from .primitive import SPHERE, Primitive, bind_args, check_appearance, check_int, check_size
+from .primitive import (
+    SPHERE, Primitive, bind_args, check_appearance, check_int, check_size, check_triangles,
+)  # fmt: skip
 
 __all__ = ["Sphere"]
 
@@ -31,6 +33,11 @@ def rounded_divisions(divisions: int) -> int:
     return divisions + (-divisions) % 4
 
 
+def sphere_triangles(divisions: int) -> int:
+    """Triangles of a Sphere with ``divisions``: ``8 * (n / 4) ** 2``, n the rounded divisions."""
+    return 8 * (rounded_divisions(divisions) // 4) ** 2
+
+
 class Sphere(Primitive):
     """Java3D ``Sphere``: a sphere centred at the origin, one Shape3D (``BODY``).
 
@@ -53,7 +60,8 @@ class Sphere(Primitive):
         Default 16 (Java's ``MID_REZ_DIV``; its javadoc says 15).  Java builds
         with ``n`` = 4 when divisions < 4, else divisions rounded up to a
         multiple of 4; the sphere then has ``8 * (n/4)**2`` triangles
-        (16 -> 128; 50 -> 52 -> 1352).  Any int is accepted, as in Java.
+        (16 -> 128; 50 -> 52 -> 1352).  Any int is accepted, as in Java, up
+        to :attr:`Primitive.MAX_TRIANGLES` triangles (divisions 2000).
     appearance : Appearance or None
         None gives the default lit grey appearance.
 
@@ -70,7 +78,11 @@ class Sphere(Primitive):
     geometry cache is keyed on that value too.
 
     Differences from Java3D: a negative or non-finite radius raises
-    IllegalArgumentException (Java builds an inside-out sphere).
+    IllegalArgumentException (Java builds an inside-out sphere), and so do
+    divisions giving more than :attr:`Primitive.MAX_TRIANGLES` triangles
+    (2,000,000: divisions above 2000), before anything is built; Java builds
+    them (``Sphere(1, flags, 10**6)`` would never return).  A non-int
+    divisions (``16.5``) raises TypeError naming divisions.
 
     Examples
     --------
@@ -89,6 +101,7 @@ class Sphere(Primitive):
         radius = check_size("Sphere", "radius", p["radius"])
         flags = check_int("Sphere", "primflags", p["primflags"])
         divisions = check_int("Sphere", "divisions", p["divisions"])
+        check_triangles("Sphere", f"divisions {divisions}", sphere_triangles(divisions))
         appearance = check_appearance("Sphere", p["appearance"])
         super().__init__()
         self._radius = radius
