@@ -38,6 +38,7 @@ Differences from Java3D
 
 from __future__ import annotations
 
+import threading
 from collections import namedtuple
 
 import numpy as np
@@ -247,6 +248,7 @@ class Canvas3D(JavaNames):
         self._window = None  # set by a window viewer (not written yet)
         self._compiler = None
         self._compiler_universe = None
+        self._draw_lock = threading.RLock()  # one frame of this canvas at a time, whichever thread asks
         self._last_depth = None
 
     # -- identity --------------------------------------------------------------------------------
@@ -511,6 +513,10 @@ class Canvas3D(JavaNames):
             check_canvas_size(*self._pixel_size(), "Canvas3D: the off-screen buffer (ImageComponent2D)")
 
     def _draw(self, universe, depth: bool):
+        with self._draw_lock:
+            return self._draw_frame(universe, depth)
+
+    def _draw_frame(self, universe, depth: bool):
         from scenegraph.backend import get_offscreen_renderer
         from scenegraph.compile import SceneCompiler
 

@@ -308,6 +308,32 @@ def test_threads_rendering_at_the_same_time_each_get_the_right_frame(reference):
 
 
 @pytest.mark.gl
+def test_the_first_frames_of_one_canvas_asked_by_two_threads_share_one_compiler():
+    universe = offscreen_universe(SIZE)
+    try:
+        universe.add_branch_graph(triangles_branch(seed=4)[0])
+        canvas = universe.get_canvas()
+        barrier = threading.Barrier(2)
+        frames, compilers = {}, set()
+
+        def first_frame(i):
+            barrier.wait(30)
+            frames[i] = canvas.render()
+            compilers.add(id(canvas._compiler))
+
+        threads = [threading.Thread(target=first_frame, args=(i,)) for i in range(2)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join(120)
+        assert sorted(frames) == [0, 1] and len(compilers) == 1
+        np.testing.assert_array_equal(frames[0], frames[1])
+        np.testing.assert_array_equal(frames[0], canvas.render())
+    finally:
+        universe.cleanup()
+
+
+@pytest.mark.gl
 def test_no_context_stays_current_on_a_thread_after_it_rendered(reference):
     if backend.gl_info()["platform"] != "egl":
         pytest.skip("checks the EGL current context")

@@ -180,3 +180,18 @@ def test_a_downward_half_pi_spot_leaves_a_sphere_above_it_dark():
     assert np.all(_pixel(point_frame, *upper) > ambient_only + 100)
     assert np.all(_pixel(spot_frame, *lower) > ambient_only + 100)
     assert np.array_equal(_pixel(spot_frame, *lower), _pixel(point_frame, *lower))
+
+
+def test_texture_float_parameters_are_java_floats():
+    """Texture.setAnisotropicFilterDegree compares the float (0.99999999f == 1.0f is accepted, as in Java3D)."""
+    from scenegraph import IllegalArgumentException, Texture2D
+
+    texture = Texture2D(Texture2D.BASE_LEVEL, Texture2D.RGB, 4, 4)
+    texture.setAnisotropicFilterDegree(0.99999999)
+    assert texture.getAnisotropicFilterDegree() == 1.0
+    with pytest.raises(IllegalArgumentException, match="setAnisotropicFilterDegree"):
+        texture.setAnisotropicFilterDegree(0.9999)
+    for setter in (texture.setMinimumLOD, texture.setMaximumLOD, texture.setAnisotropicFilterDegree):
+        with pytest.raises(IllegalArgumentException, match="not finite"):
+            setter(float("nan"))
+    assert texture.getAnisotropicFilterDegree() == 1.0

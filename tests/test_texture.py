@@ -344,7 +344,7 @@ def test_anisotropy_sharpen_filter4_and_detail():
     t.set_sharpen_texture_func(None, None)
     assert t.get_sharpen_texture_func_points_count() == 0
     t.set_filter4_func([0.1, 0.2, 0.3, 0.4, 0.5])
-    assert t.get_filter4_func_points_count() == 5 and t.get_filter4_func() == [0.1, 0.2, 0.3, 0.4, 0.5]
+    assert t.get_filter4_func_points_count() == 5 and t.get_filter4_func() == [float(np.float32(w)) for w in (0.1, 0.2, 0.3, 0.4, 0.5)]  # Java floats
     w = [0.0] * 5
     assert t.get_filter4_func(w) is w and w[4] == 0.5
     for bad in (None, [1, 2, 3]):

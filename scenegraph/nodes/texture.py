@@ -62,7 +62,7 @@ from ..exceptions import (
 from ..image_component import ImageComponent, ImageComponent2D
 from ..transform3d import Transform3D
 from ..vecmath import Color4f, Point2f, Point3f, Vector4f, to_floats
-from .appearance import _accessors, _bool, _choice, _float, _init_from, _int, _named, _raises
+from .appearance import _accessors, _bool, _choice, _init_from, _int, _jfloat, _named, _raises
 from .scene_graph_object import NodeComponent, describe
 
 __all__ = ["Texture", "Texture2D", "TextureAttributes", "TexCoordGeneration", "TextureUnitState"]
@@ -735,7 +735,7 @@ class Texture(NodeComponent):
             If ``lod > get_maximum_lod()``.
         """
         self._check_cap(self.ALLOW_LOD_RANGE_WRITE, "setMinimumLOD")
-        lod = _float(self, "setMinimumLOD", lod)
+        lod = _jfloat(self, "setMinimumLOD", lod)
         if lod > self._maximum_lod:
             raise IllegalArgumentException(
                 f"{describe(self)}: setMinimumLOD({lod}): greater than the maximum LOD {self._maximum_lod}"
@@ -759,7 +759,7 @@ class Texture(NodeComponent):
             If ``lod < get_minimum_lod()``.
         """
         self._check_cap(self.ALLOW_LOD_RANGE_WRITE, "setMaximumLOD")
-        lod = _float(self, "setMaximumLOD", lod)
+        lod = _jfloat(self, "setMaximumLOD", lod)
         if lod < self._minimum_lod:
             raise IllegalArgumentException(
                 f"{describe(self)}: setMaximumLOD({lod}): less than the minimum LOD {self._minimum_lod}"
@@ -811,7 +811,7 @@ class Texture(NodeComponent):
             If ``degree < 1.0``.
         """
         _not_live(self, "setAnisotropicFilterDegree")
-        degree = _float(self, "setAnisotropicFilterDegree", degree)
+        degree = _jfloat(self, "setAnisotropicFilterDegree", degree)
         if degree < 1.0:
             raise IllegalArgumentException(
                 f"{describe(self)}: setAnisotropicFilterDegree({degree}): the degree must be >= 1.0"
@@ -876,7 +876,7 @@ class Texture(NodeComponent):
                 f"{describe(self)}: setFilter4Func: needs at least 4 weights, got "
                 f"{'null' if weights is None else len(weights)}"
             )
-        self._filter4_func = tuple(_float(self, "setFilter4Func", w) for w in weights)
+        self._filter4_func = tuple(_jfloat(self, "setFilter4Func", w) for w in weights)
         self._changed()
 
     def get_filter4_func_points_count(self) -> int:
@@ -999,7 +999,7 @@ def _pairs(obj, what: str, args) -> tuple:
             raise IllegalStateException(
                 f"{describe(obj)}: {what}: the lod and pts arrays must both be null or have the same length"
             )
-        return tuple((_float(obj, what, a), _float(obj, what, b)) for a, b in zip(lod, pts))
+        return tuple((_jfloat(obj, what, a), _jfloat(obj, what, b)) for a, b in zip(lod, pts))
     if len(args) == 1:
         if args[0] is None:
             return ()
