@@ -26,7 +26,7 @@ from scenegraph import (
     IndexedTriangleArray,
     Shape3D,
 )
-from scenegraph.snapshot import offscreen_universe
+from scenegraph.testing.snapshot import offscreen_universe
 
 
 def grid(n: int):

@@ -7,7 +7,7 @@ Prints, side by side in one run, the frame time (render + colour readback,
   divisions, 128 triangles each), each under its own TransformGroup, and 8
   lights (3 DirectionalLights, 3 PointLights, 2 SpotLights, plus an
   AmbientLight, all bounded by a sphere of radius 100), drawn through the
-  real :class:`scenegraph.compile.SceneCompiler` and our backend: per-vertex
+  real :class:`scenegraph.compile.SceneExtractor` and our backend: per-vertex
   Blinn-Phong in ``shaders/j3d.vert``, the light set chosen per shape by the
   compiler;
 * **pyrender PBR**: a hand-written pyrender Scene of the same 200 meshes (one
@@ -50,9 +50,9 @@ from scenegraph import (
     Vector3f,
     VirtualUniverse,
 )
-from scenegraph.compile import SceneCompiler
-from scenegraph.primitives import Primitive, Sphere
-from scenegraph.render_data import CameraData
+from scenegraph.render.extract import SceneExtractor
+from scenegraph.utils.geometry import Primitive, Sphere
+from scenegraph.render.data import CameraData
 
 SIZE = 256
 
@@ -93,7 +93,7 @@ def _lights(root: BranchGroup) -> None:
         root.addChild(light)
 
 
-def build_universe(n: int) -> SceneCompiler:
+def build_universe(n: int) -> SceneExtractor:
     root = BranchGroup()
     cols = math.ceil(math.sqrt(n))
     for i in range(n):
@@ -109,10 +109,10 @@ def build_universe(n: int) -> SceneCompiler:
     _lights(root)
     universe = VirtualUniverse()
     Locale(universe).add_branch_graph(root)
-    return SceneCompiler(universe)
+    return SceneExtractor(universe)
 
 
-def build_pyrender_scene(compiler: SceneCompiler):
+def build_pyrender_scene(compiler: SceneExtractor):
     """The same meshes and lights written directly against pyrender (its PBR material and shader)."""
     import pyrender  # after the backend chose the platform
 

@@ -76,7 +76,7 @@ def run(mode: str, cycles: int, triangles: int) -> dict:
     """Run the cycles in this process; returns RSS samples and the cache's state at the end."""
     from scenegraph import AmbientLight, BoundingSphere, BranchGroup, DirectionalLight, Point3d
     from scenegraph.backend import get_offscreen_renderer
-    from scenegraph.snapshot import offscreen_universe
+    from scenegraph.testing.snapshot import offscreen_universe
 
     universe = offscreen_universe((SIZE, SIZE))
     canvas = universe.getCanvas()

@@ -5,7 +5,7 @@ Prints, side by side in one run:
 1. Frame time (render + colour readback, 256x256, best and median of N) of
    1,000 ColorCubes (24-vertex QuadArray, per-vertex colours, scale 0.02),
    each its own Shape3D under its own TransformGroup, drawn through the real
-   :class:`scenegraph.compile.SceneCompiler` and our backend; against a
+   :class:`scenegraph.compile.SceneExtractor` and our backend; against a
    hand-written pyrender Scene of the same 1,000 meshes (one Mesh per Node,
    the same arrays, camera and ``RenderFlags.FLAT``).  Both render with the
    same GL context and renderer, without MSAA and with colour-only readback;
@@ -28,9 +28,9 @@ import time
 import numpy as np
 
 from scenegraph import BranchGroup, Locale, Transform3D, TransformGroup, Vector3d, VirtualUniverse
-from scenegraph.compile import SceneCompiler
-from scenegraph.primitives import ColorCube
-from scenegraph.render_data import CameraData
+from scenegraph.render.extract import SceneExtractor
+from scenegraph.utils.geometry import ColorCube
+from scenegraph.render.data import CameraData
 
 SIZE = 256
 
@@ -68,10 +68,10 @@ def build_universe(n: int):
         tgs.append(tg)
     universe = VirtualUniverse()
     Locale(universe).add_branch_graph(root)
-    return SceneCompiler(universe), tgs
+    return SceneExtractor(universe), tgs
 
 
-def build_pyrender_scene(compiler: SceneCompiler):
+def build_pyrender_scene(compiler: SceneExtractor):
     """The same meshes written directly against pyrender: one Mesh per Node, FLAT-ready."""
     import pyrender  # after the backend chose the platform
 

@@ -8,23 +8,23 @@ Importing this package loads only numpy: the renderer (pyrender, OpenGL,
 pyglet) is imported lazily by the backend when something is drawn.
 """
 
-from . import vecmath
-from .bounds import BoundingBox, BoundingPolytope, BoundingSphere, Bounds
+from .math import vecmath
+from .bounds._bounds import BoundingBox, BoundingPolytope, BoundingSphere, Bounds
 from .exceptions import *  # noqa: F401,F403
 from .exceptions import __all__ as _exceptions_all
 from .nodes import *  # noqa: F401,F403
 from .nodes import __all__ as _nodes_all
-from .transform3d import Transform3D
-from .universe import Locale, VirtualUniverse
-from .scene_graph_path import SceneGraphPath
-from .view import PhysicalBody, PhysicalEnvironment, Screen3D, View
-from .image_component import ImageComponent, ImageComponent2D
-from .canvas import Canvas3D, GraphicsConfigTemplate3D, GraphicsConfiguration
-from .simple_universe import MultiTransformGroup, SimpleUniverse, Viewer, ViewingPlatform
-from .primitives import Box, ColorCube, Cone, Cylinder, Primitive, Sphere
-from .snapshot import snapshot
-from .vecmath import *  # noqa: F401,F403
-from .vecmath import __all__ as _vecmath_all
+from .math.transform3d import Transform3D
+from .nodes.universe import Locale, VirtualUniverse
+from .nodes.scene_graph_path import SceneGraphPath
+from .view.view import PhysicalBody, PhysicalEnvironment, Screen3D, View
+from .components.image_component import ImageComponent, ImageComponent2D
+from .view.canvas import Canvas3D, GraphicsConfigTemplate3D, GraphicsConfiguration
+from .utils.universe import MultiTransformGroup, SimpleUniverse, Viewer, ViewingPlatform
+from .utils.geometry import Box, ColorCube, Cone, Cylinder, Primitive, Sphere
+from .testing.snapshot import snapshot
+from .math.vecmath import *  # noqa: F401,F403
+from .math.vecmath import __all__ as _vecmath_all
 
 __version__ = "0.1.0"
 
@@ -37,10 +37,14 @@ __all__ = [
     *_exceptions_all, *_nodes_all, *_vecmath_all,
 ]
 __all__ += ["ColorCube", "snapshot"]
-from .geometry_info import GeometryInfo, NormalGenerator, Stripifier, StripifierStats, Triangulator  # noqa: E402
+from .utils.geometry import GeometryInfo, NormalGenerator, Stripifier, StripifierStats, Triangulator  # noqa: E402
 
 __all__ += ["GeometryInfo", "NormalGenerator", "Stripifier", "StripifierStats", "Triangulator"]
 __all__ += ["Primitive", "Box", "Cone", "Cylinder", "Sphere"]
-from .texture_loader import ImageException, TextureLoader  # noqa: E402
+from .utils.image.texture_loader import ImageException, TextureLoader  # noqa: E402
 
 __all__ += ["TextureLoader", "ImageException"]
+
+from . import _compat  # noqa: E402  (the flat layout's module paths, see docs/architecture.md)
+
+_compat.install()

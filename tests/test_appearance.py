@@ -10,7 +10,7 @@ from scenegraph.exceptions import (
     IllegalArgumentException,
     RestrictedAccessException,
 )
-from scenegraph.nodes.appearance import (
+from scenegraph.components.appearance import (
     Appearance,
     ColoringAttributes,
     LineAttributes,
@@ -20,8 +20,8 @@ from scenegraph.nodes.appearance import (
     RenderingAttributes,
     TransparencyAttributes,
 )
-from scenegraph.nodes.scene_graph_object import _change_live, _mark_compiled
-from scenegraph.vecmath import Color3f, Color4f
+from scenegraph.core.scene_graph_object import _change_live, _mark_compiled
+from scenegraph.math.vecmath import Color3f, Color4f
 
 ALL = [
     Appearance,

@@ -2,7 +2,7 @@
 
 Most tests drive the backend with a fake compiler (``sync()`` + ``items``) and
 hand-made FrameDiffs, so they do not depend on :mod:`scenegraph.compile`; one
-end-to-end test goes through the real SceneCompiler.
+end-to-end test goes through the real SceneExtractor.
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from scenegraph import GeometryArray, LineArray, PointArray, QuadArray, TriangleArray
-from scenegraph.render_data import CameraData, DrawItem, FrameDiff, ResolvedAppearance
+from scenegraph.render.data import CameraData, DrawItem, FrameDiff, ResolvedAppearance
 
 backend = pytest.importorskip("scenegraph.backend")
 
@@ -24,7 +24,7 @@ CULL_NONE, CULL_BACK, CULL_FRONT = 0, 1, 2
 
 # -- helpers ----------------------------------------------------------------------------------------------
 class FakeCompiler:
-    """Stands in for SceneCompiler: ``queue()`` diffs by hand, ``sync()`` hands them over."""
+    """Stands in for SceneExtractor: ``queue()`` diffs by hand, ``sync()`` hands them over."""
 
     def __init__(self):
         self.items: dict = {}
@@ -456,7 +456,7 @@ def test_end_to_end_through_the_scene_compiler():
     root.add_child(tg)
     universe = VirtualUniverse()
     Locale(universe).add_branch_graph(root)
-    compiler = compile_mod.SceneCompiler(universe)
+    compiler = compile_mod.SceneExtractor(universe)
     rgb, _ = render(compiler)
     assert rgb[N // 2, N // 2].tolist() == list(RED) and colours(rgb) == {RED, (0, 0, 0)}
     builds = stats(compiler)["mesh_builds"]

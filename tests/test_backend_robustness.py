@@ -26,9 +26,9 @@ from scenegraph import (
     TriangleArray,
     VirtualUniverse,
 )
-from scenegraph.compile import SceneCompiler
-from scenegraph.primitives import ColorCube
-from scenegraph.snapshot import offscreen_canvas, offscreen_universe, snapshot
+from scenegraph.render.extract import SceneExtractor
+from scenegraph.utils.geometry import ColorCube
+from scenegraph.testing.snapshot import offscreen_canvas, offscreen_universe, snapshot
 
 backend = pytest.importorskip("scenegraph.backend")
 from scenegraph.backend import offscreen  # noqa: E402
@@ -108,7 +108,7 @@ def test_the_renderer_refuses_an_oversized_camera_before_updating_the_scene(refe
     universe = offscreen_universe(SIZE)
     try:
         universe.add_branch_graph(triangles_branch()[0])
-        compiler = SceneCompiler(universe)
+        compiler = SceneExtractor(universe)
         renderer = backend.OffscreenRenderer()
         camera = dataclasses.replace(_camera_of(universe, compiler), width=30000)
         with pytest.raises(IllegalArgumentException, match=r"OffscreenRenderer.render: a 30000x64 canvas"):
@@ -124,7 +124,7 @@ def test_more_msaa_samples_than_gl_allows_is_refused():
     most = offscreen.gl_limits()["max_samples"]
     universe = offscreen_universe(SIZE)
     try:
-        compiler = SceneCompiler(universe)
+        compiler = SceneExtractor(universe)
         camera = dataclasses.replace(_camera_of(universe, compiler), antialias=True)
         renderer = backend.OffscreenRenderer(antialias_samples=most + 1)
         expected = f"antialias_samples={most + 1}.*GL_MAX_SAMPLES {most}"
@@ -140,7 +140,7 @@ def test_a_negative_sample_count_is_refused_at_construction():
 
 
 def _camera_of(universe, compiler):
-    from scenegraph.view import compute_camera
+    from scenegraph.view.view import compute_camera
 
     canvas = universe.get_canvas()
     return compute_camera(canvas.get_view(), canvas)
@@ -398,7 +398,7 @@ def _live_scene():
     """(universe, locale, compiler, a private OffscreenRenderer): nothing here draws."""
     universe = VirtualUniverse()
     locale = Locale(universe)
-    return universe, locale, SceneCompiler(universe), backend.OffscreenRenderer()
+    return universe, locale, SceneExtractor(universe), backend.OffscreenRenderer()
 
 
 def test_detached_geometry_is_released_by_the_mesh_cache():

@@ -38,10 +38,10 @@ from scenegraph import (
     TransformGroup,
     Vector3f,
 )
-from scenegraph._environment import active_background
-from scenegraph.image_component import ImageComponent, ImageComponent2D
-from scenegraph.render_data import BackgroundData, CameraData, Environment
-from scenegraph.snapshot import offscreen_universe, render_offscreen
+from scenegraph.render._environment import active_background
+from scenegraph.components.image_component import ImageComponent, ImageComponent2D
+from scenegraph.render.data import BackgroundData, CameraData, Environment
+from scenegraph.testing.snapshot import offscreen_universe, render_offscreen
 
 N = 64
 EYE = 1.0 / math.tan(math.pi / 8)
@@ -332,7 +332,7 @@ def test_node_api_defaults_and_capabilities():
 
 def test_the_compiler_names_the_fog_of_each_shape_and_lists_the_backgrounds():
     from scenegraph import Locale, VirtualUniverse
-    from scenegraph.compile import SceneCompiler
+    from scenegraph.render.extract import SceneExtractor
 
     universe = VirtualUniverse()
     root = BranchGroup()
@@ -348,7 +348,7 @@ def test_the_compiler_names_the_fog_of_each_shape_and_lists_the_backgrounds():
     root.addChild(far)
     root.addChild(bounded(Background(Color3f(0.1, 0.2, 0.3))))
     Locale(universe).addBranchGraph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     (data,) = compiler.environment.fogs.values()
     assert data.kind == "linear" and (data.front, data.back) == pytest.approx((3.0, 6.0))

@@ -11,9 +11,9 @@ import time
 import numpy as np
 import pytest
 
-from scenegraph.bounds import Bounds, BoundingBox, BoundingPolytope, BoundingSphere, _mat16
+from scenegraph.bounds._bounds import Bounds, BoundingBox, BoundingPolytope, BoundingSphere, _mat16
 from scenegraph.exceptions import IllegalArgumentException
-from scenegraph.vecmath import Point3d, Vector3d
+from scenegraph.math.vecmath import Point3d, Vector3d
 
 INF = math.inf
 SQ3 = math.sqrt(3.0)

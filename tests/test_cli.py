@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from scenegraph.__main__ import main
+from scenegraph.cli.main import main
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLAR = str(ROOT / "examples" / "solar_system.py")

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from scenegraph.__main__ import EXIT_BROKEN_PIPE, main
+from scenegraph.cli.main import EXIT_BROKEN_PIPE, main
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLAR = ROOT / "examples" / "solar_system.py"

@@ -51,9 +51,9 @@ from scenegraph import (
     ViewPlatform,
     snapshot,
 )
-from scenegraph.primitives import Box, Cone, Cylinder, Primitive, Sphere
-from scenegraph.primitives import primitive as primitive_module
-from scenegraph.simple_universe import ViewingPlatform
+from scenegraph.utils.geometry import Box, Cone, Cylinder, Primitive, Sphere
+from scenegraph.utils.geometry import primitive as primitive_module
+from scenegraph.utils.universe import ViewingPlatform
 
 
 def translation(x, y, z):

@@ -5,7 +5,7 @@ import pytest
 
 import scenegraph
 from scenegraph import GeometryArray, QuadArray, Shape3D
-from scenegraph.primitives import ColorCube
+from scenegraph.utils.geometry import ColorCube
 
 # Java3D's ``verts`` and ``colors`` arrays, transcribed face by face.
 JAVA_VERTS = [

@@ -21,7 +21,7 @@ from scenegraph import (
     TriangleArray,
     VirtualUniverse,
 )
-from scenegraph.compile import SceneCompiler, resolve_appearance
+from scenegraph.render.extract import SceneExtractor, resolve_appearance
 
 
 def tri():
@@ -61,7 +61,7 @@ def test_first_sync_adds_every_instance_with_world_matrix(world):
     root.add_child(tg)
     root.add_child(Shape3D(tri()))
     locale.add_branch_graph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     diff = compiler.sync()
     assert len(diff.added) == 2 and not diff.removed and not diff.moved
     item = compiler.items[(id(shape),)]
@@ -78,7 +78,7 @@ def test_moving_a_transform_group_moves_only_its_subtree(world):
         root.add_child(tg)
         tgs.append(tg)
     locale.add_branch_graph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     tgs[7].set_transform(moved_to(100.0))
     diff = compiler.sync()
@@ -95,7 +95,7 @@ def test_nested_transforms_compose(world):
     outer.add_child(inner)
     root.add_child(outer)
     locale.add_branch_graph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     assert compiler.items[(id(shape),)].world[0, 3] == 11.0
     outer.set_transform(moved_to(5.0))
@@ -112,7 +112,7 @@ def test_switch_flip_only_toggles_visibility(world):
     sw.add_child(b)
     root.add_child(sw)
     locale.add_branch_graph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     first = compiler.sync()
     assert {i.shape: i.visible for i in first.added} == {a: True, b: False}
     sw.set_which_child(1)
@@ -133,7 +133,7 @@ def test_shared_group_is_drawn_once_per_link(world):
     root.add_child(left)
     root.add_child(right)
     locale.add_branch_graph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     worlds = {k: i.world[0, 3] for k, i in compiler.items.items()}
     assert worlds == {(id(l1), id(shape)): -1.0, (id(l2), id(shape)): 1.0}
@@ -146,7 +146,7 @@ def test_attach_and_detach_live_branch_touch_only_it(world):
     universe, locale, root = world
     root.add_child(Shape3D(tri()))
     locale.add_branch_graph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     bg = BranchGroup()
     bg.set_capability(BranchGroup.ALLOW_DETACH)
@@ -164,7 +164,7 @@ def test_attach_and_detach_live_branch_touch_only_it(world):
 def test_branch_attached_and_detached_between_syncs_is_invisible_to_backend(world):
     universe, locale, root = world
     locale.add_branch_graph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     bg = BranchGroup()
     bg.set_capability(BranchGroup.ALLOW_DETACH)
@@ -176,7 +176,7 @@ def test_branch_attached_and_detached_between_syncs_is_invisible_to_backend(worl
 
 def test_locale_branch_graphs_come_and_go(world):
     universe, locale, root = world
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     root.set_capability(BranchGroup.ALLOW_DETACH)
     root.add_child(Shape3D(tri()))
@@ -199,7 +199,7 @@ def test_relinking_replaces_instances(world):
     link.set_capability(Link.ALLOW_SHARED_GROUP_WRITE)
     root.add_child(link)
     locale.add_branch_graph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     link.set_shared_group(second)
     diff = compiler.sync()
@@ -214,7 +214,7 @@ def test_geometry_change_restyles_its_users_only(world):
     for s in (*users, other):
         root.add_child(s)
     locale.add_branch_graph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     shared.set_coordinates(0, [0, 0, 0, 2, 0, 0, 0, 2, 0])
     diff = compiler.sync()
@@ -231,7 +231,7 @@ def test_appearance_changes_restyle(world):
     shape.set_capability(Shape3D.ALLOW_APPEARANCE_WRITE)
     root.add_child(shape)
     locale.add_branch_graph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     coloring.set_color(1, 0, 0)
     diff = compiler.sync()
@@ -267,7 +267,7 @@ def test_compiler_stops_watching_when_closed(world):
     tg.add_child(Shape3D(tri()))
     root.add_child(tg)
     locale.add_branch_graph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     compiler.close()
     tg.set_transform(moved_to(4))

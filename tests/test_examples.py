@@ -32,7 +32,7 @@ import numpy as np
 import pytest
 
 from scenegraph import BranchGroup, snapshot
-from scenegraph.testing import image_difference, load_image
+from scenegraph.testing.assertions import image_difference, load_image
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 JAVA3D = Path(__file__).resolve().parent / "data" / "java3d"
@@ -127,7 +127,7 @@ def test_hello_universe_front_face_is_exactly_122_px_square(frames):
 def test_hand_built_view_branch_equals_simple_universe(frames):
     """HelloViewBranch (its View built by hand) draws what SimpleUniverse + ColorCube(0.2) does."""
     hello = load_example("hello_view_branch")
-    from scenegraph.primitives import ColorCube
+    from scenegraph.utils.geometry import ColorCube
 
     np.testing.assert_array_equal(frames["hello_view_branch"], np.asarray(snapshot(ColorCube(0.2))))
     # ... which is Java3D's own colorcube.png (within the fidelity test's tolerance)

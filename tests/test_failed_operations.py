@@ -1,7 +1,7 @@
 """A failed graph operation raises at once and leaves graph and frame as they were.
 
 Each row of ``CASES`` is one (method, misuse).  The test builds a fresh
-:class:`Scene` (a live universe watched by a synced SceneCompiler, plus loose,
+:class:`Scene` (a live universe watched by a synced SceneExtractor, plus loose,
 compiled and shared graphs beside it), snapshots the state of every node
 (structure, parent links, live/compiled flags, names, revisions, cached
 bounds, transforms, Switch selection, Link targets, SharedGroup links,
@@ -49,7 +49,7 @@ from scenegraph import (
     ViewPlatform,
     VirtualUniverse,
 )
-from scenegraph.compile import SceneCompiler
+from scenegraph.render.extract import SceneExtractor
 from scenegraph.nodes.node import _local_bounds
 
 EXTEND, WRITE = Group.ALLOW_CHILDREN_EXTEND, Group.ALLOW_CHILDREN_WRITE
@@ -116,7 +116,7 @@ def self_linked(name: str) -> SharedGroup:
 
 
 class Scene:
-    """A live universe, watched by a synced SceneCompiler, and graphs beside it."""
+    """A live universe, watched by a synced SceneExtractor, and graphs beside it."""
 
     def __init__(self, universe: VirtualUniverse | None = None, locale: Locale | None = None) -> None:
         self.universe = universe or VirtualUniverse()
@@ -125,7 +125,7 @@ class Scene:
         self._build_shared()
         self._build_live()
         self._build_beside()
-        self.compiler = SceneCompiler(self.universe)
+        self.compiler = SceneExtractor(self.universe)
         self.compiler.sync()
 
     def _build_shared(self) -> None:
@@ -645,7 +645,7 @@ GL_CASES = [c for c in CASES if (c.method, c.misuse) in {
 @pytest.mark.parametrize("case", GL_CASES, ids=[f"{c.method}: {c.misuse}" for c in GL_CASES])
 def test_failed_operation_leaves_the_rendered_frame_unchanged(case):
     from scenegraph import snapshot
-    from scenegraph.snapshot import offscreen_universe
+    from scenegraph.testing.snapshot import offscreen_universe
 
     universe = offscreen_universe((96, 96))
     try:

@@ -59,11 +59,11 @@ import numpy as np
 import pytest
 
 from scenegraph import BranchGroup, Transform3D, TransformGroup, Vector3d
-from scenegraph.canvas import Canvas3D
-from scenegraph.image_component import ImageComponent, ImageComponent2D
-from scenegraph.primitives import ColorCube
-from scenegraph.simple_universe import SimpleUniverse
-from scenegraph.testing import assert_image_matches, image_difference, load_image
+from scenegraph.view.canvas import Canvas3D
+from scenegraph.components.image_component import ImageComponent, ImageComponent2D
+from scenegraph.utils.geometry import ColorCube
+from scenegraph.utils.universe import SimpleUniverse
+from scenegraph.testing.assertions import assert_image_matches, image_difference, load_image
 
 JAVA3D = Path(__file__).resolve().parent / "data" / "java3d"
 MAX_MEAN_ERROR = 0.5  # of 255

@@ -39,7 +39,7 @@ from scenegraph import (
     Vector3f,
     snapshot,
 )
-from scenegraph.primitives import Primitive, Sphere
+from scenegraph.utils.geometry import Primitive, Sphere
 
 HALF_PI_F = np.float32(math.pi / 2)  # 1.5707964, what Java's (float) Math.PI / 2 is
 PI_F = float(np.float32(math.pi))

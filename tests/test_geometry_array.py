@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from scenegraph.exceptions import CapabilityNotSetException, IllegalArgumentException, IllegalStateException
-from scenegraph.nodes.geometry_array import (
+from scenegraph.components.geometry_array import (
     GeometryArray,
     GeometryStripArray,
     GeometryUpdater,
@@ -25,8 +25,8 @@ from scenegraph.nodes.geometry_array import (
     TriangleFanArray,
     TriangleStripArray,
 )
-from scenegraph.nodes.scene_graph_object import _change_live, _mark_compiled
-from scenegraph.vecmath import (
+from scenegraph.core.scene_graph_object import _change_live, _mark_compiled
+from scenegraph.math.vecmath import (
     Color3f,
     Color4f,
     Point3d,

@@ -51,9 +51,9 @@ from scenegraph import (
     Vector3f,
     VirtualUniverse,
 )
-from scenegraph.compile import SceneCompiler
-from scenegraph.render_data import CameraData, DrawItem, Environment, FrameDiff, LightData, MaterialData
-from scenegraph.render_data import ResolvedAppearance
+from scenegraph.render.extract import SceneExtractor
+from scenegraph.render.data import CameraData, DrawItem, Environment, FrameDiff, LightData, MaterialData
+from scenegraph.render.data import ResolvedAppearance
 
 N = 64
 EYE = 1.0 / math.tan(math.pi / 8)
@@ -521,7 +521,7 @@ def test_compiler_collects_lights_in_world_coordinates(live):
     root.addChild(tg)
     root.addChild(Shape3D(quad(), lit_appearance()))
     locale.addBranchGraph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     (light,) = compiler.environment.lights.values()
     assert light.kind == "point" and light.position == pytest.approx((1.0, 2.0, 0.0))
@@ -551,7 +551,7 @@ def test_light_changes_reach_the_backend_as_environment_and_relit(live):
         tgs.append(tg)
     root.addChild(light)
     locale.addBranchGraph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     first = compiler.sync()
     assert first.environment and len(first.added) == 4 and all(len(i.lights) == 1 for i in first.added)
     assert compiler.sync().is_empty()
@@ -579,7 +579,7 @@ def test_moving_a_light_re_lights_and_does_not_move_shapes(live):
     root.addChild(tg)
     root.addChild(Shape3D(quad(0.2), lit_appearance()))
     locale.addBranchGraph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     t = Transform3D()
     t.setTranslation(Vector3d(5.0, 0.0, 0.0))
@@ -603,7 +603,7 @@ class _FakeCompiler:
 
 
 def _sphere_geometry():
-    from scenegraph.primitives import Primitive, Sphere
+    from scenegraph.utils.geometry import Primitive, Sphere
 
     return Sphere(0.8, Primitive.GENERATE_NORMALS, 32, None).getShape(0).getGeometry(0)
 

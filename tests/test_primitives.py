@@ -36,9 +36,9 @@ from scenegraph import (
     TriangleFanArray,
     TriangleStripArray,
 )
-from scenegraph.primitives import Box, Cone, Cylinder, Primitive, Sphere
-from scenegraph.primitives.primitive import cache_key, java_float_string
-from scenegraph.primitives.sphere import rounded_divisions
+from scenegraph.utils.geometry import Box, Cone, Cylinder, Primitive, Sphere
+from scenegraph.utils.geometry.primitive import cache_key, java_float_string
+from scenegraph.utils.geometry.sphere import rounded_divisions
 
 DATA_FILE = pathlib.Path(__file__).parent / "data" / "java3d_primitives" / "primitives.json"
 DATA = json.loads(DATA_FILE.read_text())
@@ -575,8 +575,8 @@ def test_primitives_go_live_and_compile(locale):
     root.compile()
     locale.addBranchGraph(root)
     assert all(child.isLive() for child in root.getAllChildren())
-    from scenegraph.compile import SceneCompiler
+    from scenegraph.render.extract import SceneExtractor
 
-    compiler = SceneCompiler(locale.getVirtualUniverse())
+    compiler = SceneExtractor(locale.getVirtualUniverse())
     compiler.sync()
     assert len(compiler.items) == 6 + 2 + 3 + 1  # one draw item per part

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from scenegraph import testing
-from scenegraph.testing import assert_image_matches, image_difference
+from scenegraph.testing import assertions as testing
+from scenegraph.testing.assertions import assert_image_matches, image_difference
 
 pytest_plugins = ["pytester"]
 
@@ -274,7 +274,7 @@ def test_snapshot_size_and_depth():
 def test_snapshot_of_universes(offscreen_universe):
     from scenegraph import BranchGroup, ColorCube, Locale, Transform3D, TransformGroup, Vector3d, ViewPlatform
     from scenegraph import VirtualUniverse, snapshot
-    from scenegraph.view import PhysicalBody, PhysicalEnvironment, View
+    from scenegraph.view.view import PhysicalBody, PhysicalEnvironment, View
 
     root = BranchGroup()
     root.addChild(ColorCube(0.2))
@@ -319,7 +319,7 @@ def test_snapshot_refuses_live_nodes_and_non_nodes(make_live):
 
 
 def test_offscreen_universe_fixture_is_the_reference_set_up(offscreen_universe):
-    from scenegraph.snapshot import REFERENCE_SCREEN_PHYSICAL_SIZE
+    from scenegraph.testing.snapshot import REFERENCE_SCREEN_PHYSICAL_SIZE
 
     canvas = offscreen_universe.getCanvas()
     assert canvas.isOffScreen()

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-import scenegraph.texture_loader as tl_module
+import scenegraph.utils.image.texture_loader as tl_module
 from scenegraph import (
     Appearance,
     CapabilityNotSetException,
@@ -43,8 +43,8 @@ from scenegraph import (
     Vector3d,
     Vector4f,
 )
-from scenegraph.nodes.scene_graph_object import _change_live, _mark_compiled
-from scenegraph.texture_loader import (
+from scenegraph.core.scene_graph_object import _change_live, _mark_compiled
+from scenegraph.utils.image.texture_loader import (
     ImageFileError,
     ImageFileNotFoundError,
     ImageTooLargeError,

@@ -50,11 +50,11 @@ import numpy as np
 import pytest
 
 from scenegraph import Appearance, BranchGroup, TextureAttributes, TextureLoader
-from scenegraph.canvas import Canvas3D
-from scenegraph.image_component import ImageComponent, ImageComponent2D
-from scenegraph.primitives import Primitive, Sphere
-from scenegraph.simple_universe import SimpleUniverse
-from scenegraph.testing import assert_image_matches, image_difference, load_image
+from scenegraph.view.canvas import Canvas3D
+from scenegraph.components.image_component import ImageComponent, ImageComponent2D
+from scenegraph.utils.geometry import Primitive, Sphere
+from scenegraph.utils.universe import SimpleUniverse
+from scenegraph.testing.assertions import assert_image_matches, image_difference, load_image
 
 JAVA3D = Path(__file__).resolve().parent / "data" / "java3d"
 MAX_MEAN_ERROR = 1.5  # of 255

@@ -23,9 +23,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-import scenegraph.texture_loader as tl_module
+import scenegraph.utils.image.texture_loader as tl_module
 from scenegraph import Texture, TextureLoader
-from scenegraph.texture_loader import (
+from scenegraph.utils.image.texture_loader import (
     MAX_IMAGE_PIXELS,
     MAX_IMAGE_SIDE,
     ImageException,
@@ -237,7 +237,7 @@ def test_level_rgba_by_rows_matches_the_whole_level(fmt, y_up):
 
 def test_upload_bands_are_bounded_and_reassemble_the_level():
     _textures = pytest.importorskip("scenegraph.backend._textures")
-    from scenegraph.compile import _texture_data
+    from scenegraph.render.extract import _texture_data
 
     pixels = np.random.default_rng(4).integers(0, 256, (300, 200, 4), dtype=np.uint8)
     texture = TextureLoader(pixels, TextureLoader.ALLOW_NON_POWER_OF_TWO | TextureLoader.GENERATE_MIPMAP)

@@ -59,12 +59,12 @@ from scenegraph import (
     Vector4f,
     snapshot,
 )
-from scenegraph.compile import SceneCompiler, resolve_appearance
+from scenegraph.render.extract import SceneExtractor, resolve_appearance
 
 backend = pytest.importorskip("scenegraph.backend")
 
 from scenegraph.backend.offscreen import get_offscreen_renderer  # noqa: E402
-from scenegraph.snapshot import offscreen_canvas  # noqa: E402
+from scenegraph.testing.snapshot import offscreen_canvas  # noqa: E402
 
 SIZE = 64
 DATA = Path(__file__).resolve().parent / "data" / "java3d"
@@ -836,7 +836,7 @@ def test_image_changes_restyle_the_shapes_using_the_texture():
     for shape in (*users, other):
         root.addChild(shape)
     locale.addBranchGraph(root)
-    compiler = SceneCompiler(universe)
+    compiler = SceneExtractor(universe)
     compiler.sync()
     image.set(np.full((2, 2, 3), G, np.uint8))
     diff = compiler.sync()

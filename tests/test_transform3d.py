@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 from scenegraph.exceptions import SingularMatrixException
-from scenegraph.transform3d import Transform3D
-from scenegraph.vecmath import (
+from scenegraph.math.transform3d import Transform3D
+from scenegraph.math.vecmath import (
     AxisAngle4d, Matrix3d, Matrix4d, Point3d, Point3f, Quat4d, Quat4f, Vector3d, Vector3f, Vector4d,
 )
 

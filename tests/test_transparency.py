@@ -22,8 +22,8 @@ from scenegraph import (
     TransparencyAttributes,
     View,
 )
-from scenegraph.snapshot import offscreen_universe, render_offscreen
-from scenegraph.view import compute_camera
+from scenegraph.testing.snapshot import offscreen_universe, render_offscreen
+from scenegraph.view.view import compute_camera
 
 N = 64
 

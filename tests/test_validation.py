@@ -43,12 +43,12 @@ from scenegraph import (
     snapshot,
 )
 from scenegraph.exceptions import IllegalArgumentException, IllegalStateException
-from scenegraph.primitives import Box, Cone, Cylinder, Primitive, Sphere
-from scenegraph.primitives.cone import cone_triangles
-from scenegraph.primitives.cylinder import cylinder_triangles
-from scenegraph.primitives.sphere import sphere_triangles
-from scenegraph.snapshot import offscreen_universe
-from scenegraph.view import compute_camera
+from scenegraph.utils.geometry import Box, Cone, Cylinder, Primitive, Sphere
+from scenegraph.utils.geometry.cone import cone_triangles
+from scenegraph.utils.geometry.cylinder import cylinder_triangles
+from scenegraph.utils.geometry.sphere import sphere_triangles
+from scenegraph.testing.snapshot import offscreen_universe
+from scenegraph.view.view import compute_camera
 
 NAN, INF = math.nan, math.inf
 BAD = [NAN, INF, -INF, 1e39]  # 1e39 is finite as a double, infinite as a Java float

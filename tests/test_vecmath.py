@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from scenegraph.exceptions import SingularMatrixException
-from scenegraph.vecmath import (
+from scenegraph.math.vecmath import (
     AxisAngle4d, AxisAngle4f, Color3f, Color4f, Matrix3d, Matrix3f, Matrix4d, Matrix4f, Point2d, Point3d,
     Point3f, Point4d, Quat4d, Quat4f, TexCoord2f, TexCoord3f, Tuple3d, Vector2d, Vector3d, Vector3f, Vector4d,
     to_floats,

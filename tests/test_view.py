@@ -34,8 +34,8 @@ from scenegraph import (
     ViewPlatform,
     VirtualUniverse,
 )
-from scenegraph.canvas import GraphicsConfigTemplate3D, GraphicsConfiguration, default_configuration
-from scenegraph.view import compute_camera
+from scenegraph.view.canvas import GraphicsConfigTemplate3D, GraphicsConfiguration, default_configuration
+from scenegraph.view.view import compute_camera
 
 SCREEN_W, SCREEN_H = 1280 * 0.0254 / 90, 1024 * 0.0254 / 90  # 0.361244 m, 0.288996 m
 NOMINAL_Z = 1.0 / math.tan(math.pi / 8)
@@ -499,10 +499,11 @@ def fake_backend(monkeypatch):
 
     backend = types.ModuleType("scenegraph.backend")
     backend.get_offscreen_renderer = lambda: FakeRenderer()
-    compile_module = types.ModuleType("scenegraph.compile")
-    compile_module.SceneCompiler = FakeCompiler
+    backend.check_canvas_size = lambda width, height, what="": (int(width), int(height))
+    compile_module = types.ModuleType("scenegraph.render.extract")
+    compile_module.SceneExtractor = FakeCompiler
     monkeypatch.setitem(sys.modules, "scenegraph.backend", backend)
-    monkeypatch.setitem(sys.modules, "scenegraph.compile", compile_module)
+    monkeypatch.setitem(sys.modules, "scenegraph.render.extract", compile_module)
     return calls
 
 

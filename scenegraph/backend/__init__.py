@@ -12,7 +12,9 @@ Public API
     :func:`gl_unavailable_reason` (None, or why no context can be made).
 """
 
-from .offscreen import OffscreenRenderer, get_offscreen_renderer, gl_info, gl_unavailable_reason
+from .offscreen import (OffscreenRenderer, check_canvas_size, get_offscreen_renderer, gl_info,
+                        gl_unavailable_reason)
 from .platform import choose_platform
 
-__all__ = ["OffscreenRenderer", "choose_platform", "get_offscreen_renderer", "gl_info", "gl_unavailable_reason"]
+__all__ = ["OffscreenRenderer", "check_canvas_size", "choose_platform", "get_offscreen_renderer", "gl_info",
+           "gl_unavailable_reason"]

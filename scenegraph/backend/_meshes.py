@@ -47,9 +47,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..nodes.geometry_array import QuadArray
-from ..nodes.indexed_geometry_array import IndexedQuadArray
-from ..render_data import ResolvedAppearance
+from ..components.geometry_array import QuadArray
+from ..components.indexed_geometry_array import IndexedQuadArray
+from ..render.data import ResolvedAppearance
 from .platform import choose_platform
 
 choose_platform()  # before pyrender imports OpenGL

@@ -33,8 +33,8 @@ from collections import OrderedDict, deque
 
 import numpy as np
 
-from .._environment import active_background
-from ..render_data import CameraData, DrawItem, FrameDiff
+from ..render._environment import active_background
+from ..render.data import CameraData, DrawItem, FrameDiff
 from .platform import choose_platform
 
 choose_platform()  # before pyrender imports OpenGL

@@ -73,7 +73,7 @@ from contextlib import contextmanager
 import numpy as np
 
 from ..exceptions import IllegalArgumentException
-from ..render_data import CameraData, FrameDiff
+from ..render.data import CameraData, FrameDiff
 
 __all__ = [
     "OffscreenRenderer", "get_offscreen_renderer", "gl_info", "gl_unavailable_reason", "gl_limits",
@@ -195,7 +195,7 @@ class OffscreenRenderer:
     -----
     All instances share the process's single GL context; prefer
     :func:`get_offscreen_renderer`.  A compiler is anything with ``sync() ->
-    FrameDiff`` and ``items: dict[key, DrawItem]`` (:class:`scenegraph.compile.SceneCompiler`).
+    FrameDiff`` and ``items: dict[key, DrawItem]`` (:class:`scenegraph.compile.SceneExtractor`).
     """
 
     def __init__(self, antialias_samples: int = 4):
@@ -250,7 +250,7 @@ class OffscreenRenderer:
 
         Parameters
         ----------
-        compiler : SceneCompiler-like
+        compiler : SceneExtractor-like
             Has ``sync() -> FrameDiff`` and ``items``.
         camera : CameraData
             Projection, pose, canvas size, antialiasing and background.

@@ -1,13 +1,13 @@
 """Scene-graph nodes and node components (Java3D's ``javax.media.j3d`` core classes)."""
 
-from .scene_graph_object import Enumeration, NodeComponent, SceneGraphObject
+from ..core.scene_graph_object import Enumeration, NodeComponent, SceneGraphObject
 from .node import Leaf, Node
 from .group import BranchGroup, Group, SharedGroup
 from .transform_group import TransformGroup
 from .switch import BitSet, OrderedGroup, Switch
-from .geometry import Geometry
+from ..components.geometry import Geometry
 from .leaf import Link, Shape3D, ViewPlatform
-from .appearance import (
+from ..components.appearance import (
     Appearance,
     ColoringAttributes,
     LineAttributes,
@@ -21,9 +21,9 @@ from .bounding_leaf import BoundingLeaf
 from .light import AmbientLight, DirectionalLight, Light, PointLight, SpotLight
 from .fog import ExponentialFog, Fog, LinearFog
 from .background import Background
-from .clone import NodeReferenceTable
-from .geometry_array import *  # noqa: F401,F403  (GeometryArray and its family)
-from .geometry_array import __all__ as _geometry_all
+from ..core.clone import NodeReferenceTable
+from ..components.geometry_array import *  # noqa: F401,F403  (GeometryArray and its family)
+from ..components.geometry_array import __all__ as _geometry_all
 
 __all__ = [
     "SceneGraphObject", "NodeComponent", "Enumeration", "Node", "Leaf", "Group", "BranchGroup",
@@ -35,6 +35,6 @@ __all__ += [
     "BoundingLeaf", "Light", "AmbientLight", "DirectionalLight", "PointLight", "SpotLight",
     "Fog", "LinearFog", "ExponentialFog", "Background", "NodeReferenceTable",
 ]
-from .texture import TexCoordGeneration, Texture, Texture2D, TextureAttributes, TextureUnitState  # noqa: E402
+from ..components.texture import TexCoordGeneration, Texture, Texture2D, TextureAttributes, TextureUnitState  # noqa: E402
 
 __all__ += ["Texture", "Texture2D", "TextureAttributes", "TexCoordGeneration", "TextureUnitState"]

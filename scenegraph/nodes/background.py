@@ -22,17 +22,17 @@ from __future__ import annotations
 import numbers
 
 from ..exceptions import IllegalArgumentException, IllegalSharingException
-from ..vecmath import Color3f
+from ..math.vecmath import Color3f
 from .bounding_leaf import region_accessors
 from .light import fill3, vector_args
 from .node import Leaf
-from .scene_graph_object import describe
+from ..core.scene_graph_object import describe
 
 __all__ = ["Background"]
 
 
 def _image_class():
-    from ..image_component import ImageComponent2D
+    from ..components.image_component import ImageComponent2D
 
     return ImageComponent2D
 
@@ -175,7 +175,7 @@ class Background(Leaf):
         return self._clone_as(Background, force_duplicate)
 
     def _duplicate_attributes(self, original, force_duplicate) -> None:
-        from .clone import get_node_component
+        from ..core.clone import get_node_component
 
         super()._duplicate_attributes(original, force_duplicate)
         self._color = original._color

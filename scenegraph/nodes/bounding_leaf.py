@@ -14,9 +14,9 @@ given is cloned, the getter returns a clone, and None is allowed.
 from __future__ import annotations
 
 from .._naming import camel_name
-from ..bounds import Bounds
+from ..bounds._bounds import Bounds
 from .node import Leaf
-from .scene_graph_object import describe
+from ..core.scene_graph_object import describe
 
 __all__ = ["BoundingLeaf"]
 

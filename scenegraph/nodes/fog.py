@@ -32,7 +32,7 @@ import numpy as np
 
 from .._validate import finite_double, finite_float
 from .light import ScopedLeaf, vector_args
-from .scene_graph_object import describe
+from ..core.scene_graph_object import describe
 
 __all__ = ["Fog", "LinearFog", "ExponentialFog"]
 

@@ -38,7 +38,7 @@ from ..exceptions import (
     SceneGraphCycleException,
 )
 from .node import Node, check_cycles, combine_into_sphere
-from .scene_graph_object import Enumeration, _change_live, _mark_compiled, describe, notify
+from ..core.scene_graph_object import Enumeration, _change_live, _mark_compiled, describe, notify
 
 __all__ = ["Group", "BranchGroup", "SharedGroup", "make_live", "make_not_live", "check_can_go_live"]
 
@@ -461,7 +461,7 @@ class SharedGroup(Group):
 
 def _valid_bounds(node: Node, bounds, what: str):
     """A copy of ``bounds`` (None allowed); TypeError naming ``node`` for anything but a Bounds."""
-    from ..bounds import Bounds
+    from ..bounds._bounds import Bounds
 
     if bounds is None:
         return None

@@ -2,18 +2,18 @@
 
 from __future__ import annotations
 
-from ..bounds import BoundingBox
+from ..bounds._bounds import BoundingBox
 from ..exceptions import IllegalArgumentException, SceneGraphCycleException
-from .geometry import Geometry
+from ..components.geometry import Geometry
 from .group import SharedGroup, _reaches, _valid_bounds, check_can_go_live, make_not_live
 from .node import Leaf
-from .scene_graph_object import Enumeration, _change_live, describe, notify
+from ..core.scene_graph_object import Enumeration, _change_live, describe, notify
 
 __all__ = ["Shape3D", "Link", "ViewPlatform"]
 
 
 def _appearance_class():
-    from .appearance import Appearance
+    from ..components.appearance import Appearance
 
     return Appearance
 
@@ -191,7 +191,7 @@ class Shape3D(Leaf):
         return self._clone_as(Shape3D, force_duplicate)
 
     def _duplicate_attributes(self, original, force_duplicate) -> None:
-        from .clone import get_node_component
+        from ..core.clone import get_node_component
 
         super()._duplicate_attributes(original, force_duplicate)
         for geometry in self._geometries:

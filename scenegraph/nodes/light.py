@@ -28,11 +28,11 @@ import numpy as np
 
 from .._validate import finite_float, finite_floats, to_float32
 from ..exceptions import IllegalArgumentException
-from ..vecmath import Color3f, Point3f, Vector3f, to_floats
+from ..math.vecmath import Color3f, Point3f, Vector3f, to_floats
 from .bounding_leaf import region_accessors
 from .group import Group
 from .node import Leaf
-from .scene_graph_object import Enumeration, describe
+from ..core.scene_graph_object import Enumeration, describe
 
 __all__ = ["Light", "AmbientLight", "DirectionalLight", "PointLight", "SpotLight"]
 

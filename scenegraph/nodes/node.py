@@ -14,15 +14,15 @@ import weakref
 
 import numpy as np
 
-from ..bounds import Bounds, BoundingSphere
+from ..bounds._bounds import Bounds, BoundingSphere
 from ..exceptions import (
     IllegalArgumentException,
     IllegalSharingException,
     RestrictedAccessException,
     SceneGraphCycleException,
 )
-from ..transform3d import Transform3D
-from .scene_graph_object import SceneGraphObject, describe
+from ..math.transform3d import Transform3D
+from ..core.scene_graph_object import SceneGraphObject, describe
 
 __all__ = ["Node", "Leaf"]
 
@@ -250,7 +250,7 @@ class Node(SceneGraphObject):
         IllegalArgumentException if the path does not lead from its Locale to
         this node.
         """
-        from ..scene_graph_path import SceneGraphPath
+        from .scene_graph_path import SceneGraphPath
 
         if isinstance(path_or_t, SceneGraphPath):
             return self._path_local_to_vworld(path_or_t, t)
@@ -322,7 +322,7 @@ class Node(SceneGraphObject):
             ``allow_dangling_references`` is false (with it, the copy keeps
             referring to the original node).
         """
-        from .clone import clone_tree
+        from ..core.clone import clone_tree
 
         return clone_tree(self, args, kwargs)
 
@@ -352,7 +352,7 @@ class Node(SceneGraphObject):
         Raises RestrictedAccessException if ``original_node`` (or this node) is
         live or compiled, TypeError if it is not of this node's kind.
         """
-        from .clone import as_flag, check_duplicable, scope
+        from ..core.clone import as_flag, check_duplicable, scope
 
         check_duplicable(self, original_node, "duplicateNode")
         force = as_flag(force_duplicate, "duplicateNode: forceDuplicate")

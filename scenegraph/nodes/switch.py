@@ -6,7 +6,7 @@ from typing import Iterable
 
 from ..exceptions import IllegalArgumentException, IllegalStateException
 from .group import Group
-from .scene_graph_object import describe
+from ..core.scene_graph_object import describe
 
 __all__ = ["BitSet", "Switch", "OrderedGroup"]
 

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from ..exceptions import BadTransformException
-from ..transform3d import Transform3D
+from ..math.transform3d import Transform3D
 from .group import Group
-from .scene_graph_object import describe
+from ..core.scene_graph_object import describe
 
 __all__ = ["TransformGroup"]
 

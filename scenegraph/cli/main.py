@@ -1,0 +1,128 @@
+"""Command line: ``python -m scenegraph {snapshot,tree} EXAMPLE.py ...`` (also ``scenegraph``).
+
+Both commands import a Python file that defines ``build_scene()`` (returning
+a BranchGroup, a Node, or a universe).
+
+``snapshot`` renders it off-screen, as a SimpleUniverse with the nominal
+viewing transform would show it, and writes a PNG:
+``python -m scenegraph snapshot examples/transform.py --size 256x256 --out out/transform.png``.
+
+``tree`` attaches it to a new VirtualUniverse's Locale (so it is live, as in a
+Java3D program) and prints the universe as a tree with each node's bounds.
+
+Output into a pipe that closes early (``scenegraph tree FILE | head``) ends
+the command quietly, as a Unix tool killed by SIGPIPE would: no traceback,
+nothing more written, exit status 141 (128 + SIGPIPE, what a shell reports for
+``yes | head``).  A file given with ``--out`` is written before anything is
+printed, so it is complete even then.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import os
+import sys
+from pathlib import Path
+
+#: The exit status when stdout is closed before the output is written (128 + SIGPIPE, as a shell reports).
+EXIT_BROKEN_PIPE = 141
+
+
+def load_example(path: str):
+    """Import a Python file as a module; it must define ``build_scene()``."""
+    file = Path(path)
+    if not file.is_file():
+        raise SystemExit(f"scenegraph: no such example file: {file}")
+    spec = importlib.util.spec_from_file_location(f"scenegraph_example_{file.stem}", file)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    if not callable(getattr(module, "build_scene", None)):
+        raise SystemExit(f"scenegraph: {file} does not define build_scene()")
+    return module
+
+
+def _cmd_tree(args) -> int:
+    from .. import BranchGroup, Locale, VirtualUniverse
+    from .tree import format_tree
+
+    scene = load_example(args.example).build_scene()
+    if isinstance(scene, BranchGroup):
+        universe = VirtualUniverse()
+        Locale(universe).add_branch_graph(scene)
+        scene = universe
+    text = format_tree(scene, with_bounds=not args.no_bounds)
+    out = None
+    if args.out:  # written before printing, so a closed pipe cannot leave it unwritten
+        out = Path(args.out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text + "\n")
+    print(text)
+    if out is not None:
+        print(f"\nwrote {out.resolve()}")
+    return 0
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must look like 256x256, got {text!r}") from None
+    if width <= 0 or height <= 0 or width * height > 16384 * 16384:
+        raise argparse.ArgumentTypeError(f"size {width}x{height} is out of range")
+    return width, height
+
+
+def _cmd_snapshot(args) -> int:
+    from ..testing.snapshot import snapshot
+
+    image = snapshot(load_example(args.example).build_scene(), size=args.size)
+    out = Path(args.out) if args.out else Path("out") / (Path(args.example).stem + ".png")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    image.save(out)
+    print(f"wrote {out.resolve()} ({args.size[0]}x{args.size[1]})")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="scenegraph", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    shot = sub.add_parser("snapshot", help="render an example file (with build_scene()) to a PNG")
+    shot.add_argument("example", help="path to a .py file defining build_scene()")
+    shot.add_argument("--size", type=_size, default=(256, 256), help="WIDTHxHEIGHT in pixels (default 256x256)")
+    shot.add_argument("--out", help="PNG to write (default out/<example>.png)")
+    shot.set_defaults(func=_cmd_snapshot)
+    tree = sub.add_parser("tree", help="print the scene graph of an example file (with build_scene())")
+    tree.add_argument("example", help="path to a .py file defining build_scene()")
+    tree.add_argument("--out", help="also write the tree to this file")
+    tree.add_argument("--no-bounds", action="store_true", help="leave out each node's bounds")
+    tree.set_defaults(func=_cmd_tree)
+    try:
+        args = parser.parse_args(argv)  # inside: --help into a closed pipe fails here
+        status = args.func(args)
+        sys.stdout.flush()  # a closed pipe shows here, not in the interpreter's exit flush
+    except BrokenPipeError:
+        _discard_stdout()
+        return EXIT_BROKEN_PIPE
+    return status
+
+
+def _discard_stdout() -> None:
+    """Point stdout's file descriptor at the null device, so the exit flush does not fail again.
+
+    (The recipe of the Python documentation, "Note on SIGPIPE".)  A stdout
+    without a file descriptor (captured in-process) is left alone.
+    """
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, fd)
+    finally:
+        os.close(devnull)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

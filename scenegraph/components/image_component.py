@@ -1,0 +1,276 @@
+"""ImageComponent and ImageComponent2D: images as node components (Java3D ``ImageComponent*``).
+
+An ImageComponent2D holds one 2D image: a texture's image, a Background
+image, or the off-screen buffer a Canvas3D renders into.  Images are PIL
+images (Java's ``BufferedImage``); a numpy ``(H, W, 3|4) uint8`` array is
+accepted wherever an image is and is turned into one.  PIL is imported only
+when an image is touched, so ``import scenegraph`` stays light.
+
+Differences from Java3D
+-----------------------
+* By copy (the default), the image is stored converted to the format's
+  component layout (RGB, RGBA, LA or L); ``get_image()`` returns a new PIL
+  image in that mode.  By reference, the PIL image given is kept and returned
+  as it is (rendered frames are pasted into it in place).
+* Images are always stored top row first, whatever ``yUp`` says (a rendered
+  frame reads upright); ``yUp`` is kept for the texture code to interpret.
+* There is no RenderedImage/NioImageBuffer distinction: the image class is
+  always ``ImageClass.BUFFERED_IMAGE``.
+
+Memory
+------
+A PIL image takes 4 bytes a pixel in memory for RGB and RGBA (Pillow pads RGB
+to 32 bits), 4 for LA and 1 for L.  A by-copy component holds one such image;
+``get_image()`` makes a new one each call.
+"""
+
+from __future__ import annotations
+
+import enum
+import numbers
+
+import numpy as np
+
+from ..exceptions import IllegalArgumentException
+from ..core.scene_graph_object import NodeComponent, describe
+
+__all__ = ["ImageComponent", "ImageComponent2D"]
+
+# FORMAT_* -> (components, PIL mode)
+_LAYOUT = {
+    1: (3, "RGB"),
+    2: (4, "RGBA"),
+    3: (3, "RGB"),
+    4: (4, "RGBA"),
+    5: (3, "RGB"),
+    6: (4, "RGBA"),
+    7: (2, "LA"),
+    8: (2, "LA"),
+    9: (3, "RGB"),
+    10: (1, "L"),
+}
+
+
+def _pil():
+    from PIL import Image
+
+    return Image
+
+
+class ImageComponent(NodeComponent):
+    """Java3D ``ImageComponent``: the base of image node components (format, size, access mode).
+
+    Capabilities: ALLOW_SIZE_READ, ALLOW_FORMAT_READ and ALLOW_IMAGE_READ are
+    set by default, ALLOW_IMAGE_WRITE is not.
+    """
+
+    FORMAT_RGB = 1
+    FORMAT_RGBA = 2
+    FORMAT_RGB8 = FORMAT_RGB
+    FORMAT_RGBA8 = FORMAT_RGBA
+    FORMAT_RGB5 = 3
+    FORMAT_RGB5_A1 = 4
+    FORMAT_RGB4 = 5
+    FORMAT_RGBA4 = 6
+    FORMAT_LUM4_ALPHA4 = 7
+    FORMAT_LUM8_ALPHA8 = 8
+    FORMAT_R3_G3_B2 = 9
+    FORMAT_CHANNEL8 = 10
+
+    ALLOW_SIZE_READ = 0
+    ALLOW_FORMAT_READ = 1
+    ALLOW_IMAGE_READ = 2
+    ALLOW_IMAGE_WRITE = 3
+    _READ_CAPS = (0, 1, 2)
+
+    class ImageClass(enum.Enum):
+        """Java3D ``ImageComponent.ImageClass``: the kind of image held."""
+
+        BUFFERED_IMAGE = 0
+        RENDERED_IMAGE = 1
+        NIO_IMAGE_BUFFER = 2
+
+    def __init__(self, format: int, width: int, height: int, by_reference: bool = False, y_up: bool = False):
+        if type(self) is ImageComponent:
+            raise TypeError("ImageComponent is abstract: use ImageComponent2D")
+        super().__init__()
+        if isinstance(format, bool) or not isinstance(format, numbers.Integral) or int(format) not in _LAYOUT:
+            raise IllegalArgumentException(
+                f"{type(self).__name__}: invalid image format {format!r} (FORMAT_RGB=1 .. 10)"
+            )
+        for what, value in (("width", width), ("height", height)):
+            if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value <= 0:
+                raise IllegalArgumentException(
+                    f"{type(self).__name__}: {what} must be a positive int, got {value!r}"
+                )
+        self._format = int(format)
+        self._width, self._height = int(width), int(height)
+        self._by_reference = bool(by_reference)
+        self._y_up = bool(y_up)
+
+    def get_width(self) -> int:
+        self._check_cap(ImageComponent.ALLOW_SIZE_READ, "getWidth")
+        return self._width
+
+    def get_height(self) -> int:
+        self._check_cap(ImageComponent.ALLOW_SIZE_READ, "getHeight")
+        return self._height
+
+    def get_format(self) -> int:
+        self._check_cap(ImageComponent.ALLOW_FORMAT_READ, "getFormat")
+        return self._format
+
+    def is_by_reference(self) -> bool:
+        return self._by_reference
+
+    def is_y_up(self) -> bool:
+        return self._y_up
+
+    def set_y_up(self, y_up: bool) -> None:
+        """Set the y orientation flag; only before the component is live or compiled."""
+        self._restrict_caps("change yUp")
+        self._y_up = bool(y_up)
+        self._changed()
+
+    def get_image_class(self) -> ImageComponent.ImageClass:
+        return ImageComponent.ImageClass.BUFFERED_IMAGE
+
+    def _components(self) -> int:
+        return _LAYOUT[self._format][0]
+
+    def _mode(self) -> str:
+        return _LAYOUT[self._format][1]
+
+    width = property(lambda self: self.get_width(), doc="Read-only: get_width().")
+    height = property(lambda self: self.get_height(), doc="Read-only: get_height().")
+    format = property(lambda self: self.get_format(), doc="Read-only: get_format().")
+
+
+class ImageComponent2D(ImageComponent):
+    """Java3D ``ImageComponent2D``: one 2D image.
+
+    ``ImageComponent2D(format, width, height)``, ``ImageComponent2D(format,
+    image)``, ``ImageComponent2D(format, width, height, by_reference, y_up)``,
+    ``ImageComponent2D(format, image, by_reference, y_up)``; ``image`` is a PIL
+    image or a ``(H, W, 3|4) uint8`` array.  Keywords work too
+    (``by_reference=True, y_up=True``).  Made with a size only (by copy) it
+    holds no image: ``get_image()`` returns None until ``set`` or a render.
+
+    Raises IllegalArgumentException for a bad format or a size that is not
+    positive.
+    """
+
+    def __init__(
+        self,
+        format: int,
+        *args,
+        by_reference: bool | None = None,
+        y_up: bool | None = None,
+        width: int | None = None,
+        height: int | None = None,
+        image=None,
+    ):
+        sized = args and isinstance(args[0], numbers.Integral) and not isinstance(args[0], bool)
+        if sized:
+            if len(args) < 2:
+                raise TypeError("ImageComponent2D(format, width, height[, byReference, yUp])")
+            width, height, rest = args[0], args[1], args[2:]
+        elif args:
+            image, rest = args[0], args[1:]
+        else:
+            rest = ()
+        if len(rest) not in (0, 2):
+            raise TypeError(
+                "ImageComponent2D takes (format, w, h), (format, image), or either plus (byReference, yUp)"
+            )
+        if rest:
+            by_reference, y_up = rest
+        if image is not None:
+            image = self._as_image(image)
+            width, height = image.size
+        if width is None or height is None:
+            raise TypeError("ImageComponent2D needs a width and height, or an image")
+        super().__init__(format, width, height, bool(by_reference), bool(y_up))
+        self._image = None
+        self._used_by_off_screen = False
+        if image is not None:
+            self._store(image)
+
+    @staticmethod
+    def _as_image(image):
+        Image = _pil()
+        if isinstance(image, Image.Image):
+            return image
+        array = np.asarray(image) if isinstance(image, (np.ndarray, list, tuple)) else None
+        if array is None or array.dtype != np.uint8 or array.ndim not in (2, 3):
+            raise TypeError(
+                f"ImageComponent2D expects a PIL image or a uint8 (H, W[, C]) array, got {type(image).__name__}"
+            )
+        return Image.fromarray(array)
+
+    @classmethod
+    def _adopting(cls, format: int, image, y_up: bool = False) -> "ImageComponent2D":
+        """A by-copy ImageComponent2D that stores ``image`` itself when it already has the format's mode.
+
+        Package-internal, for a PIL image nobody else can change (one that
+        TextureLoader decoded or scaled itself): it saves the copy a by-copy
+        component otherwise makes.  Safe to share between components, because
+        a by-copy component never changes its image in place (``set`` and a
+        rendered frame replace it, ``get_image`` returns a copy).
+        """
+        component = cls(format, image.size[0], image.size[1], False, y_up)
+        component._store(image, adopt=True)
+        return component
+
+    def _store(self, image, adopt: bool = False) -> None:
+        if image.size != (self._width, self._height):
+            raise IllegalArgumentException(
+                f"{describe(self)}: the image is {image.size[0]}x{image.size[1]}, "
+                f"the ImageComponent2D is {self._width}x{self._height}"
+            )
+        keep = self._by_reference or (adopt and image.mode == self._mode())
+        self._image = image if keep else image.convert(self._mode())
+        self._changed()
+
+    def set(self, image) -> None:
+        """Replace the image (same size); by copy the data is copied, by reference the image is kept.
+
+        Needs ALLOW_IMAGE_WRITE when live or compiled.
+        """
+        self._check_cap(ImageComponent.ALLOW_IMAGE_WRITE, "set")
+        self._store(self._as_image(image))
+
+    def get_image(self):
+        """The image: a new PIL image (by copy), the referenced one (by reference), or None if empty.
+
+        Needs ALLOW_IMAGE_READ when live or compiled (set by default).
+        """
+        self._check_cap(ImageComponent.ALLOW_IMAGE_READ, "getImage")
+        if self._image is None or self._by_reference:
+            return self._image
+        return self._image.copy()
+
+    def get_rendered_image(self):
+        """Same as :meth:`get_image` (there is one image class here)."""
+        return self.get_image()
+
+    def _set_pixels(self, pixels) -> None:
+        """Store a rendered frame, ``(H, W, 3|4) uint8`` top row first (used by Canvas3D)."""
+        pixels = np.ascontiguousarray(pixels, dtype=np.uint8)
+        if (
+            pixels.shape[:2] != (self._height, self._width)
+            or pixels.ndim != 3
+            or pixels.shape[2] not in (3, 4)
+        ):
+            raise ValueError(
+                f"{describe(self)}: frame of shape {pixels.shape} does not fit a {self._width}x{self._height} buffer"
+            )
+        Image = _pil()
+        frame = Image.fromarray(pixels, "RGB" if pixels.shape[2] == 3 else "RGBA")
+        if self._by_reference and self._image is not None:
+            self._image.paste(frame.convert(self._image.mode))  # in place: the caller's image changes
+        else:
+            self._image = frame.convert(self._mode())
+        self._changed()
+
+    image = property(lambda self: self.get_image(), lambda self, v: self.set(v), doc="get_image() / set().")

@@ -1,0 +1,143 @@
+"""VirtualUniverse and Locale: where branch graphs become live.
+
+A BranchGroup attached to a Locale (``addBranchGraph``) is live, with every
+node below it and every node component those nodes use.  The view side of the
+universe (View, Canvas3D, SimpleUniverse) comes with the rendering layer.
+"""
+
+from __future__ import annotations
+
+from .._naming import JavaNames
+from ..exceptions import IllegalStateException, MultipleParentException
+from .group import BranchGroup, check_can_go_live, make_live, make_not_live
+from ..core.scene_graph_object import Enumeration, describe, notify
+
+__all__ = ["VirtualUniverse", "Locale"]
+
+
+class VirtualUniverse(JavaNames):
+    """Java3D ``VirtualUniverse``: the top of the scene graph, holding Locales."""
+
+    def __init__(self) -> None:
+        self._locales: list[Locale] = []
+
+    def get_all_locales(self) -> Enumeration:
+        return Enumeration(self._locales)
+
+    def num_locales(self) -> int:
+        return len(self._locales)
+
+    def remove_locale(self, locale: "Locale") -> None:
+        """Detach every branch graph of ``locale`` and remove it from this universe."""
+        if locale in self._locales:
+            locale._remove_all()
+            self._locales.remove(locale)
+            locale._universe = None
+
+    def remove_all_locales(self) -> None:
+        for locale in list(self._locales):
+            self.remove_locale(locale)
+
+    locales = property(lambda self: tuple(self._locales), doc="Read-only tuple of the Locales.")
+
+
+class Locale(JavaNames):
+    """Java3D ``Locale``: a high-resolution origin in a universe, holding live branch graphs.
+
+    Differences from Java3D: the HiResCoord position is kept (``getHiRes``) but
+    not used; every Locale is at the origin of the virtual world.
+    """
+
+    def __init__(self, universe: VirtualUniverse, x=None, y=None, z=None) -> None:
+        if not isinstance(universe, VirtualUniverse):
+            raise TypeError(f"Locale needs a VirtualUniverse, got {type(universe).__name__}")
+        self._universe = universe
+        self._hires = tuple(tuple(int(v) for v in c) if c is not None else (0,) * 8 for c in (x, y, z))
+        self._branches: list[BranchGroup] = []
+        universe._locales.append(self)
+
+    def _check_usable(self, what: str) -> None:
+        if self._universe is None:
+            raise IllegalStateException(f"{what}: this Locale has been removed from its universe")
+
+    def get_virtual_universe(self) -> VirtualUniverse | None:
+        return self._universe
+
+    def get_hi_res(self):
+        return self._hires
+
+    def add_branch_graph(self, branch_group: BranchGroup) -> None:
+        """Attach a branch graph: it and everything below it become live.
+
+        Raises IllegalStateException for a removed Locale, TypeError for
+        anything but a BranchGroup, MultipleParentException for a branch that
+        has a parent or is live, SceneGraphCycleException for a cycle through
+        a Link and IllegalSharingException for a node that may not be under a
+        SharedGroup; then nothing is attached.
+        """
+        self._check_usable("addBranchGraph")
+        self._check_new_branch(branch_group, "addBranchGraph")
+        self._insert(branch_group, len(self._branches))
+
+    def _check_new_branch(self, branch_group, what: str) -> None:
+        if not isinstance(branch_group, BranchGroup):
+            raise TypeError(f"{what} takes a BranchGroup, got {type(branch_group).__name__}")
+        if branch_group._parent_node() is not None or branch_group._locale is not None or branch_group._live_count:
+            raise MultipleParentException(
+                f"{what}({describe(branch_group)}): the BranchGroup already has a parent "
+                "or is attached to a Locale"
+            )
+
+    def _insert(self, branch_group: BranchGroup, index: int) -> None:
+        """Make ``branch_group`` live at ``index`` (make_live checks before it changes anything)."""
+        make_live(branch_group)
+        branch_group._locale = self
+        self._branches.insert(index, branch_group)
+        notify("attached", branch_group, self)
+
+    def remove_branch_graph(self, branch_group: BranchGroup) -> None:
+        """Detach a branch graph; it always needs ALLOW_DETACH (even when not live, as in Java3D)."""
+        self._check_usable("removeBranchGraph")
+        if not isinstance(branch_group, BranchGroup):
+            raise TypeError(f"removeBranchGraph takes a BranchGroup, got {type(branch_group).__name__}")
+        branch_group._require_cap(BranchGroup.ALLOW_DETACH, "removeBranchGraph")
+        if branch_group not in self._branches:
+            raise ValueError(f"removeBranchGraph({describe(branch_group)}): the branch is not attached to this Locale")
+        self._remove(branch_group)
+
+    def replace_branch_graph(self, old: BranchGroup, new: BranchGroup) -> None:
+        """Swap a branch graph for another, keeping its place.
+
+        ``old`` needs ALLOW_DETACH and must be attached here; ``new`` is
+        checked as by :meth:`add_branch_graph`.  Everything is checked before
+        ``old`` is detached: a refused replacement leaves both as they were.
+        """
+        self._check_usable("replaceBranchGraph")
+        if not isinstance(old, BranchGroup):
+            raise TypeError(f"replaceBranchGraph takes a BranchGroup to replace, got {type(old).__name__}")
+        old._require_cap(BranchGroup.ALLOW_DETACH, "replaceBranchGraph")
+        index = self._branches.index(old) if old in self._branches else -1
+        if index < 0:
+            raise ValueError(f"replaceBranchGraph: {describe(old)} is not attached to this Locale")
+        self._check_new_branch(new, "replaceBranchGraph")
+        check_can_go_live(new)
+        self._remove(old)
+        self._insert(new, index)
+
+    def get_all_branch_graphs(self) -> Enumeration:
+        return Enumeration(self._branches)
+
+    def num_branch_graphs(self) -> int:
+        return len(self._branches)
+
+    branch_graphs = property(lambda self: tuple(self._branches), doc="Read-only tuple of the branch graphs.")
+
+    def _remove(self, branch_group: BranchGroup) -> None:
+        self._branches.remove(branch_group)
+        branch_group._locale = None
+        make_not_live(branch_group)
+        notify("detached", branch_group, self)
+
+    def _remove_all(self) -> None:
+        for branch_group in list(self._branches):
+            self._remove(branch_group)

@@ -1,0 +1,205 @@
+"""Lights, fogs and backgrounds of a compiled universe: which act on what (pure Python + numpy).
+
+Used by :class:`scenegraph.compile.SceneExtractor`.  The compiler collects every
+instance of a Light, Fog, Background or BoundingLeaf with its world matrix and
+whether a Switch above turns it off; :func:`snapshot` turns those records into
+an :class:`~scenegraph.render_data.Environment` (plain data for a backend) plus
+the world regions the per-shape tests need; :func:`assign` then picks, for one
+draw item, the lights and the fog that act on it; :func:`active_background`
+picks the Background a camera sees.  The rules are Java3D's
+(Java3D's ``RenderingEnvironmentStructure`` and ``EnvironmentSet``):
+
+* a light acts on a shape when it is enabled, not switched off, its
+  influencing region (its BoundingLeaf's region if it has one, else its
+  bounds; in world coordinates) intersects the shape's world bounds, and -
+  if its scope list is not empty - one of its scope Groups is above the shape;
+  a null region acts on nothing;
+* a fog: the same without an enable flag; of several, the one whose region
+  is closest to the shape's bounds (``closestIntersection``);
+* a background: its application region must intersect the ViewPlatform's
+  activation sphere; of several, the closest; none -> no background (black).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..bounds._bounds import BoundingSphere
+from ..nodes.background import Background
+from ..nodes.bounding_leaf import BoundingLeaf
+from ..nodes.fog import ExponentialFog, Fog
+from ..nodes.light import AmbientLight, DirectionalLight, Light, SpotLight
+from .data import BackgroundData, Environment, FogData, LightData
+
+__all__ = ["ENV_LEAVES", "EnvState", "snapshot", "assign", "active_background"]
+
+#: The leaf classes the compiler collects as environment (not drawn themselves).
+ENV_LEAVES = (Light, Fog, Background, BoundingLeaf)
+
+#: Java3D's default ViewPlatform activation radius (used when a camera carries none).
+DEFAULT_ACTIVATION_RADIUS = 62.0
+
+
+def distance_scale(m: np.ndarray) -> float:
+    """Largest column length of the upper 3x3 (``Transform3D.getDistanceScale``)."""
+    return float(np.sqrt((np.asarray(m)[:3, :3] ** 2).sum(axis=0)).max())
+
+
+def _unit(v) -> tuple[float, float, float]:
+    v = np.asarray(v, np.float64)
+    n = float(np.linalg.norm(v))
+    return tuple(float(c) for c in (v / n if n > 0.0 else v))
+
+
+def _world_region(node, world, records) -> object:
+    """The node's region in world coordinates: its BoundingLeaf's (first instance), else its own bounds."""
+    leaf = node._bounding_leaf
+    if leaf is not None:
+        place = next((r for r in records.values() if r[0] is leaf), None)
+        if place is None or leaf._region is None:
+            return None
+        region, matrix = leaf._region.clone(), place[1]
+    elif node._region is not None:
+        region, matrix = node._region.clone(), world
+    else:
+        return None
+    region.transform(matrix)
+    return region
+
+
+class EnvState:
+    """What :func:`assign` needs besides the items: regions and scopes of the acting lights and fogs."""
+
+    def __init__(self) -> None:
+        self.environment = Environment()
+        self.lights: list = []  # (key, world region, scope ids)
+        self.fogs: list = []
+        self.components: set = set()  # ids of node components whose change changes the environment
+        self.scoped = False
+
+    @property
+    def empty(self) -> bool:
+        return not (self.lights or self.fogs)
+
+    def same_reach(self, other: "EnvState") -> bool:
+        """True when the same lights and fogs reach the same regions and scopes (the sets stay valid)."""
+        return self.lights == other.lights and self.fogs == other.fogs
+
+
+def _light_data(key, light, world) -> LightData:
+    color = tuple(light._color)
+    if isinstance(light, AmbientLight):
+        return LightData(key, "ambient", color)
+    if isinstance(light, DirectionalLight):
+        return LightData(key, "directional", color, direction=_unit(world[:3, :3] @ light._direction))
+    position = tuple(float(c) for c in (world @ np.array([*light._position, 1.0]))[:3])
+    s = distance_scale(world)
+    c, lin, quad = light._attenuation
+    attenuation = (c, lin / s, quad / (s * s)) if s > 0.0 else (c, lin, quad)
+    if isinstance(light, SpotLight):
+        return LightData(
+            key,
+            "spot",
+            color,
+            position,
+            _unit(world[:3, :3] @ light._direction),
+            attenuation,
+            light._spread_angle,
+            light._concentration,
+        )
+    return LightData(key, "point", color, position, attenuation=attenuation)
+
+
+def _fog_data(key, fog, world) -> FogData:
+    s = distance_scale(world) or 1.0
+    if isinstance(fog, ExponentialFog):
+        return FogData(key, "exponential", tuple(fog._color), density=fog._density / s)
+    return FogData(
+        key, "linear", tuple(fog._color), front=fog._front_distance * s, back=fog._back_distance * s
+    )
+
+
+def snapshot(records: dict, revision: int) -> EnvState:
+    """Build the environment from ``records``: {key: (node, world, shown)} of every environment leaf."""
+    state = EnvState()
+    env = state.environment
+    env.revision = revision
+    for key, (node, world, shown) in records.items():
+        if isinstance(node, BoundingLeaf) or not shown:
+            continue
+        if isinstance(node, Light) and not node._enable:
+            continue
+        region = _world_region(node, world, records)
+        if isinstance(node, Background):
+            if node._image is not None:
+                state.components.add(id(node._image))
+            if region is not None:
+                image = node._image
+                env.backgrounds.append(
+                    BackgroundData(
+                        key,
+                        tuple(node._color),
+                        region,
+                        image,
+                        image._revision if image is not None else 0,
+                        node._image_scale_mode,
+                    )
+                )
+            continue
+        if region is None:
+            continue
+        scopes = frozenset(id(g) for g in node._scopes)
+        state.scoped = state.scoped or bool(scopes)
+        if isinstance(node, Light):
+            env.lights[key] = _light_data(key, node, world)
+            state.lights.append((key, region, scopes))
+        else:
+            env.fogs[key] = _fog_data(key, node, world)
+            state.fogs.append((key, region, scopes))
+    return state
+
+
+def assign(bounds, state: EnvState, ancestors) -> tuple[tuple, object]:
+    """``(light keys, fog key or None)`` acting on a shape with world ``bounds``.
+
+    ``ancestors()`` returns the ids of every Group above the shape (called only
+    when some light or fog has a scope).
+    """
+    if state.empty or bounds is None or bounds.is_empty():
+        return (), None
+    above = ancestors() if state.scoped else None
+
+    def acts(region, scopes) -> bool:
+        return bounds.intersect(region) and (not scopes or not scopes.isdisjoint(above))
+
+    lights = tuple(key for key, region, scopes in state.lights if acts(region, scopes))
+    fogs = [(key, region) for key, region, scopes in state.fogs if acts(region, scopes)]
+    if len(fogs) <= 1:
+        return lights, fogs[0][0] if fogs else None
+    closest = bounds.closest_intersection([region for _key, region in fogs])
+    return lights, next((key for key, region in fogs if region is closest), fogs[0][0])
+
+
+def active_background(environment: Environment | None, camera) -> BackgroundData | None:
+    """The Background ``camera`` sees (Java3D ``getApplicationBackground``), or None (clear to black)."""
+    if environment is None or not environment.backgrounds:
+        return None
+    activation = getattr(camera, "activation", None)
+    if activation is None:
+        x, y, z = (float(c) for c in np.asarray(camera.pose)[:3, 3])
+        activation = (x, y, z, DEFAULT_ACTIVATION_RADIUS)
+    sphere = BoundingSphere((activation[0], activation[1], activation[2]), activation[3])
+    hits = [b for b in environment.backgrounds if b.region.intersect(sphere)]
+    if len(hits) <= 1:
+        return hits[0] if hits else None
+    closest = sphere.closest_intersection([b.region for b in hits])
+    return next((b for b in hits if b.region is closest), hits[0])
+
+
+def activation_sphere(vp_world: np.ndarray, radius: float) -> tuple[float, float, float, float]:
+    """A ViewPlatform's activation sphere in world coordinates (centre, radius scaled by its transform)."""
+    x, y, z = (float(c) for c in np.asarray(vp_world)[:3, 3])
+    r = float(radius) * distance_scale(vp_world)
+    return (x, y, z, r if math.isfinite(r) else float(radius))
