@@ -2,20 +2,31 @@
 
 Every public class of the package derives from :class:`JavaNames`.  A class
 defines its methods once, in snake_case (``add_child``); ``__init_subclass__``
-then gives it the Java3D twin (``addChild``) as a thin *dispatcher* that looks
-the snake_case name up on the instance at call time, so a subclass that
-overrides ``add_child`` is reached through ``addChild`` too.
+then gives it the Java3D twin (``addChild``): a thin wrapper around that very
+function, carrying its signature and docstring (``help()`` and
+``inspect.signature`` show the real ones).
 
 The reverse also holds: a user subclass written the Java way, overriding
-``processStimulus`` or ``initialize``, gets a snake_case dispatcher pointing at
-its override, so the engine (which always calls the snake_case name) runs the
-user's code whichever spelling they chose.  Such an override may call
-``super().addChild(...)`` (Java's ``super.addChild``): a twin reached that way
-runs the implementation it stands for instead of coming back to the override.
+``processStimulus`` or ``initialize``, gets a snake_case twin of its override,
+so the engine (which always calls the snake_case name) runs the user's code
+whichever spelling they chose.
+
+Why this never recurses: each class that defines one spelling of a method gets
+the other spelling beside it, in its own ``__dict__``, bound to the same
+function.  So the first class of the MRO holding either spelling holds both,
+and both reach the most-derived override of either spelling; a ``super()``
+call in either spelling starts the lookup after that class, so it reaches the
+next override up the MRO, for any mix of Java-style and Python-style
+subclasses (Java's ``super.addChild``).
+
+Properties get a docstring when they have none: the summary of their getter
+and the Java3D getter/setter names (``getTransform()`` / ``setTransform()``).
 """
 
 from __future__ import annotations
 
+import functools
+import inspect
 import re
 
 __all__ = ["JavaNames", "camel_name", "snake_name", "java_property"]
@@ -60,43 +71,108 @@ def snake_name(camel: str) -> str:
     return re.sub(r"(?<=[a-z0-9])([A-Z])", lambda m: "_" + m.group(1).lower(), camel)
 
 
-def _dispatcher(target: str, spelling: str, implementation=None):
-    def method(self, *args, **kwargs):
-        bound = getattr(self, target)
-        alias = getattr(getattr(bound, "__func__", None), "_alias_of", None)
-        if implementation is not None and alias == spelling:
-            # The instance's class overrides ``spelling`` itself (Java style) and this twin was
-            # reached from that override, as ``super().spelling(...)``: run the implementation this
-            # twin stands for, not the override again.
-            return implementation(self, *args, **kwargs)
-        return bound(*args, **kwargs)
+def _twin(cls: type, implementation, spelling: str):
+    """The ``spelling`` name of ``implementation`` (a function of ``cls``): same signature, same doc."""
 
+    def method(self, *args, **kwargs):
+        return implementation(self, *args, **kwargs)
+
+    functools.update_wrapper(method, implementation)
+    source = implementation.__name__
+    kind = "snake_case" if spelling.lower() == spelling else "Java3D"
     method.__name__ = spelling
-    method.__qualname__ = spelling
-    method.__doc__ = f"Same as :meth:`{target}` (the other spelling of one implementation)."
-    method._alias_of = target
+    method.__qualname__ = f"{cls.__qualname__}.{spelling}"
+    body = inspect.getdoc(implementation)
+    method.__doc__ = f"{kind} spelling of :meth:`{source}`." + (f"\n\n{body}" if body else "")
+    method._alias_of = source
     return method
 
 
 def java_property(getter: str, setter: str | None = None, doc: str | None = None) -> property:
-    """A property that calls the named getter/setter on the instance (so overrides count)."""
+    """A property that calls the named getter/setter on the instance (so overrides count).
+
+    Without ``doc``, the owning :class:`JavaNames` class documents it from the getter's docstring and the
+    Java3D names of the getter and setter.
+    """
 
     def fget(self):
         return getattr(self, getter)()
 
+    fget._getter, fget._setter, fget._generated_doc = getter, setter, doc is None
     fset = None
     if setter is not None:
 
         def fset(self, value):
             getattr(self, setter)(value)
 
-    return property(fget, fset, doc=doc or f"Property over :meth:`{getter}`" + (f" / :meth:`{setter}`." if setter else "."))
+    return property(fget, fset, doc=doc or _accessor_line(getter, setter))
+
+
+def _accessor_line(getter: str, setter: str | None) -> str:
+    names = f"``{camel_name(getter)}()``" + (f" / ``{camel_name(setter)}()``" if setter else "")
+    methods = f":meth:`{getter}`" + (f" / :meth:`{setter}`" if setter else "")
+    return f"Property over {methods} (Java3D {names})."
+
+
+def _accessors(cls: type, name: str, prop: property) -> tuple[str | None, str | None]:
+    """The snake_case getter and setter a property stands for, from java_property or its lambdas' calls."""
+    if hasattr(prop.fget, "_getter"):
+        return prop.fget._getter, prop.fget._setter
+
+    def called(func, prefixes):
+        names = getattr(getattr(func, "__code__", None), "co_names", ())
+        wanted = [n for n in names if n.startswith(prefixes) and callable(getattr(cls, n, None))]
+        candidates = [f"{p}{name}" for p in prefixes]
+        return next((n for n in candidates if n in wanted), wanted[0] if wanted else None)
+
+    getter = called(prop.fget, ("get_", "is_"))
+    setter = called(prop.fset, ("set_",)) if prop.fset is not None else None
+    return getter, setter
+
+
+def _property_doc(cls: type, name: str, prop: property) -> str | None:
+    """A docstring for an undocumented (or java_property-documented) property, or None to keep it."""
+    if type(prop) is not property:
+        return None
+    if (prop.__doc__ or "").strip() and not getattr(prop.fget, "_generated_doc", False):
+        return None
+    getter, setter = _accessors(cls, name, prop)
+    if getter is None:
+        return None
+    method = getattr(cls, getter)
+    summary = (inspect.getdoc(getattr(method, "__wrapped__", method)) or "").split("\n\n")[0].strip()
+    line = _accessor_line(getter, setter)
+    return f"{summary}\n\n{line}" if summary else line
+
+
+def python_only(func):
+    """Mark a public method as scenegraph's own (not Java3D API): it gets no camelCase twin.
+
+    Used for the render contract (``render_data``, ``render_arrays`` ...), which Java3D does not have.
+    """
+    func._python_only = True
+    return func
 
 
 def _is_public_function(value) -> bool:
     if isinstance(value, (staticmethod, classmethod)):
         return True
     return callable(value) and not isinstance(value, (type, property)) and not getattr(value, "_alias_of", None)
+
+
+def _other_spelling(cls: type, name: str, own: dict) -> str | None:
+    """The name the twin of ``name`` (defined by ``cls``) gets, or None when it gets none."""
+    if getattr(own.get(name), "_python_only", False):
+        return None
+    if "_" in name and name.lower() == name:
+        twin = camel_name(name)
+        return twin if twin != name and twin not in own else None
+    if _CAMEL_RE.match(name):
+        # A subclass written the Java way overrides the camelCase name: the snake_case name (which the
+        # engine calls) gets a twin when the class has that name already (user helpers stay as written).
+        twin = snake_name(name)
+        return twin if twin not in own and hasattr(cls, twin) else None
+    return None
 
 
 class JavaNames:
@@ -108,18 +184,19 @@ class JavaNames:
         super().__init_subclass__(**kwargs)
         own = dict(cls.__dict__)
         for name, value in own.items():
-            if name.startswith("_") or not _is_public_function(value):
+            if name.startswith("_"):
                 continue
-            if "_" in name and name.lower() == name:
-                twin = camel_name(name)
-                if twin != name and twin not in own:
-                    if isinstance(value, (staticmethod, classmethod)):
-                        setattr(cls, twin, value)  # no instance to dispatch on
-                    else:
-                        setattr(cls, twin, _dispatcher(name, twin, value))
-            elif _CAMEL_RE.match(name):
-                twin = snake_name(name)
-                if twin not in own and hasattr(cls, twin) and not isinstance(value, (staticmethod, classmethod)):
-                    # A subclass written the Java way overrides the camelCase name:
-                    # route the snake_case name (which the engine calls) to it.
-                    setattr(cls, twin, _dispatcher(name, twin, value))
+            if isinstance(value, property):
+                doc = _property_doc(cls, name, value)
+                if doc is not None:
+                    setattr(cls, name, property(value.fget, value.fset, value.fdel, doc))
+                continue
+            if not _is_public_function(value):
+                continue
+            twin = _other_spelling(cls, name, own)
+            if twin is None:
+                continue
+            if isinstance(value, (staticmethod, classmethod)) or not inspect.isfunction(value):
+                setattr(cls, twin, value)  # no instance to dispatch on, or a callable object: share it
+            else:
+                setattr(cls, twin, _twin(cls, value, twin))

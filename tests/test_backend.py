@@ -467,3 +467,42 @@ def test_end_to_end_through_the_scene_compiler():
     assert rgb[N // 2, N // 2].tolist() == [0, 0, 0] and rgb[N // 2, 3 * N // 4].tolist() == list(RED)
     assert stats(compiler)["mesh_builds"] == builds and stats(compiler)["pose_updates"] == 1
     compiler.close()
+
+
+# -- the backend's records: nothing of ours on pyrender objects, one world matrix per instance ------------
+def _own_attributes(obj) -> set:
+    return {name for name in vars(obj) if name.startswith("sg_")}
+
+
+@pytest.mark.gl
+def test_pyrender_objects_carry_no_attributes_of_ours():
+    fake = FakeCompiler()
+    fake.add(item("a", square(0.2), world=translation(-0.5), color=(1.0, 0.0, 0.0), transparency=0.5))
+    fake.add(item("b", [triangle(), square(0.1)], world=translation(0.5)))
+    rgb, _ = render(fake)
+    assert count(rgb, (0, 0, 0)) < N * N  # something was drawn
+    scene = backend.get_offscreen_renderer().state(fake).scene
+    assert len(scene.mesh_nodes) == 3
+    for node in scene.mesh_nodes:
+        assert not _own_attributes(node) and not _own_attributes(node.mesh)
+        for prim in node.mesh.primitives:
+            assert not _own_attributes(prim) and not _own_attributes(prim.material)
+    assert not _own_attributes(scene)
+
+
+@pytest.mark.gl
+def test_the_draw_item_world_is_the_only_copy_of_an_instance_pose():
+    fake = FakeCompiler()
+    it = fake.add(item("a", [square(0.2), triangle()], world=translation(-0.5), color=(1.0, 0.0, 0.0)))
+    render(fake)
+    state = backend.get_offscreen_renderer().state(fake)
+    parts = [draw for _key, draw in state.instances[("a",)].parts]
+    assert len(parts) == 2 and all(draw.item is it for draw in parts)
+    it.world = translation(0.5)
+    fake.queue("moved", it)
+    rgb, _ = render(fake)
+    assert rgb[N // 2, N // 4].tolist() == [0, 0, 0] and rgb[N // 2, 3 * N // 4].tolist() == list(RED)
+    for draw in parts:  # nothing copied: the pyrender Node keeps the identity, the pose is read from the item
+        assert draw.item.world is it.world
+        np.testing.assert_array_equal(state.scene.get_pose(draw.node), np.eye(4))
+    assert stats(fake)["pose_updates"] == 2

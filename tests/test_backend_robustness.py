@@ -358,7 +358,7 @@ from scenegraph.snapshot import snapshot
 
 gl = offscreen._pyrender_offscreen(1, 1)
 offscreen.gl_limits()
-thief = threading.Thread(target=gl._platform.sg_make_current, name="thief")  # bypasses the backend
+thief = threading.Thread(target=gl._platform.make_current_now, name="thief")  # bypasses the backend
 thief.start()
 thief.join()
 try:
@@ -408,7 +408,7 @@ def test_detached_geometry_is_released_by_the_mesh_cache():
     renderer.update(compiler)
     cache = renderer.state(compiler).meshes
     assert len(cache) == 1 and cache.nbytes > 0
-    mesh_ref = weakref.ref(next(iter(cache._entries.values())).mesh)
+    mesh_ref = weakref.ref(next(iter(cache._entries.values())).built.mesh)
     root.detach()
     renderer.update(compiler)
     assert cache.spares == 1 and 0 < cache.spare_bytes <= cache.max_spare_bytes  # while the geometry lives
@@ -484,12 +484,12 @@ def test_meshes_of_a_detached_branch_leave_the_gl_context(reference):
         universe.add_branch_graph(root)
         assert not np.array_equal(canvas.render(), empty)
         cache = backend.get_offscreen_renderer().state(canvas._compiler).meshes
-        prims = [p for e in cache._entries.values() for p in e.mesh.primitives]
+        prims = [p for e in cache._entries.values() for p in e.built.mesh.primitives]
         assert prims and all(p._in_context() for p in prims)
         root.detach()
         np.testing.assert_array_equal(canvas.render(), empty)
         assert not any(p._in_context() for p in prims)  # GL buffers deleted at the next frame
-        mesh_refs = [weakref.ref(e.mesh) for e in cache._entries.values()]
+        mesh_refs = [weakref.ref(e.built.mesh) for e in cache._entries.values()]
         del root, geometry, prims
         gc.collect()
         canvas.render()

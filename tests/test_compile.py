@@ -272,3 +272,79 @@ def test_compiler_stops_watching_when_closed(world):
     compiler.close()
     tg.set_transform(moved_to(4))
     assert compiler.sync().is_empty()
+
+
+# -- the render contract: what the seam and the backend read ---------------------------------------------
+def test_render_arrays_gives_the_drawable_arrays_of_plain_and_indexed_geometry():
+    import numpy as np
+
+    from scenegraph import IndexedQuadArray, PointArray, QuadArray
+
+    quad = QuadArray(4, GeometryArray.COORDINATES | GeometryArray.COLOR_3)
+    quad.set_coordinates(0, [0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0])
+    quad.set_colors(0, [1, 0, 0] * 4)
+    data = quad.render_arrays()
+    assert data["kind"] == "polygon" and data["quads"] and data["vertex_map"] is None
+    assert data["primitives"].tolist() == [[0, 1, 2], [0, 2, 3]] and data["texcoord_map"] == ()
+    assert data["arrays"]["coords"].shape == (4, 3) and data["arrays"]["colors"].shape == (4, 3)
+    assert data["arrays"]["normals"] is None and data["arrays"]["texcoords"] == []
+
+    indexed = IndexedQuadArray(4, GeometryArray.COORDINATES, 8)
+    indexed.set_coordinates(0, [0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0])
+    indexed.set_coordinate_indices(0, [0, 1, 2, 3, 3, 2, 1, 0])
+    data = indexed.render_arrays()
+    assert data["quads"] and len(data["arrays"]["coords"]) == 4  # the vertex array kept whole
+    expanded = data["arrays"]["coords"][data["vertex_map"]]
+    np.testing.assert_array_equal(expanded[data["primitives"][2]], [[0, 1, 0], [1, 1, 0], [1, 0, 0]])
+
+    points = PointArray(2, GeometryArray.COORDINATES)
+    points.set_coordinates(0, [0, 0, 0, 1, 1, 1])
+    data = points.render_arrays()
+    assert data["kind"] == "point" and not data["quads"] and data["primitives"].tolist() == [0, 1]
+
+
+def test_the_seam_reads_a_live_graph_whose_read_capabilities_are_all_off(world):
+    # the render contract is Java3D's retained-side read: no capability bit is needed to draw
+    universe, locale, root = world
+    appearance = Appearance()
+    appearance.set_coloring_attributes(ColoringAttributes(0.2, 0.4, 0.6, ColoringAttributes.SHADE_FLAT))
+    appearance.set_polygon_attributes(PolygonAttributes(PolygonAttributes.POLYGON_LINE,
+                                                        PolygonAttributes.CULL_NONE, 0.0))
+    switch = Switch(0)
+    link_target = SharedGroup()
+    link_target.add_child(Shape3D(tri(), appearance))
+    switch.add_child(Link(link_target))
+    tg = TransformGroup(moved_to(3.0))
+    tg.add_child(switch)
+    root.add_child(tg)
+    for node in (tg, switch, appearance):
+        for bit in range(64):
+            if node.get_capability(bit):
+                node.clear_capability(bit)
+    locale.add_branch_graph(root)
+    compiler = SceneExtractor(universe)
+    (item,) = compiler.sync().added
+    assert item.world[0, 3] == 3.0 and item.visible
+    assert item.appearance.color == pytest.approx((0.2, 0.4, 0.6)) and item.appearance.flat
+    assert item.appearance.polygon_mode == PolygonAttributes.POLYGON_LINE and item.appearance.cull == 0
+    compiler.close()
+
+
+def test_background_for_picks_the_background_a_camera_sees(world):
+    import numpy as np
+
+    from scenegraph import Background, BoundingSphere, Color3f, Point3d
+    from scenegraph.render.data import CameraData
+
+    universe, locale, root = world
+    background = Background(Color3f(0.1, 0.2, 0.3))
+    background.set_application_bounds(BoundingSphere(Point3d(0, 0, 0), 10.0))
+    root.add_child(background)
+    locale.add_branch_graph(root)
+    compiler = SceneExtractor(universe)
+    compiler.sync()
+    near = CameraData("perspective", 1.0, 1.0, 1.0, 1.0, 0.1, 10.0, np.eye(4), 8, 8, activation=(0, 0, 0, 1))
+    far = CameraData("perspective", 1.0, 1.0, 1.0, 1.0, 0.1, 10.0, np.eye(4), 8, 8, activation=(500, 0, 0, 1))
+    assert compiler.background_for(near).color == pytest.approx((0.1, 0.2, 0.3))
+    assert compiler.background_for(far) is None
+    compiler.close()

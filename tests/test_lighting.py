@@ -648,7 +648,7 @@ def test_a_pbr_material_is_drawn_by_pyrenders_pbr_shader(monkeypatch):
     fixed, _ = renderer.render(_FakeCompiler([ours], env), _ortho())
     assert not calls and close(fixed[N // 2, N // 2], [128, 128, 128])  # 0.5 · N·L, linear, no gamma
     shaded, _ = renderer.render(_FakeCompiler([theirs], env), _ortho())
-    assert len(calls) == 1 and calls[0].sg_pbr
+    assert len(calls) == 1 and calls[0].pbr
     centre = shaded[N // 2, N // 2]
     assert centre.min() > 0 and not close(centre, [128, 128, 128], 4)  # lit, the PBR way (sRGB gamma)
 

@@ -170,6 +170,131 @@ def test_every_snake_case_method_has_its_java_twin():
             if name.startswith("_") or "_" not in name or name != name.lower():
                 continue
             if callable(value) and not isinstance(inspect.getattr_static(cls, name), property):
-                if not hasattr(cls, camel_name(name)):
+                if not hasattr(cls, camel_name(name)) and not getattr(value, "_python_only", False):
                     missing.append(f"{cls.__name__}.{name}")
     assert not missing, missing
+
+
+class _JavaStyle(Group):
+    """A Java port: overrides the camelCase name and calls Java's ``super.addChild``."""
+
+    def addChild(self, child):  # noqa: N802
+        self.calls = getattr(self, "calls", []) + ["java"]
+        super().addChild(child)
+
+
+class _PythonOverJava(_JavaStyle):
+    """Python-style subclass of the Java port (the RecursionError of issue 9)."""
+
+    def add_child(self, child):
+        self.calls = getattr(self, "calls", []) + ["python"]
+        super().add_child(child)
+
+
+class _JavaOverPython(_PythonOverJava):
+    def addChild(self, child):  # noqa: N802
+        self.calls = getattr(self, "calls", []) + ["java2"]
+        super().add_child(child)  # the other spelling in super()
+
+
+class _PythonOverAll(_JavaOverPython):
+    def add_child(self, child):
+        self.calls = getattr(self, "calls", []) + ["python2"]
+        super().addChild(child)
+
+
+@pytest.mark.parametrize("spelling", ["add_child", "addChild"])
+@pytest.mark.parametrize(
+    "cls, expected",
+    [
+        (_JavaStyle, ["java"]),
+        (_PythonOverJava, ["python", "java"]),
+        (_JavaOverPython, ["java2", "python", "java"]),
+        (_PythonOverAll, ["python2", "java2", "python", "java"]),
+    ],
+    ids=["java", "python-over-java", "java-over-python", "python-over-all"],
+)
+def test_mixed_spelling_overrides_chain_without_recursion(cls, expected, spelling):
+    group = cls()
+    child = Shape3D()
+    getattr(group, spelling)(child)  # both spellings reach the most-derived override of either
+    assert group.calls == expected
+    assert group.num_children() == 1 and group.getChild(0) is child
+
+
+def test_diamond_of_both_spellings_takes_the_mro_first():
+    class Python(Group):
+        def add_child(self, child):
+            self.calls = getattr(self, "calls", []) + ["python"]
+            super().add_child(child)
+
+    class Java(Group):
+        def addChild(self, child):  # noqa: N802
+            self.calls = getattr(self, "calls", []) + ["java"]
+            super().addChild(child)
+
+    class Both(Python, Java):
+        pass
+
+    group = Both()
+    group.addChild(Shape3D())
+    assert group.calls == ["python", "java"] and group.num_children() == 1
+
+
+def test_java_twin_carries_signature_and_doc():
+    java, python = TransformGroup.setTransform, TransformGroup.set_transform
+    assert inspect.signature(java) == inspect.signature(python)
+    assert java.__wrapped__ is python
+    doc = inspect.getdoc(java)
+    assert doc.splitlines()[0] == "Java3D spelling of :meth:`set_transform`."
+    assert inspect.getdoc(python) in doc
+    assert java.__name__ == "setTransform" and java.__qualname__ == "TransformGroup.setTransform"
+
+
+def test_snake_twin_of_a_java_override_carries_its_signature():
+    class Port(Group):
+        def addChild(self, node, *, note="n"):  # noqa: N802
+            """Add ``node``, Java style."""
+            super().addChild(node)
+
+    assert list(inspect.signature(Port.add_child).parameters) == ["self", "node", "note"]
+    assert inspect.getdoc(Port.add_child).startswith("snake_case spelling of :meth:`addChild`.")
+
+
+def _public_properties():
+    for cls in _public_classes():
+        for klass in cls.__mro__:
+            for name, value in vars(klass).items():
+                if isinstance(value, property):
+                    yield f"{klass.__name__}.{name}", value
+
+
+def test_every_public_property_has_a_docstring():
+    missing = sorted({name for name, prop in _public_properties() if not (prop.__doc__ or "").strip()})
+    assert not missing, missing
+
+
+def test_property_doc_names_the_java_accessors():
+    doc = inspect.getdoc(TransformGroup.transform)
+    assert "``getTransform()`` / ``setTransform()``" in doc
+    assert doc.splitlines()[0] == inspect.getdoc(TransformGroup.get_transform).split("\n\n")[0]
+
+
+def test_the_render_contract_has_no_java_spelling():
+    """``render_*`` methods are scenegraph's own (the seam's contract), not Java3D API: no camelCase twin."""
+    import scenegraph as sg
+    from scenegraph._naming import python_only
+
+    for cls, name in [(sg.TransformGroup, "render_matrix"), (sg.Appearance, "render_data"),
+                      (sg.TriangleArray, "render_arrays"), (sg.Group, "render_children")]:
+        assert callable(getattr(cls, name)) and not hasattr(cls, camel_name(name)), (cls, name)
+
+    class Own(sg.BranchGroup):
+        @python_only
+        def helper_method(self):
+            return 1
+
+        def other_method(self):
+            return 2
+
+    assert not hasattr(Own, "helperMethod") and Own().otherMethod() == 2

@@ -500,10 +500,8 @@ def fake_backend(monkeypatch):
     backend = types.ModuleType("scenegraph.backend")
     backend.get_offscreen_renderer = lambda: FakeRenderer()
     backend.check_canvas_size = lambda width, height, what="": (int(width), int(height))
-    compile_module = types.ModuleType("scenegraph.render.extract")
-    compile_module.SceneExtractor = FakeCompiler
     monkeypatch.setitem(sys.modules, "scenegraph.backend", backend)
-    monkeypatch.setitem(sys.modules, "scenegraph.render.extract", compile_module)
+    monkeypatch.setattr("scenegraph.view.canvas.SceneExtractor", FakeCompiler)
     return calls
 
 

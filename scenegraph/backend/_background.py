@@ -75,10 +75,9 @@ class BackgroundDrawer:
         if entry is not None:
             del self._textures[id(component)]
             GL.glDeleteTextures(np.array([entry[1]], np.uint32))
-        image = component._image
-        if image is None:
+        rgba = component.render_rgba()
+        if rgba is None:
             return None, None
-        rgba = np.ascontiguousarray(np.asarray(image.convert("RGBA"), np.uint8))
         h, w = rgba.shape[:2]
         tex = GL.glGenTextures(1)
         GL.glBindTexture(GL.GL_TEXTURE_2D, tex)

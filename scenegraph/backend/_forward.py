@@ -20,12 +20,13 @@ Per primitive
     uploaded only when the light set changes between draws (a frame packs
     each distinct set once, :func:`._lighting.pack_lights`); GL state
     (depth, blend, cull, polygon mode and offset) is changed only when it
-    differs.  A textured primitive (``prim.sg_texture``, uploaded by pyrender
+    differs.  A textured primitive (``PrimitiveStyle.texture``, uploaded by pyrender
     with its mesh, :mod:`._textures`) is bound to texture unit 0; its
     texture-unit uniforms (mode, format, blend colour, boundary clamps,
     transform, texgen planes, COMBINE state) are re-sent only when the unit
     differs from the one last drawn by that program in this frame.
-    Primitives whose material is a glTF PBR material (``prim.sg_pbr``) are drawn by pyrender's own program and
+    Primitives whose material is a glTF PBR material (``PrimitiveStyle.pbr``) are drawn by pyrender's
+    own program and
     ``_bind_lighting`` with the lights :class:`._scene_state.SceneState`
     mirrors into the pyrender Scene.
 
@@ -93,11 +94,21 @@ _COMBINE = 6  # TextureAttributes.COMBINE
 _EMPTY_LIGHTS = LightSet()
 
 
-class FrameInfo:
-    """What one Java3D frame needs besides the pyrender Scene (filled by :class:`._scene_state.SceneState`).
+class Draw:
+    """One drawn part of an instance: the pyrender ``node`` (its Mesh has one primitive), that
+    primitive's ``style`` (:class:`._meshes.PrimitiveStyle`) and the ``item`` (DrawItem) it draws:
+    the world matrix (``item.world``, the only copy), the lights and the fog acting on it."""
 
-    ``nodes``: the mesh Nodes to draw, in scene order (each may carry
-    ``sg_item``, its DrawItem, and ``sg_pose``, its world matrix);
+    __slots__ = ("node", "style", "item")
+
+    def __init__(self, node, style, item) -> None:
+        self.node, self.style, self.item = node, style, item
+
+
+class FrameInfo:
+    """What one Java3D frame needs besides the pyrender Scene (made by :class:`._scene_state.SceneState`).
+
+    ``draws``: the :class:`Draw` records to draw, in scene order;
     ``environment``: the compiler's Environment (or None); ``clear_color``;
     ``background_image``: ``(ImageComponent2D, revision, scale mode)`` or None;
     ``sort_transparent`` (TRANSPARENCY_SORT_GEOMETRY) and
@@ -105,7 +116,7 @@ class FrameInfo:
     """
 
     __slots__ = (
-        "nodes",
+        "draws",
         "environment",
         "clear_color",
         "background_image",
@@ -115,14 +126,14 @@ class FrameInfo:
 
     def __init__(
         self,
-        nodes,
+        draws,
         environment=None,
         clear_color=(0.0, 0.0, 0.0),
         background_image=None,
         sort_transparent=False,
         freeze_transparent=True,
     ) -> None:
-        self.nodes = nodes
+        self.draws = draws
         self.environment = environment
         self.clear_color = clear_color
         self.background_image = background_image
@@ -159,10 +170,11 @@ class Programs:
         self._cache = pyrender.shader_program.ShaderProgramCache(shader_dir=SHADER_DIR)
         self._programs: dict = {}
 
-    def get(self, prim) -> _Program:
-        app = prim.sg_appearance
-        lit = prim.sg_lit
-        textured = getattr(prim, "sg_texture", None) is not None
+    def get(self, prim, style) -> _Program:
+        """The program drawing ``prim`` (a pyrender Primitive) as its PrimitiveStyle ``style`` says."""
+        app = style.appearance
+        lit = style.lit
+        textured = style.texture is not None
         key = (prim.buf_flags, lit, app.flat, lit and app.two_sided, textured)
         program = self._programs.get(key)
         if program is None:
@@ -266,18 +278,16 @@ def draw_frame(renderer, scene, info, flags):
     state = renderer.sg_state
     state.forget()
     transparent = []
-    for node in info.nodes:
-        for prim in node.mesh.primitives:
-            app = getattr(prim, "sg_appearance", None)
-            if app is not None and _is_transparent(app):
-                transparent.append((node, prim))
-            else:
-                _draw(renderer, scene, frame, state, node, prim, False, info, flags)
+    for draw in info.draws:
+        if _is_transparent(draw.style.appearance):
+            transparent.append(draw)
+        else:
+            _draw(renderer, scene, frame, state, draw, False, flags)
     if transparent and info.sort_transparent:
         V = frame.V
-        transparent.sort(key=lambda np_: float((V @ (_pose(scene, np_[0]) @ [*np_[1].sg_center, 1.0]))[2]))
-    for node, prim in transparent:
-        _draw(renderer, scene, frame, state, node, prim, info.freeze_transparent, info, flags)
+        transparent.sort(key=lambda d: float((V @ (d.item.world @ [*d.style.center, 1.0]))[2]))
+    for draw in transparent:
+        _draw(renderer, scene, frame, state, draw, info.freeze_transparent, flags)
     GL.glUseProgram(0)
     if "texture" in state.values:
         GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
@@ -318,19 +328,15 @@ def reset_gl_state(renderer) -> None:
     GL.glPointSize(1.0)
 
 
-def _pose(scene, node) -> np.ndarray:
-    pose = getattr(node, "sg_pose", None)
-    return pose if pose is not None else scene.get_pose(node)
-
-
-def _draw(renderer, scene, frame, state, node, prim, frozen, info, flags) -> None:
-    if getattr(prim, "sg_pbr", False) or not hasattr(prim, "sg_appearance"):
-        _draw_pbr(renderer, scene, node, prim, flags)
+def _draw(renderer, scene, frame, state, draw: Draw, frozen, flags) -> None:
+    style, item = draw.style, draw.item
+    prim = draw.node.mesh.primitives[0]
+    if style.pbr:
+        _draw_pbr(renderer, scene, draw, style, flags)
         state.forget()
         return
-    app = prim.sg_appearance
-    item = getattr(node, "sg_item", None)
-    program = renderer.sg_programs.get(prim)
+    app = style.appearance
+    program = renderer.sg_programs.get(prim, style)
     glp = program.gl
     if state.values.get("program") is not glp:
         GL.glUseProgram(glp._program_id)
@@ -340,16 +346,15 @@ def _draw(renderer, scene, frame, state, node, prim, frozen, info, flags) -> Non
         program.frame, program.lights = frame.token, None
         GL.glUniformMatrix4fv(loc("V"), 1, GL.GL_TRUE, frame.V32)
         GL.glUniformMatrix4fv(loc("P"), 1, GL.GL_TRUE, frame.P32)
-    pose = _pose(scene, node)
+    pose = item.world
     GL.glUniformMatrix4fv(loc("M"), 1, GL.GL_TRUE, np.ascontiguousarray(pose, np.float32))
-    if prim.sg_lit:
+    if style.lit:
         _bind_lighting(program, frame, app, pose, item)
     else:
-        GL.glUniform4fv(loc("base_color"), 1, prim.sg_base_color)
-    texture = getattr(prim, "sg_texture", None)
-    if texture is not None:
-        _bind_texture(program, frame, state, app.texture, texture, pose, prim.sg_lit)
-    mode, color, params = fog_uniforms(frame.fog(item.fog if item is not None else None))
+        GL.glUniform4fv(loc("base_color"), 1, style.base_color)
+    if style.texture is not None:
+        _bind_texture(program, frame, state, app.texture, style.texture, pose, style.lit)
+    mode, color, params = fog_uniforms(frame.fog(item.fog))
     GL.glUniform1i(loc("fog_mode"), mode)
     if mode:
         GL.glUniform3f(loc("fog_color"), *color)
@@ -359,7 +364,7 @@ def _draw(renderer, scene, frame, state, node, prim, frozen, info, flags) -> Non
         GL.glUniform1f(loc("alpha_value"), app.alpha_value)
     door = int((1.0 - app.screen_door) * 16) if app.screen_door > 0.0 else -1
     GL.glUniform1i(loc("screen_door"), door)
-    _gl_state(renderer, state, app, prim, frozen)
+    _gl_state(renderer, state, app, prim, style, frozen)
     prim._bind()
     instances = 1 if prim.poses is None else len(prim.poses)
     if prim.indices is not None:
@@ -381,7 +386,7 @@ def _bind_lighting(program, frame, app, pose, item) -> None:
     GL.glUniform3f(loc("mat_specular"), *m.specular)
     GL.glUniform1f(loc("mat_shininess"), m.shininess)
     GL.glUniform1i(loc("color_target"), m.color_target if app.use_vertex_colors else -1)
-    keys = item.lights if item is not None else ()
+    keys = item.lights
     if program.lights != keys:
         program.lights = keys
         lights = frame.lights(keys)
@@ -444,7 +449,7 @@ def _bind_texture(program, frame, state, unit, texture, pose, lit) -> None:
         GL.glUniform3i(loc("combine_alpha_op"), *alpha_fn)
 
 
-def _gl_state(renderer, state, app, prim, frozen) -> None:
+def _gl_state(renderer, state, app, prim, style, frozen) -> None:
     state.set("depth_test", app.depth_test, _enable(GL.GL_DEPTH_TEST))
     state.set("depth_func", app.depth_function, lambda f: GL.glDepthFunc(_DEPTH_FUNCS[f]))
     state.set("depth_write", app.depth_write and not frozen, lambda on: GL.glDepthMask(bool(on)))
@@ -460,10 +465,10 @@ def _gl_state(renderer, state, app, prim, frozen) -> None:
     offset = (app.offset_factor, app.offset)
     state.set("offset", offset, _set_offset)
     if prim.mode == GLTF.POINTS:
-        state.set("point_size", prim.sg_point_size, lambda s: GL.glPointSize(s))
+        state.set("point_size", style.point_size, lambda s: GL.glPointSize(s))
         state.set("program_point_size", False, _enable(GL.GL_PROGRAM_POINT_SIZE))
     else:
-        state.set("line_width", prim.sg_line_width, lambda w: GL.glLineWidth(w))
+        state.set("line_width", style.line_width, lambda w: GL.glLineWidth(w))
 
 
 def _set_blend(blend) -> None:
@@ -491,8 +496,9 @@ def _set_offset(offset) -> None:
         GL.glPolygonOffset(factor, units)
 
 
-def _draw_pbr(renderer, scene, node, prim, flags) -> None:
+def _draw_pbr(renderer, scene, draw: Draw, style, flags) -> None:
     """pyrender's own PBR draw of one primitive (glTF materials), lit by the mirrored pyrender lights."""
+    prim, pose = draw.node.mesh.primitives[0], draw.item.world
     flags = flags & ~RenderFlags.FLAT
     program = renderer._get_primitive_program(prim, flags, ProgramFlags.USE_MATERIAL)
     program._bind()
@@ -500,7 +506,17 @@ def _draw_pbr(renderer, scene, node, prim, flags) -> None:
     program.set_uniform("V", V)
     program.set_uniform("P", P)
     program.set_uniform("cam_pos", scene.get_pose(scene.main_camera_node)[:3, 3])
-    renderer._bind_lighting(scene, program, node, flags)
-    renderer._bind_and_draw_primitive(prim, _pose(scene, node), program, flags)
+    renderer.sg_pbr_pose = pose  # pyrender sorts the lights by their distance to the drawn node
+    try:
+        renderer._bind_lighting(scene, program, draw.node, flags)
+    finally:
+        renderer.sg_pbr_pose = None
+    if prim.mode == GLTF.POINTS:
+        renderer.point_size = style.point_size
+    elif style.line_width != 1.0:
+        GL.glLineWidth(style.line_width)
+    renderer._bind_and_draw_primitive(prim, pose, program, flags)
+    if prim.mode != GLTF.POINTS and style.line_width != 1.0:
+        GL.glLineWidth(1.0)
     renderer._reset_active_textures()
     GL.glDepthFunc(GL.GL_LEQUAL)

@@ -8,7 +8,7 @@ is ``(-direction, 0)``; point and spot lights keep their attenuation
 ``spreadAngle`` and exponent ``concentration``; directional and point lights
 have no cut-off (180°).  AmbientLights are summed into the scene ambient, each
 channel clamped to 1.  :func:`pack_lights` does exactly that for one set of
-:class:`~scenegraph.render_data.LightData` and a view matrix.
+:class:`~scenegraph.render.data.LightData` and a view matrix.
 
 Uniform layout (``j3d.vert``): arrays of :data:`MAX_LIGHTS` entries,
 ``light_position`` vec4 (eye space; w = 0 for directional, xyz = unit vector

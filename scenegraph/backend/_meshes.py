@@ -4,9 +4,9 @@ Imported lazily, after :func:`choose_platform` (see :mod:`._renderer`).
 
 Rules (Java3D's RenderMolecule and JoglPipeline, as pyrender can draw them)
     * Polygon classes -> GLTF TRIANGLES, line classes -> LINES, point classes
-      -> POINTS, indexed by the geometry's ``_triangles()`` / ``_segments()`` /
-      ``_points()``.  Indexed geometry whose components share one index list
-      uploads its vertex arrays once (``_compact()``), with the indices mapped.
+      -> POINTS, from the geometry's ``render_arrays()`` (the render contract,
+      :mod:`scenegraph.render.extract`).  Indexed geometry whose components share
+      one index list uploads its vertex arrays once (its ``vertex_map``).
     * **Lit** (Java3D's rule) when the appearance has a Material with lighting
       enabled *and* the geometry has normals: the normals are uploaded and the
       primitive is drawn with the fixed-function lighting model.  Otherwise
@@ -21,10 +21,10 @@ Rules (Java3D's RenderMolecule and JoglPipeline, as pyrender can draw them)
       so that both its triangles end on its 4th vertex, as GL_QUADS does.
     * ``polygon_mode``: LINE -> ``wireframe``; POINT -> the triangles'
       vertices drawn as GLTF POINTS.  Culling and blending are GL state set at
-      draw time from ``prim.sg_appearance`` (see :mod:`._forward`).
+      draw time from the primitive's :class:`PrimitiveStyle` (see :mod:`._forward`).
     * ``appearance.pbr_material`` (a pyrender material, from a glTF model):
       the primitive keeps that material and is drawn by pyrender's own PBR
-      shader (``prim.sg_pbr``).
+      shader (``PrimitiveStyle.pbr``).
     * **Textured** (``appearance.texture``, texture unit 0): the texture
       coordinates of the set that ``texCoordSetMap[0]`` names are uploaded -
       ``(s, t)`` as ``TEXCOORD_0`` and, for TEXTURE_COORDINATE_3/4, ``(r, 1)``
@@ -35,7 +35,10 @@ Rules (Java3D's RenderMolecule and JoglPipeline, as pyrender can draw them)
       The texture itself (a :class:`._textures.GLTexture` from the scene's
       :class:`._textures.TextureCache`, shared by every mesh using it) is the
       material's ``baseColorTexture`` - pyrender uploads and frees it with the
-      meshes - and ``prim.sg_texture``.
+      meshes - and ``PrimitiveStyle.texture``.
+
+Each mesh has one primitive, described by a :class:`PrimitiveStyle` kept beside it (pyrender's
+Primitive gets no attributes of ours): :func:`build_mesh` returns both.
 
 Differences from Java3D
     * POLYGON_POINT draws every vertex used by a triangle: culling does not
@@ -45,10 +48,10 @@ Differences from Java3D
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from ..components.geometry_array import QuadArray
-from ..components.indexed_geometry_array import IndexedQuadArray
 from ..render.data import ResolvedAppearance
 from .platform import choose_platform
 
@@ -56,24 +59,54 @@ choose_platform()  # before pyrender imports OpenGL
 
 import pyrender  # noqa: E402
 
-__all__ = ["build_mesh"]
+from ._textures import GLTexture  # noqa: E402
+
+__all__ = ["PrimitiveStyle", "BuiltMesh", "build_mesh"]
 
 _POINTS, _LINES, _TRIANGLES = 0, 1, 4
 _CULL_NONE = 0
 _POLYGON_POINT, _POLYGON_LINE = 0, 1
 
 
-def _topology(geometry, appearance: ResolvedAppearance) -> tuple[int, np.ndarray]:
-    """(GLTF mode, indices) for ``geometry`` drawn with ``appearance``."""
-    kind = geometry._equivalence
+@dataclass(frozen=True, eq=False)
+class PrimitiveStyle:
+    """How the forward pass draws one primitive: the typed record beside a pyrender Primitive.
+
+    ``appearance`` the ResolvedAppearance it was built for; ``lit`` (Material with lighting and
+    normals, not PBR); ``pbr`` (drawn by pyrender's PBR program); ``texture`` the GLTexture bound to
+    unit 0, or None; ``base_color`` the unlit RGBA (float32); ``point_size`` / ``line_width``;
+    ``center`` the bounds centre of a transparent primitive (back-to-front sorting), else None.
+    """
+
+    appearance: ResolvedAppearance
+    lit: bool
+    pbr: bool
+    texture: object
+    base_color: np.ndarray
+    point_size: float
+    line_width: float
+    center: np.ndarray | None
+
+
+@dataclass(frozen=True, eq=False)
+class BuiltMesh:
+    """A pyrender Mesh of one primitive and its :class:`PrimitiveStyle`."""
+
+    mesh: object
+    style: PrimitiveStyle
+
+
+def _topology(drawable: dict, appearance: ResolvedAppearance) -> tuple[int, np.ndarray]:
+    """(GLTF mode, indices) for a geometry's ``render_arrays()`` drawn with ``appearance``."""
+    kind, primitives = drawable["kind"], drawable["primitives"]
     if kind == "point":
-        return _POINTS, np.asarray(geometry._points(), np.int64)
+        return _POINTS, primitives
     if kind == "line":
-        return _LINES, np.asarray(geometry._segments(), np.int64).reshape(-1, 2)
-    tris = np.asarray(geometry._triangles(), np.int64).reshape(-1, 3)
+        return _LINES, primitives
+    tris = primitives
     if appearance.polygon_mode == _POLYGON_POINT:
         return _POINTS, np.unique(tris)
-    if appearance.flat and isinstance(geometry, (QuadArray, IndexedQuadArray)) and len(tris) % 2 == 0:
+    if appearance.flat and drawable["quads"] and len(tris) % 2 == 0:
         pairs = tris.reshape(-1, 2, 3)  # (a, b, c), (a, c, d) -> (a, b, d), (b, c, d)
         a, b, c, d = pairs[:, 0, 0], pairs[:, 0, 1], pairs[:, 0, 2], pairs[:, 1, 2]
         tris = np.stack([a, b, d, b, c, d], axis=1).reshape(-1, 3)
@@ -83,10 +116,10 @@ def _topology(geometry, appearance: ResolvedAppearance) -> tuple[int, np.ndarray
 _NORMAL_TEXGEN = (2, 3, 4)  # SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP use the eye-space normal
 
 
-def _texcoords(geometry, data) -> tuple:
+def _texcoords(drawable: dict) -> tuple:
     """``(TEXCOORD_0, TEXCOORD_1)`` for texture unit 0 (each (n, 2) float32 or None)."""
-    tmap = getattr(geometry, "_tmap", None) or ()
-    sets = data["texcoords"]
+    tmap = drawable["texcoord_map"]
+    sets = drawable["arrays"]["texcoords"]
     index = tmap[0] if tmap else 0
     if not sets or not 0 <= index < len(sets):
         return None, None
@@ -103,14 +136,13 @@ def _texcoords(geometry, data) -> tuple:
     return st, rq
 
 
-def build_mesh(geometry, appearance: ResolvedAppearance, textures=None):
+def build_mesh(geometry, appearance: ResolvedAppearance, textures=None) -> BuiltMesh | None:
     """Build the pyrender Mesh drawing ``geometry`` with ``appearance``.
 
     Parameters
     ----------
     geometry : GeometryArray
-        Any geometry class with ``_expanded()`` and ``_triangles()`` /
-        ``_segments()`` / ``_points()``.
+        Anything with ``render_arrays()`` (see :meth:`GeometryArray.render_arrays`).
     appearance : ResolvedAppearance
         The drawing state.
     textures : TextureCache, optional
@@ -120,22 +152,20 @@ def build_mesh(geometry, appearance: ResolvedAppearance, textures=None):
 
     Returns
     -------
-    pyrender.Mesh or None
-        None when there is nothing to draw (no vertices or no primitives).
-        Its one primitive carries ``sg_appearance``, ``sg_lit``, ``sg_pbr``,
-        ``sg_texture`` (a GLTexture or None), ``sg_point_size`` and
-        ``sg_line_width`` for the draw loop.
+    BuiltMesh or None
+        The Mesh (one primitive) and its :class:`PrimitiveStyle`; None when there is nothing to
+        draw (no vertices or no primitives).
     """
-    compact = geometry._compact()  # indexed geometry: upload each vertex once (None: de-index)
-    data = compact[0] if compact is not None else geometry._expanded()
+    drawable = geometry.render_arrays()
+    data = drawable["arrays"]
     coords = data["coords"]
     if coords is None or len(coords) == 0:
         return None
-    mode, indices = _topology(geometry, appearance)
+    mode, indices = _topology(drawable, appearance)
     if indices.size == 0:
         return None
-    if compact is not None:
-        indices = compact[1][indices]
+    if drawable["vertex_map"] is not None:
+        indices = drawable["vertex_map"][indices]
     alpha = 1.0 - float(appearance.transparency)
     normals = data["normals"]
     pbr = appearance.pbr_material is not None
@@ -145,13 +175,8 @@ def build_mesh(geometry, appearance: ResolvedAppearance, textures=None):
     unit = None if pbr else appearance.texture
     texture = texcoord_0 = texcoord_1 = None
     if unit is not None:
-        if textures is not None:
-            texture = textures.get(unit.texture)
-        else:
-            from ._textures import GLTexture
-
-            texture = GLTexture(unit.texture)
-        texcoord_0, texcoord_1 = _texcoords(geometry, data)
+        texture = textures.get(unit.texture) if textures is not None else GLTexture(unit.texture)
+        texcoord_0, texcoord_1 = _texcoords(drawable)
         if texcoord_0 is not None and len(texcoord_0) != len(coords):
             texcoord_0 = texcoord_1 = None
     upload_normals = normals is not None and (
@@ -178,16 +203,12 @@ def build_mesh(geometry, appearance: ResolvedAppearance, textures=None):
         texcoord_0=texcoord_0, texcoord_1=texcoord_1,
         color_0=colors, indices=indices, mode=mode, material=material,
     )
-    prim.sg_appearance = appearance
-    prim.sg_lit = lit and not pbr
-    prim.sg_pbr = pbr
-    prim.sg_texture = texture
-    prim.sg_base_color = np.array([*base, alpha], np.float32)
-    prim.sg_point_size = float(appearance.point_size)
-    prim.sg_line_width = float(appearance.line_width)
+    center = None
     if alpha < 1.0 or appearance.blended:  # the bounds centre sorts transparent meshes back to front
         positions = prim.positions
-        prim.sg_center = (positions.min(axis=0) + positions.max(axis=0)) / 2.0
-    else:
-        prim.sg_center = None
-    return pyrender.Mesh([prim])
+        center = (positions.min(axis=0) + positions.max(axis=0)) / 2.0
+    style = PrimitiveStyle(
+        appearance, lit and not pbr, pbr, texture, np.array([*base, alpha], np.float32),
+        float(appearance.point_size), float(appearance.line_width), center,
+    )
+    return BuiltMesh(pyrender.Mesh([prim]), style)

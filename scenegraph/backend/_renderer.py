@@ -16,7 +16,8 @@ subclass below changes only that:
   When depth is read it is linearised for the camera actually used (pyrender's
   own formula is the perspective one, wrong for an orthographic camera).
 * Per-primitive point size and line width (pyrender has one point size per
-  renderer and never sets the line width).
+  renderer and never sets the line width), set by the forward pass from each
+  primitive's :class:`._meshes.PrimitiveStyle`.
 * The forward pass: a Scene carrying ``sg_frame`` (a :class:`._forward.FrameInfo`,
   set by :class:`._scene_state.SceneState`) is drawn by :func:`._forward.draw_frame`
   - Java3D's fixed-function lighting, fog, Background and transparency
@@ -58,19 +59,22 @@ import threading
 import numpy as np
 
 from ..exceptions import IllegalRenderingStateException
-from .offscreen import GL_LOCK
+from ._process import GL_LOCK
 from .platform import check_context_current, choose_platform
 
 choose_platform()  # before pyrender imports OpenGL
 
+import OpenGL  # noqa: E402
 import pyrender  # noqa: E402
 from OpenGL import GL  # noqa: E402
+from OpenGL import error as gl_error  # noqa: E402
 
 from . import _forward  # noqa: E402
 from ._background import BackgroundDrawer  # noqa: E402
 from ._forward import Programs  # noqa: E402
 
-__all__ = ["FLAT", "SampledRenderer", "linear_depth", "make_pyrender_offscreen", "read_gl_limits"]
+__all__ = ["FLAT", "SampledRenderer", "linear_depth", "make_pyrender_offscreen", "read_gl_limits",
+           "read_gl_strings"]
 
 FLAT = pyrender.RenderFlags.FLAT
 
@@ -89,16 +93,28 @@ class SampledRenderer(pyrender.Renderer):
         self.sg_programs = Programs()
         self.sg_state = _forward._State()
         self.sg_backgrounds = BackgroundDrawer()
+        #: ``(pyrender Scene, FrameInfo)`` of the Java3D frame being drawn (``OffscreenRenderer.draw``).
+        self.sg_frame = None
+        #: The world matrix of the primitive pyrender's PBR program is drawing (light sorting).
+        self.sg_pbr_pose = None
 
     # -- the Java3D forward pass ------------------------------------------------------------------------
     def _forward_pass(self, scene, flags, seg_node_map=None):
-        info = getattr(scene, "sg_frame", None)
+        frame = self.sg_frame
+        info = frame[1] if frame is not None and frame[0] is scene else None
         if info is None or flags & (pyrender.RenderFlags.SEG | pyrender.RenderFlags.DEPTH_ONLY):
             return super()._forward_pass(scene, flags, seg_node_map=seg_node_map)
         _forward.draw_frame(self, scene, info, flags)
         if flags & pyrender.RenderFlags.OFFSCREEN:
             return self._read_main_framebuffer(scene, flags)
         return None
+
+    def _sorted_nodes_by_distance(self, scene, nodes, compare_node):
+        # pyrender measures from the drawn node's pose; ours stay at the identity (the pose is the DrawItem's)
+        if self.sg_pbr_pose is None:
+            return super()._sorted_nodes_by_distance(scene, nodes, compare_node)
+        origin = np.asarray(self.sg_pbr_pose)[:3, 3]
+        return sorted(nodes, key=lambda n: np.linalg.norm(scene.get_pose(n)[:3, 3] - origin))
 
     def delete(self):
         self.sg_programs.clear()
@@ -194,17 +210,6 @@ class SampledRenderer(pyrender.Renderer):
         color = np.frombuffer(raw, np.uint8).reshape(h, w, ch)[::-1]
         return color, depth
 
-    # -- per-primitive point size / line width ----------------------------------------------------------
-    def _bind_and_draw_primitive(self, primitive, pose, program, flags):
-        width = getattr(primitive, "sg_line_width", 1.0)
-        if primitive.mode == 0:
-            self.point_size = getattr(primitive, "sg_point_size", self.point_size)
-        elif width != 1.0:
-            GL.glLineWidth(width)
-        super()._bind_and_draw_primitive(primitive, pose, program, flags)
-        if width != 1.0 and primitive.mode != 0:
-            GL.glLineWidth(1.0)
-
 
 def linear_depth(d: np.ndarray, znear: float, zfar: float | None, orthographic: bool) -> np.ndarray:
     """Window depth in [0, 1] -> eye-space distance along the view axis; 0 where nothing was drawn.
@@ -268,10 +273,19 @@ _GL_ERRORS = {0x0500: "GL_INVALID_ENUM", 0x0501: "GL_INVALID_VALUE", 0x0502: "GL
                                 "EGL_BAD_SURFACE", "EGL_CONTEXT_LOST"), start=0x3001))}
 
 
+def read_gl_strings() -> dict:
+    """The current context's ``renderer``, ``version``, ``vendor`` GL strings and the ``pyopengl`` version."""
+
+    def text(name):
+        value = GL.glGetString(name)
+        return value.decode("ascii", "replace") if value else "?"
+
+    return {"renderer": text(GL.GL_RENDERER), "version": text(GL.GL_VERSION), "vendor": text(GL.GL_VENDOR),
+            "pyopengl": OpenGL.__version__}
+
+
 def describe_error(exc: BaseException) -> str:
     """One line for a GL/EGL error or any other exception (the OpenGL call, the error name and code)."""
-    from OpenGL import error as gl_error
-
     if isinstance(exc, gl_error.GLError):
         operation = getattr(getattr(exc, "baseOperation", None), "__name__", None) or "a GL call"
         description = exc.description
@@ -291,11 +305,13 @@ def describe_error(exc: BaseException) -> str:
 def _release_context(platform) -> None:
     """Make no context current on the calling thread (pyrender's ``make_uncurrent`` does nothing)."""
     if hasattr(platform, "_egl_display"):
+        # lazy: PyOpenGL's EGL and OSMesa bindings load only on the platform that has them
         from OpenGL.EGL import EGL_NO_CONTEXT, EGL_NO_SURFACE, eglMakeCurrent
 
         if not eglMakeCurrent(platform._egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT):
             raise RuntimeError("eglMakeCurrent(EGL_NO_CONTEXT) returned EGL_FALSE")
     elif hasattr(platform, "_buffer") and hasattr(platform, "_context"):  # OSMesaPlatform
+        # lazy, as above
         from OpenGL.osmesa import OSMesaMakeCurrent
 
         if not OSMesaMakeCurrent(None, None, GL.GL_UNSIGNED_BYTE, 0, 0):
@@ -321,16 +337,13 @@ class _PyrenderOffscreen(pyrender.OffscreenRenderer):
         super()._create()
         check_context_current(os.environ.get("PYOPENGL_PLATFORM", "egl"))
         self._renderer = SampledRenderer(self.viewport_width, self.viewport_height)
-        # pyrender's render() makes the context current twice per frame; inside acquire() it already is
-        platform = self._platform
-        platform.sg_make_current = platform.make_current
-        platform.make_current = lambda: None if self._held else platform.sg_make_current()
+        self._platform = _HeldPlatform(self._platform, self)
 
     def acquire(self) -> None:
         """Make the context current on this thread (outermost call only); hold GL_LOCK while using it."""
         if self._held == 0:
             try:
-                self._platform.sg_make_current()
+                self._platform.make_current_now()
             except Exception as exc:  # noqa: BLE001 - pyrender asserts, PyOpenGL raises EGLError
                 why = f"; the last release failed: {self._release_error}" if self._release_error else ""
                 raise IllegalRenderingStateException(
@@ -384,6 +397,31 @@ class _PyrenderOffscreen(pyrender.OffscreenRenderer):
                     ) from exc
             finally:
                 self.release()
+
+
+class _HeldPlatform:
+    """pyrender's platform object seen through :class:`_PyrenderOffscreen`: ``make_current`` is a no-op
+    while the context is held.
+
+    pyrender's ``render()`` makes the context current twice per frame; inside ``acquire()`` it already is.
+    Everything else is the wrapped platform's (``_egl_display``, ``delete_context``, ...).
+    """
+
+    def __init__(self, platform, owner: "_PyrenderOffscreen") -> None:
+        self._wrapped = platform
+        self._owner = owner
+
+    def __getattr__(self, name):
+        return getattr(self._wrapped, name)
+
+    def make_current(self) -> None:
+        """pyrender's call: make the context current unless :meth:`_PyrenderOffscreen.acquire` already did."""
+        if not self._owner._held:
+            self._wrapped.make_current()
+
+    def make_current_now(self) -> None:
+        """Make the context current on the calling thread, whatever is held."""
+        self._wrapped.make_current()
 
 
 def make_pyrender_offscreen(width: int, height: int) -> pyrender.OffscreenRenderer:

@@ -13,17 +13,19 @@ Meshes are shared through :class:`MeshCache`, keyed by
 ``(id(geometry), geometry.revision, appearance)`` (geometry held weakly,
 unused meshes kept as spares up to a count and a byte bound); the GL textures of
 textured appearances through :class:`._textures.TextureCache`, keyed by
-their :class:`~scenegraph.render_data.TextureData` (one upload per texture
+their :class:`~scenegraph.render.data.TextureData` (one upload per texture
 state, shared by every mesh drawn with it; ``stats["texture_uploads"]``).  pyrender's
 ``Mesh.is_visible`` is per Mesh, hence never used for per-instance visibility.
 
-Each Node carries ``sg_item`` (its DrawItem: the lights and fog acting on it)
-and ``sg_pose`` (its world matrix); the shown Nodes are kept in scene order
-for the Java3D forward pass, which :meth:`SceneState.prepare` hands to the
-renderer as ``scene.sg_frame`` together with the environment, the active
-Background and the View's transparency settings.  When PBR primitives (glTF
-materials) are shown, the environment's lights are mirrored into pyrender
-light nodes for pyrender's own shader (:meth:`SceneState._mirror_lights`).
+pyrender's objects get no attributes of ours: each drawn part is a :class:`._forward.Draw`
+record (the pyrender Node, its :class:`._meshes.PrimitiveStyle`, its DrawItem), and an instance
+is an :class:`_Instance` record of its parts.  The world matrix of an instance is its DrawItem's
+``world`` and nothing else: no copy is kept, and the pyrender Nodes keep the identity pose (the
+forward pass draws with ``item.world``).  The shown parts are kept in scene order for the Java3D
+forward pass, which :meth:`SceneState.prepare` returns as a :class:`._forward.FrameInfo` together
+with the environment, the active Background and the View's transparency settings.  When PBR
+primitives (glTF materials) are shown, the environment's lights are mirrored into pyrender light
+nodes for pyrender's own shader (:meth:`SceneState._mirror_lights`).
 """
 
 from __future__ import annotations
@@ -33,18 +35,17 @@ from collections import OrderedDict, deque
 
 import numpy as np
 
-from ..render._environment import active_background
-from ..render.data import CameraData, DrawItem, FrameDiff
+from ..render.data import BackgroundData, CameraData, DrawItem, FrameDiff
+from ._process import STAT_NAMES
 from .platform import choose_platform
 
 choose_platform()  # before pyrender imports OpenGL
 
 import pyrender  # noqa: E402
 
-from ._forward import FrameInfo  # noqa: E402
+from ._forward import Draw, FrameInfo  # noqa: E402
 from ._meshes import build_mesh  # noqa: E402
 from ._textures import TextureCache  # noqa: E402
-from .offscreen import STAT_NAMES  # noqa: E402
 
 __all__ = ["MeshCache", "SceneState"]
 
@@ -58,12 +59,12 @@ _ARRAYS = ("positions", "normals", "tangents", "texcoord_0", "texcoord_1", "colo
            "indices", "poses")
 
 
-def mesh_bytes(mesh) -> int:
-    """The bytes of ``mesh``'s vertex, index and instance arrays (0 for None)."""
-    if mesh is None:
+def mesh_bytes(built) -> int:
+    """The bytes of a built mesh's vertex, index and instance arrays (0 for None)."""
+    if built is None:
         return 0
     total = 0
-    for prim in mesh.primitives:
+    for prim in built.mesh.primitives:
         for name in _ARRAYS:
             array = getattr(prim, name, None)
             if array is not None:
@@ -72,12 +73,12 @@ def mesh_bytes(mesh) -> int:
 
 
 class _Entry:
-    """One cached mesh: ``users`` Nodes use it; ``nbytes`` = :func:`mesh_bytes`."""
+    """One cached :class:`._meshes.BuiltMesh` (or None): ``users`` Nodes use it; ``nbytes``: its bytes."""
 
-    __slots__ = ("mesh", "users", "nbytes")
+    __slots__ = ("built", "users", "nbytes")
 
-    def __init__(self, mesh) -> None:
-        self.mesh, self.users, self.nbytes = mesh, 0, mesh_bytes(mesh)
+    def __init__(self, built) -> None:
+        self.built, self.users, self.nbytes = built, 0, mesh_bytes(built)
 
 
 class MeshCache:
@@ -165,7 +166,7 @@ class MeshCache:
         return sum(entry.nbytes for entry in self._entries.values())
 
     def acquire(self, geometry, appearance):
-        """Return ``(key, mesh)`` for this geometry state and appearance, building the mesh if needed."""
+        """``(key, BuiltMesh or None)`` for this geometry state and appearance, built if needed."""
         self._reap()
         gid = id(geometry)
         record = self._by_geometry.get(gid)
@@ -187,7 +188,7 @@ class MeshCache:
             self._spare.pop(key, None)
             self._spare_bytes -= entry.nbytes
         entry.users += 1
-        return key, entry.mesh
+        return key, entry.built
 
     def release(self, key) -> None:
         """One user fewer for ``key``; unused, it becomes a spare, or is evicted when stale or orphaned."""
@@ -257,12 +258,16 @@ def _on_collected(dead: deque, gid: int):
 
 
 class _Instance:
-    """The pyrender side of one DrawItem: ``parts`` = [(cache key, Node or None)], shown or not."""
+    """The pyrender side of one DrawItem: ``parts`` = [(cache key, :class:`._forward.Draw` or None)].
 
-    __slots__ = ("world", "shown", "parts")
+    ``shown``: whether its Nodes are in the Scene.  Its world matrix is ``draw.item.world`` (the
+    DrawItem's, the one source of truth).
+    """
 
-    def __init__(self, world, shown, parts):
-        self.world, self.shown, self.parts = world, shown, parts
+    __slots__ = ("shown", "parts")
+
+    def __init__(self, shown, parts):
+        self.shown, self.parts = shown, parts
 
 
 def _shown(item: DrawItem) -> bool:
@@ -288,7 +293,7 @@ class SceneState:
         self.instances: dict = {}
         self._camera_node = None
         self._camera_key = None
-        self._drawn: dict = {}  # shown mesh Nodes, in scene order
+        self._drawn: dict = {}  # shown Draw records, in scene order
         self._pbr_nodes = 0
         self._light_nodes: list = []
         self._mirrored = None
@@ -320,18 +325,17 @@ class SceneState:
     def _add(self, item: DrawItem) -> None:
         if item.key in self.instances:
             self._remove(item.key)
-        inst = _Instance(np.array(item.world, np.float64), False, [])
+        inst = _Instance(False, [])
         self.instances[item.key] = inst
         inst.parts = self._acquire_parts(item, {})
         self._show(inst, _shown(item))
-        self._tag(inst, item)
 
     @staticmethod
     def _tag(inst: _Instance, item: DrawItem) -> None:
-        for _ckey, node in inst.parts:
-            if node is not None:
-                node.sg_item = item
-                node.sg_pose = inst.world
+        """Point every part at ``item`` (the restyled DrawItem may be a new object for the same key)."""
+        for _ckey, draw in inst.parts:
+            if draw is not None:
+                draw.item = item
 
     def _remove(self, key) -> None:
         inst = self.instances.pop(key, None)
@@ -348,8 +352,9 @@ class SceneState:
             if reusable.get(key):
                 parts.append(reusable[key].pop())
                 continue
-            key, mesh = self.meshes.acquire(geometry, item.appearance)
-            parts.append((key, None if mesh is None else pyrender.Node(mesh=mesh)))
+            key, built = self.meshes.acquire(geometry, item.appearance)
+            draw = None if built is None else Draw(pyrender.Node(mesh=built.mesh), built.style, item)
+            parts.append((key, draw))
         return parts
 
     def _restyle(self, item: DrawItem) -> None:
@@ -366,18 +371,18 @@ class SceneState:
             reusable.setdefault(part[0], []).append(part)
         parts = self._acquire_parts(item, reusable)  # unchanged parts move over with their Node
         for leftovers in reusable.values():
-            for ckey, node in leftovers:
-                if inst.shown and node is not None:
-                    self._remove_node(node)
+            for ckey, draw in leftovers:
+                if inst.shown and draw is not None:
+                    self._remove_node(draw)
                 self.meshes.release(ckey)
         inst.parts = parts
         self._tag(inst, item)
         if not inst.shown:
             self._show(inst, target)
             return
-        for _ckey, node in parts:
-            if node is not None and not self.scene.has_node(node):
-                self._add_node(node, inst.world)
+        for _ckey, draw in parts:
+            if draw is not None and not self.scene.has_node(draw.node):
+                self._add_node(draw)
 
     def _set_shown(self, item: DrawItem) -> None:
         inst = self.instances.get(item.key)
@@ -389,55 +394,50 @@ class SceneState:
         inst = self.instances.get(item.key)
         if inst is None:
             return
-        inst.world = np.array(item.world, np.float64)
-        for _ckey, node in inst.parts:
-            if node is not None:
-                node.sg_pose = inst.world
-                if inst.shown:
-                    self.scene.set_pose(node, inst.world)
-                    self._count("pose_updates")
+        self._tag(inst, item)  # the pose is item.world: nothing to copy
+        if inst.shown:
+            self._count("pose_updates", sum(draw is not None for _ckey, draw in inst.parts))
 
     def _show(self, inst: _Instance, shown: bool) -> None:
         if shown == inst.shown:
             return
-        for _ckey, node in inst.parts:
-            if node is None:
+        for _ckey, draw in inst.parts:
+            if draw is None:
                 continue
             if shown:
-                self._add_node(node, inst.world)
+                self._add_node(draw)
             else:
-                self._remove_node(node)
+                self._remove_node(draw)
         inst.shown = shown
 
-    def _add_node(self, node, world) -> None:
-        self.scene.add_node(node)
-        self.scene.set_pose(node, world)
-        node.sg_pose = world
-        self._drawn[node] = None
-        self._pbr_nodes += _is_pbr(node)
+    def _add_node(self, draw: Draw) -> None:
+        self.scene.add_node(draw.node)
+        self._drawn[draw] = None
+        self._pbr_nodes += draw.style.pbr
         self._count("nodes_added")
 
-    def _remove_node(self, node) -> None:
-        self.scene.remove_node(node)
-        self._drawn.pop(node, None)
-        self._pbr_nodes -= _is_pbr(node)
+    def _remove_node(self, draw: Draw) -> None:
+        self.scene.remove_node(draw.node)
+        self._drawn.pop(draw, None)
+        self._pbr_nodes -= draw.style.pbr
         self._count("nodes_removed")
 
     # -- the frame ---------------------------------------------------------------------------------------
-    def prepare(self, camera: CameraData, environment=None) -> None:
-        """Hand the renderer this frame's data (``scene.sg_frame``): nodes, lights, fog, background, View."""
-        background = active_background(environment, camera)
+    def prepare(self, camera: CameraData, environment=None,
+                background: BackgroundData | None = None) -> FrameInfo:
+        """This frame's data for the renderer: the shown parts, lights, fog, ``background`` (the active
+        Background, or None: the camera's clear colour) and the View's transparency settings."""
         clear = background.color if background is not None else tuple(camera.background)
         image = None
         if background is not None and background.image is not None:
             image = (background.image, background.image_revision, background.scale_mode)
         self.scene.bg_color = (*(float(c) for c in clear), 1.0)
-        self.scene.sg_frame = FrameInfo(
+        self._mirror_lights(environment if self._pbr_nodes else None)
+        return FrameInfo(
             list(self._drawn), environment, tuple(float(c) for c in clear), image,
             sort_transparent=camera.transparency_sort == 1,
             freeze_transparent=bool(camera.depth_freeze_transparent),
         )
-        self._mirror_lights(environment if self._pbr_nodes else None)
 
     def _mirror_lights(self, environment) -> None:
         """pyrender light nodes for pyrender's PBR shader (all enabled lights: no bounds, no scope)."""
@@ -485,10 +485,6 @@ class SceneState:
             self._camera_key = key
         self.scene.set_pose(self._camera_node, np.array(camera.pose, np.float64))
         self.scene.bg_color = (*(float(c) for c in camera.background), 1.0)  # ints would read as bytes
-
-
-def _is_pbr(node) -> int:
-    return int(any(getattr(p, "sg_pbr", False) for p in node.mesh.primitives))
 
 
 def _light_pose(light) -> np.ndarray:

@@ -1,6 +1,6 @@
 """Java3D textures as GL texture objects, uploaded once and shared (imported lazily, after choose_platform).
 
-One :class:`GLTexture` per distinct :class:`~scenegraph.render_data.TextureData`
+One :class:`GLTexture` per distinct :class:`~scenegraph.render.data.TextureData`
 (the upload identity: texture, level images and their revisions, sampler
 state) per :class:`._scene_state.SceneState`, handed out by
 :class:`TextureCache` to every mesh drawn with it.  A GLTexture is a
@@ -14,7 +14,7 @@ The upload reproduces the GL state Java3D sets (``TextureRetained``,
 ``JoglPipeline.updateTexture2DImage`` / ``updateTextureFilterModes`` /
 ``updateTextureBoundary`` / ``updateTextureLodRange``):
 
-* the level images from ``Texture._level_rgba`` (row 0 = t = 0, so an
+* the level images from ``Texture.render_level_rgba`` (row 0 = t = 0, so an
   ImageComponent with ``yUp`` false shows its first row at t = 1), stored
   with ``glTexStorage2D`` where the context has it (else ``glTexImage2D`` per
   level) and uploaded in bands of rows with ``glTexSubImage2D``, levels
@@ -108,11 +108,10 @@ def level_sizes(data) -> list:
     border = 2 * data.boundary_width
     out = []
     for level, _img_id, _revision in data.levels:
-        images = texture._images
-        ic = images[level] if images is not None and level < len(images) else None
-        if ic is None or ic._image is None:
+        size = texture.render_level_size(level)
+        if size is None:
             continue
-        width, height = ic._image.size
+        width, height = size
         out.append((level, width - border, height - border))
     return out
 
@@ -127,7 +126,7 @@ def level_bands(data, level: int, width: int, height: int, band_bytes: int = UPL
     texture, bw = data.source, data.boundary_width
     step = max(1, band_bytes // max(1, 4 * width))
     for row in range(0, height, step):
-        rgba = texture._level_rgba(level, (row + bw, min(row + step, height) + bw))
+        rgba = texture.render_level_rgba(level, (row + bw, min(row + step, height) + bw))
         if bw:
             rgba = np.ascontiguousarray(rgba[:, bw:-bw])
         yield row, rgba

@@ -10,10 +10,10 @@ One GL context per process
     returns the shared :class:`OffscreenRenderer`.
 
 Per frame (:meth:`OffscreenRenderer.render`)
-    ``compiler.sync()`` -> :class:`~scenegraph.render_data.FrameDiff`, applied
+    ``compiler.sync()`` -> :class:`~scenegraph.render.data.FrameDiff`, applied
     to that compiler's pyrender Scene (:class:`._scene_state.SceneState`, kept
     in a WeakKeyDictionary); camera from
-    :class:`~scenegraph.render_data.CameraData`; lights, fogs and backgrounds
+    :class:`~scenegraph.render.data.CameraData`; lights, fogs and backgrounds
     from ``compiler.environment`` (absent: none); the clear colour from the
     active Background (else the camera's, black); then one render through the
     Java3D forward pass (:mod:`._forward`: fixed-function lighting per vertex,
@@ -66,7 +66,7 @@ Differences from Java3D
 
 from __future__ import annotations
 
-import threading
+import os
 import weakref
 from contextlib import contextmanager
 
@@ -74,24 +74,24 @@ import numpy as np
 
 from ..exceptions import IllegalArgumentException
 from ..render.data import CameraData, FrameDiff
+from ._process import GL_LOCK, STAT_NAMES
 
 __all__ = [
     "OffscreenRenderer", "get_offscreen_renderer", "gl_info", "gl_unavailable_reason", "gl_limits",
     "gl_context", "check_canvas_size", "GL_LOCK", "STAT_NAMES",
 ]
 
-#: The work counters in ``OffscreenRenderer.stats`` and each scene's stats.
-STAT_NAMES = (
-    "mesh_builds", "mesh_evictions", "nodes_added", "nodes_removed",
-    "pose_updates", "visibility_toggles", "restyles", "frames", "texture_uploads",
-)
-
-#: Serialises every use of the process's GL context and of the renderer's scenes (re-entrant).
-GL_LOCK = threading.RLock()
-
 _PYRENDER = None  # the one pyrender.OffscreenRenderer of this process
 _SHARED = None  # what get_offscreen_renderer() returns
 _LIMITS = None  # gl_limits(), read once
+
+
+def _gl_side():
+    """The backend's GL side, :mod:`._renderer` and :mod:`._scene_state`, imported on first use."""
+    # neither imports this module back, so this is no cycle (tests/test_import.py: no GL at import)
+    from . import _renderer, _scene_state  # lazy: they load pyrender and OpenGL
+
+    return _renderer, _scene_state
 
 
 def _pyrender_offscreen(width: int, height: int):
@@ -104,9 +104,7 @@ def _pyrender_offscreen(width: int, height: int):
     if _PYRENDER is None:
         with GL_LOCK:
             if _PYRENDER is None:
-                from ._renderer import make_pyrender_offscreen
-
-                _PYRENDER = make_pyrender_offscreen(width, height)
+                _PYRENDER = _gl_side()[0].make_pyrender_offscreen(width, height)
     return _PYRENDER
 
 
@@ -146,9 +144,7 @@ def gl_limits() -> dict:
     if _LIMITS is None:
         with gl_context():
             if _LIMITS is None:
-                from ._renderer import read_gl_limits
-
-                _LIMITS = read_gl_limits()
+                _LIMITS = _gl_side()[0].read_gl_limits()
     return dict(_LIMITS)
 
 
@@ -195,7 +191,9 @@ class OffscreenRenderer:
     -----
     All instances share the process's single GL context; prefer
     :func:`get_offscreen_renderer`.  A compiler is anything with ``sync() ->
-    FrameDiff`` and ``items: dict[key, DrawItem]`` (:class:`scenegraph.compile.SceneExtractor`).
+    FrameDiff`` and ``items: dict[key, DrawItem]``, optionally ``environment`` (an
+    :class:`~scenegraph.render.data.Environment`) and ``background_for(camera) -> BackgroundData | None``
+    (:class:`scenegraph.render.extract.SceneExtractor` has all four).
     """
 
     def __init__(self, antialias_samples: int = 4):
@@ -212,9 +210,7 @@ class OffscreenRenderer:
         """The :class:`._scene_state.SceneState` (pyrender Scene, caches, stats) kept for ``compiler``."""
         state = self._states.get(compiler)
         if state is None:
-            from ._scene_state import SceneState
-
-            state = self._states[compiler] = SceneState(self.stats)
+            state = self._states[compiler] = _gl_side()[1].SceneState(self.stats)
         return state
 
     def scene_stats(self, compiler) -> dict:
@@ -291,19 +287,23 @@ class OffscreenRenderer:
 
     def draw(self, compiler, camera: CameraData, depth: bool = False):
         """Draw ``compiler``'s scene as it stands (no sync); same returns and errors as :meth:`render`."""
-        from ._renderer import FLAT
-
+        renderer_module = _gl_side()[0]
         width, height = self._check_frame(camera, "OffscreenRenderer.draw")
         with gl_context() as gl:
             state = self.state(compiler)
             state.set_camera(camera)
-            state.prepare(camera, getattr(compiler, "environment", None))
+            environment = getattr(compiler, "environment", None)
+            frame = state.prepare(camera, environment, _background(compiler, camera))
             gl.viewport_width, gl.viewport_height = width, height
             inner = gl._renderer
             inner.samples = self.antialias_samples if camera.antialias else 0
             inner.read_depth = bool(depth)
             inner.orthographic = camera.projection == "parallel"
-            out = gl.render(state.scene, FLAT)
+            inner.sg_frame = (state.scene, frame)
+            try:
+                out = gl.render(state.scene, renderer_module.FLAT)
+            finally:
+                inner.sg_frame = None
             state._count("frames")
         color, depth_im = out if isinstance(out, tuple) else (out, None)
         color = np.array(color[..., :3], np.uint8)
@@ -317,18 +317,14 @@ def gl_info() -> dict:
     expectations hold on Mesa llvmpipe only; tests check ``renderer``
     (``@pytest.mark.gl(renderer="llvmpipe")``, see :mod:`scenegraph.pytest_plugin`).
     """
-    import os
-
     with gl_context():
-        import OpenGL
-        from OpenGL import GL
+        return {"platform": os.environ.get("PYOPENGL_PLATFORM", "?"), **_gl_side()[0].read_gl_strings()}
 
-        def text(name):
-            value = GL.glGetString(name)
-            return value.decode("ascii", "replace") if value else "?"
 
-        return {"platform": os.environ.get("PYOPENGL_PLATFORM", "?"), "renderer": text(GL.GL_RENDERER),
-                "version": text(GL.GL_VERSION), "vendor": text(GL.GL_VENDOR), "pyopengl": OpenGL.__version__}
+def _background(compiler, camera: CameraData):
+    """The Background ``camera`` sees, as the compiler picks it (``background_for``), or None (none drawn)."""
+    pick = getattr(compiler, "background_for", None)
+    return pick(camera) if pick is not None else None
 
 
 def gl_unavailable_reason() -> str | None:

@@ -3,6 +3,9 @@
 May import: :mod:`scenegraph.math` and layer 0.
 """
 
-from ._bounds import BoundingBox, BoundingPolytope, BoundingSphere, Bounds
+from .bounds import Bounds
+from .box import BoundingBox
+from .polytope import BoundingPolytope
+from .sphere import BoundingSphere
 
 __all__ = ["Bounds", "BoundingSphere", "BoundingBox", "BoundingPolytope"]

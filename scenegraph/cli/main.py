@@ -25,6 +25,11 @@ import os
 import sys
 from pathlib import Path
 
+from ..nodes.group import BranchGroup
+from ..nodes.universe import Locale, VirtualUniverse
+from ..testing.snapshot import snapshot
+from .tree import format_tree
+
 #: The exit status when stdout is closed before the output is written (128 + SIGPIPE, as a shell reports).
 EXIT_BROKEN_PIPE = 141
 
@@ -43,9 +48,6 @@ def load_example(path: str):
 
 
 def _cmd_tree(args) -> int:
-    from .. import BranchGroup, Locale, VirtualUniverse
-    from .tree import format_tree
-
     scene = load_example(args.example).build_scene()
     if isinstance(scene, BranchGroup):
         universe = VirtualUniverse()
@@ -74,8 +76,6 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def _cmd_snapshot(args) -> int:
-    from ..testing.snapshot import snapshot
-
     image = snapshot(load_example(args.example).build_scene(), size=args.size)
     out = Path(args.out) if args.out else Path("out") / (Path(args.example).stem + ".png")
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from ..nodes.group import Group, SharedGroup
 from ..nodes.leaf import Link, Shape3D, ViewPlatform
+from ..nodes.node import _local_bounds
 from ..nodes.switch import OrderedGroup, Switch
 from ..nodes.transform_group import TransformGroup
 from ..nodes.universe import Locale, VirtualUniverse
@@ -66,8 +67,6 @@ def _label(obj) -> str:
 
 
 def _node_lines(root, with_bounds: bool, shared: list) -> list[str]:
-    from ..nodes.node import _local_bounds
-
     lines = []
     stack = [(root, "", "", True)]
     while stack:

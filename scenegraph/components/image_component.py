@@ -31,6 +31,7 @@ import numbers
 
 import numpy as np
 
+from .._naming import python_only
 from ..exceptions import IllegalArgumentException
 from ..core.scene_graph_object import NodeComponent, describe
 
@@ -52,7 +53,8 @@ _LAYOUT = {
 
 
 def _pil():
-    from PIL import Image
+    """Pillow's ``Image`` module, imported on first use (a third-party import, not a cycle dodge)."""
+    from PIL import Image  # lazy: only image conversions need Pillow, and it is slow to import
 
     return Image
 
@@ -274,3 +276,14 @@ class ImageComponent2D(ImageComponent):
         self._changed()
 
     image = property(lambda self: self.get_image(), lambda self, v: self.set(v), doc="get_image() / set().")
+
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_rgba(self):
+        """Java3D ``ImageComponent2DRetained`` state, for the renderer.
+
+        The image as a new (H, W, 4) uint8 RGBA array, top row first, or None without one (what a Background
+        draws; ``get_image`` without its capability check or the PIL copy).
+        """
+        image = self._image
+        return None if image is None else np.ascontiguousarray(np.asarray(image.convert("RGBA"), np.uint8))

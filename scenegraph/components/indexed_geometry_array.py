@@ -32,22 +32,14 @@ from __future__ import annotations
 import numpy as np
 
 from .._naming import java_property
-from ..exceptions import IllegalArgumentException, IllegalStateException
-from .geometry_array import (
-    _NOUN,
-    BY_REFERENCE_INDICES,
-    USE_COORD_INDEX_ONLY,
-    GeometryArray,
-    _empty,
-    _fan_triangles,
-    _int,
-    _quad_triangles,
-    _seq,
-    _strip_segments,
-    _strip_triangles,
-    _with_set,
-)
 from ..core.scene_graph_object import describe
+from ..exceptions import IllegalArgumentException, IllegalStateException
+from ._geometry_array_base import GeometryArray
+from ._topology import (
+    LinePrimitives, LineStripPrimitives, PointPrimitives, QuadPrimitives, StripCounts, TriangleFanPrimitives,
+    TrianglePrimitives, TriangleStripPrimitives,
+)
+from ._vertex_input import _NOUN, BY_REFERENCE_INDICES, USE_COORD_INDEX_ONLY, _int, _with_set
 
 __all__ = [
     "IndexedGeometryArray",
@@ -448,43 +440,31 @@ class IndexedGeometryArray(GeometryArray):
     )
 
 
-class IndexedPointArray(IndexedGeometryArray):
+class IndexedPointArray(PointPrimitives, IndexedGeometryArray):
     """Java3D ``IndexedPointArray``: each index is a point (vertexCount >= 1, indexCount >= 1)."""
 
-    _abstract, _equivalence, _min_indices = False, "point", 1
-
-    def _points(self) -> np.ndarray:
-        return np.arange(self._draw_count(), dtype=np.int64)
+    _abstract, _min_indices = False, 1
 
 
-class IndexedLineArray(IndexedGeometryArray):
+class IndexedLineArray(LinePrimitives, IndexedGeometryArray):
     """Java3D ``IndexedLineArray``: indices 2i, 2i+1 form segment i (indexCount >= 2, even)."""
 
-    _abstract, _equivalence, _min_indices, _index_multiple = False, "line", 2, 2
-
-    def _segments(self) -> np.ndarray:
-        return _seq(self._draw_count(), 2)
+    _abstract, _min_indices, _index_multiple = False, 2, 2
 
 
-class IndexedTriangleArray(IndexedGeometryArray):
+class IndexedTriangleArray(TrianglePrimitives, IndexedGeometryArray):
     """Java3D ``IndexedTriangleArray``: indices 3i..3i+2 form triangle i (indexCount >= 3, multiple of 3)."""
 
-    _abstract, _equivalence, _min_indices, _index_multiple = False, "polygon", 3, 3
-
-    def _triangles(self) -> np.ndarray:
-        return _seq(self._draw_count(), 3)
+    _abstract, _min_indices, _index_multiple = False, 3, 3
 
 
-class IndexedQuadArray(IndexedGeometryArray):
+class IndexedQuadArray(QuadPrimitives, IndexedGeometryArray):
     """Java3D ``IndexedQuadArray``: quad i = indices 4i..4i+3, split (0,1,2), (0,2,3); indexCount 4k >= 4."""
 
-    _abstract, _equivalence, _min_indices, _index_multiple = False, "polygon", 4, 4
-
-    def _triangles(self) -> np.ndarray:
-        return _quad_triangles(self._draw_count())
+    _abstract, _min_indices, _index_multiple = False, 4, 4
 
 
-class IndexedGeometryStripArray(IndexedGeometryArray):
+class IndexedGeometryStripArray(StripCounts, IndexedGeometryArray):
     """Java3D ``IndexedGeometryStripArray`` (abstract): ``(vc, fmt[, tcs, tcsMap], indexCount, counts)``.
 
     The sum of ``stripIndexCounts`` is the valid index count.
@@ -492,7 +472,7 @@ class IndexedGeometryStripArray(IndexedGeometryArray):
 
     _abstract = True
     _extra_args = ("index_count", "strip_index_counts")
-    _min_strip = 2
+    _STRIP_WORDS = ("Index", "indices")
 
     def _init_extra(self, index_count, strip_index_counts) -> None:
         super()._init_extra(index_count)
@@ -500,15 +480,7 @@ class IndexedGeometryStripArray(IndexedGeometryArray):
         self._apply_strips(strip_index_counts, type(self).__name__)
 
     def _apply_strips(self, counts, what: str) -> None:
-        counts = [_int(c, "stripIndexCounts entry") for c in counts]
-        if not counts:
-            raise self._fail(IllegalArgumentException, what, "stripIndexCounts needs at least one strip")
-        if min(counts) < self._min_strip:
-            raise self._fail(
-                IllegalArgumentException,
-                what,
-                f"Illegal stripIndexCounts {counts}: every strip needs at least {self._min_strip} indices",
-            )
+        counts = self._checked_strips(counts, what)
         old = self._strips
         self._strips = counts
         try:
@@ -517,51 +489,32 @@ class IndexedGeometryStripArray(IndexedGeometryArray):
             self._strips = old
             raise
 
-    def get_num_strips(self) -> int:
-        self._check_cap(self.ALLOW_COUNT_READ, "getNumStrips")
-        return len(self._strips)
-
     def get_strip_index_counts(self, out=None) -> list:
         """Copy of the strip index counts; fills ``out`` when given."""
-        self._check_cap(self.ALLOW_COUNT_READ, "getStripIndexCounts")
-        if out is None:
-            return list(self._strips)
-        out[: len(self._strips)] = self._strips
-        return out
+        return self._copy_strips(out, "getStripIndexCounts")
 
     def set_strip_index_counts(self, strip_index_counts) -> None:
-        self._check_cap(self.ALLOW_COUNT_WRITE, "setStripIndexCounts")
-        self._apply_strips(strip_index_counts, "setStripIndexCounts")
+        self._replace_strips(strip_index_counts, "setStripIndexCounts")
 
     def set_valid_index_count(self, valid_index_count: int) -> None:
         raise self._unsupported("setValidIndexCount", "setStripIndexCounts")
 
-    num_strips = java_property("get_num_strips")
     strip_index_counts = java_property("get_strip_index_counts", "set_strip_index_counts")
 
 
-class IndexedLineStripArray(IndexedGeometryStripArray):
+class IndexedLineStripArray(LineStripPrimitives, IndexedGeometryStripArray):
     """Java3D ``IndexedLineStripArray``: strip of c indices -> c-1 segments (indexCount >= 2, strips >= 2)."""
 
-    _abstract, _equivalence, _min_indices, _min_strip = False, "line", 2, 2
-
-    def _segments(self) -> np.ndarray:
-        return _strip_segments(self._strips) if self._draw_count() else _empty(2)
+    _abstract, _min_indices, _min_strip = False, 2, 2
 
 
-class IndexedTriangleStripArray(IndexedGeometryStripArray):
+class IndexedTriangleStripArray(TriangleStripPrimitives, IndexedGeometryStripArray):
     """Java3D ``IndexedTriangleStripArray``: odd triangles flipped so all keep the strip's winding."""
 
-    _abstract, _equivalence, _min_indices, _min_strip = False, "polygon", 3, 3
-
-    def _triangles(self) -> np.ndarray:
-        return _strip_triangles(self._strips) if self._draw_count() else _empty(3)
+    _abstract, _min_indices, _min_strip = False, 3, 3
 
 
-class IndexedTriangleFanArray(IndexedGeometryStripArray):
+class IndexedTriangleFanArray(TriangleFanPrimitives, IndexedGeometryStripArray):
     """Java3D ``IndexedTriangleFanArray``: fan of c indices -> triangles (0, j+1, j+2), j < c-2."""
 
-    _abstract, _equivalence, _min_indices, _min_strip = False, "polygon", 3, 3
-
-    def _triangles(self) -> np.ndarray:
-        return _fan_triangles(self._strips) if self._draw_count() else _empty(3)
+    _abstract, _min_indices, _min_strip = False, 3, 3

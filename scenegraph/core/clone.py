@@ -31,6 +31,10 @@ raises part way (a compiled node below, a dangling reference) leaves the
 originals as they were: the copies made so far drop what they registered on
 shared objects (a SharedGroup's Links, a Geometry's Shape3Ds).
 
+This module holds the machinery every scene-graph object shares (the reference table, the
+sharing rules, copying a component's state); the walk over the nodes of a subgraph (steps 1, 2 and
+4) is ``Node.clone_tree`` in :mod:`scenegraph.nodes.node`, above the core.
+
 For user subclasses the Java3D protocol carries over: override ``clone_node``
 (or ``cloneNode``) to make an instance of your class and call
 ``duplicate_node`` on it; override ``duplicate_node`` to copy your own fields
@@ -47,7 +51,10 @@ import weakref
 import numpy as np
 
 from .._naming import JavaNames
+from ..bounds._bounds import Bounds
 from ..exceptions import DanglingReferenceException, RestrictedAccessException
+from ..math.transform3d import Transform3D
+from ._describe import describe
 
 __all__ = ["NodeReferenceTable", "get_node_component"]
 
@@ -81,8 +88,6 @@ class NodeReferenceTable(JavaNames):
             return hit[1]
         if self._allow_dangling:
             return old_reference
-        from .scene_graph_object import describe
-
         raise DanglingReferenceException(
             f"cloneTree: {describe(old_reference)} is referenced from the cloned subgraph but is not part "
             "of it; clone a subgraph that contains it, or pass allowDanglingReferences=True to keep the "
@@ -150,8 +155,6 @@ def as_flag(value, what: str) -> bool:
 
 def check_duplicable(copy, original, what: str) -> None:
     """``copy`` may take ``original``'s state: same library class, and neither live nor compiled."""
-    from .scene_graph_object import describe
-
     library = next((k for k in type(copy).__mro__ if k.__module__.startswith("scenegraph.")), type(copy))
     if not isinstance(original, library):
         raise TypeError(
@@ -193,9 +196,6 @@ def clone_value(value):
         return type(value)(value)
     if isinstance(value, weakref.WeakSet):
         return weakref.WeakSet()
-    from ..bounds._bounds import Bounds
-    from ..math.transform3d import Transform3D
-
     if isinstance(value, Bounds):
         return value.clone()
     if isinstance(value, Transform3D):
@@ -222,100 +222,3 @@ def blank(cls):
     obj._name = None
     obj._revision = 0
     return obj
-
-
-# -- cloneTree itself ---------------------------------------------------------------------------------
-def clone_tree(root, args: tuple, kwargs: dict):
-    """``Node.clone_tree`` with Java's six overloads; see the module docstring."""
-    from ..nodes.node import check_cycles
-    from .scene_graph_object import describe
-
-    table = None
-    if args and isinstance(args[0], NodeReferenceTable):
-        table, args = args[0], args[1:]
-    elif args and args[0] is None:
-        args = args[1:]
-    names = ("force_duplicate", "allow_dangling_references")
-    if len(args) > 2:
-        raise TypeError(
-            "cloneTree takes ([referenceTable,] [forceDuplicate[, allowDanglingReferences]]), "
-            f"got {len(args)} flag arguments"
-        )
-    values = dict(zip(names, args))
-    for key, value in kwargs.items():
-        if key == "reference_table" and table is None:
-            table = value
-            continue
-        if key not in names:
-            raise TypeError(f"cloneTree() got an unexpected keyword argument {key!r}")
-        if key in values:
-            raise TypeError(f"cloneTree() got multiple values for argument {key!r}")
-        values[key] = value
-    force = as_flag(values.get("force_duplicate", False), "cloneTree: forceDuplicate")
-    allow = as_flag(values.get("allow_dangling_references", False), "cloneTree: allowDanglingReferences")
-    if table is None:
-        table = NodeReferenceTable()
-    elif not isinstance(table, NodeReferenceTable):
-        raise TypeError(f"cloneTree: referenceTable must be a NodeReferenceTable, got {type(table).__name__}")
-
-    if root._live_count or root._compiled:
-        state = "live" if root._live_count else "compiled"
-        raise RestrictedAccessException(
-            f"{describe(root)}: cannot cloneTree a {state} subgraph; clone it before it is made live "
-            "or compiled"
-        )
-    check_cycles(root)
-
-    mapping: dict[int, tuple] = {}
-    table._set(allow, mapping)
-    try:
-        return _copy_subgraph(root, force, table, mapping)
-    except BaseException:
-        _release([pair[1] for pair in mapping.values()])
-        raise
-
-
-def _release(copies) -> None:
-    """Undo what the copies of a failed cloneTree registered on the objects they share with the originals."""
-    from ..nodes.leaf import Link, Shape3D
-
-    for copy in copies:
-        if isinstance(copy, Link):
-            copy._link_to(None)
-        elif isinstance(copy, Shape3D):
-            for geometry in copy._geometries:
-                if geometry is not None:
-                    geometry._shapes.discard(copy)
-
-
-def _copy_subgraph(root, force: bool, table: NodeReferenceTable, mapping: dict):
-    """Steps 2 to 4 of the module docstring: copy every node, then update their references."""
-    from ..nodes.node import Node
-    from .scene_graph_object import describe
-
-    result = None
-    with scope(mapping):
-        stack = [(root, None)]
-        while stack:
-            original, parent_copy = stack.pop()
-            if original is None:
-                parent_copy._append_cloned_child(None)
-                continue
-            copy = original.clone_node(force)
-            if not isinstance(copy, Node):
-                raise TypeError(f"{describe(original)}: cloneNode returned {copy!r}, which is not a Node")
-            mapping[id(original)] = (original, copy)
-            if parent_copy is None:
-                result = copy
-            else:
-                parent_copy._append_cloned_child(copy)
-            children = original._clone_children()
-            if children:
-                stack.extend((child, copy) for child in reversed(children))
-        for original, copy in list(mapping.values()):
-            try:
-                copy.update_node_references(table)
-            except DanglingReferenceException as exc:
-                where = describe(original)
-                raise DanglingReferenceException(f"{exc} (it is referenced by {where})") from None
-    return result

@@ -14,8 +14,10 @@ from __future__ import annotations
 import weakref
 from typing import Any, Iterable, Iterator
 
-from .._naming import JavaNames
+from .._naming import JavaNames, python_only
 from ..exceptions import CapabilityNotSetException, RestrictedAccessException
+from ._describe import describe
+from .clone import as_flag, blank, check_duplicable, copy_component_state, scope
 
 __all__ = ["SceneGraphObject", "NodeComponent", "Enumeration", "describe"]
 
@@ -60,28 +62,6 @@ class Enumeration:
 
     def __repr__(self) -> str:
         return f"Enumeration({list(self._items)!r})"
-
-
-def _label(obj) -> str:
-    name = getattr(obj, "_name", None)
-    cls = type(obj).__name__
-    return f"{cls} {name!r}" if name else cls
-
-
-def describe(obj) -> str:
-    """Name an object for an error message: class, name, and its scene-graph path.
-
-    The path runs from the topmost ancestor down to ``obj`` (parents are read
-    without capability checks: this is for messages only).
-    """
-    chain = [obj]
-    parent = obj._parent_node() if hasattr(obj, "_parent_node") else None
-    while parent is not None and len(chain) < 64:
-        chain.append(parent)
-        parent = parent._parent_node()
-    if len(chain) == 1:
-        return _label(obj)
-    return f"{_label(obj)} (path: {' > '.join(_label(o) for o in reversed(chain))})"
 
 
 class SceneGraphObject(JavaNames):
@@ -382,8 +362,6 @@ class NodeComponent(SceneGraphObject):
         Raises RestrictedAccessException if ``force_duplicate`` is set and this
         component is compiled (Java3D).
         """
-        from .clone import as_flag, blank
-
         copy = blank(type(self))
         copy.duplicate_node_component(self, as_flag(force_duplicate, "cloneNodeComponent: forceDuplicate"))
         return copy
@@ -398,8 +376,6 @@ class NodeComponent(SceneGraphObject):
         first.  Raises RestrictedAccessException if ``force_duplicate`` is set
         and ``original`` is compiled, TypeError for a component of another class.
         """
-        from .clone import as_flag, check_duplicable, scope
-
         check_duplicable(self, original_node_component, "duplicateNodeComponent")
         force = as_flag(force_duplicate, "duplicateNodeComponent: forceDuplicate")
         with scope():
@@ -412,8 +388,6 @@ class NodeComponent(SceneGraphObject):
             raise RestrictedAccessException(
                 f"{describe(original)}: cannot force the duplication of a compiled node component"
             )
-        from .clone import copy_component_state
-
         self._duplicate_scene_graph_object(original)
         self._live_count = 0
         self._compiled = False
@@ -423,3 +397,13 @@ class NodeComponent(SceneGraphObject):
     def _duplicate_child(self) -> bool:
         """Java3D ``duplicateChild``: must cloneTree copy this component (its flag, or a sub-component's)?"""
         return self._duplicate_on_clone_tree
+
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_components(self) -> tuple:
+        """Java3D ``NodeComponentRetained`` state, for the renderer.
+
+        The NodeComponents this one references (None entries kept): a change to any of them changes how the
+        shapes using this one are drawn (an Appearance's slots, a Texture's images, ...).
+        """
+        return tuple(self._live_refs())

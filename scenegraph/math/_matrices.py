@@ -1,582 +1,32 @@
-"""vecmath's Matrix3f/3d/4f/4d and the numeric kernels vecmath and Transform3D share.
+"""vecmath's Matrix3f/3d/4f/4d.
 
-Private module: import the public names from :mod:`scenegraph.vecmath`.
-
-The kernels follow javax.vecmath / Java3D where the algorithm decides the
-result: the Givens-rotation SVD used to factor scale out of a matrix
-(``compute_svd`` of ``Transform3D.java`` and ``Matrix3d.java``, whose two
-copies differ only in their tolerance tests) and the Crout LU inverse.
-Arithmetic is IEEE double like Java's, so results agree to the last bits.
+Private module: import the public names from :mod:`scenegraph.math.vecmath`.  The
+numeric kernels live below: Java scalar semantics in :mod:`._java_scalars`, the
+Givens-rotation SVD in :mod:`._svd`, the LU inverse and rotation formulas in
+:mod:`._linalg`; they are re-exported here for ``scenegraph._matrices`` users.
 """
 
 from __future__ import annotations
 
 import math
 import numbers
-import struct
 
 import numpy as np
 
+from ._java_scalars import as_float, f32, jacos, jcos, jdiv, jsin, jsqrt, to_floats  # noqa: F401  (re-exported)
+from ._linalg import axis_angle_to_rot, lu_invert, quat_to_rot  # noqa: F401  (re-exported)
+from ._rotations import AxisAngle4d, SquareMatrixKind, _AxisAngleBase, _QuatBase
+from ._svd import _EPS, compute_svd, m3d_almost_equal, max3, t3d_almost_equal  # noqa: F401  (re-exported)
+from ._tuples import Vector3d, Vector3f, Vector4d
+from .._numbers import is_number
 from .._naming import JavaNames
 from ..exceptions import SingularMatrixException
 
 __all__ = ["Matrix3f", "Matrix3d", "Matrix4f", "Matrix4d", "to_floats"]
 
-_F32 = struct.Struct("<f")
-_NAN = float("nan")
-_INF = float("inf")
-
-
-# -- scalar helpers: Java float/double semantics --------------------------------
-def f32(value: float) -> float:
-    """``(float) value`` in Java: round a double to the nearest float32."""
-    try:
-        return _F32.unpack(_F32.pack(value))[0]
-    except OverflowError:
-        return math.copysign(_INF, value)
-
-
-def jdiv(a: float, b: float) -> float:
-    """Java double division: x/0 is +-Infinity and 0/0 is NaN instead of an exception."""
-    try:
-        return a / b
-    except ZeroDivisionError:
-        if a != a or a == 0.0:
-            return _NAN
-        return math.copysign(_INF, a) * math.copysign(1.0, b)
-
-
-def jsqrt(value: float) -> float:
-    """``Math.sqrt``: NaN for a negative argument instead of an exception."""
-    return math.sqrt(value) if value >= 0.0 else _NAN
-
-
-def jsin(a: float) -> float:
-    """``Math.sin``: NaN for an infinite argument instead of an exception."""
-    return math.sin(a) if math.isfinite(a) else _NAN
-
-
-def jcos(a: float) -> float:
-    """``Math.cos``: NaN for an infinite argument instead of an exception."""
-    return math.cos(a) if math.isfinite(a) else _NAN
-
-
-def jacos(a: float) -> float:
-    """``Math.acos``: NaN outside [-1, 1] instead of an exception."""
-    return math.acos(a) if -1.0 <= a <= 1.0 else _NAN
-
-
-def _jmax(a: float, b: float) -> float:
-    return a if a > b else b
-
-
-def _jmin(a: float, b: float) -> float:
-    return a if a < b else b
-
-
-def as_float(value, what: str) -> float:
-    """One number as a Python float; TypeError naming ``what`` otherwise."""
-    if type(value) is float:
-        return value
-    if isinstance(value, numbers.Real) and not isinstance(value, (str, bytes)):
-        return float(value)
-    if isinstance(value, np.ndarray) and value.shape == () and value.dtype.kind in "biuf":
-        return float(value)
-    raise TypeError(f"{what} must be a number, got {type(value).__name__} {value!r}")
-
-
-def to_floats(value, n: int, what: str, *, finite: bool = False) -> tuple:
-    """``value`` as a tuple of ``n`` floats.
-
-    Accepts a vecmath tuple/matrix, a Transform3D (n=16), any sequence of
-    numbers or a numpy array of shape ``(n,)`` (or ``(k, k)`` with ``k*k == n``).
-    Raises TypeError (not a sequence / not numbers) or ValueError (wrong length,
-    or a NaN/Infinity when ``finite`` is true); the message names ``what``.
-    """
-    vals = getattr(value, "_v", None)
-    if vals is not None and len(vals) == n:
-        out = tuple(vals)
-    elif type(value) in (list, tuple) and len(value) == n and all(type(v) in (float, int) for v in value):
-        out = tuple(map(float, value))
-    else:
-        out = _to_floats_slow(value, n, what)
-    if finite and not all(math.isfinite(v) for v in out):
-        raise ValueError(f"{what} must be finite numbers, got {out}")
-    return out
-
-
-def _to_floats_slow(value, n, what):
-    if isinstance(value, (str, bytes)) or isinstance(value, numbers.Number) or value is None:
-        raise TypeError(f"{what} must be a sequence of {n} numbers, got {type(value).__name__} {value!r}")
-    flat = getattr(value, "_a", None)
-    if flat is None:
-        flat = getattr(value, "_m", None)
-    try:
-        arr = np.asarray(value if flat is None else flat, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{what} must be a sequence of {n} numbers, got {value!r}") from exc
-    k = math.isqrt(n)
-    if arr.shape != (n,) and not (k * k == n and arr.shape == (k, k)):
-        got = f"shape {arr.shape}" if arr.ndim != 1 else f"{arr.shape[0]} components"
-        raise ValueError(f"{what} must have {n} components, got {got}")
-    return tuple(arr.ravel().tolist())
-
-
-# -- singular value decomposition (compute_svd of Transform3D / Matrix3d) --------
-_EPS = 1.110223024e-16
-_CONVERGE_TOL = 4.89e-15
-_SAFMN2 = 2.002083095183101e-146
-_SAFMX2 = 4.994797680505588e145
-
-
-def t3d_almost_equal(a: float, b: float) -> bool:
-    """Transform3D.almostEqual: absolute 1e-10, else relative 1e-4 (Java's branch structure)."""
-    diff = a - b
-    if diff >= 0:
-        if diff < 1.0e-10:
-            return True
-        if b > 0 or a > -b:
-            return diff < 1.0e-4 * a
-        return diff < -1.0e-4 * b
-    if diff > -1.0e-10:
-        return True
-    if b < 0 or -a > b:
-        return diff > 1.0e-4 * a
-    return diff > -1.0e-4 * b
-
-
-def m3d_almost_equal(a: float, b: float) -> bool:
-    """Matrix3d.almostEqual: absolute 1e-6, else relative 1e-4."""
-    if a == b:
-        return True
-    diff = abs(a - b)
-    if diff < 1.0e-6:
-        return True
-    abs_a, abs_b = abs(a), abs(b)
-    big = abs_a if abs_a >= abs_b else abs_b
-    return (diff / big) < 1.0e-4
-
-
-def _d_sign(a: float, b: float) -> float:
-    x = a if a >= 0 else -a
-    return x if b >= 0 else -x
-
-
-def _compute_shift(f: float, g: float, h: float) -> float:
-    fa, ga, ha = abs(f), abs(g), abs(h)
-    fhmn, fhmx = _jmin(fa, ha), _jmax(fa, ha)
-    if fhmn == 0.0:
-        return 0.0
-    if ga < fhmx:
-        as_ = fhmn / fhmx + 1.0
-        at = (fhmx - fhmn) / fhmx
-        d1 = ga / fhmx
-        au = d1 * d1
-        c = 2.0 / (math.sqrt(as_ * as_ + au) + math.sqrt(at * at + au))
-        return fhmn * c
-    au = fhmx / ga
-    if au == 0.0:
-        return fhmn * fhmx / ga
-    as_ = fhmn / fhmx + 1.0
-    at = (fhmx - fhmn) / fhmx
-    d1, d2 = as_ * au, at * au
-    c = 1.0 / (math.sqrt(d1 * d1 + 1.0) + math.sqrt(d2 * d2 + 1.0))
-    ssmin = fhmn * c * au
-    return ssmin + ssmin
-
-
-def _compute_rot(f: float, g: float, sin: list, cos: list, index: int) -> float:
-    if g == 0.0:
-        cs, sn, r = 1.0, 0.0, f
-    elif f == 0.0:
-        cs, sn, r = 0.0, 1.0, g
-    else:
-        f1, g1 = f, g
-        scale = _jmax(abs(f1), abs(g1))
-        count, factor = 0, 1.0
-        if scale >= _SAFMX2:
-            while scale >= _SAFMX2 and count < 64:  # Java loops forever on Infinity
-                count += 1
-                f1, g1 = f1 * _SAFMN2, g1 * _SAFMN2
-                scale = _jmax(abs(f1), abs(g1))
-            factor = _SAFMX2
-        elif scale <= _SAFMN2:
-            while scale <= _SAFMN2 and count < 64:
-                count += 1
-                f1, g1 = f1 * _SAFMX2, g1 * _SAFMX2
-                scale = _jmax(abs(f1), abs(g1))
-            factor = _SAFMN2
-        r = math.sqrt(f1 * f1 + g1 * g1)
-        cs, sn = f1 / r, g1 / r
-        for _ in range(count):
-            r *= factor
-        if abs(f) > abs(g) and cs < 0.0:
-            cs, sn, r = -cs, -sn, -r
-    sin[index] = sn
-    cos[index] = cs
-    return r
-
-
-def _compute_2x2(f, g, h, sv, snl, csl, snr, csr, index) -> None:
-    """LAPACK dlasv2 as ported in vecmath: singular values of [[f, g], [0, h]]."""
-    ssmax, ssmin = sv[0], sv[1]
-    clt = crt = slt = srt = 0.0
-    ft, fa, ht, ha = f, abs(f), h, abs(h)
-    pmax = 1
-    swap = ha > fa
-    if swap:
-        pmax = 3
-        ft, ht = ht, ft
-        fa, ha = ha, fa
-    gt, ga = g, abs(g)
-    if ga == 0.0:
-        sv[1], sv[0] = ha, fa
-        return
-    gasmal = True
-    if ga > fa:
-        pmax = 2
-        if fa / ga < _EPS:
-            gasmal = False
-            ssmax = ga
-            ssmin = fa / (ga / ha) if ha > 1.0 else fa / ga * ha
-            clt, slt, srt, crt = 1.0, ht / gt, 1.0, ft / gt
-    if gasmal:
-        d = fa - ha
-        l = 1.0 if d == fa else d / fa
-        m = gt / ft
-        t = 2.0 - l
-        mm, tt = m * m, t * t
-        s = math.sqrt(tt + mm)
-        r = abs(m) if l == 0.0 else math.sqrt(l * l + mm)
-        a = (s + r) * 0.5
-        ssmin, ssmax = ha / a, fa * a
-        if mm == 0.0:
-            t = _d_sign(2.0, ft) * _d_sign(1.0, gt) if l == 0.0 else gt / _d_sign(d, ft) + m / t
-        else:
-            t = (m / (s + t) + m / (r + l)) * (a + 1.0)
-        l = math.sqrt(t * t + 4.0)
-        crt, srt = 2.0 / l, t / l
-        clt = (crt + srt * m) / a
-        slt = ht / ft * srt / a
-    if swap:
-        csl[0], snl[0], csr[0], snr[0] = srt, crt, slt, clt
-    else:
-        csl[0], snl[0], csr[0], snr[0] = clt, slt, crt, srt
-    if pmax == 1:
-        tsign = _d_sign(1.0, csr[0]) * _d_sign(1.0, csl[0]) * _d_sign(1.0, f)
-    elif pmax == 2:
-        tsign = _d_sign(1.0, snr[0]) * _d_sign(1.0, csl[0]) * _d_sign(1.0, g)
-    else:
-        tsign = _d_sign(1.0, snr[0]) * _d_sign(1.0, snl[0]) * _d_sign(1.0, h)
-    sv[index] = _d_sign(ssmax, tsign)
-    sv[index + 1] = _d_sign(ssmin, tsign * _d_sign(1.0, f) * _d_sign(1.0, h))
-
-
-def _rot_rows(u, c, s, r0, r1):
-    """Apply a Givens rotation to rows r0, r1 (offsets into a row-major 3x3 list)."""
-    for j in range(3):
-        ut = u[r0 + j]
-        u[r0 + j] = c * ut + s * u[r1 + j]
-        u[r1 + j] = -s * ut + c * u[r1 + j]
-
-
-def _rot_cols(v, c, s, c0):
-    """Apply a Givens rotation to columns c0, c0+1 of a row-major 3x3 list."""
-    for r in (0, 3, 6):
-        vt = v[r + c0]
-        v[r + c0] = c * vt + s * v[r + c0 + 1]
-        v[r + c0 + 1] = -s * vt + c * v[r + c0 + 1]
-
-
-def _compute_qr(s: list, e: list, u: list, v: list) -> None:
-    cosl, cosr, sinl, sinr = [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0]
-    converged = abs(e[1]) < _CONVERGE_TOL or abs(e[0]) < _CONVERGE_TOL
-    k = 0
-    while k < 10 and not converged:
-        shift = _compute_shift(s[1], e[1], s[2])
-        f = (abs(s[0]) - shift) * (_d_sign(1.0, s[0]) + jdiv(shift, s[0]))
-        _compute_rot(f, e[0], sinr, cosr, 0)
-        f = cosr[0] * s[0] + sinr[0] * e[0]
-        e[0] = cosr[0] * e[0] - sinr[0] * s[0]
-        g = sinr[0] * s[1]
-        s[1] = cosr[0] * s[1]
-        s[0] = _compute_rot(f, g, sinl, cosl, 0)
-        f = cosl[0] * e[0] + sinl[0] * s[1]
-        s[1] = cosl[0] * s[1] - sinl[0] * e[0]
-        g = sinl[0] * e[1]
-        e[1] = cosl[0] * e[1]
-        e[0] = _compute_rot(f, g, sinr, cosr, 1)
-        f = cosr[1] * s[1] + sinr[1] * e[1]
-        e[1] = cosr[1] * e[1] - sinr[1] * s[1]
-        g = sinr[1] * s[2]
-        s[2] = cosr[1] * s[2]
-        s[1] = _compute_rot(f, g, sinl, cosl, 1)
-        f = cosl[1] * e[1] + sinl[1] * s[2]
-        s[2] = cosl[1] * s[2] - sinl[1] * e[1]
-        e[1] = f
-        _rot_rows(u, cosl[0], sinl[0], 0, 3)
-        _rot_rows(u, cosl[1], sinl[1], 3, 6)
-        _rot_cols(v, cosr[0], sinr[0], 0)
-        _rot_cols(v, cosr[1], sinr[1], 1)
-        converged = abs(e[1]) < _CONVERGE_TOL or abs(e[0]) < _CONVERGE_TOL
-        k += 1
-    if abs(e[1]) < _CONVERGE_TOL:
-        _compute_2x2(s[0], e[0], s[1], s, sinl, cosl, sinr, cosr, 0)
-        _rot_rows(u, cosl[0], sinl[0], 0, 3)
-        _rot_cols(v, cosr[0], sinr[0], 0)
-    else:
-        _compute_2x2(s[1], e[1], s[2], s, sinl, cosl, sinr, cosr, 1)
-        _rot_rows(u, cosl[0], sinl[0], 3, 6)
-        _rot_cols(v, cosr[0], sinr[0], 1)
-
-
-def _givens_u1(m):
-    if m[3] * m[3] < _EPS:
-        return [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
-    if m[0] * m[0] < _EPS:
-        m[0:3], m[3:6] = m[3:6], [-m[0], -m[1], -m[2]]
-        return [0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
-    g = 1.0 / math.sqrt(m[0] * m[0] + m[3] * m[3])
-    c, s = m[0] * g, m[3] * g
-    top = [c * m[0] + s * m[3], c * m[1] + s * m[4], c * m[2] + s * m[5]]
-    m[3:6] = [-s * m[0] + c * m[3], -s * m[1] + c * m[4], -s * m[2] + c * m[5]]
-    m[0:3] = top
-    return [c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0]
-
-
-def _givens_u2(m, u):
-    if m[6] * m[6] < _EPS:
-        return
-    if m[0] * m[0] < _EPS:
-        m[0:3], m[6:9] = m[6:9], [-m[0], -m[1], -m[2]]
-        u[0:3], u[6:9] = u[6:9], [-u[0], -u[1], -u[2]]
-        return
-    g = 1.0 / math.sqrt(m[0] * m[0] + m[6] * m[6])
-    c, s = m[0] * g, m[6] * g
-    top = [c * m[0] + s * m[6], c * m[1] + s * m[7], c * m[2] + s * m[8]]
-    m[6:9] = [-s * m[0] + c * m[6], -s * m[1] + c * m[7], -s * m[2] + c * m[8]]
-    m[0:3] = top
-    u0, u1 = u[0], u[1]
-    u[0], u[1], u[2] = c * u0, c * u1, s
-    u[6], u[7], u[8] = -u0 * s, -u1 * s, c
-
-
-def _givens_v1(m):
-    if m[2] * m[2] < _EPS:
-        return [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
-    if m[1] * m[1] < _EPS:
-        m[1], m[4], m[7], m[2], m[5], m[8] = m[2], m[5], m[8], -m[1], -m[4], -m[7]
-        return [1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0]
-    g = 1.0 / math.sqrt(m[1] * m[1] + m[2] * m[2])
-    c, s = m[1] * g, m[2] * g
-    for i in (1, 4, 7):
-        a, b = m[i], m[i + 1]
-        m[i], m[i + 1] = c * a + s * b, -s * a + c * b
-    return [1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c]
-
-
-def _givens_u3(m, u):
-    if m[7] * m[7] < _EPS:
-        return
-    if m[4] * m[4] < _EPS:
-        m[3:6], m[6:9] = m[6:9], [-m[3], -m[4], -m[5]]
-        u[3:6], u[6:9] = u[6:9], [-u[3], -u[4], -u[5]]
-        return
-    g = 1.0 / math.sqrt(m[4] * m[4] + m[7] * m[7])
-    c, s = m[4] * g, m[7] * g
-    for arr in (m, u):
-        for i in (3, 4, 5):
-            a, b = arr[i], arr[i + 3]
-            arr[i], arr[i + 3] = c * a + s * b, -s * a + c * b
-
-
-def _transpose9(a):
-    return [a[0], a[3], a[6], a[1], a[4], a[7], a[2], a[5], a[8]]
-
-
-def _mat_mul9(a, b):
-    return [a[r] * b[c] + a[r + 1] * b[c + 3] + a[r + 2] * b[c + 6] for r in (0, 3, 6) for c in (0, 1, 2)]
-
-
-def _order3(v):
-    """Java's sort of three values (strict comparisons), as output slots."""
-    if v[0] > v[1]:
-        if v[0] > v[2]:
-            return (0, 2, 1) if v[2] > v[1] else (0, 1, 2)
-        return (2, 0, 1)
-    if v[1] > v[2]:
-        return (1, 2, 0) if v[2] > v[0] else (1, 0, 2)
-    return (2, 1, 0)
-
-
-def compute_svd(a9, transform3d: bool = False):
-    """Factor a row-major 3x3 into ``(scales[3], rot[9])`` the way vecmath does.
-
-    ``transform3d`` selects Transform3D's copy of the algorithm (its unity and
-    equal-scale tolerances); otherwise Matrix3d's.  As in Java, a matrix whose
-    singular values are all +-1 (an even number negative) returns scales 1 and
-    the *unnormalized* input as rotation.
-    """
-    m = list(a9)
-    u = _givens_u1(m)
-    _givens_u2(m, u)
-    v = _givens_v1(m)
-    _givens_u3(m, u)
-    s = [m[0], m[4], m[8]]
-    e = [m[1], m[5]]
-    if transform3d:
-        if e[0] * e[0] > _EPS or e[1] * e[1] > _EPS:
-            _compute_qr(s, e, u, v)
-        unity = all(1.0 - 1.0e-5 < abs(x) < 1.0 + 1.0e-5 for x in s)
-        equal = t3d_almost_equal
-    else:
-        if not (e[0] * e[0] < _EPS and e[1] * e[1] < _EPS):
-            _compute_qr(s, e, u, v)
-        unity = all(m3d_almost_equal(abs(x), 1.0) for x in s)
-        equal = m3d_almost_equal
-    if unity and sum(1 for x in s if x < 0.0) in (0, 2):
-        return [1.0, 1.0, 1.0], list(a9)
-    t1, t2 = _transpose9(u), _transpose9(v)
-    for i in range(3):
-        if s[i] < 0.0:
-            s[i] = -s[i]
-            t2[3 * i:3 * i + 3] = [-x for x in t2[3 * i:3 * i + 3]]
-    rot = _mat_mul9(t1, t2)
-    if equal(abs(s[0]), abs(s[1])) and equal(abs(s[1]), abs(s[2])):
-        return s, rot
-    out = _order3(s)
-    mag = [m[0] * m[0] + m[1] * m[1] + m[2] * m[2], m[3] * m[3] + m[4] * m[4] + m[5] * m[5],
-           m[6] * m[6] + m[7] * m[7] + m[8] * m[8]]
-    rank = _order3(mag)  # rank[k] = input index placed k-th
-    slot = [0, 0, 0]
-    for k, idx in enumerate(rank):
-        slot[idx] = k  # in0/in1/in2 of the Java code
-    scales = [s[out[slot[i]]] for i in range(3)]
-    rot_out = [0.0] * 9
-    for col in range(3):
-        src = out[slot[col]]
-        rot_out[col], rot_out[col + 3], rot_out[col + 6] = rot[src], rot[src + 3], rot[src + 6]
-    return scales, rot_out
-
-
-def max3(v) -> float:
-    """vecmath's max3 (strict comparisons, NaN falls through to the last value)."""
-    if v[0] > v[1]:
-        return v[0] if v[0] > v[2] else v[2]
-    return v[1] if v[1] > v[2] else v[2]
-
-
-# -- LU inverse (Numerical Recipes, as in Transform3D / Matrix3d / Matrix4d) -----
-def lu_invert(flat, n: int):
-    """Inverse of a row-major n x n list, or None when vecmath calls it singular."""
-    a = list(flat)
-    row_scale = []
-    for i in range(n):
-        big = 0.0
-        for j in range(n):
-            t = abs(a[i * n + j])
-            if t > big:
-                big = t
-        if big == 0.0:
-            return None
-        row_scale.append(1.0 / big)
-    perm = [0] * n
-    for j in range(n):
-        for i in range(j):
-            s = a[i * n + j]
-            for k in range(i):
-                s -= a[i * n + k] * a[k * n + j]
-            a[i * n + j] = s
-        big, imax = 0.0, -1
-        for i in range(j, n):
-            s = a[i * n + j]
-            for k in range(j):
-                s -= a[i * n + k] * a[k * n + j]
-            a[i * n + j] = s
-            t = row_scale[i] * abs(s)
-            if t >= big:
-                big, imax = t, i
-        if imax < 0:
-            return None
-        if j != imax:
-            a[imax * n:imax * n + n], a[j * n:j * n + n] = a[j * n:j * n + n], a[imax * n:imax * n + n]
-            row_scale[imax] = row_scale[j]
-        perm[j] = imax
-        if a[j * n + j] == 0.0:
-            return None
-        if j != n - 1:
-            t = 1.0 / a[j * n + j]
-            for i in range(j + 1, n):
-                a[i * n + j] *= t
-    return _lu_back(a, perm, n)
-
-
-def _lu_back(lu, perm, n):
-    b = [1.0 if i == j else 0.0 for i in range(n) for j in range(n)]
-    for k in range(n):
-        ii = -1
-        for i in range(n):
-            ip = perm[i]
-            s = b[ip * n + k]
-            b[ip * n + k] = b[i * n + k]
-            if ii >= 0:
-                for j in range(ii, i):
-                    s -= lu[i * n + j] * b[j * n + k]
-            elif s != 0.0:
-                ii = i
-            b[i * n + k] = s
-        for i in range(n - 1, -1, -1):
-            s = b[i * n + k]
-            for j in range(i + 1, n):
-                s -= lu[i * n + j] * b[j * n + k]
-            b[i * n + k] = s / lu[i * n + i]
-    return b
-
-
-# -- rotation formulas shared by matrices, quaternions and Transform3D -----------
-def quat_to_rot(x, y, z, w, r=None):
-    """Row-major 3x3 of a (not necessarily unit) quaternion.
-
-    With ``r`` (a float32 rounding function) every operation is rounded, which
-    reproduces Java's ``1.0f - 2.0f*q1.y*q1.y ...`` float arithmetic exactly.
-    """
-    if r is None:
-        return [1.0 - 2.0 * y * y - 2.0 * z * z, 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),
-                2.0 * (x * y + w * z), 1.0 - 2.0 * x * x - 2.0 * z * z, 2.0 * (y * z - w * x),
-                2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * x * x - 2.0 * y * y]
-
-    def diag(a, b):
-        return r(r(1.0 - r(r(2.0 * a) * a)) - r(r(2.0 * b) * b))
-
-    def plus(a, b, c, d):
-        return r(2.0 * r(r(a * b) + r(c * d)))
-
-    def minus(a, b, c, d):
-        return r(2.0 * r(r(a * b) - r(c * d)))
-
-    return [diag(y, z), minus(x, y, w, z), plus(x, z, w, y),
-            plus(x, y, w, z), diag(x, z), minus(y, z, w, x),
-            minus(x, z, w, y), plus(y, z, w, x), diag(x, y)]
-
-
-def axis_angle_to_rot(ax, ay, az, angle):
-    """Row-major 3x3 of a rotation about the unit axis (ax, ay, az)."""
-    s, c = jsin(angle), jcos(angle)
-    t = 1.0 - c
-    xz, xy, yz = ax * az, ax * ay, ay * az
-    return [t * ax * ax + c, t * xy - s * az, t * xz + s * ay,
-            t * xy + s * az, t * ay * ay + c, t * yz - s * ax,
-            t * xz - s * ay, t * yz + s * ax, t * az * az + c]
-
-
-def _vm():
-    from . import vecmath  # lazy: vecmath imports this module
-
-    return vecmath
-
 
 # -- matrices --------------------------------------------------------------------
-class _Matrix(JavaNames):
+class _Matrix(SquareMatrixKind, JavaNames):
     """Shared implementation of vecmath's square matrices (storage: numpy ``_a``)."""
 
     __slots__ = ("_a",)
@@ -657,8 +107,7 @@ class _Matrix(JavaNames):
 
     def _fill(self, values, out):
         if out is None:
-            vm = _vm()
-            return (vm.Vector3d if self._N == 3 else vm.Vector4d)(values)
+            return (Vector3d if self._N == 3 else Vector4d)(values)
         if isinstance(out, list):
             out[: self._N] = values
         elif isinstance(out, np.ndarray):
@@ -706,7 +155,7 @@ class _Matrix(JavaNames):
         raise TypeError(f"{type(self).__name__}.{name} takes 1 or 2 arguments, got {len(args)}")
 
     def _scalar_or_pair(self, args, name, op):
-        if args and isinstance(args[0], numbers.Real) and not isinstance(args[0], bool):
+        if args and is_number(args[0]):
             s = float(args[0])
             base = self._a if len(args) == 1 else np.asarray(self._other(args[1])).reshape(self._N, -1)
             self._store(op(base, s))
@@ -725,7 +174,7 @@ class _Matrix(JavaNames):
 
     def mul(self, *args) -> None:
         """``mul(m1)``: this = this*m1; ``mul(m1, m2)``: this = m1*m2; ``mul(s)`` / ``mul(s, m1)`` scale."""
-        if args and isinstance(args[0], numbers.Real) and not isinstance(args[0], bool):
+        if args and is_number(args[0]):
             self._scalar_or_pair(args, "mul", np.multiply)
         else:
             a, b = self._pair(args, "mul")
@@ -806,24 +255,22 @@ class _Matrix(JavaNames):
 
     def _rotation_source(self, value):
         """Row-major 3x3 rotation from a quaternion, axis-angle or 3x3 matrix."""
-        vm = _vm()
-        if isinstance(value, vm._QuatBase):
+        if isinstance(value, _QuatBase):
             return quat_to_rot(*value._v)
-        if isinstance(value, vm._AxisAngleBase):
-            raw = type(self) is Matrix3d and isinstance(value, vm.AxisAngle4d)
+        if isinstance(value, _AxisAngleBase):
+            raw = type(self) is Matrix3d and isinstance(value, AxisAngle4d)
             return _axis_angle_rot_vecmath(value._v, normalized_products=not raw)
         return list(to_floats(value, 9, "m1"))
 
     def _set_common(self, a):
         """set() overloads shared by Matrix3 and Matrix4; False when not handled."""
-        vm = _vm()
         n = self._N
-        if isinstance(a, numbers.Real) and not isinstance(a, bool):
+        if is_number(a):
             self.set_zero()
             self._set_rot3([float(a), 0, 0, 0, float(a), 0, 0, 0, float(a)])
             if n == 4:
                 self._a[3, 3] = 1.0
-        elif isinstance(a, (vm._QuatBase, vm._AxisAngleBase)):
+        elif isinstance(a, (_QuatBase, _AxisAngleBase)):
             self.set_identity()
             self._set_rot3(self._rotation_source(a))
         elif isinstance(a, _Matrix) and a._N == 3 and n == 4:
@@ -991,7 +438,7 @@ class _Matrix4(_Matrix):
 
     def get_rotation_scale(self, m1=None):
         """Copy the upper 3x3 into ``m1`` (a new Matrix3d without it) and return it."""
-        m1 = _vm().Matrix3d() if m1 is None else m1
+        m1 = Matrix3d() if m1 is None else m1
         m1.set(self._a[:3, :3].ravel().tolist())
         return m1
 
@@ -1002,7 +449,7 @@ class _Matrix4(_Matrix):
         axis in its off-diagonal products.
         """
         scales, _ = self._scale_rotate()
-        if isinstance(value, _vm()._AxisAngleBase):
+        if isinstance(value, _AxisAngleBase):
             rot = _axis_angle_rot_vecmath(value._v, normalized_products=False, zero_check=False)
         else:
             rot = self._rotation_source(value)
@@ -1016,7 +463,6 @@ class _Matrix4(_Matrix):
     def get(self, *args):
         """``get(Matrix3)`` normalized rotation; ``get(Quat)``; ``get(Vector3)`` translation;
         ``get(Matrix3, Vector3)`` returns the scale.  Fills and returns the argument."""
-        vm = _vm()
         if len(args) == 2:
             scales, rot = self._scale_rotate()
             args[0].set(rot)
@@ -1025,7 +471,7 @@ class _Matrix4(_Matrix):
         if len(args) != 1:
             raise TypeError(f"{type(self).__name__}.get takes 1 or 2 arguments, got {len(args)}")
         out = args[0]
-        if isinstance(out, vm._QuatBase):
+        if isinstance(out, _QuatBase):
             _quat_from_rot(out, self._scale_rotate()[1], 1.0e-30)
         elif isinstance(out, _Matrix):
             out.set(self._scale_rotate()[1])
@@ -1052,14 +498,13 @@ class _Matrix4(_Matrix):
         In place without ``result``.  A plain length-3 sequence is a point, a
         length-4 one homogeneous; both give a new numpy array.
         """
-        vm = _vm()
         m = self._flat()
         if _length(t) == 4:
             x, y, z, w = to_floats(t, 4, "vec")
             out = [m[r] * x + m[r + 1] * y + m[r + 2] * z + m[r + 3] * w for r in (0, 4, 8, 12)]
         else:
             x, y, z = to_floats(t, 3, "point")
-            w = 0.0 if isinstance(t, (vm.Vector3d, vm.Vector3f)) else 1.0
+            w = 0.0 if isinstance(t, (Vector3d, Vector3f)) else 1.0
             out = [m[r] * x + m[r + 1] * y + m[r + 2] * z + m[r + 3] * w for r in (0, 4, 8)]
         return _deliver(t, result, out)
 

@@ -14,20 +14,25 @@ RIGID while the same matrix loaded with ``set(double[16])`` is ORTHOGONAL|RIGID.
 Checked against the Java classes (Debian's Java3D 1.5.2 jars, same algorithms):
 classification, SVD scale/rotation factoring, products, inverses and
 normalization agree bit for bit on random and degenerate matrices.
+
+The module stays whole (~1,100 lines) because it mirrors one Java class file,
+``Transform3D.java``: the classification state machine, the setters that mark it
+dirty and the getters that read it share the same private fields; the numeric
+kernels it calls live in :mod:`._java_scalars`, :mod:`._svd` and :mod:`._linalg`.
 """
 
 from __future__ import annotations
 
 import math
-import numbers
 
 import numpy as np
 
 from . import vecmath as _vm
-from ._matrices import (
-    _length, _Matrix, _quat_from_rot, as_float, axis_angle_to_rot, compute_svd, f32, jcos, jdiv, jsin, jsqrt,
-    lu_invert, max3, quat_to_rot, t3d_almost_equal, to_floats,
-)
+from ._java_scalars import as_float, f32, jcos, jdiv, jsin, jsqrt, to_floats
+from ._linalg import axis_angle_to_rot, lu_invert, quat_to_rot
+from ._matrices import _length, _Matrix, _quat_from_rot
+from ._svd import compute_svd, max3, t3d_almost_equal
+from .._numbers import is_number as _is_number
 from .._naming import JavaNames, java_property
 from ..exceptions import SingularMatrixException
 
@@ -68,10 +73,6 @@ def _zero_translation(m) -> bool:
 
 def _rotate_zero(m) -> bool:
     return all(_zero(m[i]) for i in (1, 2, 4, 6, 8, 9))
-
-
-def _is_number(value) -> bool:
-    return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
 
 def _with_upper(m, rot9):

@@ -21,20 +21,18 @@ from __future__ import annotations
 
 import numbers
 
+from .._naming import python_only
+from ..components.image_component import ImageComponent2D
+from ..core.clone import get_node_component
 from ..exceptions import IllegalArgumentException, IllegalSharingException
 from ..math.vecmath import Color3f
 from .bounding_leaf import region_accessors
+from .group import BranchGroup
 from .light import fill3, vector_args
 from .node import Leaf
 from ..core.scene_graph_object import describe
 
 __all__ = ["Background"]
-
-
-def _image_class():
-    from ..components.image_component import ImageComponent2D
-
-    return ImageComponent2D
 
 
 class Background(Leaf):
@@ -73,7 +71,7 @@ class Background(Leaf):
         self._bounding_leaf = None
         if len(args) == 3 or (len(args) == 1 and _is_colour(args[0])):
             self._color = vector_args(self, "Background(color)", args)
-        elif len(args) == 1 and isinstance(args[0], _image_class()):
+        elif len(args) == 1 and isinstance(args[0], ImageComponent2D):
             self._image = args[0]
         elif len(args) == 1 and args[0] is not None:
             self._geometry = self._valid_geometry(args[0])
@@ -81,8 +79,6 @@ class Background(Leaf):
             raise TypeError("Background() takes (), (color), (r, g, b), (ImageComponent2D) or (BranchGroup)")
 
     def _valid_geometry(self, branch):
-        from .group import BranchGroup
-
         if branch is None:
             return None
         if not isinstance(branch, BranchGroup):
@@ -109,7 +105,7 @@ class Background(Leaf):
     def set_image(self, image) -> None:
         """Java3D ``setImage``: an ImageComponent2D drawn over the colour (None for none)."""
         self._check_cap(Background.ALLOW_IMAGE_WRITE, "setImage")
-        if image is not None and not isinstance(image, _image_class()):
+        if image is not None and not isinstance(image, ImageComponent2D):
             raise TypeError(
                 f"{describe(self)}: setImage takes an ImageComponent2D, got {type(image).__name__}"
             )
@@ -175,8 +171,6 @@ class Background(Leaf):
         return self._clone_as(Background, force_duplicate)
 
     def _duplicate_attributes(self, original, force_duplicate) -> None:
-        from ..core.clone import get_node_component
-
         super()._duplicate_attributes(original, force_duplicate)
         self._color = original._color
         self._region = original._region.clone() if original._region is not None else None
@@ -204,6 +198,18 @@ class Background(Leaf):
         lambda self: self.get_application_bounding_leaf(),
         lambda self, v: self.set_application_bounding_leaf(v),
     )
+
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_data(self) -> dict:
+        """Java3D ``BackgroundRetained`` state, for the renderer.
+
+        What this Background contributes, read without capability checks: ``color``, ``image``
+        (ImageComponent2D or None), ``scale_mode`` (``SCALE_*``), ``region`` (the application Bounds, local,
+        or None) and ``bounding_leaf`` (the application BoundingLeaf or None).
+        """
+        return {"color": self._color, "image": self._image, "scale_mode": self._image_scale_mode,
+                "region": self._region, "bounding_leaf": self._bounding_leaf}
 
 
 def _is_colour(value) -> bool:

@@ -13,8 +13,9 @@ given is cloned, the getter returns a clone, and None is allowed.
 
 from __future__ import annotations
 
-from .._naming import camel_name
+from .._naming import camel_name, python_only
 from ..bounds._bounds import Bounds
+from ..core._accessors import named
 from .node import Leaf
 from ..core.scene_graph_object import describe
 
@@ -68,6 +69,15 @@ class BoundingLeaf(Leaf):
         super()._duplicate_attributes(original, force_duplicate)
         self._region = original._region.clone() if original._region is not None else None
 
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_region(self):
+        """Java3D ``BoundingLeafRetained`` state, for the renderer.
+
+        The region (local Bounds, or None), without the capability check or the copy (do not modify).
+        """
+        return self._region
+
 
 def _copy_bounds(owner, bounds, what: str):
     if bounds is None:
@@ -119,9 +129,5 @@ def region_accessors(stem: str, read_cap: str, write_cap: str, doc: str):
         "(None to clear).",
         f"Java3D ``{camel_name(names[3])}``: the BoundingLeaf used as the {doc}, or None.",
     )
-    out = []
-    for fn, name, text in zip((set_bounds, get_bounds, set_leaf, get_leaf), names, docs):
-        fn.__name__ = fn.__qualname__ = name
-        fn.__doc__ = text
-        out.append(fn)
-    return tuple(out)
+    functions = (set_bounds, get_bounds, set_leaf, get_leaf)
+    return tuple(named(fn, name, text) for fn, name, text in zip(functions, names, docs))

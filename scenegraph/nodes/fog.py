@@ -30,6 +30,7 @@ import numbers
 
 import numpy as np
 
+from .._naming import python_only
 from .._validate import finite_double, finite_float
 from .light import ScopedLeaf, vector_args
 from ..core.scene_graph_object import describe
@@ -150,6 +151,16 @@ class LinearFog(Fog):
     )
     back_distance = property(lambda self: self.get_back_distance(), lambda self, v: self.set_back_distance(v))
 
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_data(self) -> dict:
+        """Java3D ``LinearFogRetained`` state, for the renderer.
+
+        :meth:`ScopedLeaf.render_data` plus ``front_distance`` and ``back_distance`` (local units).
+        """
+        return {**super().render_data(), "front_distance": self._front_distance,
+                "back_distance": self._back_distance}
+
 
 class ExponentialFog(Fog):
     """Java3D ``ExponentialFog``: ``f = exp(-density · z)``.
@@ -192,3 +203,12 @@ class ExponentialFog(Fog):
         self._density = original._density
 
     density = property(lambda self: self.get_density(), lambda self, v: self.set_density(v))
+
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_data(self) -> dict:
+        """Java3D ``ExponentialFogRetained`` state, for the renderer.
+
+        :meth:`ScopedLeaf.render_data` plus ``density`` (per local unit).
+        """
+        return {**super().render_data(), "density": self._density}

@@ -30,6 +30,8 @@ from __future__ import annotations
 
 import weakref
 
+from .._naming import python_only
+from ..bounds._bounds import Bounds
 from ..exceptions import (
     IllegalArgumentException,
     IllegalSharingException,
@@ -77,8 +79,6 @@ def _check_sharing(root: Node, shared: bool = False) -> None:
 
     ``shared``: ``root`` is to be placed below a SharedGroup.
     """
-    from .leaf import ViewPlatform
-
     stack = [(root, shared or isinstance(root, SharedGroup))]
     seen = set()
     while stack:
@@ -86,8 +86,8 @@ def _check_sharing(root: Node, shared: bool = False) -> None:
         if id(node) in seen:
             continue
         seen.add(id(node))
-        if shared and isinstance(node, ViewPlatform):
-            raise IllegalSharingException(f"{describe(node)}: a ViewPlatform cannot be under a SharedGroup")
+        if shared and node._UNSHAREABLE:
+            raise IllegalSharingException(f"{describe(node)}: {node._UNSHAREABLE}")
         for child in node._graph_children():
             if child is not None:
                 stack.append((child, shared or isinstance(child, SharedGroup)))
@@ -150,10 +150,8 @@ class Group(Node):
 
     def _check_goes_live(self, child, what: str) -> None:
         """What making ``child`` live below this live group would refuse, checked before anything changes."""
-        from .leaf import Link
-
         check_cycles(child)
-        if Link._targeted and _reaches(child, self):
+        if Node._targeted_links and _reaches(child, self):
             raise SceneGraphCycleException(
                 f"{describe(self)}: {what}({describe(child)}) would close a cycle: this group is reached "
                 "again from the new child through a Link"
@@ -377,6 +375,16 @@ class Group(Node):
         """Children in the order (and selection) a renderer draws them."""
         return [c for c in self._children if c is not None]
 
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_children(self) -> list:
+        """Java3D ``GroupRetained`` state, for the renderer.
+
+        The children as the renderer walks them: the live list, not a copy (entries may be None).  Java3D
+        ``GroupRetained.children``; no capability is checked (the renderer's read).  Do not modify the list.
+        """
+        return self._children
+
 
 class BranchGroup(Group):
     """Java3D ``BranchGroup``: the root of a subgraph that can be compiled, attached and detached."""
@@ -461,8 +469,6 @@ class SharedGroup(Group):
 
 def _valid_bounds(node: Node, bounds, what: str):
     """A copy of ``bounds`` (None allowed); TypeError naming ``node`` for anything but a Bounds."""
-    from ..bounds._bounds import Bounds
-
     if bounds is None:
         return None
     if not isinstance(bounds, Bounds):

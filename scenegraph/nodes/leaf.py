@@ -2,20 +2,17 @@
 
 from __future__ import annotations
 
+from .._naming import python_only
 from ..bounds._bounds import BoundingBox
 from ..exceptions import IllegalArgumentException, SceneGraphCycleException
+from ..components.appearance import Appearance
 from ..components.geometry import Geometry
+from ..core.clone import get_node_component
 from .group import SharedGroup, _reaches, _valid_bounds, check_can_go_live, make_not_live
-from .node import Leaf
+from .node import Leaf, Node
 from ..core.scene_graph_object import Enumeration, _change_live, describe, notify
 
 __all__ = ["Shape3D", "Link", "ViewPlatform"]
-
-
-def _appearance_class():
-    from ..components.appearance import Appearance
-
-    return Appearance
 
 
 class Shape3D(Leaf):
@@ -62,7 +59,7 @@ class Shape3D(Leaf):
         return geometry
 
     def _valid_appearance(self, appearance):
-        if appearance is not None and not isinstance(appearance, _appearance_class()):
+        if appearance is not None and not isinstance(appearance, Appearance):
             raise TypeError(f"{describe(self)}: setAppearance takes an Appearance, got {type(appearance).__name__}")
         return appearance
 
@@ -191,8 +188,6 @@ class Shape3D(Leaf):
         return self._clone_as(Shape3D, force_duplicate)
 
     def _duplicate_attributes(self, original, force_duplicate) -> None:
-        from ..core.clone import get_node_component
-
         super()._duplicate_attributes(original, force_duplicate)
         for geometry in self._geometries:
             if geometry is not None:
@@ -206,6 +201,12 @@ class Shape3D(Leaf):
         self._collision_bounds = bounds.clone() if bounds is not None else None
         self._appearance_override = original._appearance_override
         self._invalidate_bounds()
+
+    def _release_clone(self) -> None:
+        """A copy of a failed cloneTree leaves the user lists of the geometries it shares."""
+        for geometry in self._geometries:
+            if geometry is not None:
+                geometry._shapes.discard(self)
 
     # -- internals ----------------------------------------------------------
     def _live_refs(self):
@@ -229,6 +230,17 @@ class Shape3D(Leaf):
                     box.combine(gbox)
         return box
 
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_parts(self) -> tuple:
+        """Java3D ``Shape3DRetained`` state, for the renderer.
+
+        ``(geometries, appearance)`` as drawn: the live geometry list (entries may be None; do not modify it)
+        and the Appearance or None (Java3D ``Shape3DRetained.geometryList`` / ``appearance``); no capability
+        is checked (the renderer's read).
+        """
+        return self._geometries, self._appearance
+
 
 class Link(Leaf):
     """Java3D ``Link``: draws a SharedGroup at this place in the tree.
@@ -242,7 +254,6 @@ class Link(Leaf):
     ALLOW_SHARED_GROUP_READ = 12
     ALLOW_SHARED_GROUP_WRITE = 13
     _READ_CAPS = (12,)
-    _targeted = 0  # Links that reference a SharedGroup: cycles are possible only when > 0
 
     def __init__(self, shared_group: SharedGroup | None = None) -> None:
         super().__init__()
@@ -259,11 +270,11 @@ class Link(Leaf):
         old = self._shared
         if old is not None:
             old._links.discard(self)
-            Link._targeted -= 1
+            Node._targeted_links -= 1
         self._shared = shared_group
         if shared_group is not None:
             shared_group._links.add(self)
-            Link._targeted += 1
+            Node._targeted_links += 1
 
     def set_shared_group(self, shared_group: SharedGroup | None) -> None:
         """Reference another SharedGroup (or none); ALLOW_SHARED_GROUP_WRITE when live or compiled.
@@ -311,9 +322,13 @@ class Link(Leaf):
         self._link_to(original._shared)
         self._invalidate_bounds()
 
+    def _release_clone(self) -> None:
+        """A copy of a failed cloneTree no longer references the SharedGroup (nor counts as a Link to it)."""
+        self._link_to(None)
+
     def __del__(self):
         if getattr(self, "_shared", None) is not None:
-            Link._targeted -= 1
+            Node._targeted_links -= 1
 
     def _graph_children(self):
         return (self._shared,) if self._shared is not None else ()
@@ -327,6 +342,15 @@ class Link(Leaf):
     def _compute_local_bounds(self, contributions):
         return contributions[0].clone() if contributions and contributions[0] is not None else None
 
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_shared(self):
+        """Java3D ``LinkRetained`` state, for the renderer.
+
+        The SharedGroup drawn at this Link, or None (``getSharedGroup`` without its capability check).
+        """
+        return self._shared
+
 
 class ViewPlatform(Leaf):
     """Java3D ``ViewPlatform``: where a View looks from (the camera's node in the tree).
@@ -339,6 +363,7 @@ class ViewPlatform(Leaf):
     ALLOW_POLICY_READ = 12
     ALLOW_POLICY_WRITE = 13
     _READ_CAPS = (12,)
+    _UNSHAREABLE = "a ViewPlatform cannot be under a SharedGroup"
     NOMINAL_HEAD = 0
     NOMINAL_FEET = 1
     NOMINAL_SCREEN = 2

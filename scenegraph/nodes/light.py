@@ -26,6 +26,7 @@ import math
 
 import numpy as np
 
+from .._naming import python_only
 from .._validate import finite_float, finite_floats, to_float32
 from ..exceptions import IllegalArgumentException
 from ..math.vecmath import Color3f, Point3f, Vector3f, to_floats
@@ -201,6 +202,18 @@ class ScopedLeaf(Leaf):
             reference_table.get_new_object_reference(s) if s is not None else None for s in self._scopes
         ]
 
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_data(self) -> dict:
+        """Java3D ``LightRetained`` / ``FogRetained`` state, for the renderer, read without capability checks.
+
+        ``color`` (r, g, b); ``region`` (the influencing Bounds, local, or None) and
+        ``bounding_leaf`` (the BoundingLeaf overriding it, or None); ``scopes`` (the scope Groups;
+        empty: universal).  Subclasses add their own fields (Java3D ``LightRetained`` / ``FogRetained``).
+        """
+        return {"color": self._color, "region": self._region, "bounding_leaf": self._bounding_leaf,
+                "scopes": self._scopes}
+
 
 class Light(ScopedLeaf):
     """Java3D ``Light`` (abstract): enable flag, colour, influencing region and scope.
@@ -268,6 +281,15 @@ class Light(ScopedLeaf):
         super()._duplicate_attributes(original, force_duplicate)
         self._enable = original._enable
 
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_data(self) -> dict:
+        """Java3D ``LightRetained`` state, for the renderer.
+
+        :meth:`ScopedLeaf.render_data` plus ``enable`` (``getEnable``).
+        """
+        return {**super().render_data(), "enable": self._enable}
+
 
 class AmbientLight(Light):
     """Java3D ``AmbientLight``: light from no direction, ``AmbientLight([light_on,] [color])``.
@@ -321,6 +343,15 @@ class DirectionalLight(Light):
     def _duplicate_attributes(self, original, force_duplicate) -> None:
         super()._duplicate_attributes(original, force_duplicate)
         self._direction = original._direction
+
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_data(self) -> dict:
+        """Java3D ``DirectionalLightRetained`` state, for the renderer.
+
+        :meth:`Light.render_data` plus ``direction`` (local, as set).
+        """
+        return {**super().render_data(), "direction": self._direction}
 
 
 class PointLight(Light):
@@ -388,6 +419,15 @@ class PointLight(Light):
         super()._duplicate_attributes(original, force_duplicate)
         self._position = original._position
         self._attenuation = original._attenuation
+
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_data(self) -> dict:
+        """Java3D ``PointLightRetained`` state, for the renderer.
+
+        :meth:`Light.render_data` plus ``position`` (local) and ``attenuation`` (constant, linear, quadratic).
+        """
+        return {**super().render_data(), "position": self._position, "attenuation": self._attenuation}
 
 
 _PI_F = np.float32(math.pi)
@@ -515,3 +555,13 @@ class SpotLight(PointLight):
     spread_angle = property(lambda self: self.get_spread_angle(), lambda self, v: self.set_spread_angle(v))
     concentration = property(lambda self: self.get_concentration(), lambda self, v: self.set_concentration(v))
     direction = property(lambda self: self.get_direction(), lambda self, v: self.set_direction(v))
+
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_data(self) -> dict:
+        """Java3D ``SpotLightRetained`` state, for the renderer.
+
+        :meth:`PointLight.render_data` plus ``direction`` (local), ``spread_angle`` and ``concentration``.
+        """
+        return {**super().render_data(), "direction": self._direction, "spread_angle": self._spread_angle,
+                "concentration": self._concentration}

@@ -14,13 +14,15 @@ import weakref
 
 import numpy as np
 
+from .._naming import python_only
 from ..bounds._bounds import Bounds, BoundingSphere
 from ..exceptions import (
-    IllegalArgumentException,
+    DanglingReferenceException,
     IllegalSharingException,
     RestrictedAccessException,
     SceneGraphCycleException,
 )
+from ..core.clone import NodeReferenceTable, as_flag, check_duplicable, scope
 from ..math.transform3d import Transform3D
 from ..core.scene_graph_object import SceneGraphObject, describe
 
@@ -250,9 +252,7 @@ class Node(SceneGraphObject):
         IllegalArgumentException if the path does not lead from its Locale to
         this node.
         """
-        from .scene_graph_path import SceneGraphPath
-
-        if isinstance(path_or_t, SceneGraphPath):
+        if hasattr(path_or_t, "_matrix_of"):  # a SceneGraphPath (nodes.scene_graph_path is above this module)
             return self._path_local_to_vworld(path_or_t, t)
         if path_or_t is not None:
             if t is not None:
@@ -291,7 +291,7 @@ class Node(SceneGraphObject):
             raise IllegalSharingException(
                 f"{describe(self)} is not under a SharedGroup: use getLocalToVworld(t) without a path"
             )
-        matrix = Transform3D(path_matrix(self, path))
+        matrix = Transform3D(path._matrix_of(self))
         if t is None:
             return matrix
         t.set(matrix)
@@ -322,9 +322,7 @@ class Node(SceneGraphObject):
             ``allow_dangling_references`` is false (with it, the copy keeps
             referring to the original node).
         """
-        from ..core.clone import clone_tree
-
-        return clone_tree(self, args, kwargs)
+        return _clone_tree(self, args, kwargs)
 
     def clone_node(self, force_duplicate: bool = False) -> "Node":
         """Java3D ``cloneNode``: a new node of this kind with this node's state (not its children).
@@ -352,8 +350,6 @@ class Node(SceneGraphObject):
         Raises RestrictedAccessException if ``original_node`` (or this node) is
         live or compiled, TypeError if it is not of this node's kind.
         """
-        from ..core.clone import as_flag, check_duplicable, scope
-
         check_duplicable(self, original_node, "duplicateNode")
         force = as_flag(force_duplicate, "duplicateNode: forceDuplicate")
         with scope():
@@ -383,6 +379,37 @@ class Node(SceneGraphObject):
 
     def _append_cloned_child(self, child) -> None:
         raise TypeError(f"{describe(self)}: a {type(self).__name__} cannot take the copies of children")
+
+    def _release_clone(self) -> None:
+        """Undo what this copy of a failed cloneTree registered on objects it shares with the original.
+
+        Nothing here; a Link drops itself from its SharedGroup, a Shape3D from its geometries.
+        """
+
+    #: Why this node may not be below a SharedGroup (IllegalSharingException), or None if it may.
+    _UNSHAREABLE: str | None = None
+
+    #: How many Links reference a SharedGroup: only they can close a cycle, so while there are
+    #: none :func:`check_cycles` has nothing to walk (Link keeps the count).
+    _targeted_links = 0
+
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_parent(self):
+        """Java3D ``NodeRetained`` state, for the renderer.
+
+        The parent Group, or None (Java3D ``getParent`` without its capability check).
+        """
+        return self._parent_node()
+
+    @python_only
+    def render_bounds(self):
+        """Java3D ``NodeRetained`` state, for the renderer.
+
+        The local bounds the renderer tests lights and fogs against: the user bounds, or the computed ones
+        (``getBounds`` without the capability check or the copy; do not modify).
+        """
+        return _local_bounds(self)
 
 
 class Leaf(Node):
@@ -414,63 +441,6 @@ def _local_bounds(node: Node) -> Bounds | None:
     return node._bounds_cache
 
 
-def path_matrix(node: Node, path) -> np.ndarray:
-    """The local-to-vworld matrix of ``node`` along ``path`` (a SceneGraphPath ending at ``node``).
-
-    Walks up from ``node``; at the top of a SharedGroup it continues at the
-    next Link of the path (from its end) that references that SharedGroup.
-    The other nodes of the path must be met on the way, in order, and the
-    walk must end at a BranchGroup attached to the path's Locale
-    (IllegalArgumentException otherwise).
-    """
-    from .group import SharedGroup
-    from .leaf import Link
-
-    locale = path._locale
-    if locale is None:
-        raise IllegalArgumentException("getLocalToVworld(path, t): the SceneGraphPath has no Locale")
-    if path._object is not node:
-        end = describe(path._object) if path._object is not None else None
-        raise IllegalArgumentException(
-            f"getLocalToVworld(path, t): the path ends at {end}, not at {describe(node)}"
-        )
-    interior = path._nodes or ()
-    for n in interior:
-        if not isinstance(n, Node) or not n._live_count:
-            raise IllegalArgumentException(f"getLocalToVworld(path, t): path node {n!r} is not a live node")
-    idx = len(interior) - 1
-    matrix = _IDENTITY
-    current = node
-    while True:
-        parent = current._parent_node()
-        if parent is None:
-            if not isinstance(current, SharedGroup):
-                break
-            if idx < 0 or not (isinstance(interior[idx], Link) and interior[idx]._shared is current):
-                found = "no Link left" if idx < 0 else f"{describe(interior[idx])}, which is not a Link to it"
-                raise IllegalArgumentException(
-                    f"getLocalToVworld(path, t): {describe(current)} is reached through a Link, and the path "
-                    f"gives {found}; list the Links from the Locale to the node in the path"
-                )
-            parent = interior[idx]
-        if idx >= 0 and parent is interior[idx]:
-            idx -= 1
-        tg = getattr(parent, "_transform", None)
-        if tg is not None:
-            matrix = tg._m @ matrix
-        current = parent
-    if idx >= 0:
-        raise IllegalArgumentException(
-            f"getLocalToVworld(path, t): path node {describe(interior[idx])} is not on the way from the "
-            f"Locale to {describe(node)} (or the path's nodes are out of order)"
-        )
-    if getattr(current, "_locale", None) is not locale:
-        raise IllegalArgumentException(
-            f"getLocalToVworld(path, t): {describe(node)} is not attached to the path's Locale"
-        )
-    return matrix
-
-
 def combine_into_sphere(contributions) -> BoundingSphere:
     """Java3D group bounds: an empty BoundingSphere combined with each child's contribution.
 
@@ -496,9 +466,7 @@ def check_cycles(root: Node) -> None:
     Only Links can close a cycle (addChild refuses an ancestor), so the walk is
     skipped entirely while no Link in the process references a SharedGroup.
     """
-    from .leaf import Link  # local: leaf imports this module
-
-    if not Link._targeted:
+    if not Node._targeted_links:
         return
     on_path: set[int] = set()
     done: set[int] = set()
@@ -527,3 +495,87 @@ def check_cycles(root: Node) -> None:
                         "cannot compile, make live or compute bounds of it"
                     )
                 stack.append((child, False))
+
+
+# -- cloneTree (Java3D Node.cloneTree; the shared machinery is scenegraph.core.clone) ---------------
+def _clone_tree(root, args: tuple, kwargs: dict):
+    """``Node.clone_tree`` with Java's six overloads; see :mod:`scenegraph.core.clone` for the rules."""
+    table = None
+    if args and isinstance(args[0], NodeReferenceTable):
+        table, args = args[0], args[1:]
+    elif args and args[0] is None:
+        args = args[1:]
+    names = ("force_duplicate", "allow_dangling_references")
+    if len(args) > 2:
+        raise TypeError(
+            "cloneTree takes ([referenceTable,] [forceDuplicate[, allowDanglingReferences]]), "
+            f"got {len(args)} flag arguments"
+        )
+    values = dict(zip(names, args))
+    for key, value in kwargs.items():
+        if key == "reference_table" and table is None:
+            table = value
+            continue
+        if key not in names:
+            raise TypeError(f"cloneTree() got an unexpected keyword argument {key!r}")
+        if key in values:
+            raise TypeError(f"cloneTree() got multiple values for argument {key!r}")
+        values[key] = value
+    force = as_flag(values.get("force_duplicate", False), "cloneTree: forceDuplicate")
+    allow = as_flag(values.get("allow_dangling_references", False), "cloneTree: allowDanglingReferences")
+    if table is None:
+        table = NodeReferenceTable()
+    elif not isinstance(table, NodeReferenceTable):
+        raise TypeError(f"cloneTree: referenceTable must be a NodeReferenceTable, got {type(table).__name__}")
+
+    if root._live_count or root._compiled:
+        state = "live" if root._live_count else "compiled"
+        raise RestrictedAccessException(
+            f"{describe(root)}: cannot cloneTree a {state} subgraph; clone it before it is made live "
+            "or compiled"
+        )
+    check_cycles(root)
+
+    mapping: dict[int, tuple] = {}
+    table._set(allow, mapping)
+    try:
+        return _copy_subgraph(root, force, table, mapping)
+    except BaseException:
+        _release([pair[1] for pair in mapping.values()])
+        raise
+
+
+def _release(copies) -> None:
+    """Undo what the copies of a failed cloneTree registered on the objects they share with the originals."""
+    for copy in copies:
+        copy._release_clone()
+
+
+def _copy_subgraph(root, force: bool, table: NodeReferenceTable, mapping: dict):
+    """Steps 2 to 4 of :mod:`scenegraph.core.clone`: copy every node, then update their references."""
+    result = None
+    with scope(mapping):
+        stack = [(root, None)]
+        while stack:
+            original, parent_copy = stack.pop()
+            if original is None:
+                parent_copy._append_cloned_child(None)
+                continue
+            copy = original.clone_node(force)
+            if not isinstance(copy, Node):
+                raise TypeError(f"{describe(original)}: cloneNode returned {copy!r}, which is not a Node")
+            mapping[id(original)] = (original, copy)
+            if parent_copy is None:
+                result = copy
+            else:
+                parent_copy._append_cloned_child(copy)
+            children = original._clone_children()
+            if children:
+                stack.extend((child, copy) for child in reversed(children))
+        for original, copy in list(mapping.values()):
+            try:
+                copy.update_node_references(table)
+            except DanglingReferenceException as exc:
+                where = describe(original)
+                raise DanglingReferenceException(f"{exc} (it is referenced by {where})") from None
+    return result

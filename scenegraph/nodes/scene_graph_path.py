@@ -23,16 +23,20 @@ Differences from Java3D
 
 from __future__ import annotations
 
+import numpy as np
+
 from .._naming import JavaNames
+from ..core.scene_graph_object import describe
+from ..exceptions import IllegalArgumentException
 from ..math.transform3d import Transform3D
+from .group import SharedGroup
+from .leaf import Link
+from .node import Node
+from .universe import Locale
 
 __all__ = ["SceneGraphPath"]
 
-
-def _node_class():
-    from .node import Node
-
-    return Node
+_IDENTITY = np.eye(4)
 
 
 class SceneGraphPath(JavaNames):
@@ -68,7 +72,7 @@ class SceneGraphPath(JavaNames):
     # -- validation helpers --------------------------------------------------------------------
     @staticmethod
     def _valid_node(node, what: str):
-        if node is not None and not isinstance(node, _node_class()):
+        if node is not None and not isinstance(node, Node):
             raise TypeError(f"SceneGraphPath.{what} takes a Node, got {type(node).__name__}")
         return node
 
@@ -95,8 +99,6 @@ class SceneGraphPath(JavaNames):
 
     def set_locale(self, new_locale) -> None:
         """Java3D ``setLocale``: the Locale the path starts at (None allowed)."""
-        from .universe import Locale
-
         if new_locale is not None and not isinstance(new_locale, Locale):
             raise TypeError(f"SceneGraphPath.setLocale takes a Locale, got {type(new_locale).__name__}")
         self._locale = new_locale
@@ -145,8 +147,6 @@ class SceneGraphPath(JavaNames):
 
     def is_same_path(self, test_path: SceneGraphPath) -> bool:
         """Java3D ``isSamePath``: the same Locale, terminal node and Links (other interior nodes may vary)."""
-        from .leaf import Link
-
         if not isinstance(test_path, SceneGraphPath):
             return False
         if test_path._object is not self._object or test_path._locale is not self._locale:
@@ -154,6 +154,62 @@ class SceneGraphPath(JavaNames):
         mine = [n for n in self._nodes or () if isinstance(n, Link)]
         theirs = [n for n in test_path._nodes or () if isinstance(n, Link)]
         return len(mine) == len(theirs) and all(a is b for a, b in zip(mine, theirs))
+
+    def _matrix_of(self, node: Node) -> np.ndarray:
+        """The local-to-vworld matrix of ``node`` along this path, which ends at ``node``.
+
+        What Java3D ``Node.getLocalToVworld(SceneGraphPath, Transform3D)`` computes.
+
+        Walks up from ``node``; at the top of a SharedGroup it continues at the
+        next Link of the path (from its end) that references that SharedGroup.
+        The other nodes of the path must be met on the way, in order, and the
+        walk must end at a BranchGroup attached to the path's Locale
+        (IllegalArgumentException otherwise).
+        """
+        path = self
+        locale = path._locale
+        if locale is None:
+            raise IllegalArgumentException("getLocalToVworld(path, t): the SceneGraphPath has no Locale")
+        if path._object is not node:
+            end = describe(path._object) if path._object is not None else None
+            raise IllegalArgumentException(
+                f"getLocalToVworld(path, t): the path ends at {end}, not at {describe(node)}"
+            )
+        interior = path._nodes or ()
+        for n in interior:
+            if not isinstance(n, Node) or not n._live_count:
+                raise IllegalArgumentException(f"getLocalToVworld(path, t): path node {n!r} is not a live node")
+        idx = len(interior) - 1
+        matrix = _IDENTITY
+        current = node
+        while True:
+            parent = current._parent_node()
+            if parent is None:
+                if not isinstance(current, SharedGroup):
+                    break
+                if idx < 0 or not (isinstance(interior[idx], Link) and interior[idx]._shared is current):
+                    found = "no Link left" if idx < 0 else f"{describe(interior[idx])}, which is not a Link to it"
+                    raise IllegalArgumentException(
+                        f"getLocalToVworld(path, t): {describe(current)} is reached through a Link, and the path "
+                        f"gives {found}; list the Links from the Locale to the node in the path"
+                    )
+                parent = interior[idx]
+            if idx >= 0 and parent is interior[idx]:
+                idx -= 1
+            tg = getattr(parent, "_transform", None)
+            if tg is not None:
+                matrix = tg._m @ matrix
+            current = parent
+        if idx >= 0:
+            raise IllegalArgumentException(
+                f"getLocalToVworld(path, t): path node {describe(interior[idx])} is not on the way from the "
+                f"Locale to {describe(node)} (or the path's nodes are out of order)"
+            )
+        if getattr(current, "_locale", None) is not locale:
+            raise IllegalArgumentException(
+                f"getLocalToVworld(path, t): {describe(node)} is not attached to the path's Locale"
+            )
+        return matrix
 
     def equals(self, test_path) -> bool:
         """Java3D ``equals``: the same Locale, terminal node and interior nodes, and equal transforms."""

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Iterable
 
+from .._naming import python_only
 from ..exceptions import IllegalArgumentException, IllegalStateException
 from .group import Group
 from ..core.scene_graph_object import describe
@@ -178,6 +179,16 @@ class Switch(Group):
 
     def _render_children(self):
         return [c for c in self._selected() if c is not None]
+
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_selected(self) -> list:
+        """Java3D ``SwitchRetained`` state, for the renderer.
+
+        The children drawn now, as ``whichChild`` / ``childMask`` select them (Java3D
+        ``SwitchRetained.updateSwitchChild``); no capability is checked (the renderer's read).
+        """
+        return self._selected()
 
 
 class OrderedGroup(Group):

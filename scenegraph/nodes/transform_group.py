@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from .._naming import python_only
 from ..exceptions import BadTransformException
 from ..math.transform3d import Transform3D
 from .group import Group
@@ -76,3 +77,14 @@ class TransformGroup(Group):
             moved.transform(self._transform)
             self._contrib_cache = moved
         return self._contrib_cache
+
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_matrix(self) -> "numpy.ndarray":
+        """Java3D ``TransformGroupRetained`` state, for the renderer.
+
+        The local transform as a (4, 4) float64 matrix: the stored one, not a copy (do not modify).  What
+        ``getTransform`` returns, without the ALLOW_TRANSFORM_READ check or the copy: the renderer's read, on
+        its hot path (Java3D ``TransformGroupRetained.getCurrentLocalToVworld``).
+        """
+        return self._transform._m

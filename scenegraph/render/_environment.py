@@ -1,9 +1,11 @@
 """Lights, fogs and backgrounds of a compiled universe: which act on what (pure Python + numpy).
 
-Used by :class:`scenegraph.compile.SceneExtractor`.  The compiler collects every
+Used by :class:`scenegraph.render.extract.SceneExtractor`; reads the leaves only through their
+``render_data()`` / ``render_region()`` (the render contract, see :mod:`.extract`).
+The compiler collects every
 instance of a Light, Fog, Background or BoundingLeaf with its world matrix and
 whether a Switch above turns it off; :func:`snapshot` turns those records into
-an :class:`~scenegraph.render_data.Environment` (plain data for a backend) plus
+an :class:`~scenegraph.render.data.Environment` (plain data for a backend) plus
 the world regions the per-shape tests need; :func:`assign` then picks, for one
 draw item, the lights and the fog that act on it; :func:`active_background`
 picks the Background a camera sees.  The rules are Java3D's
@@ -53,16 +55,20 @@ def _unit(v) -> tuple[float, float, float]:
     return tuple(float(c) for c in (v / n if n > 0.0 else v))
 
 
-def _world_region(node, world, records) -> object:
-    """The node's region in world coordinates: its BoundingLeaf's (first instance), else its own bounds."""
-    leaf = node._bounding_leaf
+def _world_region(data: dict, world, records) -> object:
+    """A leaf's region in world coordinates: its BoundingLeaf's (first instance), else its own bounds.
+
+    ``data`` is the leaf's ``render_data()``.
+    """
+    leaf = data["bounding_leaf"]
     if leaf is not None:
         place = next((r for r in records.values() if r[0] is leaf), None)
-        if place is None or leaf._region is None:
+        leaf_region = leaf.render_region()
+        if place is None or leaf_region is None:
             return None
-        region, matrix = leaf._region.clone(), place[1]
-    elif node._region is not None:
-        region, matrix = node._region.clone(), world
+        region, matrix = leaf_region.clone(), place[1]
+    elif data["region"] is not None:
+        region, matrix = data["region"].clone(), world
     else:
         return None
     region.transform(matrix)
@@ -88,15 +94,16 @@ class EnvState:
         return self.lights == other.lights and self.fogs == other.fogs
 
 
-def _light_data(key, light, world) -> LightData:
-    color = tuple(light._color)
+def _light_data(key, light, data: dict, world) -> LightData:
+    """A light's LightData in world coordinates (``data``: its ``render_data()``)."""
+    color = tuple(data["color"])
     if isinstance(light, AmbientLight):
         return LightData(key, "ambient", color)
     if isinstance(light, DirectionalLight):
-        return LightData(key, "directional", color, direction=_unit(world[:3, :3] @ light._direction))
-    position = tuple(float(c) for c in (world @ np.array([*light._position, 1.0]))[:3])
+        return LightData(key, "directional", color, direction=_unit(world[:3, :3] @ data["direction"]))
+    position = tuple(float(c) for c in (world @ np.array([*data["position"], 1.0]))[:3])
     s = distance_scale(world)
-    c, lin, quad = light._attenuation
+    c, lin, quad = data["attenuation"]
     attenuation = (c, lin / s, quad / (s * s)) if s > 0.0 else (c, lin, quad)
     if isinstance(light, SpotLight):
         return LightData(
@@ -104,20 +111,21 @@ def _light_data(key, light, world) -> LightData:
             "spot",
             color,
             position,
-            _unit(world[:3, :3] @ light._direction),
+            _unit(world[:3, :3] @ data["direction"]),
             attenuation,
-            light._spread_angle,
-            light._concentration,
+            data["spread_angle"],
+            data["concentration"],
         )
     return LightData(key, "point", color, position, attenuation=attenuation)
 
 
-def _fog_data(key, fog, world) -> FogData:
+def _fog_data(key, fog, data: dict, world) -> FogData:
+    """A fog's FogData in world units (``data``: its ``render_data()``)."""
     s = distance_scale(world) or 1.0
     if isinstance(fog, ExponentialFog):
-        return FogData(key, "exponential", tuple(fog._color), density=fog._density / s)
+        return FogData(key, "exponential", tuple(data["color"]), density=data["density"] / s)
     return FogData(
-        key, "linear", tuple(fog._color), front=fog._front_distance * s, back=fog._back_distance * s
+        key, "linear", tuple(data["color"]), front=data["front_distance"] * s, back=data["back_distance"] * s
     )
 
 
@@ -129,34 +137,29 @@ def snapshot(records: dict, revision: int) -> EnvState:
     for key, (node, world, shown) in records.items():
         if isinstance(node, BoundingLeaf) or not shown:
             continue
-        if isinstance(node, Light) and not node._enable:
+        data = node.render_data()
+        if isinstance(node, Light) and not data["enable"]:
             continue
-        region = _world_region(node, world, records)
+        region = _world_region(data, world, records)
         if isinstance(node, Background):
-            if node._image is not None:
-                state.components.add(id(node._image))
+            image = data["image"]
+            if image is not None:
+                state.components.add(id(image))
             if region is not None:
-                image = node._image
+                revision = image.revision if image is not None else 0
                 env.backgrounds.append(
-                    BackgroundData(
-                        key,
-                        tuple(node._color),
-                        region,
-                        image,
-                        image._revision if image is not None else 0,
-                        node._image_scale_mode,
-                    )
+                    BackgroundData(key, tuple(data["color"]), region, image, revision, data["scale_mode"])
                 )
             continue
         if region is None:
             continue
-        scopes = frozenset(id(g) for g in node._scopes)
+        scopes = frozenset(id(g) for g in data["scopes"])
         state.scoped = state.scoped or bool(scopes)
         if isinstance(node, Light):
-            env.lights[key] = _light_data(key, node, world)
+            env.lights[key] = _light_data(key, node, data, world)
             state.lights.append((key, region, scopes))
         else:
-            env.fogs[key] = _fog_data(key, node, world)
+            env.fogs[key] = _fog_data(key, node, data, world)
             state.fogs.append((key, region, scopes))
     return state
 

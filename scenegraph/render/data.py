@@ -1,10 +1,12 @@
 """Plain data passed from the pure core to a rendering backend.
 
-The core's compile step (:mod:`scenegraph.compile`) turns the live graph into
+The compile seam (:mod:`scenegraph.render.extract`) turns the live graph into
 these objects; a backend (:mod:`scenegraph.backend`) translates them into
 pyrender.  Nothing here imports a renderer, and nothing here refers back to
-the scene graph except the ``shape``/``geometries`` references a backend uses
-as cache keys (by identity and ``revision``).
+the scene graph except ``DrawItem.shape`` (the seam's), ``DrawItem.geometries``,
+``TextureData.source`` and ``BackgroundData.image``, which a backend keys its
+caches on (by identity and ``revision``) and reads through the render contract
+only (see :mod:`scenegraph.render.extract`).
 """
 
 from __future__ import annotations
@@ -50,7 +52,8 @@ class TextureData:
     again compares equal to what it was (cached meshes are reused).  The
     ``images`` field keeps the ImageComponents alive, so their ids cannot be
     reused while this object exists; ``source`` is the Texture itself, read
-    (``_level_rgba``) only when the backend builds its upload.
+    only through its render contract (``render_level_size``, ``render_level_rgba``)
+    when the backend builds its upload.
 
     Fields, with Java3D's GL mapping already applied
     (``TextureRetained.updateTextureFields`` / ``updateTextureLOD``,
@@ -187,10 +190,13 @@ class DrawItem:
     """One drawn instance of a Shape3D (a shape reached through two Links is drawn twice).
 
     ``key`` identifies the instance: the ids of the Links on its path, then the
-    shape's id.  ``world`` is the (4, 4) float64 local-to-vworld matrix.
+    shape's id.  ``world`` is the (4, 4) float64 local-to-vworld matrix, the one
+    copy of the instance's pose: the seam replaces it (never edits it in place) when
+    the instance moves, and the backend draws with it and keeps no copy.
     ``visible`` is False when a Switch above deselects it (or its appearance
     is invisible).  ``geometries`` are the shape's non-None geometries; a
-    backend caches meshes by ``(id(geometry), geometry.revision, appearance)``.
+    backend caches meshes by ``(id(geometry), geometry.revision, appearance)`` and
+    draws it from ``geometry.render_arrays()``.
     ``lights`` are the keys (in :attr:`Environment.lights`) of the lights that
     act on this instance (enabled, region intersecting its world bounds, in
     scope); ``fog`` the key of the fog that applies (in

@@ -1,10 +1,10 @@
 """The compile seam: a live universe turned into plain draw data, kept up to date by diffs.
 
 :class:`SceneExtractor` walks the live branch graphs of one VirtualUniverse and
-keeps one :class:`~scenegraph.render_data.DrawItem` per drawn Shape3D
+keeps one :class:`~scenegraph.render.data.DrawItem` per drawn Shape3D
 instance (world matrix, visibility, geometries, resolved appearance).  It
 watches the graph through the core's change observers and, at each
-:meth:`SceneExtractor.sync`, returns a :class:`~scenegraph.render_data.FrameDiff`
+:meth:`SceneExtractor.sync`, returns a :class:`~scenegraph.render.data.FrameDiff`
 describing only what changed:
 
 - a TransformGroup's new transform re-walks only its subtree (``moved``);
@@ -16,13 +16,64 @@ describing only what changed:
   its texture unit states - restyles only the instances using it (``restyled``).
 
 Lights, fogs, backgrounds and bounding leaves are collected too, with their
-world matrices (:mod:`scenegraph._environment`): :attr:`SceneExtractor.environment`
+world matrices (:mod:`._environment`): :attr:`SceneExtractor.environment`
 holds them as plain data and each DrawItem names the lights and the fog acting
-on it (``lights``, ``fog``).  A change to any of them (or a move, a Switch
+on it (``lights``, ``fog``); :meth:`SceneExtractor.background_for` picks the
+Background a camera sees.  A change to any of them (or a move, a Switch
 flip above one, an attach or detach) sets ``diff.environment`` and re-checks
 every instance; otherwise only the instances that were added, moved or
 restyled are re-checked.  Instances whose lights or fog changed are in
 ``relit``.
+
+The render contract
+    The seam (this module and :mod:`._environment`) and the backend read the
+    scene graph only through these methods, Java3D's retained-side reads: no
+    capability check, no copy on the hot path (what they return must not be
+    modified).  Everything else they see is public (``revision``,
+    ``VirtualUniverse.locales``, ``Locale.branch_graphs``,
+    ``Locale.get_virtual_universe``).
+
+    =======================  ========================  ====================================================
+    class                    method                    returns
+    =======================  ========================  ====================================================
+    Node                     ``render_parent()``       the parent Group or None
+    Node                     ``render_bounds()``       the local Bounds (user or computed) or None
+    Group                    ``render_children()``     the child list (entries may be None)
+    Switch                   ``render_selected()``     the children drawn now (whichChild / childMask)
+    TransformGroup           ``render_matrix()``       the local transform, (4, 4) float64
+    Link                     ``render_shared()``       the SharedGroup or None
+    Shape3D                  ``render_parts()``        ``(geometries, appearance)``
+    Light, Fog (subclasses)  ``render_data()``         dict: color, region, bounding_leaf, scopes, enable
+                                                       (lights), direction / position / attenuation /
+                                                       spread_angle / concentration, front_distance /
+                                                       back_distance / density
+    Background               ``render_data()``         dict: color, image, scale_mode, region, bounding_leaf
+    BoundingLeaf             ``render_region()``       the local region Bounds or None
+    NodeComponent            ``render_components()``   the components it references (restyle index)
+    Appearance               ``render_data()``         dict: each component slot, texture_unit_state,
+                                                       pbr_material
+    Material, Coloring-,     ``render_data()``         dict of the fields the fixed-function pipeline uses
+    Rendering-, Polygon-,                              (see each method)
+    Transparency-, Line-,
+    PointAttributes
+    Texture                  ``render_data()``         dict: complete, format, size, boundary, filters,
+                                                       mipmap and LOD state, anisotropy, images
+    Texture                  ``render_level_size()``   ``(width, height)`` of a level's image, or None
+    Texture                  ``render_level_rgba()``   a level's texels, (H, W, 4) uint8 bottom row first
+    TextureAttributes        ``render_data()``         dict: texture_mode, texture_blend_color,
+                                                       texture_transform (4, 4), combine
+    TexCoordGeneration       ``render_data()``         dict: enable, gen_mode, format, plane_s .. plane_q
+    TextureUnitState         ``render_data()``         dict: texture, texture_attributes, tex_coord_generation
+    ImageComponent2D         ``render_rgba()``         the image as (H, W, 4) uint8 RGBA, top row first
+    GeometryArray            ``render_arrays()``       dict: kind, quads, arrays (coords, colors, normals,
+                                                       texcoords), primitives, vertex_map, texcoord_map
+    =======================  ========================  ====================================================
+
+    The backend gets plain data (:mod:`scenegraph.render.data`) plus three
+    references it reads through the contract only: ``DrawItem.geometries``
+    (``render_arrays()``, ``revision``), ``TextureData.source``
+    (``render_level_size()`` / ``render_level_rgba()``) and
+    ``BackgroundData.image`` (``render_rgba()``).
 
 Pure Python + numpy: a backend (``scenegraph.backend``) turns the diffs into
 pyrender calls.
@@ -32,18 +83,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._environment import ENV_LEAVES, EnvState, active_background, assign, snapshot
 from ..components.appearance import Appearance, ColoringAttributes, PolygonAttributes, TransparencyAttributes
+from ..components.texture import TexCoordGeneration, Texture, TextureAttributes
+from ..core.scene_graph_object import NodeComponent, add_observer, remove_observer
 from ..nodes.group import Group
 from ..nodes.leaf import Link, Shape3D
-from ..core.scene_graph_object import NodeComponent, add_observer, remove_observer
-from ..components.geometry import Geometry
 from ..nodes.switch import Switch
 from ..nodes.transform_group import TransformGroup
-from ..nodes.node import _local_bounds
-from ..components.texture import TexCoordGeneration, Texture, TextureAttributes
+from ..nodes.universe import Locale
+from ._environment import ENV_LEAVES, EnvState, active_background, assign, snapshot
 from .data import (
-    DrawItem, FrameDiff, MaterialData, ResolvedAppearance, TexGenData, TextureData, TextureUnitData,
+    BackgroundData, DrawItem, FrameDiff, MaterialData, ResolvedAppearance, TexGenData, TextureData,
+    TextureUnitData,
 )
 
 __all__ = ["SceneExtractor", "SceneCompiler", "resolve_appearance", "active_background"]
@@ -59,56 +110,79 @@ def resolve_appearance(appearance: Appearance | None) -> ResolvedAppearance:
     when its geometry also has normals); without one the shape is drawn with
     the ColoringAttributes colour, its per-vertex colours, or white.  An
     enabled, complete texture gives ``texture`` (see :func:`resolve_texture`).
+    Every component is read through its ``render_data()``.
     """
     if appearance is None:
         return ResolvedAppearance()
+    slots = appearance.render_data()
     kw = {}
-    material = appearance._material
-    if material is not None and material._lighting_enable:
-        kw["material"] = MaterialData(
-            tuple(material._ambient_color), tuple(material._emissive_color), tuple(material._diffuse_color),
-            tuple(material._specular_color), float(material._shininess), int(material._color_target),
-        )
-    coloring = appearance._coloring_attributes
+    _material(slots["material"], kw)
+    coloring = slots["coloring_attributes"]
     if coloring is not None:
-        kw["color"] = tuple(float(c) for c in coloring._color)
-        kw["flat"] = coloring._shade_model == ColoringAttributes.SHADE_FLAT
-    rendering = appearance._rendering_attributes
-    if rendering is not None:
-        kw["visible"] = bool(rendering._visible)
-        kw["use_vertex_colors"] = not rendering._ignore_vertex_colors
-        kw["depth_test"] = bool(rendering._depth_buffer_enable)
-        kw["depth_write"] = bool(rendering._depth_buffer_write_enable)
-        kw["depth_function"] = int(rendering._depth_test_function)
-        kw["alpha_function"] = int(rendering._alpha_test_function)
-        kw["alpha_value"] = float(rendering._alpha_test_value)
-    polygon = appearance._polygon_attributes
-    if polygon is not None:
-        kw["cull"] = int(polygon._cull_face)
-        kw["polygon_mode"] = int(polygon._polygon_mode)
-        kw["offset"] = float(polygon._polygon_offset)
-        kw["offset_factor"] = float(polygon._polygon_offset_factor)
-        flip = bool(polygon._back_face_normal_flip)
-        kw["two_sided"] = flip and polygon._cull_face != PolygonAttributes.CULL_BACK
-    transparency = appearance._transparency_attributes
-    if transparency is not None and transparency._transparency_mode in _BLENDED_MODES:
-        kw["transparency"] = float(transparency._transparency)
-        kw["blended"] = True
-        kw["src_blend"] = int(transparency._src_blend_function)
-        kw["dst_blend"] = int(transparency._dst_blend_function)
-    elif transparency is not None and transparency._transparency_mode == TransparencyAttributes.SCREEN_DOOR:
-        kw["screen_door"] = float(transparency._transparency)
-    pbr = getattr(appearance, "_pbr_material", None)  # set by model loaders (glTF): pyrender's own PBR
-    if pbr is not None:
-        kw["pbr_material"] = pbr
-    if appearance._line_attributes is not None:
-        kw["line_width"] = float(appearance._line_attributes._line_width)
-    if appearance._point_attributes is not None:
-        kw["point_size"] = float(appearance._point_attributes._point_size)
-    texture = resolve_texture(appearance)
+        data = coloring.render_data()
+        kw["color"] = tuple(float(c) for c in data["color"])
+        kw["flat"] = data["shade_model"] == ColoringAttributes.SHADE_FLAT
+    _rendering(slots["rendering_attributes"], kw)
+    _polygon(slots["polygon_attributes"], kw)
+    _transparency(slots["transparency_attributes"], kw)
+    if slots["pbr_material"] is not None:  # set by model loaders (glTF): pyrender's own PBR
+        kw["pbr_material"] = slots["pbr_material"]
+    if slots["line_attributes"] is not None:
+        kw["line_width"] = float(slots["line_attributes"].render_data()["line_width"])
+    if slots["point_attributes"] is not None:
+        kw["point_size"] = float(slots["point_attributes"].render_data()["point_size"])
+    texture = _texture_unit(slots)
     if texture is not None:
         kw["texture"] = texture
     return ResolvedAppearance(**kw)
+
+
+def _material(material, kw: dict) -> None:
+    if material is None:
+        return
+    m = material.render_data()
+    if m["lighting_enable"]:
+        kw["material"] = MaterialData(
+            tuple(m["ambient"]), tuple(m["emissive"]), tuple(m["diffuse"]), tuple(m["specular"]),
+            float(m["shininess"]), int(m["color_target"]),
+        )
+
+
+def _rendering(rendering, kw: dict) -> None:
+    if rendering is None:
+        return
+    r = rendering.render_data()
+    kw["visible"] = bool(r["visible"])
+    kw["use_vertex_colors"] = not r["ignore_vertex_colors"]
+    kw["depth_test"] = bool(r["depth_buffer_enable"])
+    kw["depth_write"] = bool(r["depth_buffer_write_enable"])
+    kw["depth_function"] = int(r["depth_test_function"])
+    kw["alpha_function"] = int(r["alpha_test_function"])
+    kw["alpha_value"] = float(r["alpha_test_value"])
+
+
+def _polygon(polygon, kw: dict) -> None:
+    if polygon is None:
+        return
+    p = polygon.render_data()
+    kw["cull"] = int(p["cull_face"])
+    kw["polygon_mode"] = int(p["polygon_mode"])
+    kw["offset"] = float(p["polygon_offset"])
+    kw["offset_factor"] = float(p["polygon_offset_factor"])
+    kw["two_sided"] = bool(p["back_face_normal_flip"]) and p["cull_face"] != PolygonAttributes.CULL_BACK
+
+
+def _transparency(transparency, kw: dict) -> None:
+    if transparency is None:
+        return
+    t = transparency.render_data()
+    if t["transparency_mode"] in _BLENDED_MODES:
+        kw["transparency"] = float(t["transparency"])
+        kw["blended"] = True
+        kw["src_blend"] = int(t["src_blend_function"])
+        kw["dst_blend"] = int(t["dst_blend_function"])
+    elif t["transparency_mode"] == TransparencyAttributes.SCREEN_DOOR:
+        kw["screen_door"] = float(t["transparency"])
 
 
 _MULTI_LEVEL_MIN = (Texture.NICEST, Texture.MULTI_LEVEL_POINT, Texture.MULTI_LEVEL_LINEAR)
@@ -118,9 +192,9 @@ _NO_SUCH_FILTER = (  # SGIS sharpen/detail/filter4: not in Mesa; Java3D then fal
 )
 
 
-def _texture_data(texture) -> TextureData:
-    """The upload identity and GL sampler state of a complete Texture2D (``TextureRetained``'s rules)."""
-    min_filter, mag_filter = texture._min_filter, texture._mag_filter
+def _filters(t: dict) -> tuple[int, int]:
+    """(min, mag) filter after Java3D's fallbacks (FASTEST, NICEST, filters Mesa does not have)."""
+    min_filter, mag_filter = t["min_filter"], t["mag_filter"]
     if min_filter in _NO_SUCH_FILTER:
         min_filter = Texture.BASE_LEVEL_LINEAR
     if mag_filter in _NO_SUCH_FILTER:
@@ -131,34 +205,44 @@ def _texture_data(texture) -> TextureData:
     mag_filter = {Texture.FASTEST: Texture.BASE_LEVEL_POINT, Texture.NICEST: Texture.BASE_LEVEL_LINEAR}.get(
         mag_filter, mag_filter
     )
-    generate = texture._mip_map_mode == Texture.BASE_LEVEL and texture._min_filter in _MULTI_LEVEL_MIN
-    if texture._mip_map_mode == Texture.BASE_LEVEL:
-        base, top = 0, (texture._max_mipmap_levels if generate else 0)
+    return min_filter, mag_filter
+
+
+def _texture_data(texture, t: dict | None = None) -> TextureData:
+    """The upload identity and GL sampler state of a complete Texture2D (``TextureRetained``'s rules).
+
+    ``t`` is the texture's ``render_data()`` (read here when not given).
+    """
+    t = texture.render_data() if t is None else t
+    min_filter, mag_filter = _filters(t)
+    generate = t["mip_map_mode"] == Texture.BASE_LEVEL and t["min_filter"] in _MULTI_LEVEL_MIN
+    if t["mip_map_mode"] == Texture.BASE_LEVEL:
+        base, top = 0, (t["max_mipmap_levels"] if generate else 0)
         uploaded = (0,)
     else:
-        base, top = texture._base_level, texture._maximum_level
+        base, top = t["base_level"], t["maximum_level"]
         uploaded = tuple(range(base, top + 1))
-    images = tuple(texture._images[i] for i in uploaded)
-    clamp = Texture.CLAMP in (texture._boundary_mode_s, texture._boundary_mode_t)
+    images = tuple(t["images"][i] for i in uploaded)
+    clamp = Texture.CLAMP in (t["boundary_mode_s"], t["boundary_mode_t"])
     anisotropy = 1.0
-    if texture._anisotropic_filter_mode != Texture.ANISOTROPIC_NONE:
-        anisotropy = float(texture._anisotropic_filter_degree)
+    if t["anisotropic_filter_mode"] != Texture.ANISOTROPIC_NONE:
+        anisotropy = float(t["anisotropic_filter_degree"])
     return TextureData(
         texture_id=id(texture),
-        levels=tuple((i, id(img), img._revision) for i, img in zip(uploaded, images)),
-        format=int(texture._format),
-        width=int(texture._width),
-        height=int(texture._height),
-        boundary_width=int(texture._boundary_width),
-        wrap_s=int(texture._boundary_mode_s),
-        wrap_t=int(texture._boundary_mode_t),
+        levels=tuple((i, id(img), img.revision) for i, img in zip(uploaded, images)),
+        format=int(t["format"]),
+        width=int(t["width"]),
+        height=int(t["height"]),
+        boundary_width=int(t["boundary_width"]),
+        wrap_s=int(t["boundary_mode_s"]),
+        wrap_t=int(t["boundary_mode_t"]),
         min_filter=int(min_filter),
         mag_filter=int(mag_filter),
-        border_color=tuple(texture._boundary_color) if clamp else (0.0, 0.0, 0.0, 0.0),
+        border_color=tuple(t["boundary_color"]) if clamp else (0.0, 0.0, 0.0, 0.0),
         base_level=int(base),
         max_level=int(top),
-        min_lod=float(texture._minimum_lod),
-        max_lod=float(texture._maximum_lod),
+        min_lod=float(t["minimum_lod"]),
+        max_lod=float(t["maximum_lod"]),
         generate_mipmaps=generate,
         anisotropy=anisotropy,
         source=texture,
@@ -176,18 +260,21 @@ _ZERO_PLANE = (0.0, 0.0, 0.0, 0.0)
 
 def _texgen_data(texgen) -> TexGenData | None:
     """An enabled TexCoordGeneration as ``JoglPipeline.updateTexCoordGeneration`` programs GL."""
-    if texgen is None or not texgen._enable:
+    if texgen is None:
         return None
-    count = _TEXGEN_COUNT[texgen._format]
+    g = texgen.render_data()
+    if not g["enable"]:
+        return None
+    count = _TEXGEN_COUNT[g["format"]]
     planes = (
-        tuple(texgen._plane_s),
-        tuple(texgen._plane_t),
-        tuple(texgen._plane_r) if count >= 3 else _ZERO_PLANE,
-        tuple(texgen._plane_q) if count == 4 else _ZERO_PLANE,
+        tuple(g["plane_s"]),
+        tuple(g["plane_t"]),
+        tuple(g["plane_r"]) if count >= 3 else _ZERO_PLANE,
+        tuple(g["plane_q"]) if count == 4 else _ZERO_PLANE,
     )
-    if texgen._gen_mode == TexCoordGeneration.SPHERE_MAP:
+    if g["gen_mode"] == TexCoordGeneration.SPHERE_MAP:
         planes = (_ZERO_PLANE,) * 4  # Java3D passes no planes for SPHERE_MAP
-    return TexGenData(int(texgen._gen_mode), count, planes)
+    return TexGenData(int(g["gen_mode"]), count, planes)
 
 
 def resolve_texture(appearance: Appearance | None) -> TextureUnitData | None:
@@ -196,42 +283,43 @@ def resolve_texture(appearance: Appearance | None) -> TextureUnitData | None:
     The unit is the Appearance's ``texture`` / ``texture_attributes`` /
     ``tex_coord_generation`` slots, or its texture unit state 0 when it has a
     texture unit state array (units beyond 0 are not drawn).  None when there
-    is no texture, or it is disabled or incomplete (``Texture._is_complete``:
-    Java3D then disables texture mapping).  Without TextureAttributes the mode
+    is no texture, or it is disabled or incomplete (``complete`` of its
+    ``render_data()``: Java3D then disables texture mapping).  Without TextureAttributes the mode
     is REPLACE with an identity texture transform and a (0, 0, 0, 0) blend
     colour (``JoglPipeline.resetTextureAttributes``).
     """
-    if appearance is None:
-        return None
-    units = appearance._texture_unit_state
+    return None if appearance is None else _texture_unit(appearance.render_data())
+
+
+def _texture_unit(slots: dict) -> TextureUnitData | None:
+    """:func:`resolve_texture` from an Appearance's ``render_data()``."""
+    units = slots["texture_unit_state"]
     if units is not None:
         unit = units[0] if units else None
         if unit is None:
             return None
-        texture, attributes, texgen = unit._texture, unit._texture_attributes, unit._tex_coord_generation
+        u = unit.render_data()
+        texture, attributes, texgen = u["texture"], u["texture_attributes"], u["tex_coord_generation"]
     else:
-        texture = appearance._texture
-        attributes, texgen = appearance._texture_attributes, appearance._tex_coord_generation
-    if texture is None or not texture._is_complete():
+        texture = slots["texture"]
+        attributes, texgen = slots["texture_attributes"], slots["tex_coord_generation"]
+    t = texture.render_data() if texture is not None else None
+    if t is None or not t["complete"]:
         return None
     kw = {}
     if attributes is not None:
-        kw["mode"] = int(attributes._texture_mode)
-        kw["blend_color"] = tuple(attributes._texture_blend_color)
-        m = np.asarray(attributes._texture_transform._m, np.float64)
+        a = attributes.render_data()
+        kw["mode"] = int(a["texture_mode"])
+        kw["blend_color"] = tuple(a["texture_blend_color"])
+        m = np.asarray(a["texture_transform"], np.float64)
         if not np.array_equal(m, _IDENTITY):
             kw["transform"] = tuple(float(v) for v in m.reshape(-1))
-        if attributes._texture_mode == TextureAttributes.COMBINE:
-            kw["combine"] = (
-                int(attributes._combine_rgb_mode), int(attributes._combine_alpha_mode),
-                tuple(attributes._combine_rgb_source), tuple(attributes._combine_alpha_source),
-                tuple(attributes._combine_rgb_function), tuple(attributes._combine_alpha_function),
-                int(attributes._combine_rgb_scale), int(attributes._combine_alpha_scale),
-            )
+        if a["texture_mode"] == TextureAttributes.COMBINE:
+            kw["combine"] = a["combine"]
     gen = _texgen_data(texgen)
     if gen is not None:
         kw["texgen"] = gen
-    return TextureUnitData(_texture_data(texture), **kw)
+    return TextureUnitData(_texture_data(texture, t), **kw)
 
 
 def _components(appearance: Appearance | None) -> list[NodeComponent]:
@@ -249,7 +337,7 @@ def _components(appearance: Appearance | None) -> list[NodeComponent]:
             continue
         seen.add(id(component))
         out.append(component)
-        stack.extend(component._live_refs())
+        stack.extend(component.render_components())
     return out
 
 
@@ -289,12 +377,18 @@ class SceneExtractor:
         self._env_dirty = False
         self._env_revision = 0
         self._touched: dict[int, DrawItem] = {}  # items whose shape changed: re-check their lights
+        self._revisions: dict[tuple, list] = {}  # item key -> [(id(geometry), revision)] last resolved
+        self._bounds: dict[tuple, tuple] = {}  # item key -> (world, stamp, world bounds): cached bounds
         add_observer(self._on_change)
 
     @property
     def environment(self):
-        """The current :class:`~scenegraph.render_data.Environment` (lights, fogs, backgrounds)."""
+        """The current :class:`~scenegraph.render.data.Environment` (lights, fogs, backgrounds)."""
         return self._env_state.environment
+
+    def background_for(self, camera) -> BackgroundData | None:
+        """The Background ``camera`` (a CameraData) sees now, or None (``getApplicationBackground``)."""
+        return active_background(self._env_state.environment, camera)
 
     def close(self) -> None:
         """Stop watching the graph."""
@@ -302,8 +396,8 @@ class SceneExtractor:
 
     # -- observing ----------------------------------------------------------
     def _ours(self, obj) -> bool:
-        if hasattr(obj, "_universe"):  # a Locale
-            return obj._universe is self._universe
+        if isinstance(obj, Locale):
+            return obj.get_virtual_universe() is self._universe
         return id(obj) in self._places
 
     def _on_change(self, kind: str, obj, other) -> None:
@@ -315,7 +409,7 @@ class SceneExtractor:
             elif isinstance(obj, ENV_LEAVES):
                 if id(obj) in self._places:
                     self._env_dirty = True
-            elif isinstance(obj, (NodeComponent, Geometry)):
+            elif isinstance(obj, NodeComponent):
                 if id(obj) in self._users:
                     self._dirty_components[id(obj)] = obj
                 if id(obj) in self._env_state.components:
@@ -330,19 +424,20 @@ class SceneExtractor:
             for path, (_node, world, visible) in list(self._places[id(obj)].items()):
                 if other is not None:
                     self._forget(other, path + (id(obj),))
-                if obj._shared is not None:
-                    self._walk(obj._shared, path + (id(obj),), world, visible, self._diff)
+                shared = obj.render_shared()
+                if shared is not None:
+                    self._walk(shared, path + (id(obj),), world, visible, self._diff)
 
     def _child_places(self, parent, child):
         """Where a child of ``parent`` sits: (link path, world, visible) per instance of parent."""
-        if hasattr(parent, "_universe"):  # attached to a Locale
+        if isinstance(parent, Locale):  # attached to a Locale
             return [((), _IDENTITY, True)]
         places = []
         for path, (_node, world, visible) in self._places.get(id(parent), {}).items():
             if isinstance(parent, TransformGroup):
-                world = world @ parent._transform._m
+                world = world @ parent.render_matrix()
             if isinstance(parent, Switch):
-                visible = visible and child in parent._selected()
+                visible = visible and child in parent.render_selected()
             places.append((path, world, visible))
         return places
 
@@ -358,12 +453,13 @@ class SceneExtractor:
             elif isinstance(node, ENV_LEAVES):
                 self._place_env(node, path + (id(node),), world, visible)
             elif isinstance(node, Link):
-                if node._shared is not None:
-                    stack.append((node._shared, path + (id(node),), world, visible))
+                shared = node.render_shared()
+                if shared is not None:
+                    stack.append((shared, path + (id(node),), world, visible))
             elif isinstance(node, Group):
-                child_world = world @ node._transform._m if isinstance(node, TransformGroup) else world
-                selected = node._selected() if isinstance(node, Switch) else None
-                for child in reversed(node._children):  # popped in scene order
+                child_world = world @ node.render_matrix() if isinstance(node, TransformGroup) else world
+                selected = node.render_selected() if isinstance(node, Switch) else None
+                for child in reversed(node.render_children()):  # popped in scene order
                     if child is not None:
                         shown = visible and (selected is None or any(child is s for s in selected))
                         stack.append((child, path, child_world, shown))
@@ -372,7 +468,7 @@ class SceneExtractor:
         key = path + (id(shape),)
         item = self.items.get(key)
         if item is None:
-            item = DrawItem(key, shape, world, visible, [], resolve_appearance(shape._appearance))
+            item = DrawItem(key, shape, world, visible, [], resolve_appearance(shape.render_parts()[1]))
             self._restyle(item)
             self.items[key] = item
             diff.added.append(item)
@@ -392,22 +488,20 @@ class SceneExtractor:
 
     def _restyle(self, item: DrawItem) -> bool:
         """Refresh an item's geometries and appearance; re-index what it uses. True if changed."""
-        shape = item.shape
-        geometries = [g for g in shape._geometries if g is not None]
-        appearance = resolve_appearance(shape._appearance)
-        revisions = [(id(g), g._revision) for g in geometries]
-        changed = (
-            revisions != getattr(item, "_revisions", None)
-            or appearance != item.appearance
-        )
-        item.geometries, item.appearance, item._revisions = geometries, appearance, revisions
+        all_geometries, source = item.shape.render_parts()
+        geometries = [g for g in all_geometries if g is not None]
+        appearance = resolve_appearance(source)
+        revisions = [(id(g), g.revision) for g in geometries]
+        changed = revisions != self._revisions.get(item.key) or appearance != item.appearance
+        item.geometries, item.appearance = geometries, appearance
+        self._revisions[item.key] = revisions
         for uid in self._item_uses.pop(item.key, ()):
             users = self._users.get(uid)
             if users is not None:
                 users.discard(item.key)
                 if not users:
                     del self._users[uid]
-        uses = [id(c) for c in (*geometries, *_components(shape._appearance))]
+        uses = [id(c) for c in (*geometries, *_components(source))]
         for uid in uses:
             self._users.setdefault(uid, set()).add(item.key)
         self._item_uses[item.key] = uses
@@ -426,6 +520,8 @@ class SceneExtractor:
             if isinstance(node, Shape3D):
                 key = path + (id(node),)
                 item = self.items.pop(key, None)
+                self._revisions.pop(key, None)
+                self._bounds.pop(key, None)
                 if item is not None:
                     self._diff.removed.append(key)
                     for uid in self._item_uses.pop(key, ()):
@@ -438,10 +534,11 @@ class SceneExtractor:
                 if self._env_records.pop(path + (id(node),), None) is not None:
                     self._env_dirty = True
             elif isinstance(node, Link):
-                if node._shared is not None:
-                    stack.append((node._shared, path + (id(node),)))
+                shared = node.render_shared()
+                if shared is not None:
+                    stack.append((shared, path + (id(node),)))
             elif isinstance(node, Group):
-                stack.extend((c, path) for c in node._children if c is not None)
+                stack.extend((c, path) for c in node.render_children() if c is not None)
 
     # -- syncing ----------------------------------------------------------------
     def sync(self) -> FrameDiff:
@@ -452,8 +549,8 @@ class SceneExtractor:
         """
         if not self._built:
             self._built = True
-            for locale in self._universe._locales:
-                for branch in locale._branches:
+            for locale in self._universe.locales:
+                for branch in locale.branch_graphs:
                     self._walk(branch, (), _IDENTITY, True, self._diff)
         diff = self._diff
         dirty_nodes, self._dirty_nodes = self._dirty_nodes, {}
@@ -513,16 +610,16 @@ class SceneExtractor:
     def _world_bounds(self, item: DrawItem):
         """The instance's world bounds (the shape's local bounds transformed), cached while nothing moves."""
         shape = item.shape
-        stamp = (shape._revision, tuple(getattr(item, "_revisions", ())))
-        cached = getattr(item, "_world_bounds", None)
+        stamp = (shape.revision, tuple(self._revisions.get(item.key, ())))
+        cached = self._bounds.get(item.key)
         if cached is not None and cached[0] is item.world and cached[1] == stamp:
             return cached[2]
-        local = _local_bounds(shape)
+        local = shape.render_bounds()
         bounds = None
         if local is not None:
             bounds = local.clone()
             bounds.transform(item.world)
-        item._world_bounds = (item.world, stamp, bounds)
+        self._bounds[item.key] = (item.world, stamp, bounds)
         return bounds
 
     def _ancestors(self, item: DrawItem) -> set:
@@ -530,10 +627,10 @@ class SceneExtractor:
         ids: set = set()
         node, links = item.shape, list(item.key[:-1])
         while True:
-            parent = node._parent_node()
+            parent = node.render_parent()
             while parent is not None:
                 ids.add(id(parent))
-                node, parent = parent, parent._parent_node()
+                node, parent = parent, parent.render_parent()
             if not links:
                 return ids
             places = self._places.get(links.pop())

@@ -53,6 +53,7 @@ from pathlib import Path
 import pytest
 
 from . import assertions as testing
+from .snapshot import offscreen_universe as make_offscreen_universe
 
 _STATE_KEY = pytest.StashKey[dict]()
 _GL_PROBE: dict = {}  # "reason" (None: a context can be made) and "info", computed at the first gl test
@@ -101,7 +102,7 @@ def pytest_configure(config: pytest.Config) -> None:
 
 def _gl_probe() -> dict:
     if not _GL_PROBE:
-        from ..backend import gl_info, gl_unavailable_reason
+        from ..backend import gl_info, gl_unavailable_reason  # lazy: the backend loads pyrender and OpenGL
 
         _GL_PROBE["reason"] = gl_unavailable_reason()
         _GL_PROBE["info"] = gl_info() if _GL_PROBE["reason"] is None else {}
@@ -172,9 +173,7 @@ def assert_snapshot(request: pytest.FixtureRequest, tmp_path: Path, update_golde
 @pytest.fixture
 def offscreen_universe():
     """A SimpleUniverse rendering off-screen at 256x256 like the Java3D reference set-up."""
-    from .snapshot import offscreen_universe as make
-
-    universe = make((256, 256))
+    universe = make_offscreen_universe((256, 256))
     try:
         yield universe
     finally:

@@ -28,6 +28,14 @@ Nothing here imports pyrender until a frame is drawn.
 
 from __future__ import annotations
 
+from ..components.image_component import ImageComponent, ImageComponent2D
+from ..nodes.group import BranchGroup
+from ..nodes.leaf import ViewPlatform
+from ..nodes.node import Node
+from ..nodes.universe import VirtualUniverse
+from ..utils.universe import SimpleUniverse
+from ..view.canvas import Canvas3D
+
 __all__ = [
     "snapshot",
     "offscreen_canvas",
@@ -63,10 +71,6 @@ def offscreen_canvas(size=(256, 256)):
     Canvas3D
         Not yet in a View: pass it to ``SimpleUniverse(canvas)`` or ``view.addCanvas3D(canvas)``.
     """
-    from ..view.canvas import Canvas3D
-    from ..components.image_component import ImageComponent, ImageComponent2D
-    from ..utils.universe import SimpleUniverse
-
     width, height = _size(size)
     canvas = Canvas3D(SimpleUniverse.getPreferredConfiguration(), True)
     screen = canvas.getScreen3D()
@@ -82,8 +86,6 @@ def offscreen_universe(size=(256, 256)):
 
     Call ``universe.cleanup()`` when done; ``universe.getCanvas()`` is the canvas.
     """
-    from ..utils.universe import SimpleUniverse
-
     universe = SimpleUniverse(offscreen_canvas(size))
     universe.getViewingPlatform().setNominalViewingTransform()
     return universe
@@ -98,8 +100,6 @@ def render_offscreen(canvas):
 
 def _views(universe):
     """The Views looking from a live ViewPlatform of ``universe`` (a SimpleUniverse's Viewer first)."""
-    from ..nodes.leaf import ViewPlatform
-
     views = []
     viewer = getattr(universe, "get_viewer", None)
     if callable(viewer):
@@ -120,8 +120,6 @@ def _render_universe(universe, size, depth: bool):
     if ready:
         return _render(ready[0], depth)
     if canvases:  # an off-screen canvas without a buffer: lend it one for this frame
-        from ..components.image_component import ImageComponent, ImageComponent2D
-
         canvas = canvases[0]
         canvas.setOffScreenBuffer(ImageComponent2D(ImageComponent.FORMAT_RGB, *_size(size)))
         try:
@@ -183,10 +181,6 @@ def snapshot(node_or_universe, size=(256, 256), *, depth: bool = False):
     >>> image = snapshot(ColorCube(0.4))            # doctest: +SKIP
     >>> image, depth = snapshot(scene, (320, 240), depth=True)  # doctest: +SKIP
     """
-    from ..nodes.group import BranchGroup
-    from ..nodes.node import Node
-    from ..nodes.universe import VirtualUniverse
-
     if isinstance(node_or_universe, VirtualUniverse):
         return _render_universe(node_or_universe, size, depth)
     if not isinstance(node_or_universe, Node):

@@ -53,6 +53,7 @@ from ..exceptions import (
 from ..components.image_component import ImageComponent2D
 from ..math.transform3d import Transform3D
 from ..math.vecmath import Point3d
+from ..render.extract import SceneExtractor
 from .view import DEFAULT_SCREEN_SIZE, Dimension, Screen3D, View, _inverse, _view_geometry, compute_camera
 
 __all__ = [
@@ -508,7 +509,7 @@ class Canvas3D(JavaNames):
         anything is drawn.
         """
         if self._off_screen and self._buffer is not None:
-            from scenegraph.backend import check_canvas_size  # lazy: the backend loads OpenGL
+            from ..backend import check_canvas_size  # lazy: the backend loads pyrender and OpenGL
 
             check_canvas_size(*self._pixel_size(), "Canvas3D: the off-screen buffer (ImageComponent2D)")
 
@@ -517,8 +518,7 @@ class Canvas3D(JavaNames):
             return self._draw_frame(universe, depth)
 
     def _draw_frame(self, universe, depth: bool):
-        from scenegraph.backend import get_offscreen_renderer
-        from scenegraph.render.extract import SceneExtractor
+        from ..backend import get_offscreen_renderer  # lazy: the backend loads pyrender and OpenGL
 
         self._view._check_view()
         self._check_buffer_size()

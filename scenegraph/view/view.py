@@ -56,6 +56,7 @@ from ..exceptions import (
 from ..nodes.leaf import ViewPlatform
 from ..core.scene_graph_object import Enumeration
 from ..render.data import CameraData
+from ..render._environment import activation_sphere
 from ..math.transform3d import Transform3D
 from ..math.vecmath import Point3d
 
@@ -1110,6 +1111,4 @@ def _check_clip_planes(view: View, perspective: bool, near: float, far: float, c
 
 def _activation_sphere(vpc_to_vworld: np.ndarray, radius: float) -> tuple:
     """The ViewPlatform's activation sphere in world coordinates (Background selection)."""
-    from ..render._environment import activation_sphere
-
     return activation_sphere(vpc_to_vworld, radius)

@@ -46,7 +46,9 @@ import math
 import numpy as np
 
 from ..._naming import JavaNames, java_property
-from .geometry_info import POLYGON_ARRAY, QUAD_ARRAY, TRIANGLE_ARRAY, TRIANGLE_FAN_ARRAY
+from ._geometry_info_input import POLYGON_ARRAY, QUAD_ARRAY, TRIANGLE_ARRAY, TRIANGLE_FAN_ARRAY
+from ._geometry_info_store import GeometryInfoStore
+from .triangulator import Triangulator
 
 __all__ = ["NormalGenerator"]
 
@@ -93,10 +95,7 @@ class NormalGenerator(JavaNames):
 
     def generate_normals(self, geom) -> None:
         """Compute normals (and normal indices) for the GeometryInfo ``geom`` (see the module docstring)."""
-        from .geometry_info import GeometryInfo
-        from .triangulator import Triangulator
-
-        if not isinstance(geom, GeometryInfo):
+        if not isinstance(geom, GeometryInfoStore):
             raise TypeError(f"generateNormals needs a GeometryInfo, got {type(geom).__name__}")
         geom.set_normals(None)
         geom.set_normal_indices(None)

@@ -34,7 +34,8 @@ import numpy as np
 
 from ..._naming import JavaNames
 from ...exceptions import IllegalStateException
-from .geometry_info import TRIANGLE_STRIP_ARRAY
+from ._geometry_info_input import TRIANGLE_STRIP_ARRAY
+from ._geometry_info_store import GeometryInfoStore
 
 __all__ = ["Stripifier", "StripifierStats"]
 
@@ -129,9 +130,7 @@ class Stripifier(JavaNames):
 
     def stripify(self, gi) -> None:
         """Join the triangles of ``gi`` into triangle strips (primitive TRIANGLE_STRIP_ARRAY)."""
-        from .geometry_info import GeometryInfo
-
-        if not isinstance(gi, GeometryInfo):
+        if not isinstance(gi, GeometryInfoStore):
             raise TypeError(f"stripify needs a GeometryInfo, got {type(gi).__name__}")
         t0 = time.perf_counter()
         gi.convert_to_indexed_triangles()

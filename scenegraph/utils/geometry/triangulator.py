@@ -49,6 +49,8 @@ import numpy as np
 
 from ..._naming import JavaNames, java_property
 from ...exceptions import IllegalArgumentException
+from ._geometry_info_input import POLYGON_ARRAY
+from ._geometry_info_store import GeometryInfoStore
 
 __all__ = ["Triangulator"]
 
@@ -79,11 +81,9 @@ class Triangulator(JavaNames):
 
     def triangulate(self, gi) -> None:
         """Turn the POLYGON_ARRAY GeometryInfo ``gi`` into an indexed TRIANGLE_ARRAY."""
-        from .geometry_info import GeometryInfo
-
-        if not isinstance(gi, GeometryInfo):
+        if not isinstance(gi, GeometryInfoStore):
             raise TypeError(f"Triangulator.triangulate needs a GeometryInfo, got {type(gi).__name__}")
-        if gi.get_primitive() != GeometryInfo.POLYGON_ARRAY:
+        if gi.get_primitive() != POLYGON_ARRAY:
             raise IllegalArgumentException("GeometryInfo must have primitive type POLYGON_ARRAY.")
         gi.indexify()
         coords = np.asarray(gi._coords, dtype=np.float64)
