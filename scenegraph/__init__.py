@@ -17,7 +17,8 @@ from .nodes import __all__ as _nodes_all
 from .math.transform3d import Transform3D
 from .nodes.universe import Locale, VirtualUniverse
 from .nodes.scene_graph_path import SceneGraphPath
-from .view.view import PhysicalBody, PhysicalEnvironment, Screen3D, View
+from .view.physical import PhysicalBody, PhysicalEnvironment, Screen3D
+from .view.view import View
 from .components.image_component import ImageComponent, ImageComponent2D
 from .view.canvas import Canvas3D, GraphicsConfigTemplate3D, GraphicsConfiguration
 from .utils.universe import MultiTransformGroup, SimpleUniverse, Viewer, ViewingPlatform

@@ -1,7 +1,7 @@
 """The package layers of scenegraph and the one rule per layer: what it may import (``docs/architecture.md``).
 
 A module may import modules of its own layer and of the layers below it, never above; the backend
-sees the scene graph only as plain data (:mod:`scenegraph.render.data`).  ``tests/test_architecture.py``
+sees the scene graph only as plain data (:mod:`scenegraph.render.data`).  ``tests/architecture/test_architecture.py``
 walks every import of the package and holds it to these rules.  This module imports nothing.
 """
 

@@ -1,3 +1,9 @@
+"""Fixtures shared by every test folder (tests/<package>/ mirrors scenegraph/<package>/).
+
+GL: every drawing test shares the process's one GL context, through the backend's shared renderer; a
+test that asks for the ``gl_renderer`` fixture is marked ``gl`` automatically.
+"""
+
 import pytest
 
 from scenegraph import BranchGroup, Locale, VirtualUniverse
@@ -39,3 +45,17 @@ def _gl_only_with_the_marker(request, monkeypatch):
         raise AssertionError(f"{request.node.nodeid} draws with OpenGL but has no @pytest.mark.gl marker")
 
     monkeypatch.setattr(offscreen, "_pyrender_offscreen", refuse)
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if "gl_renderer" in getattr(item, "fixturenames", ()) and item.get_closest_marker("gl") is None:
+            item.add_marker(pytest.mark.gl)
+
+
+@pytest.fixture
+def gl_renderer():
+    """The process's shared :class:`~scenegraph.backend.OffscreenRenderer` (one GL context for the whole run)."""
+    from scenegraph.backend import get_offscreen_renderer
+
+    return get_offscreen_renderer()

@@ -20,7 +20,7 @@ SCENEGRAPH_REQUIRE_GL=1 "$work/venv/bin/pytest" -q -p no:cacheprovider
   "$py" -m pip freeze --all --exclude-editable | grep -v -i '^j3dgraph' | grep -v '^setuptools=='
 } > constraints/lock.txt
 {
-  echo "# The other PyOpenGL line, installed beside the venv for tests/test_platform.py (written by 'make lock')."
+  echo "# The other PyOpenGL line, installed beside the venv for tests/backend/test_platform.py (written by 'make lock')."
   echo "PyOpenGL==$alt"
 } > constraints/pyopengl-3.1.txt
 echo "lock written: constraints/lock.txt ($(grep -vc '^#' constraints/lock.txt) packages), PyOpenGL 3.1 line: $alt"

@@ -88,7 +88,7 @@ _LIMITS = None  # gl_limits(), read once
 
 def _gl_side():
     """The backend's GL side, :mod:`._renderer` and :mod:`._scene_state`, imported on first use."""
-    # neither imports this module back, so this is no cycle (tests/test_import.py: no GL at import)
+    # neither imports this module back, so this is no cycle (tests/architecture/test_import.py: no GL at import)
     from . import _renderer, _scene_state  # lazy: they load pyrender and OpenGL
 
     return _renderer, _scene_state

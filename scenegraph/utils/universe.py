@@ -26,7 +26,8 @@ from ..nodes.transform_group import TransformGroup
 from ..math.transform3d import Transform3D
 from ..nodes.universe import Locale, VirtualUniverse
 from ..math.vecmath import Vector3d
-from ..view.view import PhysicalBody, PhysicalEnvironment, View
+from ..view.physical import PhysicalBody, PhysicalEnvironment
+from ..view.view import View
 
 __all__ = ["MultiTransformGroup", "SimpleUniverse", "Viewer", "ViewingPlatform"]
 

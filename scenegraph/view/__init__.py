@@ -5,7 +5,9 @@ lazily, when a frame is drawn (it loads pyrender and OpenGL).
 """
 
 from .canvas import Canvas3D, GraphicsConfigTemplate3D, GraphicsConfiguration
-from .view import Dimension, PhysicalBody, PhysicalEnvironment, Screen3D, View, compute_camera
+from .camera import compute_camera
+from .physical import Dimension, PhysicalBody, PhysicalEnvironment, Screen3D
+from .view import View
 
 __all__ = ["View", "PhysicalBody", "PhysicalEnvironment", "Screen3D", "Dimension", "compute_camera",
            "Canvas3D", "GraphicsConfiguration", "GraphicsConfigTemplate3D"]

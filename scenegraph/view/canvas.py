@@ -54,7 +54,9 @@ from ..components.image_component import ImageComponent2D
 from ..math.transform3d import Transform3D
 from ..math.vecmath import Point3d
 from ..render.extract import SceneExtractor
-from .view import DEFAULT_SCREEN_SIZE, Dimension, Screen3D, View, _inverse, _view_geometry, compute_camera
+from .camera import _inverse, _view_geometry, compute_camera
+from .physical import DEFAULT_SCREEN_SIZE, Dimension, Screen3D
+from .view import View
 
 __all__ = [
     "Canvas3D",

@@ -1,6 +1,6 @@
 """The public API in both spellings, as a user writes it: checked by ``mypy --strict`` against the stub.
 
-tests/test_stubs.py type-checks this file with mypy (through scenegraph/__init__.pyi) and also runs it, so
+tests/base/test_stubs.py type-checks this file with mypy (through scenegraph/__init__.pyi) and also runs it, so
 every line is both well-typed and true at run time.
 """
 

@@ -10,7 +10,7 @@ import pytest
 
 from scenegraph.cli.main import EXIT_BROKEN_PIPE, main
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SOLAR = ROOT / "examples" / "solar_system.py"
 
 # 3,000 named TransformGroups print as ~200 KB: more than a pipe buffer (64 KB on Linux) and more than

@@ -40,7 +40,7 @@ from scenegraph.utils.geometry import Box, Cone, Cylinder, Primitive, Sphere
 from scenegraph.utils.geometry.primitive import cache_key, java_float_string
 from scenegraph.utils.geometry.sphere import rounded_divisions
 
-DATA_FILE = pathlib.Path(__file__).parent / "data" / "java3d_primitives" / "primitives.json"
+DATA_FILE = pathlib.Path(__file__).parents[1] / "data" / "java3d_primitives" / "primitives.json"
 DATA = json.loads(DATA_FILE.read_text())
 CASES = {case["name"]: case for case in DATA["cases"]}
 CLASSES = {"Box": Box, "Cone": Cone, "Cylinder": Cylinder, "Sphere": Sphere}

@@ -19,7 +19,7 @@ import pytest
 
 from scenegraph._layers import BACKEND_MAY_IMPORT, LAYERS, layer_of
 
-PACKAGE = Path(__file__).resolve().parent.parent / "scenegraph"
+PACKAGE = Path(__file__).resolve().parents[2] / "scenegraph"
 LAZY_ALLOWED = ("scenegraph.backend",)
 
 

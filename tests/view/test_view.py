@@ -35,7 +35,7 @@ from scenegraph import (
     VirtualUniverse,
 )
 from scenegraph.view.canvas import GraphicsConfigTemplate3D, GraphicsConfiguration, default_configuration
-from scenegraph.view.view import compute_camera
+from scenegraph.view.camera import compute_camera
 
 SCREEN_W, SCREEN_H = 1280 * 0.0254 / 90, 1024 * 0.0254 / 90  # 0.361244 m, 0.288996 m
 NOMINAL_Z = 1.0 / math.tan(math.pi / 8)

@@ -10,7 +10,7 @@ from PIL import Image
 
 from scenegraph.cli.main import main
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SOLAR = str(ROOT / "examples" / "solar_system.py")
 
 

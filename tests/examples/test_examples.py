@@ -9,7 +9,7 @@ be blank, and compared with ``tests/data/golden/<example>.png``.
 
 These goldens were produced by this project's own renderer, so they are a
 *regression* check (the picture did not change), not a *fidelity* check (the
-picture is what Java3D draws): that is ``tests/test_fidelity.py``, against
+picture is what Java3D draws): that is ``tests/fidelity/test_fidelity.py``, against
 images rendered by the real Java3D.  Rewrite them with
 ``pytest --update-goldens`` after an intended change, and look at them first.
 
@@ -34,8 +34,8 @@ import pytest
 from scenegraph import BranchGroup, snapshot
 from scenegraph.testing.assertions import image_difference, load_image
 
-EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
-JAVA3D = Path(__file__).resolve().parent / "data" / "java3d"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+JAVA3D = Path(__file__).resolve().parents[1] / "data" / "java3d"
 RENDERED = ["hello_view_branch", "hello_universe", "transform", "multiple"]
 
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 OUTSIDE = re.compile(r"FACTS(\.md)?\s*§|FACTS\.md|\bshared/(java3d|design|models|hooks)\b|RENDERING-NOTES|STYLE\.md")
 FOLDERS = ("scenegraph", "docs", "examples", "benchmarks", "tools", "tests")
 

@@ -24,7 +24,7 @@ from scenegraph import (
     ViewPlatform,
     VirtualUniverse,
 )
-from scenegraph.view.view import compute_camera
+from scenegraph.view.camera import compute_camera
 
 
 def offscreen(width=256, height=256):

@@ -8,7 +8,7 @@ import pytest
 
 from scenegraph import snapshot
 
-EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "primitives.py"
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "primitives.py"
 
 
 @pytest.fixture(scope="module")

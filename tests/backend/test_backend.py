@@ -251,18 +251,18 @@ def test_transparency_blends_with_the_background():
 
 
 @pytest.mark.gl
-def test_invisible_items_are_not_in_the_scene():
+def test_invisible_items_are_not_in_the_scene(gl_renderer):
     fake = FakeCompiler()
     fake.add(item("a", square(), visible=False))
     fake.add(DrawItem(("b",), None, np.eye(4), True, [square()], ResolvedAppearance(visible=False)))
     rgb, _ = render(fake)
     assert colours(rgb) == {(0, 0, 0)}
-    assert len(backend.get_offscreen_renderer().state(fake).scene.mesh_nodes) == 0
+    assert len(gl_renderer.state(fake).scene.mesh_nodes) == 0
 
 
 # -- caches and diffs -------------------------------------------------------------------------------------
 @pytest.mark.gl
-def test_two_instances_of_one_geometry_build_one_mesh():
+def test_two_instances_of_one_geometry_build_one_mesh(gl_renderer):
     fake = FakeCompiler()
     g = square(0.2)
     fake.add(item("a", g, world=translation(-0.5), color=(1.0, 0.0, 0.0)))
@@ -271,7 +271,7 @@ def test_two_instances_of_one_geometry_build_one_mesh():
     s = stats(fake)
     assert s["mesh_builds"] == 1 and s["nodes_added"] == 2
     assert rgb[N // 2, N // 4].tolist() == list(RED) and rgb[N // 2, 3 * N // 4].tolist() == list(RED)
-    nodes = backend.get_offscreen_renderer().state(fake).scene.mesh_nodes
+    nodes = gl_renderer.state(fake).scene.mesh_nodes
     assert len({id(n.mesh) for n in nodes}) == 1
 
 
@@ -323,13 +323,13 @@ def test_shared_mesh_stays_drawn_when_one_instance_is_hidden():
 
 
 @pytest.mark.gl
-def test_restyle_with_a_new_geometry_revision_builds_exactly_one_mesh_and_evicts_the_old():
+def test_restyle_with_a_new_geometry_revision_builds_exactly_one_mesh_and_evicts_the_old(gl_renderer):
     fake = FakeCompiler()
     g = square(0.5, colors=[(1.0, 0.0, 0.0)] * 4)
     a = fake.add(item("a", g, world=translation(-0.5)))
     b = fake.add(item("b", g, world=translation(0.5)))
     render(fake)
-    state = backend.get_offscreen_renderer().state(fake)
+    state = gl_renderer.state(fake)
     assert stats(fake)["mesh_builds"] == 1 and len(state.meshes) == 1
     g.set_colors(0, np.array([(0.0, 0.0, 1.0)] * 4, np.float32))  # bumps the revision
     fake.queue("restyled", a)
@@ -372,14 +372,14 @@ def test_restyle_to_an_invisible_appearance_hides_the_instance():
 
 
 @pytest.mark.gl
-def test_removing_items_removes_their_nodes():
+def test_removing_items_removes_their_nodes(gl_renderer):
     fake = FakeCompiler()
     g = square(0.2)
     fake.add(item("a", g, world=translation(-0.5)))
     fake.add(item("b", g, world=translation(0.5)))
     fake.add(item("c", [square(0.1), triangle()], world=translation(0.0, 0.5)))
     render(fake)
-    scene = backend.get_offscreen_renderer().state(fake).scene
+    scene = gl_renderer.state(fake).scene
     assert len(scene.mesh_nodes) == 4
     fake.remove(("a",))
     fake.remove(("c",))
@@ -399,9 +399,9 @@ def test_empty_geometry_draws_nothing():
 
 
 @pytest.mark.gl
-def test_resizing_the_canvas_keeps_one_context():
-    renderer = backend.get_offscreen_renderer()
-    assert backend.get_offscreen_renderer() is renderer
+def test_resizing_the_canvas_keeps_one_context(gl_renderer):
+    renderer = gl_renderer
+    assert backend.get_offscreen_renderer() is renderer  # one process-wide renderer
     fake = FakeCompiler()
     fake.add(item("s", square(), color=(1.0, 0.0, 0.0)))
     for w, h in [(64, 64), (48, 32), (64, 64), (20, 40)]:
@@ -414,13 +414,13 @@ def test_resizing_the_canvas_keeps_one_context():
 
 
 @pytest.mark.gl
-def test_switching_between_parallel_and_perspective_cameras():
+def test_switching_between_parallel_and_perspective_cameras(gl_renderer):
     fake = FakeCompiler()
     fake.add(item("s", square()))
     for camera, expected in [(ortho(), 5.0), (perspective(3.0), 3.0), (ortho(), 5.0)]:
         _rgb, depth = render(fake, camera, depth=True)
         assert depth[N // 2, N // 2] == pytest.approx(expected, abs=1e-3)
-    assert len(backend.get_offscreen_renderer().state(fake).scene.camera_nodes) == 1
+    assert len(gl_renderer.state(fake).scene.camera_nodes) == 1
 
 
 @pytest.mark.gl
@@ -475,13 +475,13 @@ def _own_attributes(obj) -> set:
 
 
 @pytest.mark.gl
-def test_pyrender_objects_carry_no_attributes_of_ours():
+def test_pyrender_objects_carry_no_attributes_of_ours(gl_renderer):
     fake = FakeCompiler()
     fake.add(item("a", square(0.2), world=translation(-0.5), color=(1.0, 0.0, 0.0), transparency=0.5))
     fake.add(item("b", [triangle(), square(0.1)], world=translation(0.5)))
     rgb, _ = render(fake)
     assert count(rgb, (0, 0, 0)) < N * N  # something was drawn
-    scene = backend.get_offscreen_renderer().state(fake).scene
+    scene = gl_renderer.state(fake).scene
     assert len(scene.mesh_nodes) == 3
     for node in scene.mesh_nodes:
         assert not _own_attributes(node) and not _own_attributes(node.mesh)
@@ -491,11 +491,11 @@ def test_pyrender_objects_carry_no_attributes_of_ours():
 
 
 @pytest.mark.gl
-def test_the_draw_item_world_is_the_only_copy_of_an_instance_pose():
+def test_the_draw_item_world_is_the_only_copy_of_an_instance_pose(gl_renderer):
     fake = FakeCompiler()
     it = fake.add(item("a", [square(0.2), triangle()], world=translation(-0.5), color=(1.0, 0.0, 0.0)))
     render(fake)
-    state = backend.get_offscreen_renderer().state(fake)
+    state = gl_renderer.state(fake)
     parts = [draw for _key, draw in state.instances[("a",)].parts]
     assert len(parts) == 2 and all(draw.item is it for draw in parts)
     it.world = translation(0.5)

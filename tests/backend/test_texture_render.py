@@ -67,8 +67,8 @@ from scenegraph.backend.offscreen import get_offscreen_renderer  # noqa: E402
 from scenegraph.testing.snapshot import offscreen_canvas  # noqa: E402
 
 SIZE = 64
-DATA = Path(__file__).resolve().parent / "data" / "java3d"
-EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+DATA = Path(__file__).resolve().parents[1] / "data" / "java3d"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 R, G, B, W, K = (255, 0, 0), (0, 255, 0), (0, 0, 255), (255, 255, 255), (0, 0, 0)
 QUADRANTS = [[R, G], [B, W]]  # top row first: red, green on top; blue, white below
@@ -773,7 +773,7 @@ def test_a_geometry_change_keeps_the_uploaded_texture(live):
 
 
 @pytest.mark.gl
-def test_meshes_sharing_a_texture_upload_it_once(live):
+def test_meshes_sharing_a_texture_upload_it_once(live, gl_renderer):
     tex = make_texture(QUADRANTS)
     left = ((-1, -1, 0), (0, -1, 0), (0, 1, 0), (-1, 1, 0))
     right = ((0, -1, 0), (1, -1, 0), (1, 1, 0), (0, 1, 0))
@@ -784,7 +784,7 @@ def test_meshes_sharing_a_texture_upload_it_once(live):
     image = scene.frame()
     assert uploads() - before == 1
     assert tuple(image[8, 8]) == R and tuple(image[8, 56]) == G
-    state = get_offscreen_renderer().state(scene.canvas._compiler)
+    state = gl_renderer.state(scene.canvas._compiler)
     assert len(state.textures) == 1 and state.stats["texture_uploads"] == 1
 
 

@@ -52,7 +52,7 @@ from scenegraph.utils.image.texture_loader import (
     closest_power_of_2,
 )
 
-DATA = Path(__file__).parent / "data" / "textures"
+DATA = Path(__file__).parents[1] / "data" / "textures"
 RGB_8 = DATA / "rgb_8x8.png"
 RGBA_6x10 = DATA / "rgba_6x10.png"
 T = Texture

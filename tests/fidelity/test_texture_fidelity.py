@@ -15,7 +15,7 @@ replaces the fragment colour.
 Tolerance (the issue's): mean absolute error <= 1.5 of 255 over all channels
 and at most 1.5 % of the pixels off by more than 32 in some channel.  Why it
 holds: the sphere's vertices and texture coordinates are Java3D's own
-(``tests/test_primitives.py``; the lit sphere already matches to the pixel),
+(``tests/utils/test_primitives.py``; the lit sphere already matches to the pixel),
 the camera is Java3D's, and the texture is sampled by the same rasteriser
 with the state Java3D gives OpenGL (GL_REPLACE, GL_LINEAR, GL_REPEAT, the
 image's first row at t = 1, perspective-correct projective lookup), so the
@@ -56,7 +56,7 @@ from scenegraph.utils.geometry import Primitive, Sphere
 from scenegraph.utils.universe import SimpleUniverse
 from scenegraph.testing.assertions import assert_image_matches, image_difference, load_image
 
-JAVA3D = Path(__file__).resolve().parent / "data" / "java3d"
+JAVA3D = Path(__file__).resolve().parents[1] / "data" / "java3d"
 MAX_MEAN_ERROR = 1.5  # of 255
 TOLERANCE = 32 / 255  # a pixel is "off" when a channel differs by more than 32
 MAX_FRACTION = 0.015  # 1.5 % of the pixels

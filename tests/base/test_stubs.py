@@ -14,7 +14,7 @@ import pytest
 import scenegraph
 from scenegraph._naming import JavaNames
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 STUB = ROOT / "scenegraph" / "__init__.pyi"
 USAGE = ROOT / "tests" / "data" / "stub_usage.py"
 

@@ -213,7 +213,7 @@ def test_plugin_imports_no_renderer():
 
 
 # -- snapshot() and the offscreen_universe fixture ---------------------------------------------------
-JAVA3D = __import__("pathlib").Path(__file__).resolve().parent / "data" / "java3d"
+JAVA3D = __import__("pathlib").Path(__file__).resolve().parents[1] / "data" / "java3d"
 
 
 def red_square(image) -> tuple:
@@ -274,7 +274,7 @@ def test_snapshot_size_and_depth():
 def test_snapshot_of_universes(offscreen_universe):
     from scenegraph import BranchGroup, ColorCube, Locale, Transform3D, TransformGroup, Vector3d, ViewPlatform
     from scenegraph import VirtualUniverse, snapshot
-    from scenegraph.view.view import PhysicalBody, PhysicalEnvironment, View
+    from scenegraph.view import PhysicalBody, PhysicalEnvironment, View
 
     root = BranchGroup()
     root.addChild(ColorCube(0.2))

@@ -65,7 +65,7 @@ from scenegraph.utils.geometry import ColorCube
 from scenegraph.utils.universe import SimpleUniverse
 from scenegraph.testing.assertions import assert_image_matches, image_difference, load_image
 
-JAVA3D = Path(__file__).resolve().parent / "data" / "java3d"
+JAVA3D = Path(__file__).resolve().parents[1] / "data" / "java3d"
 MAX_MEAN_ERROR = 0.5  # of 255
 TOLERANCE = 32 / 255  # a pixel is "off" when a channel differs by more than 32
 MAX_FRACTION = 0.005  # 0.5 % of the pixels

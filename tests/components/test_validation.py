@@ -48,7 +48,7 @@ from scenegraph.utils.geometry.cone import cone_triangles
 from scenegraph.utils.geometry.cylinder import cylinder_triangles
 from scenegraph.utils.geometry.sphere import sphere_triangles
 from scenegraph.testing.snapshot import offscreen_universe
-from scenegraph.view.view import compute_camera
+from scenegraph.view.camera import compute_camera
 
 NAN, INF = math.nan, math.inf
 BAD = [NAN, INF, -INF, 1e39]  # 1e39 is finite as a double, infinite as a Java float

@@ -33,7 +33,7 @@ from scenegraph.utils.image.texture_loader import (
     ImageTooLargeError,
 )
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _png_header(width: int, height: int) -> bytes:

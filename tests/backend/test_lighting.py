@@ -615,7 +615,7 @@ def _ortho():
 
 
 @pytest.mark.gl
-def test_a_pbr_material_is_drawn_by_pyrenders_pbr_shader(monkeypatch):
+def test_a_pbr_material_is_drawn_by_pyrenders_pbr_shader(monkeypatch, gl_renderer):
     backend = pytest.importorskip("scenegraph.backend")
     import pyrender
 
@@ -644,7 +644,7 @@ def test_a_pbr_material_is_drawn_by_pyrenders_pbr_shader(monkeypatch):
     theirs = DrawItem(
         ("a",), None, np.eye(4), True, [geometry], ResolvedAppearance(pbr_material=pbr), lights=(light.key,)
     )
-    renderer = backend.get_offscreen_renderer()
+    renderer = gl_renderer
     fixed, _ = renderer.render(_FakeCompiler([ours], env), _ortho())
     assert not calls and close(fixed[N // 2, N // 2], [128, 128, 128])  # 0.5 · N·L, linear, no gamma
     shaded, _ = renderer.render(_FakeCompiler([theirs], env), _ortho())
@@ -655,7 +655,7 @@ def test_a_pbr_material_is_drawn_by_pyrenders_pbr_shader(monkeypatch):
 
 # -- the example ------------------------------------------------------------------------------------------
 def _example():
-    path = Path(__file__).resolve().parent.parent / "examples" / "appearance_lit.py"
+    path = Path(__file__).resolve().parents[2] / "examples" / "appearance_lit.py"
     name = "example_appearance_lit"
     if name not in sys.modules:
         spec = importlib.util.spec_from_file_location(name, path)

@@ -23,7 +23,7 @@ from scenegraph import (
     View,
 )
 from scenegraph.testing.snapshot import offscreen_universe, render_offscreen
-from scenegraph.view.view import compute_camera
+from scenegraph.view.camera import compute_camera
 
 N = 64
 

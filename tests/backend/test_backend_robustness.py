@@ -86,9 +86,9 @@ def test_gl_limits_are_read_once_and_bound_the_canvas(monkeypatch):
 
 @pytest.mark.gl
 @pytest.mark.parametrize("size", [(20000, 20000), (100000, 100000), (64, 100000)])
-def test_an_oversized_buffer_is_refused_by_name_and_the_next_universe_renders(reference, size):
+def test_an_oversized_buffer_is_refused_by_name_and_the_next_universe_renders(reference, size, gl_renderer):
     gl = offscreen._pyrender_offscreen(1, 1)
-    frames = backend.get_offscreen_renderer().stats["frames"]
+    frames = gl_renderer.stats["frames"]
     fb_before = gl._renderer._main_fb_dims
     with pytest.raises(IllegalArgumentException) as info:
         snapshot(ColorCube(0.4), size)
@@ -98,7 +98,7 @@ def test_an_oversized_buffer_is_refused_by_name_and_the_next_universe_renders(re
     limit = offscreen.gl_limits()["max_canvas"]
     assert f"at most {limit[0]}x{limit[1]}" in message
     # refused before any GL work: no frame, the framebuffer untouched
-    assert backend.get_offscreen_renderer().stats["frames"] == frames
+    assert gl_renderer.stats["frames"] == frames
     assert gl._renderer._main_fb_dims == fb_before
     np.testing.assert_array_equal(cube_frame(), reference)
 
@@ -140,7 +140,7 @@ def test_a_negative_sample_count_is_refused_at_construction():
 
 
 def _camera_of(universe, compiler):
-    from scenegraph.view.view import compute_camera
+    from scenegraph.view.camera import compute_camera
 
     canvas = universe.get_canvas()
     return compute_camera(canvas.get_view(), canvas)
@@ -475,7 +475,7 @@ def test_the_default_byte_bound_and_bad_bounds():
 
 
 @pytest.mark.gl
-def test_meshes_of_a_detached_branch_leave_the_gl_context(reference):
+def test_meshes_of_a_detached_branch_leave_the_gl_context(reference, gl_renderer):
     universe = offscreen_universe(SIZE)
     try:
         canvas = universe.get_canvas()
@@ -483,7 +483,7 @@ def test_meshes_of_a_detached_branch_leave_the_gl_context(reference):
         root, geometry = triangles_branch()
         universe.add_branch_graph(root)
         assert not np.array_equal(canvas.render(), empty)
-        cache = backend.get_offscreen_renderer().state(canvas._compiler).meshes
+        cache = gl_renderer.state(canvas._compiler).meshes
         prims = [p for e in cache._entries.values() for p in e.built.mesh.primitives]
         assert prims and all(p._in_context() for p in prims)
         root.detach()
