@@ -30,6 +30,7 @@ import numbers
 
 import numpy as np
 
+from .._numbers import is_number
 from .._naming import python_only
 from .._validate import finite_double, finite_float
 from .light import ScopedLeaf, vector_args
@@ -86,7 +87,7 @@ def _split_color(args) -> tuple[tuple, tuple]:
     if not args:
         return (), ()
     first = args[0]
-    if isinstance(first, numbers.Real) and not isinstance(first, bool):
+    if is_number(first):
         return args[:3], args[3:]
     return args[:1], args[1:]
 

@@ -3,25 +3,18 @@
 from __future__ import annotations
 
 import math
-import numbers
 
-import numpy as np
 
 from .._naming import camel_name
+from ..core._accessors import boolean as _bool
+from ..core._accessors import choice as _choice
+from ..core._accessors import integer as _index_coerce
+from ..core._accessors import real as _float
 from ..exceptions import BadTransformException, IllegalArgumentException
 from ..math.transform3d import Transform3D
 from ..math.vecmath import Point3d
 
-
-# -- coercions ---------------------------------------------------------------------------------
-
-
-def _float(owner, what, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(
-            f"{type(owner).__name__}.{what} expects a float, got {type(value).__name__} {value!r}"
-        )
-    return float(value)
+# -- coercions (the shared ones of core/_accessors.py, under the names the view classes use) ---------
 
 
 def _field_of_view(owner, what, value) -> float:
@@ -59,28 +52,8 @@ def _clip_distance(plane: str):
 _POLICY_NAMES = {0: "VIRTUAL_SCREEN", 1: "PHYSICAL_SCREEN", 2: "VIRTUAL_EYE", 3: "PHYSICAL_EYE"}
 
 
-def _bool(owner, what, value) -> bool:
-    if not isinstance(value, (bool, numbers.Integral, np.bool_)):
-        raise TypeError(f"{type(owner).__name__}.{what} expects a bool, got {type(value).__name__} {value!r}")
-    return bool(value)
 
 
-def _choice(*names: str):
-    """Coercion to an int equal to one of the named class constants (else IllegalArgumentException)."""
-
-    def coerce(owner, what, value):
-        if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-            raise TypeError(
-                f"{type(owner).__name__}.{what} expects an int, got {type(value).__name__} {value!r}"
-            )
-        allowed = {getattr(owner, n): n for n in names}
-        if int(value) not in allowed:
-            listed = ", ".join(f"{n}={v}" for v, n in allowed.items())
-            raise IllegalArgumentException(f"{type(owner).__name__}.{what}({value}): must be one of {listed}")
-        return int(value)
-
-    coerce.doc = "one of " + ", ".join(names)
-    return coerce
 
 
 def _pair(stem: str, coerce, doc: str):
@@ -102,10 +75,6 @@ def _pair(stem: str, coerce, doc: str):
     return getter, setter
 
 
-def _index_coerce(owner, what, value) -> int:
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise TypeError(f"{type(owner).__name__}.{what} expects an int index, got {value!r}")
-    return int(value)
 
 
 def _point(value, what) -> tuple[float, float, float]:

@@ -10,10 +10,10 @@ counter-clockwise seen from outside the cube.
 
 from __future__ import annotations
 
-import numbers
 
 import numpy as np
 
+from ..._numbers import is_number
 from ...components.geometry_array import GeometryArray, QuadArray
 from ...nodes.leaf import Shape3D
 
@@ -79,7 +79,7 @@ class ColorCube(Shape3D):
     """
 
     def __init__(self, scale: float = 1.0) -> None:
-        if isinstance(scale, bool) or not isinstance(scale, numbers.Real):
+        if not is_number(scale):
             raise TypeError(f"ColorCube(scale) takes a number, got {type(scale).__name__} {scale!r}")
         scale = float(scale)
         cube = QuadArray(24, GeometryArray.COORDINATES | GeometryArray.COLOR_3)

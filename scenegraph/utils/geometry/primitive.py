@@ -27,11 +27,11 @@ never return).
 from __future__ import annotations
 
 import math
-import numbers
 import warnings
 
 import numpy as np
 
+from ..._numbers import is_number
 from ...exceptions import IllegalArgumentException
 from ...components.appearance import Appearance, Material
 from ...nodes.group import Group
@@ -120,18 +120,18 @@ def _fits(name: str, value) -> bool:
         return value is None or isinstance(value, Appearance)
     if name in _INT_PARAMS:
         return _is_int(value)
-    return isinstance(value, numbers.Real) and not isinstance(value, bool)
+    return is_number(value)
 
 
 def _fit_score(names, args) -> int:
     """2 per argument of the right type, 1 per number given where an int goes (``divisions=16.5``)."""
-    near = lambda n, v: n in _INT_PARAMS and isinstance(v, numbers.Real) and not isinstance(v, bool)
+    near = lambda n, v: n in _INT_PARAMS and is_number(v)
     return sum(2 if _fits(n, v) else 1 if near(n, v) else 0 for n, v in zip(names, args))
 
 
 def check_size(what: str, name: str, value, positive: bool = False) -> float:
     """A finite size ``>= 0`` (``> 0`` with ``positive``), rounded to float32 as Java's float parameter."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+    if not is_number(value):
         raise TypeError(f"{what}: {name} must be a number, got {type(value).__name__} {value!r}")
     value = f32(value)
     if not math.isfinite(value) or value < 0.0 or (positive and value == 0.0):

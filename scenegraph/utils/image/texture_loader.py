@@ -121,6 +121,7 @@ import warnings
 
 import numpy as np
 
+from ..._numbers import is_number
 from ..._naming import JavaNames
 from ...exceptions import IllegalArgumentException
 from ...components.image_component import ImageComponent, ImageComponent2D
@@ -516,7 +517,7 @@ class TextureLoader(JavaNames):
             width, height = int(a), int(b)
             if (width, height) == (w0, h0):
                 return self.get_image()
-        elif all(isinstance(v, numbers.Real) and not isinstance(v, bool) for v in (a, b)):
+        elif all(is_number(v) for v in (a, b)):
             xs, ys = float(np.float32(a)), float(np.float32(b))
             if xs == 1.0 and ys == 1.0:
                 return self.get_image()
