@@ -1,4 +1,4 @@
-"""The compile seam: a live universe turned into plain draw data, kept up to date by diffs.
+"""The render seam (not Java3D's compile()): a live universe turned into plain draw data, kept up to date by diffs.
 
 :class:`SceneExtractor` walks the live branch graphs of one VirtualUniverse and
 keeps one :class:`~scenegraph.render.data.DrawItem` per drawn Shape3D
