@@ -46,6 +46,46 @@ from .utils.image.texture_loader import ImageException, TextureLoader  # noqa: E
 
 __all__ += ["TextureLoader", "ImageException"]
 
+from .behaviors.awt import AWTEvent, WakeupOnAWTEvent  # noqa: E402
+from .behaviors.behavior import Behavior  # noqa: E402
+from .behaviors.clock import Clock, ManualClock, RealTimeClock  # noqa: E402
+from .behaviors.regions import (  # noqa: E402
+    WakeupOnCollisionEntry, WakeupOnCollisionExit, WakeupOnCollisionMovement,
+    WakeupOnViewPlatformEntry, WakeupOnViewPlatformExit,
+)
+from .behaviors.wakeup import (  # noqa: E402
+    WakeupAnd, WakeupAndOfOrs, WakeupCondition, WakeupCriterion, WakeupOnActivation, WakeupOnBehaviorPost,
+    WakeupOnDeactivation, WakeupOnElapsedFrames, WakeupOnElapsedTime, WakeupOnTransformChange, WakeupOr,
+    WakeupOrOfAnds,
+)
+
+__all__ += [
+    "AWTEvent", "Behavior", "Clock", "ManualClock", "RealTimeClock", "WakeupAnd", "WakeupAndOfOrs",
+    "WakeupCondition", "WakeupCriterion", "WakeupOnAWTEvent", "WakeupOnActivation", "WakeupOnBehaviorPost",
+    "WakeupOnCollisionEntry", "WakeupOnCollisionExit", "WakeupOnCollisionMovement", "WakeupOnDeactivation",
+    "WakeupOnElapsedFrames", "WakeupOnElapsedTime", "WakeupOnTransformChange", "WakeupOnViewPlatformEntry",
+    "WakeupOnViewPlatformExit", "WakeupOr", "WakeupOrOfAnds",
+]
+
+from .behaviors.alpha import Alpha  # noqa: E402
+from .behaviors.interpolators import (  # noqa: E402
+    Interpolator, PositionInterpolator, RotationInterpolator, ScaleInterpolator, TransformInterpolator,
+)
+from .behaviors.path_interpolators import (  # noqa: E402
+    PathInterpolator, PositionPathInterpolator, RotationPathInterpolator,
+)
+from .behaviors.rot_pos_path_interpolators import RotPosPathInterpolator, RotPosScalePathInterpolator  # noqa: E402
+from .behaviors.value_interpolators import (  # noqa: E402
+    ColorInterpolator, SwitchValueInterpolator, TransparencyInterpolator,
+)
+
+__all__ += [
+    "Alpha", "ColorInterpolator", "Interpolator", "PathInterpolator", "PositionInterpolator",
+    "PositionPathInterpolator", "RotPosPathInterpolator", "RotPosScalePathInterpolator", "RotationInterpolator",
+    "RotationPathInterpolator", "ScaleInterpolator", "SwitchValueInterpolator", "TransformInterpolator",
+    "TransparencyInterpolator",
+]
+
 from . import _compat  # noqa: E402  (the flat layout's module paths, see docs/architecture.md)
 
 _compat.install()

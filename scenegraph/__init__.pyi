@@ -7,9 +7,215 @@ import builtins
 import enum
 from typing import Any
 
-__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException']
+__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator']
 
 __version__: str
+
+class AWTEvent(_JavaNames):
+    """A ``java.awt.AWTEvent`` stand-in: an id, a source, and any extra fields (x, y, key_code ...)."""
+    COMPONENT_EVENT_MASK: int
+    COMPONENT_HIDDEN: int
+    COMPONENT_MOVED: int
+    COMPONENT_RESIZED: int
+    COMPONENT_SHOWN: int
+    CONTAINER_COMPONENT_ADDED: int
+    CONTAINER_COMPONENT_REMOVED: int
+    CONTAINER_EVENT_MASK: int
+    FOCUS_EVENT_MASK: int
+    FOCUS_GAINED: int
+    FOCUS_LOST: int
+    KEY_EVENT_MASK: int
+    KEY_PRESSED: int
+    KEY_RELEASED: int
+    KEY_TYPED: int
+    MOUSE_CLICKED: int
+    MOUSE_DRAGGED: int
+    MOUSE_ENTERED: int
+    MOUSE_EVENT_MASK: int
+    MOUSE_EXITED: int
+    MOUSE_MOTION_EVENT_MASK: int
+    MOUSE_MOVED: int
+    MOUSE_PRESSED: int
+    MOUSE_RELEASED: int
+    MOUSE_WHEEL: int
+    MOUSE_WHEEL_EVENT_MASK: int
+    WINDOW_CLOSED: int
+    WINDOW_CLOSING: int
+    WINDOW_EVENT_MASK: int
+    WINDOW_OPENED: int
+    def __init__(self, id: int, source: Any = ..., **fields: Any) -> None: ...
+    def getID(self) -> int: ...
+    def getId(self) -> int:
+        """Java3D spelling of :meth:`get_id`."""
+    def getSource(self) -> Any:
+        """Java3D spelling of :meth:`get_source`."""
+    def get_id(self) -> int: ...
+    def get_source(self) -> Any: ...
+
+class Alpha(NodeComponent):
+    """Java3D ``Alpha``: maps a time to a value in [0, 1] (loops, trigger, phase, ramps)."""
+    DECREASING_ENABLE: int
+    INCREASING_ENABLE: int
+    def __init__(self, *args: Any, **kwargs: Any) -> None: ...
+    @property
+    def alpha_at_one_duration(self) -> int:
+        """Java3D ``getAlphaAtOneDuration()`` (from the stored float32 seconds, truncated). Property over :meth:`get_alpha_at_one_duration` / :meth:`set_alpha_at_one_duration` (Java3D ``getAlphaAtOneDuration()`` / ``setAlphaAtOneDuration()``)."""
+    @alpha_at_one_duration.setter
+    def alpha_at_one_duration(self, value: Any) -> None: ...
+    @property
+    def alpha_at_zero_duration(self) -> int:
+        """Java3D ``getAlphaAtZeroDuration()`` (from the stored float32 seconds, truncated). Property over :meth:`get_alpha_at_zero_duration` / :meth:`set_alpha_at_zero_duration` (Java3D ``getAlphaAtZeroDuration()`` / ``setAlphaAtZeroDuration()``)."""
+    @alpha_at_zero_duration.setter
+    def alpha_at_zero_duration(self, value: Any) -> None: ...
+    @property
+    def decreasing_alpha_duration(self) -> int:
+        """Java3D ``getDecreasingAlphaDuration()`` (from the stored float32 seconds, truncated). Property over :meth:`get_decreasing_alpha_duration` / :meth:`set_decreasing_alpha_duration` (Java3D ``getDecreasingAlphaDuration()`` / ``setDecreasingAlphaDuration()``)."""
+    @decreasing_alpha_duration.setter
+    def decreasing_alpha_duration(self, value: Any) -> None: ...
+    @property
+    def decreasing_alpha_ramp_duration(self) -> int:
+        """Java3D ``getDecreasingAlphaRampDuration()``: the value as set (not the clamped one used). Property over :meth:`get_decreasing_alpha_ramp_duration` / :meth:`set_decreasing_alpha_ramp_duration` (Java3D ``getDecreasingAlphaRampDuration()`` / ``setDecreasingAlphaRampDuration()``)."""
+    @decreasing_alpha_ramp_duration.setter
+    def decreasing_alpha_ramp_duration(self, value: Any) -> None: ...
+    def finished(self) -> bool:
+        """Java3D ``finished()``: a finite loop count whose last loop ended (strictly) before now."""
+    def getAlphaAtOneDuration(self) -> int:
+        """Java3D spelling of :meth:`get_alpha_at_one_duration`. Java3D ``getAlphaAtOneDuration()`` (from the stored float32 seconds, truncated)."""
+    def getAlphaAtZeroDuration(self) -> int:
+        """Java3D spelling of :meth:`get_alpha_at_zero_duration`. Java3D ``getAlphaAtZeroDuration()`` (from the stored float32 seconds, truncated)."""
+    def getDecreasingAlphaDuration(self) -> int:
+        """Java3D spelling of :meth:`get_decreasing_alpha_duration`. Java3D ``getDecreasingAlphaDuration()`` (from the stored float32 seconds, truncated)."""
+    def getDecreasingAlphaRampDuration(self) -> int:
+        """Java3D spelling of :meth:`get_decreasing_alpha_ramp_duration`. Java3D ``getDecreasingAlphaRampDuration()``: the value as set (not the clamped one used)."""
+    def getIncreasingAlphaDuration(self) -> int:
+        """Java3D spelling of :meth:`get_increasing_alpha_duration`. Java3D ``getIncreasingAlphaDuration()`` (from the stored float32 seconds, truncated)."""
+    def getIncreasingAlphaRampDuration(self) -> int:
+        """Java3D spelling of :meth:`get_increasing_alpha_ramp_duration`. Java3D ``getIncreasingAlphaRampDuration()``: the value as set (not the clamped one used)."""
+    def getLoopCount(self) -> int:
+        """Java3D spelling of :meth:`get_loop_count`. Java3D ``getLoopCount()``: the number of loops, -1 for forever."""
+    def getMode(self) -> int:
+        """Java3D spelling of :meth:`get_mode`. Java3D ``getMode()``: INCREASING_ENABLE, DECREASING_ENABLE or both or'ed."""
+    def getPauseTime(self) -> int:
+        """Java3D spelling of :meth:`get_pause_time`. Java3D ``getPauseTime()``: the time it was paused at; 0 when not paused."""
+    def getPhaseDelayDuration(self) -> int:
+        """Java3D spelling of :meth:`get_phase_delay_duration`. Java3D ``getPhaseDelayDuration()`` (from the stored float32 seconds, truncated)."""
+    def getStartTime(self) -> int:
+        """Java3D spelling of :meth:`get_start_time`. Java3D ``getStartTime()``: the base of all relative times, in ms of clock time (default 0)."""
+    def getTriggerTime(self) -> int:
+        """Java3D spelling of :meth:`get_trigger_time`. Java3D ``getTriggerTime()``: ``(long)(seconds * 1000f)`` of the stored float32 seconds."""
+    def get_alpha_at_one_duration(self) -> int:
+        """Java3D ``getAlphaAtOneDuration()`` (from the stored float32 seconds, truncated)."""
+    def get_alpha_at_zero_duration(self) -> int:
+        """Java3D ``getAlphaAtZeroDuration()`` (from the stored float32 seconds, truncated)."""
+    def get_decreasing_alpha_duration(self) -> int:
+        """Java3D ``getDecreasingAlphaDuration()`` (from the stored float32 seconds, truncated)."""
+    def get_decreasing_alpha_ramp_duration(self) -> int:
+        """Java3D ``getDecreasingAlphaRampDuration()``: the value as set (not the clamped one used)."""
+    def get_increasing_alpha_duration(self) -> int:
+        """Java3D ``getIncreasingAlphaDuration()`` (from the stored float32 seconds, truncated)."""
+    def get_increasing_alpha_ramp_duration(self) -> int:
+        """Java3D ``getIncreasingAlphaRampDuration()``: the value as set (not the clamped one used)."""
+    def get_loop_count(self) -> int:
+        """Java3D ``getLoopCount()``: the number of loops, -1 for forever."""
+    def get_mode(self) -> int:
+        """Java3D ``getMode()``: INCREASING_ENABLE, DECREASING_ENABLE or both or'ed."""
+    def get_pause_time(self) -> int:
+        """Java3D ``getPauseTime()``: the time it was paused at; 0 when not paused."""
+    def get_phase_delay_duration(self) -> int:
+        """Java3D ``getPhaseDelayDuration()`` (from the stored float32 seconds, truncated)."""
+    def get_start_time(self) -> int:
+        """Java3D ``getStartTime()``: the base of all relative times, in ms of clock time (default 0)."""
+    def get_trigger_time(self) -> int:
+        """Java3D ``getTriggerTime()``: ``(long)(seconds * 1000f)`` of the stored float32 seconds."""
+    @property
+    def increasing_alpha_duration(self) -> int:
+        """Java3D ``getIncreasingAlphaDuration()`` (from the stored float32 seconds, truncated). Property over :meth:`get_increasing_alpha_duration` / :meth:`set_increasing_alpha_duration` (Java3D ``getIncreasingAlphaDuration()`` / ``setIncreasingAlphaDuration()``)."""
+    @increasing_alpha_duration.setter
+    def increasing_alpha_duration(self, value: Any) -> None: ...
+    @property
+    def increasing_alpha_ramp_duration(self) -> int:
+        """Java3D ``getIncreasingAlphaRampDuration()``: the value as set (not the clamped one used). Property over :meth:`get_increasing_alpha_ramp_duration` / :meth:`set_increasing_alpha_ramp_duration` (Java3D ``getIncreasingAlphaRampDuration()`` / ``setIncreasingAlphaRampDuration()``)."""
+    @increasing_alpha_ramp_duration.setter
+    def increasing_alpha_ramp_duration(self, value: Any) -> None: ...
+    def isPaused(self) -> bool:
+        """Java3D spelling of :meth:`is_paused`. Java3D ``isPaused()``."""
+    def is_paused(self) -> bool:
+        """Java3D ``isPaused()``."""
+    @property
+    def loop_count(self) -> int:
+        """Java3D ``getLoopCount()``: the number of loops, -1 for forever. Property over :meth:`get_loop_count` / :meth:`set_loop_count` (Java3D ``getLoopCount()`` / ``setLoopCount()``)."""
+    @loop_count.setter
+    def loop_count(self, value: Any) -> None: ...
+    @property
+    def mode(self) -> int:
+        """Java3D ``getMode()``: INCREASING_ENABLE, DECREASING_ENABLE or both or'ed. Property over :meth:`get_mode` / :meth:`set_mode` (Java3D ``getMode()`` / ``setMode()``)."""
+    @mode.setter
+    def mode(self, value: Any) -> None: ...
+    def pause(self, time: Any = ...) -> None:
+        """Java3D ``pause()`` / ``pause(long time)``: freeze the value at ``time`` (default: the clock's)."""
+    @property
+    def phase_delay_duration(self) -> int:
+        """Java3D ``getPhaseDelayDuration()`` (from the stored float32 seconds, truncated). Property over :meth:`get_phase_delay_duration` / :meth:`set_phase_delay_duration` (Java3D ``getPhaseDelayDuration()`` / ``setPhaseDelayDuration()``)."""
+    @phase_delay_duration.setter
+    def phase_delay_duration(self, value: Any) -> None: ...
+    def resume(self, time: Any = ...) -> None:
+        """Java3D ``resume()`` / ``resume(long time)``: if paused, move the start by ``time - pauseTime``."""
+    def setAlphaAtOneDuration(self, alpha_at_one_duration: Any) -> None:
+        """Java3D spelling of :meth:`set_alpha_at_one_duration`. Java3D ``setAlphaAtOneDuration(long)``."""
+    def setAlphaAtZeroDuration(self, alpha_at_zero_duration: Any) -> None:
+        """Java3D spelling of :meth:`set_alpha_at_zero_duration`. Java3D ``setAlphaAtZeroDuration(long)``."""
+    def setDecreasingAlphaDuration(self, decreasing_alpha_duration: Any) -> None:
+        """Java3D spelling of :meth:`set_decreasing_alpha_duration`. Java3D ``setDecreasingAlphaDuration(long)``; like Java3D it does not re-clamp the ramp."""
+    def setDecreasingAlphaRampDuration(self, decreasing_alpha_ramp_duration: Any) -> None:
+        """Java3D spelling of :meth:`set_decreasing_alpha_ramp_duration`. Java3D ``setDecreasingAlphaRampDuration(long)``: clamped to half the decreasing duration."""
+    def setIncreasingAlphaDuration(self, increasing_alpha_duration: Any) -> None:
+        """Java3D spelling of :meth:`set_increasing_alpha_duration`. Java3D ``setIncreasingAlphaDuration(long)``; like Java3D it does not re-clamp the ramp."""
+    def setIncreasingAlphaRampDuration(self, increasing_alpha_ramp_duration: Any) -> None:
+        """Java3D spelling of :meth:`set_increasing_alpha_ramp_duration`. Java3D ``setIncreasingAlphaRampDuration(long)``: clamped to half the increasing duration."""
+    def setLoopCount(self, loop_count: Any) -> None:
+        """Java3D spelling of :meth:`set_loop_count`. Java3D ``setLoopCount(int)``."""
+    def setMode(self, mode: Any) -> None:
+        """Java3D spelling of :meth:`set_mode`. Java3D ``setMode(int)``."""
+    def setPhaseDelayDuration(self, phase_delay_duration: Any) -> None:
+        """Java3D spelling of :meth:`set_phase_delay_duration`. Java3D ``setPhaseDelayDuration(long)``."""
+    def setStartTime(self, start_time: Any) -> None:
+        """Java3D spelling of :meth:`set_start_time`. Java3D ``setStartTime(long)``: the base (time zero) of all relative times; a float is floored."""
+    def setTriggerTime(self, trigger_time: Any) -> None:
+        """Java3D spelling of :meth:`set_trigger_time`. Java3D ``setTriggerTime(long)``."""
+    def set_alpha_at_one_duration(self, alpha_at_one_duration: Any) -> None:
+        """Java3D ``setAlphaAtOneDuration(long)``."""
+    def set_alpha_at_zero_duration(self, alpha_at_zero_duration: Any) -> None:
+        """Java3D ``setAlphaAtZeroDuration(long)``."""
+    def set_decreasing_alpha_duration(self, decreasing_alpha_duration: Any) -> None:
+        """Java3D ``setDecreasingAlphaDuration(long)``; like Java3D it does not re-clamp the ramp."""
+    def set_decreasing_alpha_ramp_duration(self, decreasing_alpha_ramp_duration: Any) -> None:
+        """Java3D ``setDecreasingAlphaRampDuration(long)``: clamped to half the decreasing duration."""
+    def set_increasing_alpha_duration(self, increasing_alpha_duration: Any) -> None:
+        """Java3D ``setIncreasingAlphaDuration(long)``; like Java3D it does not re-clamp the ramp."""
+    def set_increasing_alpha_ramp_duration(self, increasing_alpha_ramp_duration: Any) -> None:
+        """Java3D ``setIncreasingAlphaRampDuration(long)``: clamped to half the increasing duration."""
+    def set_loop_count(self, loop_count: Any) -> None:
+        """Java3D ``setLoopCount(int)``."""
+    def set_mode(self, mode: Any) -> None:
+        """Java3D ``setMode(int)``."""
+    def set_phase_delay_duration(self, phase_delay_duration: Any) -> None:
+        """Java3D ``setPhaseDelayDuration(long)``."""
+    def set_start_time(self, start_time: Any) -> None:
+        """Java3D ``setStartTime(long)``: the base (time zero) of all relative times; a float is floored."""
+    def set_trigger_time(self, trigger_time: Any) -> None:
+        """Java3D ``setTriggerTime(long)``."""
+    @property
+    def start_time(self) -> int:
+        """Java3D ``getStartTime()``: the base of all relative times, in ms of clock time (default 0). Property over :meth:`get_start_time` / :meth:`set_start_time` (Java3D ``getStartTime()`` / ``setStartTime()``)."""
+    @start_time.setter
+    def start_time(self, value: Any) -> None: ...
+    @property
+    def trigger_time(self) -> int:
+        """Java3D ``getTriggerTime()``: ``(long)(seconds * 1000f)`` of the stored float32 seconds. Property over :meth:`get_trigger_time` / :meth:`set_trigger_time` (Java3D ``getTriggerTime()`` / ``setTriggerTime()``)."""
+    @trigger_time.setter
+    def trigger_time(self, value: Any) -> None: ...
+    def value(self, time: Any = ...) -> Any:
+        """Java3D ``value()`` / ``value(long atTime)``: the alpha value (a numpy float32) at ``time`` ms."""
 
 class AmbientLight(Light):
     """Java3D ``AmbientLight``: light from no direction, ``AmbientLight([light_on,] [color])``."""
@@ -310,6 +516,84 @@ class Background(Leaf):
 class BadTransformException(ValueError):
     """A transform that is not allowed where it is used (a non-affine TransformGroup transform)."""
 
+class Behavior(Leaf):
+    """Java3D ``Behavior``: a leaf whose ``processStimulus`` runs when its wakeup condition triggers."""
+    def __init__(self) -> None: ...
+    @property
+    def enable(self) -> bool:
+        """Property over :meth:`get_enable` / :meth:`set_enable` (Java3D ``getEnable()`` / ``setEnable()``)."""
+    @enable.setter
+    def enable(self, value: bool) -> None: ...
+    def getEnable(self) -> bool:
+        """Java3D spelling of :meth:`get_enable`."""
+    def getNumSchedulingIntervals(self) -> int:
+        """Java3D spelling of :meth:`get_num_scheduling_intervals`. Java3D ``getNumSchedulingIntervals``: 10."""
+    def getSchedulingBoundingLeaf(self) -> BoundingLeaf | None:
+        """Java3D spelling of :meth:`get_scheduling_bounding_leaf`."""
+    def getSchedulingBounds(self) -> Bounds | None:
+        """Java3D spelling of :meth:`get_scheduling_bounds`. A copy of the scheduling bounds, or None."""
+    def getSchedulingInterval(self) -> int:
+        """Java3D spelling of :meth:`get_scheduling_interval`."""
+    def getView(self) -> Any:
+        """Java3D spelling of :meth:`get_view`. The primary View: the first View of the first active ViewPlatform (None when not live or none)."""
+    def getWakeupCondition(self) -> WakeupCondition | None:
+        """Java3D spelling of :meth:`get_wakeup_condition`. The armed condition (None inside processStimulus until it re-arms, or when none is armed)."""
+    def get_enable(self) -> bool: ...
+    def get_num_scheduling_intervals(self) -> int:
+        """Java3D ``getNumSchedulingIntervals``: 10."""
+    def get_scheduling_bounding_leaf(self) -> BoundingLeaf | None: ...
+    def get_scheduling_bounds(self) -> Bounds | None:
+        """A copy of the scheduling bounds, or None."""
+    def get_scheduling_interval(self) -> int: ...
+    def get_view(self) -> Any:
+        """The primary View: the first View of the first active ViewPlatform (None when not live or none)."""
+    def get_wakeup_condition(self) -> WakeupCondition | None:
+        """The armed condition (None inside processStimulus until it re-arms, or when none is armed)."""
+    def initialize(self) -> None:
+        """Run once when the behavior goes live; arms the first wakeup (``wakeup_on``)."""
+    def postId(self, post_id: int) -> None:
+        """Java3D spelling of :meth:`post_id`. Trigger every armed WakeupOnBehaviorPost for this behavior (or any) and ``post_id`` (or 0)."""
+    def post_id(self, post_id: int) -> None:
+        """Trigger every armed WakeupOnBehaviorPost for this behavior (or any) and ``post_id`` (or 0)."""
+    def processStimulus(self, criteria: Any) -> None:
+        """Java3D spelling of :meth:`process_stimulus`. Run when the armed condition triggers; ``criteria`` enumerates the triggered criteria."""
+    def process_stimulus(self, criteria: Any) -> None:
+        """Run when the armed condition triggers; ``criteria`` enumerates the triggered criteria."""
+    @property
+    def scheduling_bounds(self) -> Bounds | None:
+        """A copy of the scheduling bounds, or None. Property over :meth:`get_scheduling_bounds` / :meth:`set_scheduling_bounds` (Java3D ``getSchedulingBounds()`` / ``setSchedulingBounds()``)."""
+    @scheduling_bounds.setter
+    def scheduling_bounds(self, value: Bounds | None) -> None: ...
+    @property
+    def scheduling_interval(self) -> int:
+        """Property over :meth:`get_scheduling_interval` / :meth:`set_scheduling_interval` (Java3D ``getSchedulingInterval()`` / ``setSchedulingInterval()``)."""
+    @scheduling_interval.setter
+    def scheduling_interval(self, value: int) -> None: ...
+    def setEnable(self, state: bool) -> None:
+        """Java3D spelling of :meth:`set_enable`. Enable or disable scheduling (a disabled behavior keeps its condition but is never run)."""
+    def setSchedulingBoundingLeaf(self, region: BoundingLeaf | None) -> None:
+        """Java3D spelling of :meth:`set_scheduling_bounding_leaf`. A BoundingLeaf whose region (in its own coordinates) overrides the scheduling bounds."""
+    def setSchedulingBounds(self, region: Bounds | None) -> None:
+        """Java3D spelling of :meth:`set_scheduling_bounds`. The region (in this node's coordinates) that must meet a ViewPlatform's activation sphere."""
+    def setSchedulingInterval(self, scheduling_interval: int) -> None:
+        """Java3D spelling of :meth:`set_scheduling_interval`. Which of the 10 intervals (0 first .. 9 last) this behavior runs in within a frame."""
+    def set_enable(self, state: bool) -> None:
+        """Enable or disable scheduling (a disabled behavior keeps its condition but is never run)."""
+    def set_scheduling_bounding_leaf(self, region: BoundingLeaf | None) -> None:
+        """A BoundingLeaf whose region (in its own coordinates) overrides the scheduling bounds."""
+    def set_scheduling_bounds(self, region: Bounds | None) -> None:
+        """The region (in this node's coordinates) that must meet a ViewPlatform's activation sphere."""
+    def set_scheduling_interval(self, scheduling_interval: int) -> None:
+        """Which of the 10 intervals (0 first .. 9 last) this behavior runs in within a frame."""
+    def updateNodeReferences(self, reference_table: Any) -> None:
+        """Java3D spelling of :meth:`update_node_references`. Java3D ``Behavior.updateNodeReferences``: move the scheduling BoundingLeaf to its copy."""
+    def update_node_references(self, reference_table: Any) -> None:
+        """Java3D ``Behavior.updateNodeReferences``: move the scheduling BoundingLeaf to its copy."""
+    def wakeupOn(self, condition: WakeupCondition) -> None:
+        """Java3D spelling of :meth:`wakeup_on`. Arm ``condition`` (only from ``initialize`` or ``process_stimulus``, as Java3D)."""
+    def wakeup_on(self, condition: WakeupCondition) -> None:
+        """Arm ``condition`` (only from ``initialize`` or ``process_stimulus``, as Java3D)."""
+
 class BitSet:
     """``java.util.BitSet``, as far as Switch masks need it."""
     def __eq__(self, other: Any) -> bool: ...
@@ -593,7 +877,7 @@ class Canvas3D(_JavaNames):
         """Java3D spelling of :meth:`pre_render`. Called before each frame is drawn (override it)."""
     def pre_render(self) -> None:
         """Called before each frame is drawn (override it)."""
-    def render(self, depth: bool = ...) -> Any:
+    def render(self, depth: bool = ..., time: float | None = ...) -> Any:
         """Draw one frame now and return it: ``(H, W, 3) uint8``, or ``(rgb, depth)`` with ``depth=True``."""
     def renderField(self, field_desc: int) -> None:
         """Java3D spelling of :meth:`render_field`. Called once per frame with FIELD_ALL, between the opaque and transparent passes in Java3D."""
@@ -644,6 +928,13 @@ class Canvas3D(_JavaNames):
 
 class CapabilityNotSetException(RestrictedAccessException):
     """A guarded read or write on a live or compiled object whose capability bit is not set."""
+
+class Clock(_JavaNames, Any):
+    """What behaviors and Alpha read: ``current_time_millis()``, ms since the clock's start."""
+    def currentTimeMillis(self) -> float:
+        """Java3D spelling of :meth:`current_time_millis`. Milliseconds since this clock started (Java3D ``J3dClock.currentTimeMillis``, rebased to 0)."""
+    def current_time_millis(self) -> float:
+        """Milliseconds since this clock started (Java3D ``J3dClock.currentTimeMillis``, rebased to 0)."""
 
 class Color3f(Tuple3f):
     """javax.vecmath ``Color3f``: an RGB color in x, y, z (floats, normally 0..1)."""
@@ -700,6 +991,43 @@ class ColorCube(Shape3D):
     @property
     def scale(self) -> float:
         """Read-only: the scale given to the constructor."""
+
+class ColorInterpolator(Interpolator):
+    """Java3D ``ColorInterpolator``: a Material colour from ``(1 − α)·start + α·end`` (float)."""
+    def __init__(self, alpha: Alpha | None = ..., target: Material | None = ..., start_color: Any = ..., end_color: Any = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> ColorInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new ColorInterpolator with this one's attributes."""
+    def clone_node(self, force_duplicate: bool = ...) -> ColorInterpolator:
+        """Java3D ``cloneNode``: a new ColorInterpolator with this one's attributes."""
+    def getEndColor(self, color: Color3f | None = ...) -> Color3f:
+        """Java3D spelling of :meth:`get_end_color`. The colour at α = 1, copied into ``color`` when given."""
+    def getStartColor(self, color: Color3f | None = ...) -> Color3f:
+        """Java3D spelling of :meth:`get_start_color`. The colour at α = 0, copied into ``color`` when given."""
+    def getTarget(self) -> Material | None:
+        """Java3D spelling of :meth:`get_target`. The Material this interpolator writes."""
+    def get_end_color(self, color: Color3f | None = ...) -> Color3f:
+        """The colour at α = 1, copied into ``color`` when given."""
+    def get_start_color(self, color: Color3f | None = ...) -> Color3f:
+        """The colour at α = 0, copied into ``color`` when given."""
+    def get_target(self) -> Material | None:
+        """The Material this interpolator writes."""
+    def setEndColor(self, color: Any) -> None:
+        """Java3D spelling of :meth:`set_end_color`. The colour at α = 1 (the next frame writes again)."""
+    def setStartColor(self, color: Any) -> None:
+        """Java3D spelling of :meth:`set_start_color`. The colour at α = 0 (the next frame writes again)."""
+    def setTarget(self, target: Material | None) -> None:
+        """Java3D spelling of :meth:`set_target`. The Material this interpolator writes (the next frame writes again)."""
+    def set_end_color(self, color: Any) -> None:
+        """The colour at α = 1 (the next frame writes again)."""
+    def set_start_color(self, color: Any) -> None:
+        """The colour at α = 0 (the next frame writes again)."""
+    def set_target(self, target: Material | None) -> None:
+        """The Material this interpolator writes (the next frame writes again)."""
+    @property
+    def target(self) -> Material | None:
+        """The Material this interpolator writes (Java3D ``getTarget()`` / ``setTarget()``)."""
+    @target.setter
+    def target(self, value: Material | None) -> None: ...
 
 class ColoringAttributes(NodeComponent):
     """Java3D ``ColoringAttributes``: the colour of unlit geometry and the shade model."""
@@ -1529,6 +1857,33 @@ class IndexedTriangleFanArray(_TriangleFanPrimitives, IndexedGeometryStripArray)
 class IndexedTriangleStripArray(_TriangleStripPrimitives, IndexedGeometryStripArray):
     """Java3D ``IndexedTriangleStripArray``: odd triangles flipped so all keep the strip's winding."""
 
+class Interpolator(Behavior):
+    """Java3D ``Interpolator``: a Behavior driven by an :class:`~scenegraph.behaviors.alpha.Alpha`."""
+    def __init__(self, alpha: Alpha | None = ...) -> None: ...
+    @property
+    def alpha(self) -> Alpha | None:
+        """This interpolator's Alpha (Java3D ``getAlpha()`` / ``setAlpha()``)."""
+    @alpha.setter
+    def alpha(self, value: Alpha | None) -> None: ...
+    def getAlpha(self) -> Alpha | None:
+        """Java3D spelling of :meth:`get_alpha`. This interpolator's Alpha (None: it does nothing)."""
+    def get_alpha(self) -> Alpha | None:
+        """This interpolator's Alpha (None: it does nothing)."""
+    def initialize(self) -> None:
+        """Java3D ``Interpolator.initialize``: ``wakeupOn(defaultWakeupCriterion)``."""
+    def processStimulus(self, criteria: Any) -> None:
+        """Java3D spelling of :meth:`process_stimulus`. Java3D ``processStimulus``: update the target if the Alpha value changed, then re-arm."""
+    def process_stimulus(self, criteria: Any) -> None:
+        """Java3D ``processStimulus``: update the target if the Alpha value changed, then re-arm."""
+    def setAlpha(self, alpha: Alpha | None) -> None:
+        """Java3D spelling of :meth:`set_alpha`. Use ``alpha`` from the next frame on (it reads the universe clock once this node is live)."""
+    def set_alpha(self, alpha: Alpha | None) -> None:
+        """Use ``alpha`` from the next frame on (it reads the universe clock once this node is live)."""
+    def updateNodeReferences(self, reference_table: Any) -> None:
+        """Java3D spelling of :meth:`update_node_references`. Java3D ``updateNodeReferences``: the target becomes its copy made by the cloneTree."""
+    def update_node_references(self, reference_table: Any) -> None:
+        """Java3D ``updateNodeReferences``: the target becomes its copy made by the cloneTree."""
+
 class Leaf(Node):
     """Java3D ``Leaf``: a node with no children (abstract)."""
 
@@ -1739,6 +2094,20 @@ class Locale(_JavaNames):
         """Java3D spelling of :meth:`replace_branch_graph`. Swap a branch graph for another, keeping its place."""
     def replace_branch_graph(self, old: BranchGroup, new: BranchGroup) -> None:
         """Swap a branch graph for another, keeping its place."""
+
+class ManualClock(Clock):
+    """A clock that moves only when told: tests and offscreen rendering."""
+    def __init__(self, start_ms: float = ...) -> None: ...
+    def advance(self, ms: float) -> float:
+        """Move ``ms`` (>= 0) forward; returns the new time."""
+    def currentTimeMillis(self) -> float:
+        """Java3D spelling of :meth:`current_time_millis`. The time it was set to, in ms since its start."""
+    def current_time_millis(self) -> float:
+        """The time it was set to, in ms since its start."""
+    def setTime(self, ms: float) -> None:
+        """Java3D spelling of :meth:`set_time`. Show ``ms`` from now on (not earlier than the current time: IllegalArgumentException)."""
+    def set_time(self, ms: float) -> None:
+        """Show ``ms`` from now on (not earlier than the current time: IllegalArgumentException)."""
 
 class Material(NodeComponent):
     """Java3D ``Material``: the surface colours and shininess used when lighting is on."""
@@ -2308,6 +2677,34 @@ class OrderedGroup(Group):
         """Java3D spelling of :meth:`set_child_index_order`."""
     def set_child_index_order(self, child_index_order: Any) -> None: ...
 
+class PathInterpolator(TransformInterpolator):
+    """Java3D ``PathInterpolator``: the knots and the segment search of the path interpolators."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., knots: Any = ...) -> None: ...
+    def computePathInterpolation(self, alpha_value: float | None = ...) -> None:
+        """Java3D spelling of :meth:`compute_path_interpolation`. Java3D ``computePathInterpolation``: the segment and fraction for ``alpha_value``."""
+    def compute_path_interpolation(self, alpha_value: float | None = ...) -> None:
+        """Java3D ``computePathInterpolation``: the segment and fraction for ``alpha_value``."""
+    def getArrayLengths(self) -> int:
+        """Java3D spelling of :meth:`get_array_lengths`. The number of knots (and of values per knot)."""
+    def getKnot(self, index: int) -> float:
+        """Java3D spelling of :meth:`get_knot`. One knot."""
+    def getKnots(self, knots: list[Any] | None = ...) -> Any:
+        """Java3D spelling of :meth:`get_knots`. The knots, copied into ``knots`` (a list) when given."""
+    def get_array_lengths(self) -> int:
+        """The number of knots (and of values per knot)."""
+    def get_knot(self, index: int) -> float:
+        """One knot."""
+    def get_knots(self, knots: list[Any] | None = ...) -> Any:
+        """The knots, copied into ``knots`` (a list) when given."""
+    def setKnot(self, index: int, knot: float) -> None:
+        """Java3D spelling of :meth:`set_knot`. Replace one knot (not validated, as in Java3D)."""
+    def setKnots(self, knots: Any) -> None:
+        """Java3D spelling of :meth:`set_knots`. Java3D ``setKnots``: copy the knots after checking them (IllegalArgumentException)."""
+    def set_knot(self, index: int, knot: float) -> None:
+        """Replace one knot (not validated, as in Java3D)."""
+    def set_knots(self, knots: Any) -> None:
+        """Java3D ``setKnots``: copy the knots after checking them (IllegalArgumentException)."""
+
 class PhysicalBody(_JavaNames):
     """Java3D ``PhysicalBody``: the user's head, in head coordinates (meters)."""
     def __init__(self, left_eye: Any = ..., right_eye: Any = ..., left_ear: Any = ..., right_ear: Any = ...) -> None: ...
@@ -2644,6 +3041,70 @@ class PolygonAttributes(NodeComponent):
     def set_polygon_offset_factor(self, value: Any) -> Any:
         """Java3D ``setPolygonOffsetFactor()``: set the slope-scaled depth offset factor."""
 
+class PositionInterpolator(TransformInterpolator):
+    """Java3D ``PositionInterpolator``: ``M(α)`` translates by ``(1 − α)·start + α·end`` along X."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., start_position: float = ..., end_position: float = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> PositionInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new PositionInterpolator with this one's attributes."""
+    def clone_node(self, force_duplicate: bool = ...) -> PositionInterpolator:
+        """Java3D ``cloneNode``: a new PositionInterpolator with this one's attributes."""
+    def getAxisOfTranslation(self) -> Transform3D:
+        """Java3D spelling of :meth:`get_axis_of_translation`. Java3D ``getAxisOfTranslation``: :meth:`get_transform_axis`."""
+    def getEndPosition(self) -> float:
+        """Java3D spelling of :meth:`get_end_position`. The position at α = 1 (float)."""
+    def getStartPosition(self) -> float:
+        """Java3D spelling of :meth:`get_start_position`. The position at α = 0 (float)."""
+    def get_axis_of_translation(self) -> Transform3D:
+        """Java3D ``getAxisOfTranslation``: :meth:`get_transform_axis`."""
+    def get_end_position(self) -> float:
+        """The position at α = 1 (float)."""
+    def get_start_position(self) -> float:
+        """The position at α = 0 (float)."""
+    def setAxisOfTranslation(self, axis_of_translation: Transform3D) -> None:
+        """Java3D spelling of :meth:`set_axis_of_translation`. Java3D ``setAxisOfTranslation``: :meth:`set_transform_axis`."""
+    def setEndPosition(self, position: float) -> None:
+        """Java3D spelling of :meth:`set_end_position`. The position at α = 1 (float)."""
+    def setStartPosition(self, position: float) -> None:
+        """Java3D spelling of :meth:`set_start_position`. The position at α = 0 (float)."""
+    def set_axis_of_translation(self, axis_of_translation: Transform3D) -> None:
+        """Java3D ``setAxisOfTranslation``: :meth:`set_transform_axis`."""
+    def set_end_position(self, position: float) -> None:
+        """The position at α = 1 (float)."""
+    def set_start_position(self, position: float) -> None:
+        """The position at α = 0 (float)."""
+
+class PositionPathInterpolator(PathInterpolator):
+    """Java3D ``PositionPathInterpolator``: a translation blended linearly between knot positions."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., knots: Any = ..., positions: Any = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> PositionPathInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new PositionPathInterpolator with this one's attributes."""
+    def clone_node(self, force_duplicate: bool = ...) -> PositionPathInterpolator:
+        """Java3D ``cloneNode``: a new PositionPathInterpolator with this one's attributes."""
+    def getAxisOfTranslation(self) -> Transform3D:
+        """Java3D spelling of :meth:`get_axis_of_translation`. Java3D ``getAxisOfTranslation``: :meth:`get_transform_axis`."""
+    def getPosition(self, index: int, position: Point3f | None = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_position`. The position at one knot, copied into ``position`` when given."""
+    def getPositions(self, positions: list[Any] | None = ...) -> list[Any]:
+        """Java3D spelling of :meth:`get_positions`. The positions, copied into ``positions`` (Point3f's) when given."""
+    def get_axis_of_translation(self) -> Transform3D:
+        """Java3D ``getAxisOfTranslation``: :meth:`get_transform_axis`."""
+    def get_position(self, index: int, position: Point3f | None = ...) -> Point3f:
+        """The position at one knot, copied into ``position`` when given."""
+    def get_positions(self, positions: list[Any] | None = ...) -> list[Any]:
+        """The positions, copied into ``positions`` (Point3f's) when given."""
+    def setAxisOfTranslation(self, axis_of_translation: Transform3D) -> None:
+        """Java3D spelling of :meth:`set_axis_of_translation`. Java3D ``setAxisOfTranslation``: :meth:`set_transform_axis`."""
+    def setPathArrays(self, knots: Any, positions: Any) -> None:
+        """Java3D spelling of :meth:`set_path_arrays`. Replace the knots and the positions (equal lengths, else IllegalArgumentException)."""
+    def setPosition(self, index: int, position: Any) -> None:
+        """Java3D spelling of :meth:`set_position`. Replace the position at one knot."""
+    def set_axis_of_translation(self, axis_of_translation: Transform3D) -> None:
+        """Java3D ``setAxisOfTranslation``: :meth:`set_transform_axis`."""
+    def set_path_arrays(self, knots: Any, positions: Any) -> None:
+        """Replace the knots and the positions (equal lengths, else IllegalArgumentException)."""
+    def set_position(self, index: int, position: Any) -> None:
+        """Replace the position at one knot."""
+
 class Primitive(Group):
     """Java3D ``Primitive`` (abstract): a Group of Shape3D parts with shared, cached geometry."""
     ENABLE_APPEARANCE_MODIFY: int
@@ -2719,6 +3180,14 @@ class Quat4d(_QuatBase, Tuple4d):
 
 class Quat4f(_QuatBase, Tuple4f):
     """javax.vecmath ``Quat4f``: a quaternion (x, y, z, w) stored as float32."""
+
+class RealTimeClock(Clock):
+    """Wall time since the clock was made (``time.monotonic``), for windows running in real time."""
+    def __init__(self) -> None: ...
+    def currentTimeMillis(self) -> float:
+        """Java3D spelling of :meth:`current_time_millis`. Milliseconds of wall time since this clock was made."""
+    def current_time_millis(self) -> float:
+        """Milliseconds of wall time since this clock was made."""
 
 class RenderingAttributes(NodeComponent):
     """Java3D ``RenderingAttributes``: depth, alpha and stencil tests, visibility, raster op."""
@@ -2943,6 +3412,154 @@ class RenderingAttributes(NodeComponent):
 
 class RestrictedAccessException(RuntimeError):
     """An operation that is not allowed on a live or compiled object."""
+
+class RotPosPathInterpolator(_RotPos):
+    """Java3D ``RotPosPathInterpolator``: rotation and position blended between knots."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., knots: Any = ..., quats: Any = ..., positions: Any = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> RotPosPathInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new RotPosPathInterpolator with this one's attributes."""
+    def clone_node(self, force_duplicate: bool = ...) -> RotPosPathInterpolator:
+        """Java3D ``cloneNode``: a new RotPosPathInterpolator with this one's attributes."""
+    def getAxisOfRotPos(self) -> Transform3D:
+        """Java3D spelling of :meth:`get_axis_of_rot_pos`. Java3D ``getAxisOfRotPos``: :meth:`get_transform_axis`."""
+    def get_axis_of_rot_pos(self) -> Transform3D:
+        """Java3D ``getAxisOfRotPos``: :meth:`get_transform_axis`."""
+    def setAxisOfRotPos(self, axis_of_rot_pos: Transform3D) -> None:
+        """Java3D spelling of :meth:`set_axis_of_rot_pos`. Java3D ``setAxisOfRotPos``: :meth:`set_transform_axis`."""
+    def setPathArrays(self, knots: Any, quats: Any, positions: Any) -> None:
+        """Java3D spelling of :meth:`set_path_arrays`. Replace knots, quaternions and positions (equal lengths, else IllegalArgumentException)."""
+    def set_axis_of_rot_pos(self, axis_of_rot_pos: Transform3D) -> None:
+        """Java3D ``setAxisOfRotPos``: :meth:`set_transform_axis`."""
+    def set_path_arrays(self, knots: Any, quats: Any, positions: Any) -> None:
+        """Replace knots, quaternions and positions (equal lengths, else IllegalArgumentException)."""
+
+class RotPosScalePathInterpolator(_RotPos):
+    """Java3D ``RotPosScalePathInterpolator``: rotation, position and uniform scale between knots."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., knots: Any = ..., quats: Any = ..., positions: Any = ..., scales: Any = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> RotPosScalePathInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new RotPosScalePathInterpolator with this one's attributes."""
+    def clone_node(self, force_duplicate: bool = ...) -> RotPosScalePathInterpolator:
+        """Java3D ``cloneNode``: a new RotPosScalePathInterpolator with this one's attributes."""
+    def getAxisOfRotPosScale(self) -> Transform3D:
+        """Java3D spelling of :meth:`get_axis_of_rot_pos_scale`. Java3D ``getAxisOfRotPosScale``: :meth:`get_transform_axis`."""
+    def getScale(self, index: int) -> float:
+        """Java3D spelling of :meth:`get_scale`. The scale at one knot."""
+    def getScales(self, scales: list[Any] | None = ...) -> Any:
+        """Java3D spelling of :meth:`get_scales`. The scales, copied into ``scales`` (a list) when given."""
+    def get_axis_of_rot_pos_scale(self) -> Transform3D:
+        """Java3D ``getAxisOfRotPosScale``: :meth:`get_transform_axis`."""
+    def get_scale(self, index: int) -> float:
+        """The scale at one knot."""
+    def get_scales(self, scales: list[Any] | None = ...) -> Any:
+        """The scales, copied into ``scales`` (a list) when given."""
+    def setAxisOfRotPosScale(self, axis_of_rot_pos_scale: Transform3D) -> None:
+        """Java3D spelling of :meth:`set_axis_of_rot_pos_scale`. Java3D ``setAxisOfRotPosScale``: :meth:`set_transform_axis`."""
+    def setPathArrays(self, knots: Any, quats: Any, positions: Any, scales: Any) -> None:
+        """Java3D spelling of :meth:`set_path_arrays`. Replace knots, quaternions, positions and scales (equal lengths, else IllegalArgumentException)."""
+    def setScale(self, index: int, scale: float) -> None:
+        """Java3D spelling of :meth:`set_scale`. Replace the scale at one knot (float)."""
+    def set_axis_of_rot_pos_scale(self, axis_of_rot_pos_scale: Transform3D) -> None:
+        """Java3D ``setAxisOfRotPosScale``: :meth:`set_transform_axis`."""
+    def set_path_arrays(self, knots: Any, quats: Any, positions: Any, scales: Any) -> None:
+        """Replace knots, quaternions, positions and scales (equal lengths, else IllegalArgumentException)."""
+    def set_scale(self, index: int, scale: float) -> None:
+        """Replace the scale at one knot (float)."""
+
+class RotationInterpolator(TransformInterpolator):
+    """Java3D ``RotationInterpolator``: ``M(α) = rotY((1 − α)·min + α·max)``."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., minimum_angle: float = ..., maximum_angle: float = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> RotationInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new RotationInterpolator with this one's attributes."""
+    def clone_node(self, force_duplicate: bool = ...) -> RotationInterpolator:
+        """Java3D ``cloneNode``: a new RotationInterpolator with this one's attributes."""
+    def getAxisOfRotation(self) -> Transform3D:
+        """Java3D spelling of :meth:`get_axis_of_rotation`. Java3D ``getAxisOfRotation``: :meth:`get_transform_axis`."""
+    def getMaximumAngle(self) -> float:
+        """Java3D spelling of :meth:`get_maximum_angle`. The angle at α = 1 (radians, float)."""
+    def getMinimumAngle(self) -> float:
+        """Java3D spelling of :meth:`get_minimum_angle`. The angle at α = 0 (radians, float)."""
+    def get_axis_of_rotation(self) -> Transform3D:
+        """Java3D ``getAxisOfRotation``: :meth:`get_transform_axis`."""
+    def get_maximum_angle(self) -> float:
+        """The angle at α = 1 (radians, float)."""
+    def get_minimum_angle(self) -> float:
+        """The angle at α = 0 (radians, float)."""
+    def setAxisOfRotation(self, axis_of_rotation: Transform3D) -> None:
+        """Java3D spelling of :meth:`set_axis_of_rotation`. Java3D ``setAxisOfRotation``: :meth:`set_transform_axis`."""
+    def setMaximumAngle(self, angle: float) -> None:
+        """Java3D spelling of :meth:`set_maximum_angle`. The angle at α = 1 (radians, float)."""
+    def setMinimumAngle(self, angle: float) -> None:
+        """Java3D spelling of :meth:`set_minimum_angle`. The angle at α = 0 (radians, float)."""
+    def set_axis_of_rotation(self, axis_of_rotation: Transform3D) -> None:
+        """Java3D ``setAxisOfRotation``: :meth:`set_transform_axis`."""
+    def set_maximum_angle(self, angle: float) -> None:
+        """The angle at α = 1 (radians, float)."""
+    def set_minimum_angle(self, angle: float) -> None:
+        """The angle at α = 0 (radians, float)."""
+
+class RotationPathInterpolator(PathInterpolator):
+    """Java3D ``RotationPathInterpolator``: a rotation blended between knot quaternions (nlerp)."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., knots: Any = ..., quats: Any = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> RotationPathInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new RotationPathInterpolator with this one's attributes."""
+    def clone_node(self, force_duplicate: bool = ...) -> RotationPathInterpolator:
+        """Java3D ``cloneNode``: a new RotationPathInterpolator with this one's attributes."""
+    def getAxisOfRotation(self) -> Transform3D:
+        """Java3D spelling of :meth:`get_axis_of_rotation`. Java3D ``getAxisOfRotation``: :meth:`get_transform_axis`."""
+    def getQuat(self, index: int, quat: Quat4f | None = ...) -> Quat4f:
+        """Java3D spelling of :meth:`get_quat`. The quaternion at one knot, copied into ``quat`` when given."""
+    def getQuats(self, quats: list[Any] | None = ...) -> list[Any]:
+        """Java3D spelling of :meth:`get_quats`. The quaternions, copied into ``quats`` (Quat4f's) when given."""
+    def get_axis_of_rotation(self) -> Transform3D:
+        """Java3D ``getAxisOfRotation``: :meth:`get_transform_axis`."""
+    def get_quat(self, index: int, quat: Quat4f | None = ...) -> Quat4f:
+        """The quaternion at one knot, copied into ``quat`` when given."""
+    def get_quats(self, quats: list[Any] | None = ...) -> list[Any]:
+        """The quaternions, copied into ``quats`` (Quat4f's) when given."""
+    def setAxisOfRotation(self, axis_of_rotation: Transform3D) -> None:
+        """Java3D spelling of :meth:`set_axis_of_rotation`. Java3D ``setAxisOfRotation``: :meth:`set_transform_axis`."""
+    def setPathArrays(self, knots: Any, quats: Any) -> None:
+        """Java3D spelling of :meth:`set_path_arrays`. Replace the knots and the quaternions (equal lengths, else IllegalArgumentException)."""
+    def setQuat(self, index: int, quat: Any) -> None:
+        """Java3D spelling of :meth:`set_quat`. Replace the quaternion at one knot (copied as given)."""
+    def set_axis_of_rotation(self, axis_of_rotation: Transform3D) -> None:
+        """Java3D ``setAxisOfRotation``: :meth:`set_transform_axis`."""
+    def set_path_arrays(self, knots: Any, quats: Any) -> None:
+        """Replace the knots and the quaternions (equal lengths, else IllegalArgumentException)."""
+    def set_quat(self, index: int, quat: Any) -> None:
+        """Replace the quaternion at one knot (copied as given)."""
+
+class ScaleInterpolator(TransformInterpolator):
+    """Java3D ``ScaleInterpolator``: ``M(α)`` scales uniformly by ``(1 − α)·min + α·max``."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., minimum_scale: float = ..., maximum_scale: float = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> ScaleInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new ScaleInterpolator with this one's attributes."""
+    def clone_node(self, force_duplicate: bool = ...) -> ScaleInterpolator:
+        """Java3D ``cloneNode``: a new ScaleInterpolator with this one's attributes."""
+    def getAxisOfScale(self) -> Transform3D:
+        """Java3D spelling of :meth:`get_axis_of_scale`. Java3D ``getAxisOfScale``: :meth:`get_transform_axis`."""
+    def getMaximumScale(self) -> float:
+        """Java3D spelling of :meth:`get_maximum_scale`. The scale at α = 1 (float)."""
+    def getMinimumScale(self) -> float:
+        """Java3D spelling of :meth:`get_minimum_scale`. The scale at α = 0 (float)."""
+    def get_axis_of_scale(self) -> Transform3D:
+        """Java3D ``getAxisOfScale``: :meth:`get_transform_axis`."""
+    def get_maximum_scale(self) -> float:
+        """The scale at α = 1 (float)."""
+    def get_minimum_scale(self) -> float:
+        """The scale at α = 0 (float)."""
+    def setAxisOfScale(self, axis_of_scale: Transform3D) -> None:
+        """Java3D spelling of :meth:`set_axis_of_scale`. Java3D ``setAxisOfScale``: :meth:`set_transform_axis`."""
+    def setMaximumScale(self, scale: float) -> None:
+        """Java3D spelling of :meth:`set_maximum_scale`. The scale at α = 1 (float)."""
+    def setMinimumScale(self, scale: float) -> None:
+        """Java3D spelling of :meth:`set_minimum_scale`. The scale at α = 0 (float)."""
+    def set_axis_of_scale(self, axis_of_scale: Transform3D) -> None:
+        """Java3D ``setAxisOfScale``: :meth:`set_transform_axis`."""
+    def set_maximum_scale(self, scale: float) -> None:
+        """The scale at α = 1 (float)."""
+    def set_minimum_scale(self, scale: float) -> None:
+        """The scale at α = 0 (float)."""
 
 class SceneGraphCycleException(IllegalSceneGraphException, ValueError):
     """The scene graph contains a cycle."""
@@ -3467,6 +4084,43 @@ class Switch(Group):
         """Property over :meth:`get_which_child` / :meth:`set_which_child` (Java3D ``getWhichChild()`` / ``setWhichChild()``)."""
     @which_child.setter
     def which_child(self, value: int) -> None: ...
+
+class SwitchValueInterpolator(Interpolator):
+    """Java3D ``SwitchValueInterpolator``: picks a Switch child from α."""
+    def __init__(self, alpha: Alpha | None = ..., target: Switch | None = ..., first_child_index: int | None = ..., last_child_index: int | None = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> SwitchValueInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new SwitchValueInterpolator with this one's attributes."""
+    def clone_node(self, force_duplicate: bool = ...) -> SwitchValueInterpolator:
+        """Java3D ``cloneNode``: a new SwitchValueInterpolator with this one's attributes."""
+    def getFirstChildIndex(self) -> int:
+        """Java3D spelling of :meth:`get_first_child_index`. The child at α = 0."""
+    def getLastChildIndex(self) -> int:
+        """Java3D spelling of :meth:`get_last_child_index`. The child at α = 1."""
+    def getTarget(self) -> Switch | None:
+        """Java3D spelling of :meth:`get_target`. The Switch this interpolator writes."""
+    def get_first_child_index(self) -> int:
+        """The child at α = 0."""
+    def get_last_child_index(self) -> int:
+        """The child at α = 1."""
+    def get_target(self) -> Switch | None:
+        """The Switch this interpolator writes."""
+    def setFirstChildIndex(self, first_index: int) -> None:
+        """Java3D spelling of :meth:`set_first_child_index`. The child at α = 0."""
+    def setLastChildIndex(self, last_index: int) -> None:
+        """Java3D spelling of :meth:`set_last_child_index`. The child at α = 1."""
+    def setTarget(self, target: Switch | None) -> None:
+        """Java3D spelling of :meth:`set_target`. The Switch this interpolator writes (the indices are kept)."""
+    def set_first_child_index(self, first_index: int) -> None:
+        """The child at α = 0."""
+    def set_last_child_index(self, last_index: int) -> None:
+        """The child at α = 1."""
+    def set_target(self, target: Switch | None) -> None:
+        """The Switch this interpolator writes (the indices are kept)."""
+    @property
+    def target(self) -> Switch | None:
+        """The Switch this interpolator writes (Java3D ``getTarget()`` / ``setTarget()``)."""
+    @target.setter
+    def target(self, value: Switch | None) -> None: ...
 
 class TexCoord2f(Tuple2f):
     """javax.vecmath ``TexCoord2f``: a 2D texture coordinate (s, t as x, y)."""
@@ -4382,6 +5036,40 @@ class TransformGroup(Group):
     @transform.setter
     def transform(self, value: Transform3D) -> None: ...
 
+class TransformInterpolator(Interpolator):
+    """Java3D ``TransformInterpolator``: writes ``axis · M(α) · axis⁻¹`` into a TransformGroup."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ...) -> None: ...
+    def computeTransform(self, alpha_value: float, transform: Transform3D | None = ...) -> Transform3D:
+        """Java3D spelling of :meth:`compute_transform`. Java3D ``computeTransform(float, Transform3D)``: fill ``transform`` (or a new one) for ``alpha_value``."""
+    def compute_transform(self, alpha_value: float, transform: Transform3D | None = ...) -> Transform3D:
+        """Java3D ``computeTransform(float, Transform3D)``: fill ``transform`` (or a new one) for ``alpha_value``."""
+    def getTarget(self) -> TransformGroup | None:
+        """Java3D spelling of :meth:`get_target`. The TransformGroup this interpolator writes."""
+    def getTransformAxis(self) -> Transform3D:
+        """Java3D spelling of :meth:`get_transform_axis`. A copy of the transform axis."""
+    def get_target(self) -> TransformGroup | None:
+        """The TransformGroup this interpolator writes."""
+    def get_transform_axis(self) -> Transform3D:
+        """A copy of the transform axis."""
+    def setTarget(self, target: TransformGroup | None) -> None:
+        """Java3D spelling of :meth:`set_target`. The TransformGroup this interpolator writes."""
+    def setTransformAxis(self, axis_of_transform: Transform3D) -> None:
+        """Java3D spelling of :meth:`set_transform_axis`. Copy ``axis_of_transform`` and its inverse (SingularMatrixException if it has none)."""
+    def set_target(self, target: TransformGroup | None) -> None:
+        """The TransformGroup this interpolator writes."""
+    def set_transform_axis(self, axis_of_transform: Transform3D) -> None:
+        """Copy ``axis_of_transform`` and its inverse (SingularMatrixException if it has none)."""
+    @property
+    def target(self) -> TransformGroup | None:
+        """The TransformGroup this interpolator writes (Java3D ``getTarget()`` / ``setTarget()``)."""
+    @target.setter
+    def target(self, value: TransformGroup | None) -> None: ...
+    @property
+    def transform_axis(self) -> Transform3D:
+        """The transform axis (Java3D ``getTransformAxis()`` / ``setTransformAxis()``)."""
+    @transform_axis.setter
+    def transform_axis(self, value: Transform3D) -> None: ...
+
 class TransparencyAttributes(NodeComponent):
     """Java3D ``TransparencyAttributes``: transparency mode, value and blend functions."""
     ALLOW_BLEND_FUNCTION_READ: int
@@ -4458,6 +5146,43 @@ class TransparencyAttributes(NodeComponent):
         """Java3D ``getTransparencyMode()``: the transparency mode. Property over :meth:`get_transparency_mode` / :meth:`set_transparency_mode` (Java3D ``getTransparencyMode()`` / ``setTransparencyMode()``)."""
     @transparency_mode.setter
     def transparency_mode(self, value: Any) -> None: ...
+
+class TransparencyInterpolator(Interpolator):
+    """Java3D ``TransparencyInterpolator``: ``setTransparency((float)((1 − α)·min + α·max))``."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransparencyAttributes | None = ..., minimum_transparency: float = ..., maximum_transparency: float = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> TransparencyInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new TransparencyInterpolator with this one's attributes."""
+    def clone_node(self, force_duplicate: bool = ...) -> TransparencyInterpolator:
+        """Java3D ``cloneNode``: a new TransparencyInterpolator with this one's attributes."""
+    def getMaximumTransparency(self) -> float:
+        """Java3D spelling of :meth:`get_maximum_transparency`. The transparency at α = 1 (float)."""
+    def getMinimumTransparency(self) -> float:
+        """Java3D spelling of :meth:`get_minimum_transparency`. The transparency at α = 0 (float)."""
+    def getTarget(self) -> TransparencyAttributes | None:
+        """Java3D spelling of :meth:`get_target`. The TransparencyAttributes this interpolator writes."""
+    def get_maximum_transparency(self) -> float:
+        """The transparency at α = 1 (float)."""
+    def get_minimum_transparency(self) -> float:
+        """The transparency at α = 0 (float)."""
+    def get_target(self) -> TransparencyAttributes | None:
+        """The TransparencyAttributes this interpolator writes."""
+    def setMaximumTransparency(self, transparency: float) -> None:
+        """Java3D spelling of :meth:`set_maximum_transparency`. The transparency at α = 1 (float)."""
+    def setMinimumTransparency(self, transparency: float) -> None:
+        """Java3D spelling of :meth:`set_minimum_transparency`. The transparency at α = 0 (float)."""
+    def setTarget(self, target: TransparencyAttributes | None) -> None:
+        """Java3D spelling of :meth:`set_target`. The TransparencyAttributes this interpolator writes."""
+    def set_maximum_transparency(self, transparency: float) -> None:
+        """The transparency at α = 1 (float)."""
+    def set_minimum_transparency(self, transparency: float) -> None:
+        """The transparency at α = 0 (float)."""
+    def set_target(self, target: TransparencyAttributes | None) -> None:
+        """The TransparencyAttributes this interpolator writes."""
+    @property
+    def target(self) -> TransparencyAttributes | None:
+        """The TransparencyAttributes written (Java3D ``getTarget()`` / ``setTarget()``)."""
+    @target.setter
+    def target(self, value: TransparencyAttributes | None) -> None: ...
 
 class TriangleArray(_TrianglePrimitives, GeometryArray):
     """Java3D ``TriangleArray``: vertices 3i..3i+2 form triangle i (vertexCount >= 3, multiple of 3)."""
@@ -4976,15 +5701,28 @@ class ViewingPlatform(BranchGroup):
 class VirtualUniverse(_JavaNames):
     """Java3D ``VirtualUniverse``: the top of the scene graph, holding Locales."""
     def __init__(self) -> None: ...
+    @property
+    def clock(self) -> Clock:
+        """The clock behaviors and Alphas of this universe read (a ManualClock unless set). Property over :meth:`get_clock` / :meth:`set_clock` (Java3D ``getClock()`` / ``setClock()``)."""
+    @clock.setter
+    def clock(self, value: Clock) -> None: ...
     def getAllLocales(self) -> Enumeration:
         """Java3D spelling of :meth:`get_all_locales`."""
     def get_all_locales(self) -> Enumeration: ...
+    def get_clock(self) -> Clock:
+        """The clock behaviors and Alphas of this universe read (a ManualClock unless set)."""
+    def get_frame_count(self) -> int:
+        """How many behavior frames have run (the number of the last one; 0 before the first)."""
     @property
     def locales(self) -> Any:
         """Read-only tuple of the Locales."""
     def numLocales(self) -> int:
         """Java3D spelling of :meth:`num_locales`."""
     def num_locales(self) -> int: ...
+    def post_awt_event(self, event: Any) -> None:
+        """Hand an AWT-style event (an :class:`~scenegraph.behaviors.awt.AWTEvent`) to armed WakeupOnAWTEvents."""
+    def process_behaviors(self) -> list[Any]:
+        """Run one frame of behaviors at the clock's current time; returns the behaviors run, in order."""
     def removeAllLocales(self) -> None:
         """Java3D spelling of :meth:`remove_all_locales`."""
     def removeLocale(self, locale: Locale) -> None:
@@ -4992,6 +5730,115 @@ class VirtualUniverse(_JavaNames):
     def remove_all_locales(self) -> None: ...
     def remove_locale(self, locale: Locale) -> None:
         """Detach every branch graph of ``locale`` and remove it from this universe."""
+    def set_clock(self, clock: Clock) -> None:
+        """Use ``clock`` from now on (ManualClock for tests and offscreen, RealTimeClock for windows)."""
+
+class WakeupAnd(_Combination):
+    """Java3D ``WakeupAnd(WakeupCriterion[])``: wakes when every criterion has triggered (since arming)."""
+
+class WakeupAndOfOrs(_Combination):
+    """Java3D ``WakeupAndOfOrs(WakeupOr[])``: wakes when each WakeupOr holds."""
+
+class WakeupCondition(_JavaNames):
+    """Java3D ``WakeupCondition``: the abstract base of criteria and their combinations."""
+    def __init__(self) -> None: ...
+    def allElements(self) -> Enumeration:
+        """Java3D spelling of :meth:`all_elements`. Every criterion of this condition (an Enumeration of WakeupCriterion, in order)."""
+    def all_elements(self) -> Enumeration:
+        """Every criterion of this condition (an Enumeration of WakeupCriterion, in order)."""
+    def triggeredElements(self) -> Enumeration:
+        """Java3D spelling of :meth:`triggered_elements`. The criteria of this condition that have triggered (an Enumeration)."""
+    def triggered_elements(self) -> Enumeration:
+        """The criteria of this condition that have triggered (an Enumeration)."""
+
+class WakeupCriterion(WakeupCondition):
+    """Java3D ``WakeupCriterion``: one event a behavior can wait for (abstract)."""
+    def hasTriggered(self) -> bool:
+        """Java3D spelling of :meth:`has_triggered`. True when this criterion caused the current wakeup (valid inside processStimulus)."""
+    def has_triggered(self) -> bool:
+        """True when this criterion caused the current wakeup (valid inside processStimulus)."""
+
+class WakeupOnAWTEvent(WakeupCriterion):
+    """Java3D ``WakeupOnAWTEvent(int AWTId)`` / ``(long eventMask)``."""
+    def __init__(self, value: int | None = ..., *, awt_id: int | None = ..., event_mask: int | None = ...) -> None: ...
+    def getAWTEvent(self) -> list[Any]:
+        """The events that triggered this criterion since it was armed (Java: ``AWTEvent[]``)."""
+    def getAwtEvent(self) -> list[Any]:
+        """Java3D spelling of :meth:`get_awt_event`. The events that triggered this criterion since it was armed (Java: ``AWTEvent[]``)."""
+    def get_awt_event(self) -> list[Any]:
+        """The events that triggered this criterion since it was armed (Java: ``AWTEvent[]``)."""
+
+class WakeupOnActivation(WakeupCriterion):
+    """Java3D ``WakeupOnActivation()``: the behavior's scheduling region starts to meet an activation sphere."""
+    def __init__(self) -> None: ...
+
+class WakeupOnBehaviorPost(WakeupCriterion):
+    """Java3D ``WakeupOnBehaviorPost(behavior, postId)``: triggered by ``behavior.postId(postId)``."""
+    def __init__(self, behavior: Any, post_id: int) -> None: ...
+    def getBehavior(self) -> Any:
+        """Java3D spelling of :meth:`get_behavior`. The behavior whose posts are waited for (None: any)."""
+    def getPostId(self) -> int:
+        """Java3D spelling of :meth:`get_post_id`."""
+    def getTriggeringBehavior(self) -> Any:
+        """Java3D spelling of :meth:`get_triggering_behavior`. The behavior whose post triggered this criterion."""
+    def getTriggeringPostId(self) -> int:
+        """Java3D spelling of :meth:`get_triggering_post_id`."""
+    def get_behavior(self) -> Any:
+        """The behavior whose posts are waited for (None: any)."""
+    def get_post_id(self) -> int: ...
+    def get_triggering_behavior(self) -> Any:
+        """The behavior whose post triggered this criterion."""
+    def get_triggering_post_id(self) -> int: ...
+
+class WakeupOnCollisionEntry(_Collision):
+    """Java3D ``WakeupOnCollisionEntry(armingNode | path | bounds[, speedHint])``: a collision begins."""
+
+class WakeupOnCollisionExit(_Collision):
+    """Java3D ``WakeupOnCollisionExit``: the collision that was going on ends."""
+
+class WakeupOnCollisionMovement(_Collision):
+    """Java3D ``WakeupOnCollisionMovement``: the armed object moves while colliding."""
+
+class WakeupOnDeactivation(WakeupCriterion):
+    """Java3D ``WakeupOnDeactivation()``: the scheduling region stops meeting every activation sphere."""
+    def __init__(self) -> None: ...
+
+class WakeupOnElapsedFrames(WakeupCriterion):
+    """Java3D ``WakeupOnElapsedFrames(frameCount[, passive])``."""
+    def __init__(self, frame_count: int, passive: bool = ...) -> None: ...
+    def getElapsedFrameCount(self) -> int:
+        """Java3D spelling of :meth:`get_elapsed_frame_count`."""
+    def get_elapsed_frame_count(self) -> int: ...
+    def isPassive(self) -> bool:
+        """Java3D spelling of :meth:`is_passive`."""
+    def is_passive(self) -> bool: ...
+
+class WakeupOnElapsedTime(WakeupCriterion):
+    """Java3D ``WakeupOnElapsedTime(milliseconds)``: triggers once ``ms`` have passed on the universe's clock."""
+    def __init__(self, milliseconds: Any) -> None: ...
+    def getElapsedFrameTime(self) -> Any:
+        """Java3D spelling of :meth:`get_elapsed_frame_time`. The wait, in milliseconds."""
+    def get_elapsed_frame_time(self) -> Any:
+        """The wait, in milliseconds."""
+
+class WakeupOnTransformChange(WakeupCriterion):
+    """Java3D ``WakeupOnTransformChange(transformGroup)``: triggers when that group's transform is set."""
+    def __init__(self, node: Any) -> None: ...
+    def getTransformGroup(self) -> Any:
+        """Java3D spelling of :meth:`get_transform_group`."""
+    def get_transform_group(self) -> Any: ...
+
+class WakeupOnViewPlatformEntry(_ViewPlatformRegion):
+    """Java3D ``WakeupOnViewPlatformEntry(region)``: an active ViewPlatform's centre enters ``region``."""
+
+class WakeupOnViewPlatformExit(_ViewPlatformRegion):
+    """Java3D ``WakeupOnViewPlatformExit(region)``: the ViewPlatform's centre leaves ``region``."""
+
+class WakeupOr(_Combination):
+    """Java3D ``WakeupOr(WakeupCriterion[])``: wakes when any criterion triggers."""
+
+class WakeupOrOfAnds(_Combination):
+    """Java3D ``WakeupOrOfAnds(WakeupAnd[])``: wakes when any WakeupAnd holds."""
 
 class _AxisAngleBase(_Values):
     """Shared implementation of AxisAngle4f / AxisAngle4d (fields x, y, z, angle)."""
@@ -5014,6 +5861,27 @@ class _AxisAngleBase(_Values):
         """Set the angle in radians."""
     def set_z(self, z: Any) -> None:
         """Set z."""
+
+class _Collision(WakeupCriterion):
+    USE_BOUNDS: int
+    USE_GEOMETRY: int
+    def __init__(self, armed: Any, speed_hint: int = ...) -> None: ...
+    def getArmedObject(self) -> Any:
+        """Java3D spelling of :meth:`get_armed_object`. The Node or Bounds this criterion was armed with (Java: getArmingNode / getArmingBounds)."""
+    def getTriggeringBounds(self) -> Any:
+        """Java3D spelling of :meth:`get_triggering_bounds`. The world bounds of the Shape3D that collided (only inside processStimulus)."""
+    def getTriggeringNode(self) -> Any:
+        """Java3D spelling of :meth:`get_triggering_node`. Python extra: the Shape3D that collided (only inside processStimulus)."""
+    def get_armed_object(self) -> Any:
+        """The Node or Bounds this criterion was armed with (Java: getArmingNode / getArmingBounds)."""
+    def get_triggering_bounds(self) -> Any:
+        """The world bounds of the Shape3D that collided (only inside processStimulus)."""
+    def get_triggering_node(self) -> Any:
+        """Python extra: the Shape3D that collided (only inside processStimulus)."""
+
+class _Combination(WakeupCondition):
+    """What WakeupOr / WakeupAnd / WakeupAndOfOrs / WakeupOrOfAnds share: a list of operands."""
+    def __init__(self, conditions: Any) -> None: ...
 
 class _CrossOps(_JavaNames):
     def cross(self, v1: Any, v2: Any) -> None:
@@ -5408,6 +6276,33 @@ class _QuatBase(_JavaNames):
     def normalize(self, q1: Any = ...) -> None:
         """Normalize (this, or set to normalized q1); a zero quaternion stays zero."""
 
+class _RotPos(PathInterpolator):
+    """The quaternions and positions shared by the two classes."""
+    def getPosition(self, index: int, position: Point3f | None = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_position`. The position at one knot, copied into ``position`` when given."""
+    def getPositions(self, positions: list[Any] | None = ...) -> list[Any]:
+        """Java3D spelling of :meth:`get_positions`. The positions, copied into ``positions`` (Point3f's) when given."""
+    def getQuat(self, index: int, quat: Quat4f | None = ...) -> Quat4f:
+        """Java3D spelling of :meth:`get_quat`. The quaternion at one knot, copied into ``quat`` when given."""
+    def getQuats(self, quats: list[Any] | None = ...) -> list[Any]:
+        """Java3D spelling of :meth:`get_quats`. The quaternions, copied into ``quats`` (Quat4f's) when given."""
+    def get_position(self, index: int, position: Point3f | None = ...) -> Point3f:
+        """The position at one knot, copied into ``position`` when given."""
+    def get_positions(self, positions: list[Any] | None = ...) -> list[Any]:
+        """The positions, copied into ``positions`` (Point3f's) when given."""
+    def get_quat(self, index: int, quat: Quat4f | None = ...) -> Quat4f:
+        """The quaternion at one knot, copied into ``quat`` when given."""
+    def get_quats(self, quats: list[Any] | None = ...) -> list[Any]:
+        """The quaternions, copied into ``quats`` (Quat4f's) when given."""
+    def setPosition(self, index: int, position: Any) -> None:
+        """Java3D spelling of :meth:`set_position`. Replace the position at one knot."""
+    def setQuat(self, index: int, quat: Any) -> None:
+        """Java3D spelling of :meth:`set_quat`. Replace the quaternion at one knot (copied as given)."""
+    def set_position(self, index: int, position: Any) -> None:
+        """Replace the position at one knot."""
+    def set_quat(self, index: int, quat: Any) -> None:
+        """Replace the quaternion at one knot (copied as given)."""
+
 class _RoundPrimitive(Primitive):
     """What Cone and Cylinder share: a radius, a height, and divisions around and along the axis."""
     def __init__(self, *args: Any, **kwargs: Any) -> None: ...
@@ -5651,6 +6546,16 @@ class _VectorOps(_JavaNames):
         """Squared length."""
     def normalize(self, v1: Any = ...) -> None:
         """Normalize in place (or set to normalized v1); a zero vector becomes NaN as in Java."""
+
+class _ViewPlatformRegion(WakeupCriterion):
+    def __init__(self, region: Bounds) -> None: ...
+    def getBounds(self) -> Bounds:
+        """Java3D spelling of :meth:`get_bounds`."""
+    def getTriggeringViewPlatform(self) -> Any:
+        """Java3D spelling of :meth:`get_triggering_view_platform`. The ViewPlatform whose entry (exit) triggered this criterion (only inside processStimulus)."""
+    def get_bounds(self) -> Bounds: ...
+    def get_triggering_view_platform(self) -> Any:
+        """The ViewPlatform whose entry (exit) triggered this criterion (only inside processStimulus)."""
 
 vecmath: Any  # the module scenegraph.math.vecmath; its public names are typed here
 

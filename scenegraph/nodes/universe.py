@@ -3,11 +3,19 @@
 A BranchGroup attached to a Locale (``addBranchGraph``) is live, with every
 node below it and every node component those nodes use.  The view side of the
 universe (View, Canvas3D, SimpleUniverse) comes with the rendering layer.
+
+A universe owns the clock its behaviors and Alphas read (a
+:class:`~scenegraph.behaviors.clock.ManualClock` unless set) and the
+behavior scheduler (:mod:`scenegraph.behaviors.scheduler`) that runs one
+frame of behaviors in :meth:`VirtualUniverse.process_behaviors`, which every
+Canvas3D frame calls before drawing.
 """
 
 from __future__ import annotations
 
-from .._naming import JavaNames
+from .._naming import JavaNames, python_only
+from ..behaviors.clock import Clock, ManualClock
+from ..behaviors.scheduler import BehaviorScheduler
 from ..exceptions import IllegalStateException, MultipleParentException
 from .group import BranchGroup, check_can_go_live, make_live, make_not_live
 from ..core.scene_graph_object import Enumeration, describe, notify
@@ -16,10 +24,66 @@ __all__ = ["VirtualUniverse", "Locale"]
 
 
 class VirtualUniverse(JavaNames):
-    """Java3D ``VirtualUniverse``: the top of the scene graph, holding Locales."""
+    """Java3D ``VirtualUniverse``: the top of the scene graph, holding Locales.
+
+    It also owns the behaviors' clock (``get_clock``/``set_clock``, a
+    ManualClock by default) and their scheduler: see :meth:`process_behaviors`.
+    """
 
     def __init__(self) -> None:
         self._locales: list[Locale] = []
+        self._clock: Clock = ManualClock()
+        self._scheduler = BehaviorScheduler(self, self._clock)
+
+    # -- behaviors: clock, frames, events (Python extras; Java3D's MasterControl does this) ------
+    @python_only
+    def get_clock(self) -> Clock:
+        """The clock behaviors and Alphas of this universe read (a ManualClock unless set)."""
+        return self._clock
+
+    @python_only
+    def set_clock(self, clock: Clock) -> None:
+        """Use ``clock`` from now on (ManualClock for tests and offscreen, RealTimeClock for windows).
+
+        Behaviors already live get it through their ``_attach_clock`` hook
+        (interpolators hand it to their Alpha).
+        """
+        if not isinstance(clock, Clock):
+            raise TypeError(f"VirtualUniverse.set_clock takes a Clock (ManualClock, RealTimeClock), got {clock!r}")
+        self._clock = clock
+        self._scheduler.set_clock(clock)
+
+    clock = property(lambda self: self.get_clock(), lambda self, c: self.set_clock(c))
+
+    @python_only
+    def process_behaviors(self) -> list:
+        """Run one frame of behaviors at the clock's current time; returns the behaviors run, in order.
+
+        Every Canvas3D frame (``render``, ``renderOffScreenBuffer``) calls it
+        before drawing; call it directly to step behaviors without drawing.
+        The order within a frame: scheduling interval 0..9, then the order the
+        behaviors went live (``docs/behaviors.md``).  Each Canvas3D frame is
+        one behavior frame: a View with two canvases runs two per pair of frames.
+        """
+        return self._scheduler.process()
+
+    def _before_frame(self) -> None:
+        """Called by Canvas3D before it draws a frame: one frame of behaviors."""
+        self._scheduler.process()
+
+    @python_only
+    def get_frame_count(self) -> int:
+        """How many behavior frames have run (the number of the last one; 0 before the first)."""
+        return self._scheduler.frame
+
+    @python_only
+    def post_awt_event(self, event) -> None:
+        """Hand an AWT-style event (an :class:`~scenegraph.behaviors.awt.AWTEvent`) to armed WakeupOnAWTEvents.
+
+        There is no AWT here: a window viewer, or a test, posts its input
+        events this way; the waiting behaviors run at the next frame.
+        """
+        self._scheduler.post_awt_event(event)
 
     def get_all_locales(self) -> Enumeration:
         return Enumeration(self._locales)

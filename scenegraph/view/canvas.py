@@ -34,11 +34,18 @@ Differences from Java3D
   depth frame as the backend gives it (float32 (H, W), eye-space distance
   along the view axis in world units, 0 where nothing was drawn), or None
   when the last frame was drawn without depth.
+* Behaviors: every frame drawn (``render``, ``renderOffScreenBuffer``) first
+  runs one frame of the universe's behaviors at its clock's current time
+  (``VirtualUniverse.process_behaviors``); ``render(time=ms)`` sets a
+  ManualClock to ``ms`` first.  With a RealTimeClock, a View's
+  ``minimumFrameCycleTime`` is kept between frames by waiting; with a
+  ManualClock there is nothing to wait for and frames are drawn at once.
 """
 
 from __future__ import annotations
 
 import threading
+import time as _time
 from collections import namedtuple
 
 import numpy as np
@@ -50,6 +57,7 @@ from ..exceptions import (
     IllegalStateException,
     RestrictedAccessException,
 )
+from ..behaviors.clock import ManualClock, RealTimeClock
 from ..components.image_component import ImageComponent2D
 from ..math.transform3d import Transform3D
 from ..math.vecmath import Point3d
@@ -524,6 +532,7 @@ class Canvas3D(JavaNames):
 
         self._view._check_view()
         self._check_buffer_size()
+        _pace(self._view, universe)
         hook = getattr(universe, "_before_frame", None)
         if hook is not None:
             hook()
@@ -540,16 +549,20 @@ class Canvas3D(JavaNames):
         self.post_swap()
         return rgb, depth_frame
 
-    def render(self, depth: bool = False):
+    def render(self, depth: bool = False, time: float | None = None):
         """Draw one frame now and return it: ``(H, W, 3) uint8``, or ``(rgb, depth)`` with ``depth=True``.
 
         An off-screen canvas also stores the frame in its off-screen buffer.
+        The universe's behaviors run first, at its clock's time; ``time``
+        (ms) sets the universe's ManualClock to that time before (it cannot
+        go back: IllegalArgumentException).
 
         Raises
         ------
         IllegalStateException
             If the canvas is on-screen with no window, has no off-screen
-            buffer, or is not in a View whose ViewPlatform is live.
+            buffer, or is not in a View whose ViewPlatform is live; or if
+            ``time`` is given and the universe's clock is not a ManualClock.
         """
         if not self._off_screen and self._window is None:
             raise IllegalStateException(
@@ -567,6 +580,14 @@ class Canvas3D(JavaNames):
                 "Canvas3D.render: the canvas is not in a View whose ViewPlatform is live "
                 "(view.addCanvas3D(canvas), view.attachViewPlatform(vp), locale.addBranchGraph(...))"
             )
+        if time is not None:
+            clock = universe.get_clock()
+            if not isinstance(clock, ManualClock):
+                raise IllegalStateException(
+                    f"Canvas3D.render(time={time!r}): the universe's clock is a {type(clock).__name__}; "
+                    "only a ManualClock can be set to a time (universe.set_clock(ManualClock()))"
+                )
+            clock.set_time(time)
         rgb, depth_frame = self._draw(universe, depth)
         return (rgb, depth_frame) if depth else rgb
 
@@ -579,6 +600,20 @@ class Canvas3D(JavaNames):
     )
     screen3d = property(lambda self: self.get_screen3d(), doc="Read-only: get_screen3d().")
     view = property(lambda self: self.get_view(), doc="Read-only: get_view().")
+
+
+def _pace(view, universe) -> None:
+    """Keep the View's minimumFrameCycleTime between frames on a RealTimeClock (wait for the rest)."""
+    clock = getattr(universe, "_clock", None)
+    if not isinstance(clock, RealTimeClock):
+        return
+    minimum = view._minimum_frame_cycle_time
+    last = view._last_frame_ms
+    if minimum > 0 and last is not None:
+        wait = last + minimum - clock.current_time_millis()
+        if wait > 0:
+            _time.sleep(wait / 1000.0)
+    view._last_frame_ms = clock.current_time_millis()
 
 
 def _xyz(position):

@@ -130,6 +130,7 @@ class View(JavaNames):
         self._scene_antialiasing_enable = False
         self._local_eye_lighting_enable = False
         self._minimum_frame_cycle_time = 0
+        self._last_frame_ms = None  # RealTimeClock time of the last frame (minimumFrameCycleTime)
         self._compat_left_projection = Transform3D()
         self._compat_right_projection = Transform3D()
         self._compat_vpc_to_ec = Transform3D()
@@ -230,9 +231,17 @@ class View(JavaNames):
     )
 
     def set_minimum_frame_cycle_time(self, minimum_time: int) -> None:
-        """Minimum milliseconds between frames (IllegalArgumentException if negative)."""
+        """Minimum milliseconds between frames (IllegalArgumentException if negative).
+
+        Obeyed when the universe runs on a RealTimeClock: a Canvas3D of this
+        View waits before drawing a frame until that many ms of clock time
+        have passed since its previous frame.  With a ManualClock (tests,
+        offscreen) time moves only when told, so there is nothing to wait for.
+        """
         if minimum_time < 0:
-            raise IllegalArgumentException(f"View.setMinimumFrameCycleTime({minimum_time}): must be >= 0")
+            raise IllegalArgumentException(
+                f"View.setMinimumFrameCycleTime({minimum_time}): Minimum time cannot be less than 0"
+            )
         self._minimum_frame_cycle_time = int(minimum_time)
 
     def get_minimum_frame_cycle_time(self) -> int:

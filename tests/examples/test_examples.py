@@ -36,7 +36,7 @@ from scenegraph.testing.assertions import image_difference, load_image
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 JAVA3D = Path(__file__).resolve().parents[1] / "data" / "java3d"
-RENDERED = ["hello_view_branch", "hello_universe", "transform", "multiple"]
+RENDERED = ["hello_view_branch", "hello_universe", "transform", "multiple", "rotating_cube"]
 
 
 def load_example(name: str):
