@@ -23,6 +23,7 @@ install: $(STAMP)
 
 demo: $(STAMP)
 	$(PY) examples/solar_system.py
+	$(PY) examples/solar_system_animated.py
 
 test: $(STAMP)
 	$(PY) -m pytest -q
@@ -33,6 +34,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_geometry.py
 	$(PY) benchmarks/bench_lighting.py
 	$(PY) benchmarks/bench_mesh_cache.py
+	$(PY) benchmarks/bench_behaviors.py
 
 # Re-resolve the newest releases pyproject.toml allows, run the suite on them, and write the lock only if it passes.
 lock:

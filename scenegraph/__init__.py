@@ -86,6 +86,18 @@ __all__ += [
     "TransparencyInterpolator",
 ]
 
+from .utils.behaviors.interpolators import (  # noqa: E402
+    CubicSplineCurve, CubicSplineSegment, KBCubicSplineCurve, KBCubicSplineSegment, KBKeyFrame,
+    KBRotPosScaleSplinePathInterpolator, KBSplinePathInterpolator, RotPosScaleTCBSplinePathInterpolator,
+    TCBKeyFrame, TCBSplinePathInterpolator,
+)
+
+__all__ += [
+    "CubicSplineCurve", "CubicSplineSegment", "KBCubicSplineCurve", "KBCubicSplineSegment", "KBKeyFrame",
+    "KBRotPosScaleSplinePathInterpolator", "KBSplinePathInterpolator", "RotPosScaleTCBSplinePathInterpolator",
+    "TCBKeyFrame", "TCBSplinePathInterpolator",
+]
+
 from . import _compat  # noqa: E402  (the flat layout's module paths, see docs/architecture.md)
 
 _compat.install()

@@ -7,7 +7,7 @@ import builtins
 import enum
 from typing import Any
 
-__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator']
+__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator']
 
 __version__: str
 
@@ -1075,6 +1075,45 @@ class Cone(_RoundPrimitive):
     CAP: int
     def __init__(self, *args: Any, **kwargs: Any) -> None: ...
 
+class CubicSplineCurve(_SegmentChain):
+    """Java3D ``CubicSplineCurve(keys)`` or ``CubicSplineCurve(segments)``."""
+
+class CubicSplineSegment(_JavaNames):
+    """Java3D ``CubicSplineSegment(kf0, kf1, kf2, kf3)``: the piece of curve from ``kf1`` to ``kf2``."""
+    def __init__(self, kf0: TCBKeyFrame | None = ..., kf1: TCBKeyFrame | None = ..., kf2: TCBKeyFrame | None = ..., kf3: TCBKeyFrame | None = ...) -> None: ...
+    def computeLength(self, u: float) -> float:
+        """Java3D spelling of :meth:`compute_length`. Java3D ``computeLength``: the arc length from ``kf1`` to ``u`` (quadrature; exact if linear)."""
+    def compute_length(self, u: float) -> float:
+        """Java3D ``computeLength``: the arc length from ``kf1`` to ``u`` (quadrature; exact if linear)."""
+    def getInterpolatedPosition(self, u: float, new_pos: Point3f | None = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_interpolated_position`. Java3D ``getInterpolatedPosition``: fill ``new_pos`` (or a new Point3f) at ``u`` and return it."""
+    def getInterpolatedPositionVector(self, u: float, new_pos: Vector3f | None = ...) -> Vector3f:
+        """Java3D spelling of :meth:`get_interpolated_position_vector`. Java3D ``getInterpolatedPositionVector``: as :meth:`get_interpolated_position`, into a Vector3f."""
+    def getInterpolatedQuaternion(self, u: float, new_quat: Quat4f | None = ...) -> Quat4f:
+        """Java3D spelling of :meth:`get_interpolated_quaternion`. Java3D ``getInterpolatedQuaternion``: fill ``new_quat`` (or a new Quat4f) at ``u`` and return it."""
+    def getInterpolatedScale(self, u: float, new_scale: Point3f | None = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_interpolated_scale`. Java3D ``getInterpolatedScale``: fill ``new_scale`` (or a new Point3f) at ``u`` and return it."""
+    def getInterpolatedValue(self, u: float) -> float:
+        """Java3D spelling of :meth:`get_interpolated_value`. Java3D ``getInterpolatedValue``: ``computeLength(u) / length`` (float)."""
+    def get_interpolated_position(self, u: float, new_pos: Point3f | None = ...) -> Point3f:
+        """Java3D ``getInterpolatedPosition``: fill ``new_pos`` (or a new Point3f) at ``u`` and return it."""
+    def get_interpolated_position_vector(self, u: float, new_pos: Vector3f | None = ...) -> Vector3f:
+        """Java3D ``getInterpolatedPositionVector``: as :meth:`get_interpolated_position`, into a Vector3f."""
+    def get_interpolated_quaternion(self, u: float, new_quat: Quat4f | None = ...) -> Quat4f:
+        """Java3D ``getInterpolatedQuaternion``: fill ``new_quat`` (or a new Quat4f) at ``u`` and return it."""
+    def get_interpolated_scale(self, u: float, new_scale: Point3f | None = ...) -> Point3f:
+        """Java3D ``getInterpolatedScale``: fill ``new_scale`` (or a new Point3f) at ``u`` and return it."""
+    def get_interpolated_value(self, u: float) -> float:
+        """Java3D ``getInterpolatedValue``: ``computeLength(u) / length`` (float)."""
+    def positionCoefficients(self) -> tuple[Any, ...] | None:
+        """Java3D spelling of :meth:`position_coefficients`. The cubic's coefficients ``(c0, c1, c2, c3)`` of position (Java3D's fields; None when linear)."""
+    def position_coefficients(self) -> tuple[Any, ...] | None:
+        """The cubic's coefficients ``(c0, c1, c2, c3)`` of position (Java3D's fields; None when linear)."""
+    def scaleCoefficients(self) -> tuple[Any, ...] | None:
+        """Java3D spelling of :meth:`scale_coefficients`. The cubic's coefficients ``(e0, e1, e2, e3)`` of scale (Java3D's fields; None when linear)."""
+    def scale_coefficients(self) -> tuple[Any, ...] | None:
+        """The cubic's coefficients ``(e0, e1, e2, e3)`` of scale (Java3D's fields; None when linear)."""
+
 class Cylinder(_RoundPrimitive):
     """Java3D ``Cylinder``: a capped cylinder along +y, centred at the origin."""
     BODY: int
@@ -1883,6 +1922,92 @@ class Interpolator(Behavior):
         """Java3D spelling of :meth:`update_node_references`. Java3D ``updateNodeReferences``: the target becomes its copy made by the cloneTree."""
     def update_node_references(self, reference_table: Any) -> None:
         """Java3D ``updateNodeReferences``: the target becomes its copy made by the cloneTree."""
+
+class KBCubicSplineCurve(_SegmentChain):
+    """Java3D ``KBCubicSplineCurve(keys)`` or ``KBCubicSplineCurve(segments)``."""
+
+class KBCubicSplineSegment(_JavaNames):
+    """Java3D ``KBCubicSplineSegment(kf0, kf1, kf2, kf3)``: the piece of curve from ``kf1`` to ``kf2``."""
+    def __init__(self, kf0: KBKeyFrame | None = ..., kf1: KBKeyFrame | None = ..., kf2: KBKeyFrame | None = ..., kf3: KBKeyFrame | None = ...) -> None: ...
+    def computeLength(self, u: float) -> float:
+        """Java3D spelling of :meth:`compute_length`. Java3D ``computeLength``: the arc length from ``kf1`` to ``u`` (quadrature; exact if linear)."""
+    def compute_length(self, u: float) -> float:
+        """Java3D ``computeLength``: the arc length from ``kf1`` to ``u`` (quadrature; exact if linear)."""
+    def getInterpolatedBank(self, u: float) -> float:
+        """Java3D spelling of :meth:`get_interpolated_bank`. Java3D ``getInterpolatedBank``: the bank at ``u`` (float radians)."""
+    def getInterpolatedHeading(self, u: float) -> float:
+        """Java3D spelling of :meth:`get_interpolated_heading`. Java3D ``getInterpolatedHeading``: the heading at ``u`` (float radians)."""
+    def getInterpolatedPitch(self, u: float) -> float:
+        """Java3D spelling of :meth:`get_interpolated_pitch`. Java3D ``getInterpolatedPitch``: the pitch at ``u`` (float radians)."""
+    def getInterpolatedPosition(self, u: float, new_pos: Point3f | None = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_interpolated_position`. Java3D ``getInterpolatedPosition``: fill ``new_pos`` (or a new Point3f) at ``u`` and return it."""
+    def getInterpolatedPositionVector(self, u: float, new_pos: Vector3f | None = ...) -> Vector3f:
+        """Java3D spelling of :meth:`get_interpolated_position_vector`. Java3D ``getInterpolatedPositionVector``: as :meth:`get_interpolated_position`, into a Vector3f."""
+    def getInterpolatedScale(self, u: float, new_scale: Point3f | None = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_interpolated_scale`. Java3D ``getInterpolatedScale``: fill ``new_scale`` (or a new Point3f) at ``u`` and return it."""
+    def getInterpolatedValue(self, u: float) -> float:
+        """Java3D spelling of :meth:`get_interpolated_value`. Java3D ``getInterpolatedValue``: ``computeLength(u) / length`` (float)."""
+    def get_interpolated_bank(self, u: float) -> float:
+        """Java3D ``getInterpolatedBank``: the bank at ``u`` (float radians)."""
+    def get_interpolated_heading(self, u: float) -> float:
+        """Java3D ``getInterpolatedHeading``: the heading at ``u`` (float radians)."""
+    def get_interpolated_pitch(self, u: float) -> float:
+        """Java3D ``getInterpolatedPitch``: the pitch at ``u`` (float radians)."""
+    def get_interpolated_position(self, u: float, new_pos: Point3f | None = ...) -> Point3f:
+        """Java3D ``getInterpolatedPosition``: fill ``new_pos`` (or a new Point3f) at ``u`` and return it."""
+    def get_interpolated_position_vector(self, u: float, new_pos: Vector3f | None = ...) -> Vector3f:
+        """Java3D ``getInterpolatedPositionVector``: as :meth:`get_interpolated_position`, into a Vector3f."""
+    def get_interpolated_scale(self, u: float, new_scale: Point3f | None = ...) -> Point3f:
+        """Java3D ``getInterpolatedScale``: fill ``new_scale`` (or a new Point3f) at ``u`` and return it."""
+    def get_interpolated_value(self, u: float) -> float:
+        """Java3D ``getInterpolatedValue``: ``computeLength(u) / length`` (float)."""
+    def positionCoefficients(self) -> tuple[Any, ...] | None:
+        """Java3D spelling of :meth:`position_coefficients`. The cubic's coefficients ``(c0, c1, c2, c3)`` of position (Java3D's fields; None when linear)."""
+    def position_coefficients(self) -> tuple[Any, ...] | None:
+        """The cubic's coefficients ``(c0, c1, c2, c3)`` of position (Java3D's fields; None when linear)."""
+
+class KBKeyFrame(_JavaNames):
+    """Java3D ``KBKeyFrame(k, l, pos, hd, pi, bk, s, t, c, b)`` or the copy ``KBKeyFrame(kf)``."""
+    def __init__(self, k: Any = ..., l: Any = ..., pos: Any = ..., hd: Any = ..., pi: Any = ..., bk: Any = ..., s: Any = ..., t: Any = ..., c: Any = ..., b: Any = ...) -> None: ...
+    def debugPrint(self, tag: str) -> None:
+        """Java3D spelling of :meth:`debug_print`. Java3D ``debugPrint``: print the tag, knot, linear flag, position and TCB values."""
+    def debug_print(self, tag: str) -> None:
+        """Java3D ``debugPrint``: print the tag, knot, linear flag, position and TCB values."""
+
+class KBRotPosScaleSplinePathInterpolator(KBSplinePathInterpolator):
+    """Java3D ``KBRotPosScaleSplinePathInterpolator(alpha, target, axisOfTransform, keys)``."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., keys: Any = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> KBRotPosScaleSplinePathInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new KBRotPosScaleSplinePathInterpolator with this one's key frames."""
+    def clone_node(self, force_duplicate: bool = ...) -> KBRotPosScaleSplinePathInterpolator:
+        """Java3D ``cloneNode``: a new KBRotPosScaleSplinePathInterpolator with this one's key frames."""
+    def getAxisOfRotPosScale(self) -> Transform3D:
+        """Java3D spelling of :meth:`get_axis_of_rot_pos_scale`. Java3D ``getAxisOfRotPosScale`` (deprecated): :meth:`get_transform_axis`."""
+    def get_axis_of_rot_pos_scale(self) -> Transform3D:
+        """Java3D ``getAxisOfRotPosScale`` (deprecated): :meth:`get_transform_axis`."""
+    def setAxisOfRotPosScale(self, axis_of_rot_pos_scale: Transform3D) -> None:
+        """Java3D spelling of :meth:`set_axis_of_rot_pos_scale`. Java3D ``setAxisOfRotPosScale`` (deprecated): :meth:`set_transform_axis`."""
+    def setKeyFrame(self, index: int, key_frame: Any) -> None:
+        """Java3D spelling of :meth:`set_key_frame`. Java3D ``setKeyFrame``: replace one key frame and rebuild the curve."""
+    def setKeyFrames(self, key_frames: Any) -> None:
+        """Java3D spelling of :meth:`set_key_frames`. Java3D ``setKeyFrames``: replace all the key frames and rebuild the curve."""
+    def set_axis_of_rot_pos_scale(self, axis_of_rot_pos_scale: Transform3D) -> None:
+        """Java3D ``setAxisOfRotPosScale`` (deprecated): :meth:`set_transform_axis`."""
+    def set_key_frame(self, index: int, key_frame: Any) -> None:
+        """Java3D ``setKeyFrame``: replace one key frame and rebuild the curve."""
+    def set_key_frames(self, key_frames: Any) -> None:
+        """Java3D ``setKeyFrames``: replace all the key frames and rebuild the curve."""
+
+class KBSplinePathInterpolator(_SplinePath):
+    """Java3D ``KBSplinePathInterpolator(alpha, target[, axisOfTransform], keys)`` (abstract)."""
+    def setKeyFrame(self, index: int, key_frame: KBKeyFrame) -> None:
+        """Java3D spelling of :meth:`set_key_frame`. Java3D ``setKeyFrame``: replace the key frame given at ``index`` (no knot checks, as in Java3D)."""
+    def setKeyFrames(self, key_frames: Any) -> None:
+        """Java3D spelling of :meth:`set_key_frames`. Java3D ``setKeyFrames``: replace all the key frames (checked as in the constructor)."""
+    def set_key_frame(self, index: int, key_frame: KBKeyFrame) -> None:
+        """Java3D ``setKeyFrame``: replace the key frame given at ``index`` (no knot checks, as in Java3D)."""
+    def set_key_frames(self, key_frames: Any) -> None:
+        """Java3D ``setKeyFrames``: replace all the key frames (checked as in the constructor)."""
 
 class Leaf(Node):
     """Java3D ``Leaf``: a node with no children (abstract)."""
@@ -3465,6 +3590,26 @@ class RotPosScalePathInterpolator(_RotPos):
     def set_scale(self, index: int, scale: float) -> None:
         """Replace the scale at one knot (float)."""
 
+class RotPosScaleTCBSplinePathInterpolator(TCBSplinePathInterpolator):
+    """Java3D ``RotPosScaleTCBSplinePathInterpolator(alpha, target, axisOfTransform, keys)``."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., keys: Any = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> RotPosScaleTCBSplinePathInterpolator:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new RotPosScaleTCBSplinePathInterpolator with this one's key frames."""
+    def clone_node(self, force_duplicate: bool = ...) -> RotPosScaleTCBSplinePathInterpolator:
+        """Java3D ``cloneNode``: a new RotPosScaleTCBSplinePathInterpolator with this one's key frames."""
+    def computeTransform(self, alpha_value: float, transform: Transform3D | None = ...) -> Transform3D:
+        """Java3D spelling of :meth:`compute_transform`. Java3D ``computeTransform(float, Transform3D)``: fill ``transform`` (or a new one) for α."""
+    def compute_transform(self, alpha_value: float, transform: Transform3D | None = ...) -> Transform3D:
+        """Java3D ``computeTransform(float, Transform3D)``: fill ``transform`` (or a new one) for α."""
+    def getAxisOfRotPosScale(self) -> Transform3D:
+        """Java3D spelling of :meth:`get_axis_of_rot_pos_scale`. Java3D ``getAxisOfRotPosScale`` (deprecated): :meth:`get_transform_axis`."""
+    def get_axis_of_rot_pos_scale(self) -> Transform3D:
+        """Java3D ``getAxisOfRotPosScale`` (deprecated): :meth:`get_transform_axis`."""
+    def setAxisOfRotPosScale(self, axis_of_rot_pos_scale: Transform3D) -> None:
+        """Java3D spelling of :meth:`set_axis_of_rot_pos_scale`. Java3D ``setAxisOfRotPosScale`` (deprecated): :meth:`set_transform_axis`."""
+    def set_axis_of_rot_pos_scale(self, axis_of_rot_pos_scale: Transform3D) -> None:
+        """Java3D ``setAxisOfRotPosScale`` (deprecated): :meth:`set_transform_axis`."""
+
 class RotationInterpolator(TransformInterpolator):
     """Java3D ``RotationInterpolator``: ``M(α) = rotY((1 − α)·min + α·max)``."""
     def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., minimum_angle: float = ..., maximum_angle: float = ...) -> None: ...
@@ -4121,6 +4266,17 @@ class SwitchValueInterpolator(Interpolator):
         """The Switch this interpolator writes (Java3D ``getTarget()`` / ``setTarget()``)."""
     @target.setter
     def target(self, value: Switch | None) -> None: ...
+
+class TCBKeyFrame(_JavaNames):
+    """Java3D ``TCBKeyFrame(k, l, pos, q, s, t, c, b)`` or the copy ``TCBKeyFrame(kf)``."""
+    def __init__(self, k: Any = ..., l: Any = ..., pos: Any = ..., q: Any = ..., s: Any = ..., t: Any = ..., c: Any = ..., b: Any = ...) -> None: ...
+    def debugPrint(self, tag: str) -> None:
+        """Java3D spelling of :meth:`debug_print`. Java3D ``debugPrint``: print the tag, knot, linear flag, position and TCB values."""
+    def debug_print(self, tag: str) -> None:
+        """Java3D ``debugPrint``: print the tag, knot, linear flag, position and TCB values."""
+
+class TCBSplinePathInterpolator(_SplinePath):
+    """Java3D ``TCBSplinePathInterpolator(alpha, target[, axisOfTransform], keys)`` (abstract)."""
 
 class TexCoord2f(Tuple2f):
     """javax.vecmath ``TexCoord2f``: a 2D texture coordinate (s, t as x, y)."""
@@ -6419,6 +6575,38 @@ class _ScopedLeaf(Leaf):
         """Java3D spelling of :meth:`update_node_references`. Java3D ``updateNodeReferences``: the bounding leaf and scope Groups become their copies."""
     def update_node_references(self, reference_table: Any) -> None:
         """Java3D ``updateNodeReferences``: the bounding leaf and scope Groups become their copies."""
+
+class _SegmentChain(_JavaNames):
+    """The chain of segments shared by CubicSplineCurve and KBCubicSplineCurve (``_KEY``, ``_SEGMENT``)."""
+    def __init__(self, items: Any = ...) -> None: ...
+    def getSegment(self, index: int) -> Any:
+        """Java3D spelling of :meth:`get_segment`. Java3D ``getSegment``: the segment at ``index`` (IndexError naming the curve when out of range)."""
+    def getTotalCurveLength(self) -> float:
+        """Java3D spelling of :meth:`get_total_curve_length`. Java3D ``getTotalCurveLength``: the sum of the segments' lengths (float)."""
+    def get_segment(self, index: int) -> Any:
+        """Java3D ``getSegment``: the segment at ``index`` (IndexError naming the curve when out of range)."""
+    def get_total_curve_length(self) -> float:
+        """Java3D ``getTotalCurveLength``: the sum of the segments' lengths (float)."""
+    def setSegments(self, segments: Any) -> None:
+        """Java3D spelling of :meth:`set_segments`. Java3D ``setSegments``: replace the segments and recompute the length."""
+    def set_segments(self, segments: Any) -> None:
+        """Java3D ``setSegments``: replace the segments and recompute the length."""
+
+class _SplinePath(TransformInterpolator):
+    """The key frame array shared by TCBSplinePathInterpolator and KBSplinePathInterpolator."""
+    def __init__(self, alpha: Alpha | None = ..., target: TransformGroup | None = ..., axis_of_transform: Transform3D | None = ..., keys: Any = ...) -> None: ...
+    def computePathInterpolation(self, alpha_value: float) -> None:
+        """Java3D spelling of :meth:`compute_path_interpolation`. Java3D ``computePathInterpolation(float)``: find the bounding knots and ``current_u`` (float)."""
+    def compute_path_interpolation(self, alpha_value: float) -> None:
+        """Java3D ``computePathInterpolation(float)``: find the bounding knots and ``current_u`` (float)."""
+    def getArrayLength(self) -> int:
+        """Java3D spelling of :meth:`get_array_length`. Java3D ``getArrayLength``: the number of key frames given (without the two repeated ends)."""
+    def getKeyFrame(self, index: int) -> Any:
+        """Java3D spelling of :meth:`get_key_frame`. Java3D ``getKeyFrame``: the key frame given at ``index`` (IndexError naming the interpolator)."""
+    def get_array_length(self) -> int:
+        """Java3D ``getArrayLength``: the number of key frames given (without the two repeated ends)."""
+    def get_key_frame(self, index: int) -> Any:
+        """Java3D ``getKeyFrame``: the key frame given at ``index`` (IndexError naming the interpolator)."""
 
 class _SquareMatrixKind:
     """Base of vecmath's square matrices (Matrix3f/3d/4f/4d): row-major ``_a`` and size ``_N``."""

@@ -182,7 +182,10 @@ class Alpha(NodeComponent):
 
     def _now(self) -> int:
         clock = self._clock if self._clock is not None else _DEFAULT_CLOCK
-        return m.java_time(clock.current_time_millis(), "Alpha: clock time")
+        now = clock.current_time_millis()
+        if type(now) is int and m.LONG_MIN <= now <= m.LONG_MAX:  # the usual case: already a Java long
+            return now
+        return m.java_time(now, "Alpha: clock time")
 
     # -- value ------------------------------------------------------------------------------------
     def value(self, time=None) -> np.float32:
@@ -209,6 +212,8 @@ class Alpha(NodeComponent):
 
         Now is the pause time if paused, else the clock's time.
         """
+        if self._loop_count == -1:  # loops forever: never finished, whatever the time
+            return False
         at = self._pause_time if self._paused else self._now()
         with np.errstate(all="ignore"):
             elapsed = m.long_to_float(m.wrap_long(at - self._start_time)) * m.MS

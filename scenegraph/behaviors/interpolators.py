@@ -29,6 +29,7 @@ from ..exceptions import IllegalStateException
 from ..math._java_scalars import as_float, f32
 from ..math.transform3d import Transform3D
 from ..nodes.transform_group import TransformGroup
+from ._sandwich import rot_y_values, sandwich, sandwich_values
 from .alpha import Alpha
 from .behavior import Behavior
 from .wakeup import WakeupOnElapsedFrames
@@ -44,6 +45,8 @@ _ABSTRACT = frozenset({"Interpolator", "TransformInterpolator", "PathInterpolato
 
 def _float(value, owner, what: str) -> float:
     """A Java ``float`` argument: a number rounded to float32 (TypeError naming the owner otherwise)."""
+    if type(value) is float:  # the per-frame path: no error text to build
+        return f32(value)
     return f32(as_float(value, f"{describe(owner)}: {what}"))
 
 
@@ -205,11 +208,25 @@ class TransformInterpolator(Interpolator):
 
     def compute_transform(self, alpha_value: float, transform: Transform3D | None = None) -> Transform3D:
         """Java3D ``computeTransform(float, Transform3D)``: fill ``transform`` (or a new one) for ``alpha_value``."""
-        out = Transform3D() if transform is None else _transform(transform, self, "computeTransform")
-        local = self._local_transform(_float(alpha_value, self, "computeTransform(alphaValue)"))
-        out.mul(self._axis, local)
-        out.mul(out, self._axis_inverse)
+        if transform is None:
+            out = Transform3D()
+        elif type(transform) is Transform3D:
+            out = transform
+        else:
+            out = _transform(transform, self, "computeTransform")
+        value = _float(alpha_value, self, "computeTransform(alphaValue)")
+        values = self._local_values(value)
+        if values is not None and sandwich_values(out, self._axis, *values, self._axis_inverse):
+            return out
+        local = self._local_transform(value)
+        if not sandwich(out, self._axis, local, self._axis_inverse):
+            out.mul(self._axis, local)
+            out.mul(out, self._axis_inverse)
         return out
+
+    def _local_values(self, value: float):
+        """``M(value)`` as (16 floats, type, dirty bits) without a Transform3D, or None (the default)."""
+        return None
 
     def _local_transform(self, value: float) -> Transform3D:
         """``M(value)`` (each subclass)."""
@@ -243,6 +260,7 @@ class RotationInterpolator(TransformInterpolator):
                  axis_of_transform: Transform3D | None = None, minimum_angle: float = 0.0,
                  maximum_angle: float = f32(2.0 * math.pi)) -> None:
         super().__init__(alpha, target, axis_of_transform)
+        self._rotation = Transform3D()  # M(α), rewritten whole by rot_y each frame
         self._minimum_angle = _float(minimum_angle, self, "minimumAngle")
         self._maximum_angle = _float(maximum_angle, self, "maximumAngle")
 
@@ -270,8 +288,13 @@ class RotationInterpolator(TransformInterpolator):
         """Java3D ``getAxisOfRotation``: :meth:`get_transform_axis`."""
         return self.get_transform_axis()
 
+    def _local_values(self, value: float):
+        if type(self)._local_transform is not RotationInterpolator._local_transform:
+            return None  # a subclass with its own M(α)
+        return rot_y_values(_blend(value, self._minimum_angle, self._maximum_angle))
+
     def _local_transform(self, value: float) -> Transform3D:
-        rotation = Transform3D()
+        rotation = self._rotation
         rotation.rot_y(_blend(value, self._minimum_angle, self._maximum_angle))
         return rotation
 

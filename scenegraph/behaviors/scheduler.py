@@ -36,6 +36,7 @@ from ..nodes.leaf import ViewPlatform
 from ..nodes.switch import Switch
 from .behavior import Behavior
 from .clock import Clock
+from .wakeup import WakeupCriterion
 
 __all__ = ["BehaviorScheduler", "BehaviorWarning"]
 
@@ -170,24 +171,32 @@ class BehaviorScheduler:
         self.frame += 1
         try:
             due = []
+            is_active = self.is_active
             for order, behavior in enumerate(self._behaviors):
                 condition = behavior._condition
                 if condition is None or not behavior._enable or not behavior._live_count:
+                    continue
+                if isinstance(condition, WakeupCriterion):  # one criterion (most behaviors): no tree walk
+                    condition._poll(behavior, self)
+                    if condition._satisfied() and (condition._runs_inactive() or is_active(behavior)):
+                        due.append((behavior._interval, order, behavior))
                     continue
                 leaves = condition._leaves()
                 for leaf in leaves:
                     leaf._poll(behavior, self)
                 if condition._satisfied() and (
-                    any(leaf._runs_inactive() for leaf in leaves) or self.is_active(behavior)
+                    any(leaf._runs_inactive() for leaf in leaves) or is_active(behavior)
                 ):
                     due.append((behavior._interval, order, behavior))
-            due.sort(key=lambda item: (item[0], item[1]))
+            due.sort(key=_interval_then_order)
             ran = []
             for _, _, behavior in due:
                 if behavior._scheduler is not self or behavior._condition is None:
                     continue  # removed, or its condition changed, by a behavior that ran before it
                 condition = behavior._condition
-                criteria = Enumeration(condition.triggered_elements())
+                criteria = condition.triggered_elements()
+                if not isinstance(criteria, Enumeration):
+                    criteria = Enumeration(criteria)
                 behavior._condition = None
                 self._call(behavior, "process_stimulus", (criteria,))
                 ran.append(behavior)
@@ -211,6 +220,10 @@ class BehaviorScheduler:
             )
         finally:
             behavior._in_callback = False
+
+
+def _interval_then_order(item) -> tuple:
+    return item[0], item[1]
 
 
 def _subtree(root):

@@ -1,11 +1,18 @@
-"""Command line: ``python -m scenegraph {snapshot,tree} EXAMPLE.py ...`` (also ``scenegraph``).
+"""Command line: ``python -m scenegraph {snapshot,animate,tree} EXAMPLE.py ...`` (also ``scenegraph``).
 
-Both commands import a Python file that defines ``build_scene()`` (returning
+The commands import a Python file that defines ``build_scene()`` (returning
 a BranchGroup, a Node, or a universe).
 
 ``snapshot`` renders it off-screen, as a SimpleUniverse with the nominal
 viewing transform would show it, and writes a PNG:
 ``python -m scenegraph snapshot examples/transform.py --size 256x256 --out out/transform.png``.
+
+``animate`` renders it frame by frame at fixed clock times (frame k at
+``--start`` + k * 1000 / ``--fps`` ms) and writes an animated GIF, numbered
+PNGs or an MP4, chosen by ``-o``:
+``python -m scenegraph animate examples/rotating_cube.py -o out/cube.gif --seconds 4 --fps 25``.
+Its errors (a bad number, an output it cannot tell, a file without
+``build_scene()``) are one line on stderr and exit status 2.
 
 ``tree`` attaches it to a new VirtualUniverse's Locale (so it is live, as in a
 Java3D program) and prints the universe as a tree with each node's bounds.
@@ -25,8 +32,10 @@ import os
 import sys
 from pathlib import Path
 
+from ..exceptions import IllegalStateException
 from ..nodes.group import BranchGroup
 from ..nodes.universe import Locale, VirtualUniverse
+from ..testing.animate import render_animation
 from ..testing.snapshot import snapshot
 from .tree import format_tree
 
@@ -84,6 +93,28 @@ def _cmd_snapshot(args) -> int:
     return 0
 
 
+def _cmd_animate(args) -> int:
+    try:
+        scene = load_example(args.example).build_scene()
+        written = render_animation(
+            scene, args.out, seconds=args.seconds, fps=args.fps, size=args.size, start_ms=args.start
+        )
+    except SystemExit as exc:  # load_example's one-line message
+        if not isinstance(exc.code, str):
+            raise
+        print(f"scenegraph animate: {exc.code.removeprefix('scenegraph: ')}", file=sys.stderr)
+        return 2
+    except (ValueError, TypeError, ImportError, IllegalStateException) as exc:  # e.g. a RealTimeClock universe
+        print(f"scenegraph animate: {exc}", file=sys.stderr)
+        return 2
+    size = f"{args.size[0]}x{args.size[1]}"
+    if len(written) == 1 and written[0] == Path(args.out):
+        print(f"wrote {written[0].resolve()} ({size}, {args.seconds:g} s at {args.fps:g} fps)")
+    else:
+        print(f"wrote {len(written)} frames ({size}) to {written[0].parent.resolve()}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="scenegraph", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -92,6 +123,15 @@ def main(argv: list[str] | None = None) -> int:
     shot.add_argument("--size", type=_size, default=(256, 256), help="WIDTHxHEIGHT in pixels (default 256x256)")
     shot.add_argument("--out", help="PNG to write (default out/<example>.png)")
     shot.set_defaults(func=_cmd_snapshot)
+    anim = sub.add_parser("animate", help="render an example file (with build_scene()) to a GIF, PNGs or MP4")
+    anim.add_argument("example", help="path to a .py file defining build_scene()")
+    anim.add_argument("-o", "--out", required=True,
+                      help="out.gif, out.mp4 (needs j3dgraph[mp4]), a folder, or a .png with %%d or {frame}")
+    anim.add_argument("--seconds", type=float, required=True, help="length of the animation in seconds")
+    anim.add_argument("--fps", type=float, default=25.0, help="frames per second (default 25)")
+    anim.add_argument("--size", type=_size, default=(256, 256), help="WIDTHxHEIGHT (default 256x256)")
+    anim.add_argument("--start", type=float, default=0.0, help="clock time of the first frame, ms (default 0)")
+    anim.set_defaults(func=_cmd_animate)
     tree = sub.add_parser("tree", help="print the scene graph of an example file (with build_scene())")
     tree.add_argument("example", help="path to a .py file defining build_scene()")
     tree.add_argument("--out", help="also write the tree to this file")

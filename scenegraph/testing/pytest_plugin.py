@@ -35,6 +35,9 @@ Fixtures
         ``"cube.png"``, looked up in the golden folder) or a path (relative
         ones are relative to the test file's folder).  Knobs: ``tolerance``,
         ``max_fraction``, ``max_mean_error``.
+    ``assert_frame(scene, time_ms, golden, size=(256, 256), **knobs)``
+        the same for the frame of an animated scene at clock time ``time_ms``
+        (ms), through :func:`~scenegraph.testing.assert_frame_matches`.
     ``offscreen_universe``
         a :class:`~scenegraph.simple_universe.SimpleUniverse` whose canvas is an
         off-screen 256x256 Canvas3D (its Screen3D sized like the Java3D
@@ -52,6 +55,7 @@ from pathlib import Path
 
 import pytest
 
+from . import animate
 from . import assertions as testing
 from .snapshot import offscreen_universe as make_offscreen_universe
 
@@ -166,6 +170,18 @@ def assert_snapshot(request: pytest.FixtureRequest, tmp_path: Path, update_golde
         knobs.setdefault("output_dir", tmp_path / "snapshots")
         knobs.setdefault("update", True if update_goldens else None)  # None: SCENEGRAPH_UPDATE_GOLDENS counts
         return testing.assert_image_matches(image, _golden_path(request, golden), **knobs)
+
+    return check
+
+
+@pytest.fixture
+def assert_frame(request: pytest.FixtureRequest, tmp_path: Path, update_goldens: bool):
+    """``assert_frame(scene, time_ms, golden, size=(256, 256), **knobs)``: that frame vs a golden."""
+
+    def check(scene, time_ms, golden, size=(256, 256), **knobs):
+        knobs.setdefault("output_dir", tmp_path / "snapshots")
+        knobs.setdefault("update", True if update_goldens else None)  # None: SCENEGRAPH_UPDATE_GOLDENS counts
+        return animate.assert_frame_matches(scene, time_ms, _golden_path(request, golden), size, **knobs)
 
     return check
 

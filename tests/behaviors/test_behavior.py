@@ -600,15 +600,35 @@ def test_collision_movement_and_view_platform_getters():
 
 
 @pytest.mark.gl
-def test_minimum_frame_cycle_time_is_kept_on_a_real_time_clock():
+def test_minimum_frame_cycle_time_is_kept_on_a_real_time_clock(monkeypatch):
+    """Frames start at least minimumFrameCycleTime apart: the canvas sleeps for the rest (no wall-clock timing here)."""
+    from scenegraph.view import canvas as canvas_module
+
+    class SteppedClock(RealTimeClock):  # a real-time clock whose wall time the test moves
+        now = 0.0
+
+        def current_time_millis(self):
+            return self.now
+
     universe, canvas = make_universe()
-    clock = RealTimeClock()
+    clock = SteppedClock()
     universe.set_clock(clock)
+    sleeps = []
+
+    def fake_sleep(seconds):
+        sleeps.append(seconds * 1000.0)
+        clock.now += seconds * 1000.0
+
+    monkeypatch.setattr(canvas_module._time, "sleep", fake_sleep)
     canvas.getView().setMinimumFrameCycleTime(60)
+    canvas.render()  # first frame starts at 0 ms: nothing to wait for
+    assert sleeps == []
+    clock.now = 25.0  # the next frame is asked for 25 ms after the first started
     canvas.render()
-    first = clock.current_time_millis()
+    assert sleeps == [pytest.approx(35.0)] and clock.now == pytest.approx(60.0)
+    clock.now = 200.0  # later than the minimum: no wait
     canvas.render()
-    assert clock.current_time_millis() - first >= 59.0
+    assert len(sleeps) == 1
 
 
 def test_view_platform_entry_exit_alternating_as_java3d():

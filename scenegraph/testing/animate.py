@@ -1,0 +1,339 @@
+"""Render an animation off-screen at fixed clock times: an animated GIF, numbered PNGs or an MP4.
+
+:func:`render_animation` draws frame ``k`` at the universe's ManualClock time
+``start_ms + k * 1000 / fps`` (ms), the way a Java3D program's behaviors see
+time go by (``Alpha`` reads the universe's clock, as Java3D's
+``Alpha.value()`` reads ``J3dClock.currentTimeMillis()``), so the same call
+writes the same frames on every run.  Each frame is
+``Canvas3D.render(time=t)``: the behaviors run at ``t`` (Java3D's
+``BehaviorScheduler`` before ``Renderer`` draws the frame), then the canvas
+draws.
+
+:func:`render_frame` draws the single frame at one time, and
+:func:`assert_frame_matches` compares it with a golden through
+:func:`~scenegraph.testing.assert_image_matches`.
+
+Output, chosen by the path:
+
+``*.gif``
+    an animated GIF written by Pillow: each frame lasts ``1000 / fps`` ms (GIF
+    stores hundredths of a second, so 30 fps becomes 30 ms frames) and the
+    animation loops forever.  Pillow needs every frame at once, so memory is
+    frames x width x height x 3 bytes (5 s at 25 fps, 256x256: 24 MiB).  Pillow
+    merges consecutive identical frames into one longer frame: the timing is
+    kept, the frame count in the file may be smaller.
+a directory, or a path holding ``%d`` (``%04d``) or ``{frame}`` (``{frame:04d}``)
+    numbered PNGs, one per frame, written as they are drawn (a directory gets
+    ``frame_0000.png``, ``frame_0001.png``, ...).  A path with no suffix is
+    taken as a directory.
+``*.mp4``
+    an H.264 video through ``imageio-ffmpeg`` (the optional extra:
+    ``pip install 'j3dgraph[mp4]'``), frames streamed to ffmpeg as they are drawn.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import sys
+from contextlib import contextmanager
+from pathlib import Path
+
+from ..behaviors.clock import ManualClock
+from ..components.image_component import ImageComponent, ImageComponent2D
+from ..exceptions import IllegalArgumentException
+from ..nodes.group import BranchGroup
+from ..nodes.node import Node
+from ..nodes.universe import VirtualUniverse
+from . import assertions
+from .snapshot import _size, _views, offscreen_canvas, offscreen_universe
+
+__all__ = ["render_animation", "render_frame", "assert_frame_matches", "animation_times", "MP4_EXTRA_HINT"]
+
+#: How to install what ``.mp4`` output needs.
+MP4_EXTRA_HINT = "pip install 'j3dgraph[mp4]'"
+
+_PATTERN = re.compile(r"%0?\d*d|\{frame(?::[^}]*)?\}")
+
+
+def animation_times(seconds, fps=25, start_ms=0.0) -> list[float]:
+    """The clock times (ms) of the frames: ``start_ms + k * 1000 / fps`` for ``round(seconds * fps)`` frames.
+
+    Raises
+    ------
+    ValueError
+        When ``seconds`` or ``fps`` is not a finite number > 0, ``start_ms``
+        is negative, or the animation would have no frame.
+    """
+    seconds = _positive(seconds, "seconds")
+    fps = _positive(fps, "fps")
+    start = float(start_ms)
+    if not math.isfinite(start) or start < 0:
+        raise ValueError(f"render_animation: start_ms must be a finite time >= 0 ms, got {start_ms!r}")
+    count = round(seconds * fps)
+    if count < 1:
+        raise ValueError(
+            f"render_animation: {seconds:g} s at {fps:g} fps is less than one frame "
+            "(seconds * fps must be >= 0.5)"
+        )
+    return [start + k * 1000.0 / fps for k in range(count)]
+
+
+def _positive(value, name: str) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"render_animation: {name} must be a number > 0, got {value!r}") from None
+    if not math.isfinite(number) or number <= 0:
+        raise ValueError(f"render_animation: {name} must be a number > 0, got {value!r}")
+    return number
+
+
+def _output_kind(path: Path) -> str:
+    text = str(path)
+    if _PATTERN.search(path.name):
+        if path.suffix.lower() != ".png":
+            raise ValueError(f"render_animation: a numbered frame pattern must end in .png, got {text!r}")
+        return "pattern"
+    if path.is_dir() or text.endswith(("/", "\\")) or path.suffix == "":
+        return "dir"
+    suffix = path.suffix.lower()
+    if suffix in (".gif", ".mp4"):
+        return suffix[1:]
+    raise ValueError(
+        f"render_animation: cannot tell what to write from {text!r} (suffix {path.suffix!r}); "
+        "use .gif, .mp4, a directory, or a .png pattern with %d or {frame}"
+    )
+
+
+def _frame_path(path: Path, kind: str, k: int) -> Path:
+    if kind == "dir":
+        return path / f"frame_{k:04d}.png"
+    def number(match):
+        text = match.group(0)
+        return text % k if text.startswith("%") else text.format(frame=k)
+
+    return path.with_name(_PATTERN.sub(number, path.name))
+
+
+def _import_imageio_ffmpeg():
+    try:
+        import imageio_ffmpeg
+    except ImportError:
+        raise ImportError(
+            f"render_animation: writing .mp4 needs imageio-ffmpeg, which is not installed; {MP4_EXTRA_HINT}"
+        ) from None
+    return imageio_ffmpeg
+
+
+@contextmanager
+def _scene_canvas(scene, size):
+    """An off-screen Canvas3D, with a buffer, that draws ``scene``; everything lent is taken back after."""
+    if isinstance(scene, VirtualUniverse):
+        views = _views(scene)
+        canvases = [c for view in views for c in view.get_all_canvas3ds() if c.is_off_screen()]
+        ready = [c for c in canvases if c.getOffScreenBuffer() is not None]
+        if ready:
+            yield ready[0]
+        elif canvases:  # an off-screen canvas without a buffer: lend it one
+            canvases[0].setOffScreenBuffer(ImageComponent2D(ImageComponent.FORMAT_RGB, *size))
+            try:
+                yield canvases[0]
+            finally:
+                canvases[0].setOffScreenBuffer(None)
+        elif not views:
+            raise ValueError(
+                "render_animation: the universe has no View looking from a ViewPlatform "
+                "(view.attachViewPlatform(vp) with vp in a live branch graph)"
+            )
+        else:
+            canvas = offscreen_canvas(size)
+            views[0].addCanvas3D(canvas)
+            try:
+                yield canvas
+            finally:
+                views[0].removeCanvas3D(canvas)
+                canvas.setOffScreenBuffer(None)
+        return
+    if not isinstance(scene, Node):
+        raise TypeError(
+            f"render_animation takes a Node, a BranchGroup or a VirtualUniverse, got {type(scene).__name__}"
+        )
+    if scene.is_live() or scene._parent_node() is not None or getattr(scene, "_locale", None) is not None:
+        raise ValueError(
+            "render_animation: the node is already part of a scene graph; pass its universe instead, "
+            "or a detached node"
+        )
+    root = scene if isinstance(scene, BranchGroup) else BranchGroup()
+    if root is not scene:
+        root.addChild(scene)
+    universe = offscreen_universe(size)
+    try:
+        universe.addBranchGraph(root)
+        try:
+            yield universe.getCanvas()
+        finally:
+            universe.getLocale()._remove(root)  # internal detach, as snapshot does: no ALLOW_DETACH needed
+    finally:
+        if root is not scene:
+            root.removeChild(scene)
+        universe.cleanup()
+
+
+def _frames(canvas, times):
+    """Yield the ``(H, W, 3) uint8`` frame at each time (ms), in order."""
+    universe = canvas._active_universe()  # None: canvas.render says what is missing
+    clock = universe.get_clock() if universe is not None else None
+    if isinstance(clock, ManualClock) and times and times[0] < clock.current_time_millis():
+        now = clock.current_time_millis()
+        raise ValueError(
+            f"render_animation: the universe's ManualClock already shows {now:g} ms and cannot go back to "
+            f"{times[0]:g} ms; start at {now:g} or later, or pass a fresh scene"
+        )
+    for t in times:
+        yield canvas.render(time=t)
+
+
+class _Progress:
+    """An ``animate: frame k/n`` line on stderr, redrawn in place; only on a terminal unless forced."""
+
+    def __init__(self, total: int, progress, stream=None):
+        self.stream = stream if stream is not None else sys.stderr
+        if progress is None:
+            isatty = getattr(self.stream, "isatty", None)
+            progress = bool(isatty and isatty())
+        self.on = bool(progress)
+        self.total = total
+
+    def step(self, k: int) -> None:
+        if self.on:
+            self.stream.write(f"\ranimate: frame {k}/{self.total}")
+            self.stream.flush()
+
+    def close(self) -> None:
+        if self.on:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def render_animation(
+    scene, path, *, seconds, fps=25, size=(256, 256), start_ms=0, progress=None
+) -> list[Path]:
+    """Render ``scene`` at ``fps`` frames per second for ``seconds`` and write the frames to ``path``.
+
+    Parameters
+    ----------
+    scene : Node, BranchGroup or VirtualUniverse
+        What :func:`scenegraph.snapshot` takes.  A detached node is put in a
+        fresh SimpleUniverse (off-screen canvas of ``size``, nominal viewing
+        transform, its ManualClock at 0) for the length of the call and
+        detached again.  A universe renders through its first off-screen
+        canvas (lent a buffer of ``size`` if it has none, or a new one is
+        added to its first View); its clock must be a ManualClock showing at
+        most ``start_ms``.
+    path : str or os.PathLike
+        Where to write; the kind of output follows from it (module docstring).
+        Folders are made as needed.
+    seconds, fps : float
+        Length and frame rate: ``round(seconds * fps)`` frames, frame ``k`` at
+        ``start_ms + k * 1000 / fps`` ms.
+    size : (int, int)
+        ``(width, height)`` in pixels, when a canvas or buffer is made here.
+    start_ms : float
+        Clock time of the first frame.
+    progress : bool or None
+        A progress line on stderr: None (default) only when stderr is a
+        terminal, True always, False never.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written: the one GIF or MP4, or every PNG in frame order.
+
+    Raises
+    ------
+    ValueError
+        Bad ``seconds``/``fps``/``start_ms``/``size``, a path whose kind cannot
+        be told, or a clock already past ``start_ms``.
+    ImportError
+        ``.mp4`` without imageio-ffmpeg installed (the message names the extra).
+    """
+    times = animation_times(seconds, fps, start_ms)
+    size = _size(size)
+    path = Path(path)
+    kind = _output_kind(path)
+    ffmpeg = _import_imageio_ffmpeg() if kind == "mp4" else None
+    (path if kind == "dir" else path.parent).mkdir(parents=True, exist_ok=True)
+    bar = _Progress(len(times), progress)
+    written: list[Path] = []
+    try:
+        with _scene_canvas(scene, size) as canvas:
+            frames = enumerate(_frames(canvas, times), 1)
+            if kind in ("dir", "pattern"):
+                from PIL import Image
+
+                for k, frame in frames:
+                    out = _frame_path(path, kind, k - 1)
+                    Image.fromarray(frame).save(out)
+                    written.append(out)
+                    bar.step(k)
+            elif kind == "gif":
+                written.append(_write_gif(path, frames, float(fps), bar))
+            else:
+                written.append(_write_mp4(ffmpeg, path, frames, float(fps), bar))
+    finally:
+        bar.close()
+    return written
+
+
+def _write_gif(path: Path, frames, fps: float, bar: _Progress) -> Path:
+    from PIL import Image
+
+    images = []
+    for k, frame in frames:
+        images.append(Image.fromarray(frame))
+        bar.step(k)
+    images[0].save(path, save_all=True, append_images=images[1:], duration=1000.0 / fps, loop=0)
+    return path
+
+
+def _write_mp4(ffmpeg, path: Path, frames, fps: float, bar: _Progress) -> Path:
+    writer = None
+    try:
+        for k, frame in frames:
+            if writer is None:
+                height, width = frame.shape[:2]
+                # macro_block_size=2: yuv420p needs even sides, nothing larger (16 would rescale 250x250)
+                writer = ffmpeg.write_frames(str(path), (width, height), fps=fps, macro_block_size=2)
+                writer.send(None)  # start ffmpeg
+            writer.send(frame.tobytes())
+            bar.step(k)
+    finally:
+        if writer is not None:
+            writer.close()
+    return path
+
+
+def render_frame(scene, time_ms, size=(256, 256)):
+    """The frame of ``scene`` (as for :func:`render_animation`) at clock time ``time_ms`` ms, a PIL image."""
+    from PIL import Image
+
+    size = _size(size)
+    with _scene_canvas(scene, size) as canvas:
+        try:
+            frame = next(_frames(canvas, [float(time_ms)]))
+        except IllegalArgumentException as exc:  # a negative or non-finite time
+            raise ValueError(f"render_frame: {exc}") from None
+    return Image.fromarray(frame)
+
+
+def assert_frame_matches(scene, time_ms, golden, size=(256, 256), **knobs):
+    """Assert that the frame of ``scene`` at clock time ``time_ms`` matches the golden PNG ``golden``.
+
+    The frame is :func:`render_frame`; the comparison, its knobs
+    (``tolerance``, ``max_fraction``, ``max_mean_error``, ``output_dir``,
+    ``update``) and golden updating (``--update-goldens``,
+    ``SCENEGRAPH_UPDATE_GOLDENS``) are those of
+    :func:`~scenegraph.testing.assert_image_matches`, whose result it returns.
+    """
+    return assertions.assert_image_matches(render_frame(scene, time_ms, size), golden, **knobs)
