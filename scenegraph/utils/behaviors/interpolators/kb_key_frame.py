@@ -5,7 +5,7 @@ from __future__ import annotations
 from ....math._java_scalars import as_float, f32
 from ....math.vecmath import Point3f
 from ...._naming import JavaNames
-from .tcb_key_frame import _linear, _point, _tcb
+from .tcb_key_frame import _debug_print, _linear, _point, _tcb
 
 __all__ = ["KBKeyFrame"]
 
@@ -47,14 +47,7 @@ class KBKeyFrame(JavaNames):
 
     def debug_print(self, tag: str) -> None:
         """Java3D ``debugPrint``: print the tag, knot, linear flag, position and TCB values."""
-        p = self.position
-        print(f"\n{tag}")
-        print(f" knot = {self.knot}")
-        print(f" linear = {self.linear}")
-        print(f" position(x,y,z) = {p.x} {p.y} {p.z}")
-        print(f" tension = {self.tension}")
-        print(f" continuity = {self.continuity}")
-        print(f" bias = {self.bias}")
+        _debug_print(self, tag)
 
     def __repr__(self) -> str:
         return (f"KBKeyFrame(knot={self.knot}, linear={self.linear}, position={tuple(self.position)}, "

@@ -55,6 +55,18 @@ def _linear(owner: str, value) -> int:
     return value
 
 
+def _debug_print(frame, tag: str) -> None:
+    """What Java3D's ``TCBKeyFrame.debugPrint`` and ``KBKeyFrame.debugPrint`` print (the same lines)."""
+    p = frame.position
+    print(f"\n{tag}")
+    print(f" knot = {frame.knot}")
+    print(f" linear = {frame.linear}")
+    print(f" position(x,y,z) = {p.x} {p.y} {p.z}")
+    print(f" tension = {frame.tension}")
+    print(f" continuity = {frame.continuity}")
+    print(f" bias = {frame.bias}")
+
+
 class TCBKeyFrame(JavaNames):
     """Java3D ``TCBKeyFrame(k, l, pos, q, s, t, c, b)`` or the copy ``TCBKeyFrame(kf)``.
 
@@ -90,14 +102,7 @@ class TCBKeyFrame(JavaNames):
 
     def debug_print(self, tag: str) -> None:
         """Java3D ``debugPrint``: print the tag, knot, linear flag, position and TCB values."""
-        p = self.position
-        print(f"\n{tag}")
-        print(f" knot = {self.knot}")
-        print(f" linear = {self.linear}")
-        print(f" position(x,y,z) = {p.x} {p.y} {p.z}")
-        print(f" tension = {self.tension}")
-        print(f" continuity = {self.continuity}")
-        print(f" bias = {self.bias}")
+        _debug_print(self, tag)
 
     def __repr__(self) -> str:
         return (f"TCBKeyFrame(knot={self.knot}, linear={self.linear}, position={tuple(self.position)}, "
