@@ -5182,6 +5182,9 @@ class TransformGroup(Group):
         """Copy this group's transform into ``t1`` when given; return it (or a new copy)."""
     def render_matrix(self) -> Any:
         """Java3D ``TransformGroupRetained`` state, for the renderer."""
+    @property
+    def revision(self) -> Any:
+        """A counter bumped by every change of state, a pose store's writes included."""
     def setTransform(self, t1: Transform3D) -> None:
         """Java3D spelling of :meth:`set_transform`. Copy ``t1`` into this group (BadTransformException if it is not affine)."""
     def set_transform(self, t1: Transform3D) -> None:

@@ -264,10 +264,19 @@ class _Instance:
     DrawItem's, the one source of truth).
     """
 
-    __slots__ = ("shown", "parts")
+    __slots__ = ("shown", "_parts", "drawn", "item")
 
     def __init__(self, shown, parts):
-        self.shown, self.parts = shown, parts
+        self.shown, self.parts, self.item = shown, parts, None
+
+    @property
+    def parts(self) -> list:
+        return self._parts
+
+    @parts.setter
+    def parts(self, parts: list) -> None:
+        self._parts = parts
+        self.drawn = sum(draw is not None for _ckey, draw in parts)  # what a pose update counts
 
 
 def _shown(item: DrawItem) -> bool:
@@ -319,8 +328,9 @@ class SceneState:
             self._restyle(item(entry))
         for entry in diff.visibility:
             self._set_shown(item(entry))
-        for entry in diff.moved:
-            self._move(item(entry))
+        if diff.moved:
+            self._move_all([item(entry) for entry in diff.moved]
+                           if not isinstance(diff.moved[0], DrawItem) else diff.moved)
 
     def _add(self, item: DrawItem) -> None:
         if item.key in self.instances:
@@ -328,6 +338,7 @@ class SceneState:
         inst = _Instance(False, [])
         self.instances[item.key] = inst
         inst.parts = self._acquire_parts(item, {})
+        inst.item = item
         self._show(inst, _shown(item))
 
     @staticmethod
@@ -336,6 +347,7 @@ class SceneState:
         for _ckey, draw in inst.parts:
             if draw is not None:
                 draw.item = item
+        inst.item = item
 
     def _remove(self, key) -> None:
         inst = self.instances.pop(key, None)
@@ -390,13 +402,19 @@ class SceneState:
             self._count("visibility_toggles")
             self._show(inst, _shown(item))
 
-    def _move(self, item: DrawItem) -> None:
-        inst = self.instances.get(item.key)
-        if inst is None:
-            return
-        self._tag(inst, item)  # the pose is item.world: nothing to copy
-        if inst.shown:
-            self._count("pose_updates", sum(draw is not None for _ckey, draw in inst.parts))
+    def _move_all(self, items: list) -> None:
+        """Moved items: the pose is ``item.world``, read at the draw; only the count and the tags change."""
+        instances, updates = self.instances, 0
+        for item in items:
+            inst = instances.get(item.key)
+            if inst is None:
+                continue
+            if inst.item is not item:
+                self._tag(inst, item)
+            if inst.shown:
+                updates += inst.drawn
+        if updates:
+            self._count("pose_updates", updates)
 
     def _show(self, inst: _Instance, shown: bool) -> None:
         if shown == inst.shown:

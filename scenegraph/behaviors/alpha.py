@@ -53,6 +53,15 @@ __all__ = ["Alpha", "default_alpha_clock"]
 
 _DEFAULT_CLOCK = ManualClock()
 
+#: Bumped by every method that changes an Alpha (constructor, setters, start time, pause/resume, clock,
+#: clone): a cache built from Alphas' state (``_alpha_batch.AlphaBatch``) is stale once it moves.
+_EPOCH = [0]
+
+
+def alpha_epoch() -> int:
+    """A counter that changes whenever any Alpha's state changes (for caches of Alpha parameters)."""
+    return _EPOCH[0]
+
 
 def default_alpha_clock() -> ManualClock:
     """The clock a non-live Alpha reads (``value()``, ``finished()``, ``pause()``, ``resume()``).
@@ -134,6 +143,7 @@ class Alpha(NodeComponent):
         else:
             p = {key: given.get(key, default) for key, default in _DEFAULTS.items()}
             self._init_all(*(p[key] for key in _PARAMETERS))
+        _EPOCH[0] += 1
 
     def _init_all(self, loop_count, mode, trigger, phase, inc, inc_ramp, at_one, dec, dec_ramp,
                   at_zero) -> None:
@@ -167,6 +177,7 @@ class Alpha(NodeComponent):
     def _duplicate_attributes(self, original, force_duplicate: bool) -> None:
         super()._duplicate_attributes(original, force_duplicate)
         self._clock = None                     # a copy reads a clock once a live behavior uses it
+        _EPOCH[0] += 1
 
     # -- the clock ------------------------------------------------------------------------------
     def _set_clock(self, clock: Clock | None) -> None:
@@ -179,6 +190,7 @@ class Alpha(NodeComponent):
         if clock is not None and not isinstance(clock, Clock):
             raise TypeError(f"Alpha._set_clock: expects a Clock or None, got {type(clock).__name__}")
         self._clock = clock
+        _EPOCH[0] += 1
 
     def _now(self) -> int:
         clock = self._clock if self._clock is not None else _DEFAULT_CLOCK
@@ -228,6 +240,7 @@ class Alpha(NodeComponent):
         at = self._now() if time is None else m.positive_time(time, "Alpha.pause")
         self._paused = True
         self._pause_time = at
+        _EPOCH[0] += 1
 
     def resume(self, time=None) -> None:
         """Java3D ``resume()`` / ``resume(long time)``: if paused, move the start by ``time - pauseTime``.
@@ -240,6 +253,7 @@ class Alpha(NodeComponent):
             new_start = m.wrap_long(self._start_time + at - self._pause_time)
             self._paused = False
             self._pause_time = 0
+            _EPOCH[0] += 1
             self.set_start_time(new_start)
 
     def is_paused(self) -> bool:
@@ -258,6 +272,7 @@ class Alpha(NodeComponent):
     def set_start_time(self, start_time) -> None:
         """Java3D ``setStartTime(long)``: the base (time zero) of all relative times; a float is floored."""
         self._start_time = m.java_time(start_time, "Alpha.setStartTime")
+        _EPOCH[0] += 1
 
     def get_loop_count(self) -> int:
         """Java3D ``getLoopCount()``: the number of loops, -1 for forever."""
@@ -267,6 +282,7 @@ class Alpha(NodeComponent):
         """Java3D ``setLoopCount(int)``."""
         self._loop_count = m.java_int(loop_count, "Alpha.setLoopCount")
         self._compute_stop_time()
+        _EPOCH[0] += 1
 
     def get_mode(self) -> int:
         """Java3D ``getMode()``: INCREASING_ENABLE, DECREASING_ENABLE or both or'ed."""
@@ -276,6 +292,7 @@ class Alpha(NodeComponent):
         """Java3D ``setMode(int)``."""
         self._mode = m.java_int(mode, "Alpha.setMode")
         self._compute_stop_time()
+        _EPOCH[0] += 1
 
     def get_trigger_time(self) -> int:
         """Java3D ``getTriggerTime()``: ``(long)(seconds * 1000f)`` of the stored float32 seconds."""
@@ -285,6 +302,7 @@ class Alpha(NodeComponent):
         """Java3D ``setTriggerTime(long)``."""
         self._trigger = m.seconds(m.java_long(trigger_time, "Alpha.setTriggerTime"))
         self._compute_stop_time()
+        _EPOCH[0] += 1
 
     def get_phase_delay_duration(self) -> int:
         """Java3D ``getPhaseDelayDuration()`` (from the stored float32 seconds, truncated)."""
@@ -294,6 +312,7 @@ class Alpha(NodeComponent):
         """Java3D ``setPhaseDelayDuration(long)``."""
         self._phase = m.seconds(m.java_long(phase_delay_duration, "Alpha.setPhaseDelayDuration"))
         self._compute_stop_time()
+        _EPOCH[0] += 1
 
     def get_increasing_alpha_duration(self) -> int:
         """Java3D ``getIncreasingAlphaDuration()`` (from the stored float32 seconds, truncated)."""
@@ -303,6 +322,7 @@ class Alpha(NodeComponent):
         """Java3D ``setIncreasingAlphaDuration(long)``; like Java3D it does not re-clamp the ramp."""
         self._inc = m.seconds(m.java_long(increasing_alpha_duration, "Alpha.setIncreasingAlphaDuration"))
         self._compute_stop_time()
+        _EPOCH[0] += 1
 
     def get_increasing_alpha_ramp_duration(self) -> int:
         """Java3D ``getIncreasingAlphaRampDuration()``: the value as set (not the clamped one used)."""
@@ -312,6 +332,7 @@ class Alpha(NodeComponent):
         """Java3D ``setIncreasingAlphaRampDuration(long)``: clamped to half the increasing duration."""
         self._inc_ramp = m.java_long(increasing_alpha_ramp_duration, "Alpha.setIncreasingAlphaRampDuration")
         self._inc_ramp_internal = m.clamp_ramp(m.seconds(self._inc_ramp), self._inc)
+        _EPOCH[0] += 1
 
     def get_alpha_at_one_duration(self) -> int:
         """Java3D ``getAlphaAtOneDuration()`` (from the stored float32 seconds, truncated)."""
@@ -321,6 +342,7 @@ class Alpha(NodeComponent):
         """Java3D ``setAlphaAtOneDuration(long)``."""
         self._at_one = m.seconds(m.java_long(alpha_at_one_duration, "Alpha.setAlphaAtOneDuration"))
         self._compute_stop_time()
+        _EPOCH[0] += 1
 
     def get_decreasing_alpha_duration(self) -> int:
         """Java3D ``getDecreasingAlphaDuration()`` (from the stored float32 seconds, truncated)."""
@@ -330,6 +352,7 @@ class Alpha(NodeComponent):
         """Java3D ``setDecreasingAlphaDuration(long)``; like Java3D it does not re-clamp the ramp."""
         self._dec = m.seconds(m.java_long(decreasing_alpha_duration, "Alpha.setDecreasingAlphaDuration"))
         self._compute_stop_time()
+        _EPOCH[0] += 1
 
     def get_decreasing_alpha_ramp_duration(self) -> int:
         """Java3D ``getDecreasingAlphaRampDuration()``: the value as set (not the clamped one used)."""
@@ -339,6 +362,7 @@ class Alpha(NodeComponent):
         """Java3D ``setDecreasingAlphaRampDuration(long)``: clamped to half the decreasing duration."""
         self._dec_ramp = m.java_long(decreasing_alpha_ramp_duration, "Alpha.setDecreasingAlphaRampDuration")
         self._dec_ramp_internal = m.clamp_ramp(m.seconds(self._dec_ramp), self._dec)
+        _EPOCH[0] += 1
 
     def get_alpha_at_zero_duration(self) -> int:
         """Java3D ``getAlphaAtZeroDuration()`` (from the stored float32 seconds, truncated)."""
@@ -348,6 +372,7 @@ class Alpha(NodeComponent):
         """Java3D ``setAlphaAtZeroDuration(long)``."""
         self._at_zero = m.seconds(m.java_long(alpha_at_zero_duration, "Alpha.setAlphaAtZeroDuration"))
         self._compute_stop_time()
+        _EPOCH[0] += 1
 
     start_time = java_property("get_start_time", "set_start_time")
     loop_count = java_property("get_loop_count", "set_loop_count")

@@ -27,6 +27,19 @@ from .wakeup import WakeupCondition
 __all__ = ["Behavior"]
 
 _NUM_SCHEDULING_INTERVALS = 10
+_EPOCH = [0]
+
+
+def behavior_epoch() -> int:
+    """A count of changes to behaviors' scheduling state (enable, region, interval, interpolator settings).
+
+    The scheduler's batched interpolators (:mod:`scenegraph.behaviors._batch`) are rebuilt when it moves.
+    """
+    return _EPOCH[0]
+
+
+def _bump() -> None:
+    _EPOCH[0] += 1
 
 
 class Behavior(Leaf):
@@ -110,6 +123,7 @@ class Behavior(Leaf):
     def set_enable(self, state: bool) -> None:
         """Enable or disable scheduling (a disabled behavior keeps its condition but is never run)."""
         self._enable = bool(state)
+        _bump()
 
     def get_enable(self) -> bool:
         return self._enable
@@ -122,6 +136,7 @@ class Behavior(Leaf):
         if region is not None and not isinstance(region, Bounds):
             raise TypeError(f"{describe(self)}: setSchedulingBounds takes a Bounds or None, got {describe(region)}")
         self._scheduling_bounds = region.clone() if region is not None else None
+        _bump()
 
     def get_scheduling_bounds(self) -> Bounds | None:
         """A copy of the scheduling bounds, or None."""
@@ -134,6 +149,7 @@ class Behavior(Leaf):
                 f"{describe(self)}: setSchedulingBoundingLeaf takes a BoundingLeaf or None, got {describe(region)}"
             )
         self._scheduling_leaf = region
+        _bump()
 
     def get_scheduling_bounding_leaf(self) -> BoundingLeaf | None:
         return self._scheduling_leaf
@@ -147,6 +163,7 @@ class Behavior(Leaf):
                 f"{describe(self)}: illegal schedulingInterval value {scheduling_interval} (0..9)"
             )
         self._interval = scheduling_interval
+        _bump()
 
     def get_scheduling_interval(self) -> int:
         return self._interval

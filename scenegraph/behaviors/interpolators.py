@@ -31,7 +31,7 @@ from ..math.transform3d import Transform3D
 from ..nodes.transform_group import TransformGroup
 from ._sandwich import rot_y_values, sandwich, sandwich_values
 from .alpha import Alpha
-from .behavior import Behavior
+from .behavior import Behavior, _bump
 from .wakeup import WakeupOnElapsedFrames
 
 __all__ = [
@@ -102,6 +102,7 @@ class Interpolator(Behavior):
         self._alpha = _of_type(alpha, Alpha, self, "setAlpha")
         if alpha is not None and self._clock is not None:
             alpha._set_clock(self._clock)
+        _bump()
 
     alpha = property(lambda self: self.get_alpha(), lambda self, v: self.set_alpha(v),
                      doc="This interpolator's Alpha (Java3D ``getAlpha()`` / ``setAlpha()``).")
@@ -183,6 +184,7 @@ class TransformInterpolator(Interpolator):
     def set_target(self, target: TransformGroup | None) -> None:
         """The TransformGroup this interpolator writes."""
         self._target = _of_type(target, TransformGroup, self, "setTarget")
+        _bump()
 
     def get_target(self) -> TransformGroup | None:
         """The TransformGroup this interpolator writes."""
@@ -198,6 +200,7 @@ class TransformInterpolator(Interpolator):
         inverse.invert(axis)
         self._axis.set(axis)
         self._axis_inverse.set(inverse)
+        _bump()
 
     def get_transform_axis(self) -> Transform3D:
         """A copy of the transform axis."""
@@ -267,6 +270,7 @@ class RotationInterpolator(TransformInterpolator):
     def set_minimum_angle(self, angle: float) -> None:
         """The angle at α = 0 (radians, float)."""
         self._minimum_angle = _float(angle, self, "setMinimumAngle")
+        _bump()
 
     def get_minimum_angle(self) -> float:
         """The angle at α = 0 (radians, float)."""
@@ -275,6 +279,7 @@ class RotationInterpolator(TransformInterpolator):
     def set_maximum_angle(self, angle: float) -> None:
         """The angle at α = 1 (radians, float)."""
         self._maximum_angle = _float(angle, self, "setMaximumAngle")
+        _bump()
 
     def get_maximum_angle(self) -> float:
         """The angle at α = 1 (radians, float)."""

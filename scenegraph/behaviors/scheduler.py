@@ -17,6 +17,13 @@ One frame (:meth:`BehaviorScheduler.process`, run by
 
 The set of behaviors to run is decided before the first one runs: what a
 behavior does (a post, a transform change) wakes others at the next frame.
+
+Steady RotationInterpolators (armed with their default criterion, doing
+exactly what ``Interpolator.processStimulus`` does) run together with numpy
+(:mod:`scenegraph.behaviors._batch`), at their place in the same order: the
+batch is split around the other behaviors due in the frame, and anything that
+changes a member, its Alpha or the graph hands the members back to the
+one-by-one path until the batch is rebuilt at the next frame.
 Exceptions are caught, reported with ``warnings.warn`` naming the behavior,
 and leave it without a condition (Java3D prints them and clears it).
 
@@ -31,12 +38,19 @@ import warnings
 import weakref
 
 from ..bounds._bounds import BoundingSphere
+import numpy as np
+
 from ..core.scene_graph_object import Enumeration, add_observer, describe
 from ..nodes.leaf import ViewPlatform
 from ..nodes.switch import Switch
-from .behavior import Behavior
+from . import _alpha_math
+from ._batch import BATCHED_TYPES, InterpolatorBatch, batchable
+from .alpha import alpha_epoch
+from .behavior import Behavior, behavior_epoch
 from .clock import Clock
 from .wakeup import WakeupCriterion
+
+_LAST_KEY = np.iinfo(np.int64).max
 
 __all__ = ["BehaviorScheduler", "BehaviorWarning"]
 
@@ -56,11 +70,18 @@ class BehaviorScheduler:
         self.frame = 0
         self._frame_time: float | None = None
         self._frame_spheres: list | None = None  # the activation spheres, computed once per frame
+        self._seq = 0  # the order behaviors went live in (Behavior._live_seq)
+        self._batch: InterpolatorBatch | None = None
+        self._loose: list[Behavior] = []  # the behaviors not in the batch, in the order they went live
+        self._batch_dirty = True
+        self._batch_stamp = None  # (alpha_epoch, behavior_epoch) the batch was built at
+        self._refused: set = set()  # ids of BATCHED_TYPES behaviors the last build left out
         add_observer(self._graph_changed)
 
     # -- clock and the context the criteria read --------------------------------------------
     def set_clock(self, clock: Clock) -> None:
         self._clock = clock
+        self._batch_dirty = True
         for behavior in self._behaviors:
             hook = getattr(behavior, "_attach_clock", None)
             if hook is not None:
@@ -118,12 +139,14 @@ class BehaviorScheduler:
         if kind == "attached":
             if _universe_of(obj) is not self._universe():
                 return
+            self._batch_dirty = True
             for node in _subtree(obj):
                 if isinstance(node, Behavior) and node._scheduler is None:
                     self._went_live(node)
                 elif isinstance(node, ViewPlatform) and node not in self._platforms:
                     self._platforms.append(node)
         elif kind == "detached":
+            self._batch_dirty = True
             gone = [b for b in self._behaviors if not b._live_count]
             for behavior in gone:
                 self._behaviors.remove(behavior)
@@ -134,6 +157,8 @@ class BehaviorScheduler:
     def _went_live(self, behavior: Behavior) -> None:
         behavior._scheduler = self
         behavior._condition = None
+        behavior._live_seq = self._seq
+        self._seq += 1
         behavior._region_memory = {"entry": [], "exit": []}
         self._behaviors.append(behavior)
         hook = getattr(behavior, "_attach_clock", None)
@@ -145,6 +170,8 @@ class BehaviorScheduler:
     def _arm(self, behavior: Behavior, condition) -> None:
         for leaf in condition._leaves():
             leaf._arm(behavior, self)
+        if type(behavior) in BATCHED_TYPES and id(behavior) not in self._refused:
+            self._batch_dirty = True  # a member re-armed differently, or an interpolator may join
 
     def _post(self, behavior: Behavior, post_id: int) -> None:
         for target in list(self._behaviors):
@@ -163,23 +190,83 @@ class BehaviorScheduler:
                 for leaf in condition._leaves():
                     leaf._awt(event)
 
+    # -- the batch -----------------------------------------------------------------------------
+    def _current_batch(self) -> InterpolatorBatch | None:
+        """The batch for the coming frame: rebuilt when something it depends on changed."""
+        stamp = (alpha_epoch(), behavior_epoch())
+        if not self._batch_dirty and stamp == self._batch_stamp:
+            return self._batch
+        if self._batch is not None:
+            self._batch.release(self)
+            self._batch = None
+        self._batch_dirty = False
+        members = [b for b in self._behaviors if batchable(b, self)]
+        batch = InterpolatorBatch(self, members) if members else None
+        inside = {id(b) for b in batch.members} if batch is not None else set()
+        self._loose = [b for b in self._behaviors if id(b) not in inside]
+        self._refused = {id(b) for b in self._loose if type(b) in BATCHED_TYPES}
+        self._batch = batch if inside else None
+        if batch is not None and not inside:
+            batch.release(self)
+        self._batch_stamp = (alpha_epoch(), behavior_epoch())
+        return self._batch
+
+    def _batch_intact(self, batch: InterpolatorBatch) -> bool:
+        return not self._batch_dirty and (alpha_epoch(), behavior_epoch()) == self._batch_stamp
+
+    def _run_members(self, batch, start: int, limit: int, frame_state, ran: list) -> int:
+        """Run the batch members from index ``start`` whose key is below ``limit``; return where it stopped."""
+        end = int(np.searchsorted(batch.keys, limit, side="left"))
+        if end <= start:
+            return start
+        values, finished, active = frame_state
+        lanes = np.arange(start, end)[active[start:end]]
+        if not self._batch_intact(batch):  # changed by a behavior run this frame: one by one from here
+            for i in lanes.tolist():
+                self._run_member_alone(batch, i, ran)
+            return end
+        done, odd = batch.run(lanes, values, finished, ran)
+        for member in odd:
+            self._run_member_alone(batch, batch.members.index(member), ran)
+        for member in done:
+            criterion = member._passive_wakeup_criterion
+            criterion._arm(member, self)
+            member._condition = criterion
+            self._batch_dirty = True
+        return end
+
+    def _run_member_alone(self, batch, i: int, ran: list) -> None:
+        """One member through ``processStimulus``, as if it were not batched."""
+        member = batch.members[i]
+        condition = member._condition
+        if member._scheduler is not self or condition is None or not member._enable:
+            return
+        member._prev_alpha_value = float(batch.prev[i])
+        condition._triggered = True
+        member._condition = None
+        self._call(member, "process_stimulus", (Enumeration(condition.triggered_elements()),))
+        batch.prev[i] = member._prev_alpha_value
+        ran.append(member)
+        self._batch_dirty = True
+
     # -- one frame -----------------------------------------------------------------------------
     def process(self) -> list[Behavior]:
         """Run one frame of behaviors (module doc); returns the behaviors run, in order."""
         self._frame_time = self._clock.current_time_millis()
         self._frame_spheres = self._activation_spheres()
+        batch = self._current_batch()
         self.frame += 1
         try:
             due = []
             is_active = self.is_active
-            for order, behavior in enumerate(self._behaviors):
+            for behavior in self._loose:
                 condition = behavior._condition
                 if condition is None or not behavior._enable or not behavior._live_count:
                     continue
                 if isinstance(condition, WakeupCriterion):  # one criterion (most behaviors): no tree walk
                     condition._poll(behavior, self)
                     if condition._satisfied() and (condition._runs_inactive() or is_active(behavior)):
-                        due.append((behavior._interval, order, behavior))
+                        due.append((behavior._interval, behavior._live_seq, behavior))
                     continue
                 leaves = condition._leaves()
                 for leaf in leaves:
@@ -187,10 +274,19 @@ class BehaviorScheduler:
                 if condition._satisfied() and (
                     any(leaf._runs_inactive() for leaf in leaves) or is_active(behavior)
                 ):
-                    due.append((behavior._interval, order, behavior))
+                    due.append((behavior._interval, behavior._live_seq, behavior))
             due.sort(key=_interval_then_order)
             ran = []
-            for _, _, behavior in due:
+            start, frame_state = 0, None
+            if batch is not None:
+                now = self._frame_time
+                if type(now) is not int:
+                    now = _alpha_math.java_time(now, "the universe clock's time")
+                frame_state = (batch.alphas.values(now), batch.alphas.finished(now),
+                               batch.active(self, self._frame_spheres))
+            for interval, seq, behavior in due:
+                if batch is not None:
+                    start = self._run_members(batch, start, (interval << 40) | seq, frame_state, ran)
                 if behavior._scheduler is not self or behavior._condition is None:
                     continue  # removed, or its condition changed, by a behavior that ran before it
                 condition = behavior._condition
@@ -200,6 +296,8 @@ class BehaviorScheduler:
                 behavior._condition = None
                 self._call(behavior, "process_stimulus", (criteria,))
                 ran.append(behavior)
+            if batch is not None:
+                self._run_members(batch, start, _LAST_KEY, frame_state, ran)
             return ran
         finally:
             self._frame_time = None

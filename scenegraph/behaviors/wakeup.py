@@ -261,7 +261,7 @@ class WakeupOnTransformChange(WakeupCriterion):
 
     def __init__(self, node) -> None:
         super().__init__()
-        if not hasattr(node, "set_transform") or not hasattr(node, "_transform"):
+        if not hasattr(node, "set_transform") or not hasattr(node, "_transform_serial"):
             raise TypeError(f"WakeupOnTransformChange needs a TransformGroup, got {describe(node)}")
         self._tg = node
         self._seen = None
@@ -271,10 +271,10 @@ class WakeupOnTransformChange(WakeupCriterion):
 
     def _arm(self, behavior, ctx) -> None:
         super()._arm(behavior, ctx)
-        self._seen = self._tg._transform  # setTransform stores a new Transform3D each time
+        self._seen = self._tg._transform_serial  # counts every setTransform, batched writes included
 
     def _poll(self, behavior, ctx) -> None:
-        if self._tg._transform is not self._seen:
+        if self._tg._transform_serial != self._seen:
             self._triggered = True
 
 

@@ -198,6 +198,11 @@ class Node(SceneGraphObject):
         going live).
         """
         self._changed()
+        self._invalidate_bounds_quietly()
+
+    def _invalidate_bounds_quietly(self) -> None:
+        """:meth:`_invalidate_bounds` without the change notification (a batched pose write tells the
+        renderers itself, once for all its groups)."""
         stack = [self]
         while stack:
             node = stack.pop()

@@ -37,6 +37,8 @@ class TransformGroup(Group):
     def __init__(self, t1: Transform3D | None = None) -> None:
         super().__init__()
         self._transform = Transform3D()
+        self._tserial = 0  # setTransform calls (with a pose store's writes: _transform_serial)
+        self._pose = None  # (PoseStore, row) while a pose store holds this group's matrix
         if t1 is not None:
             self._transform = self._validated(t1, "TransformGroup(t1)")
 
@@ -49,8 +51,22 @@ class TransformGroup(Group):
     def set_transform(self, t1: Transform3D) -> None:
         """Copy ``t1`` into this group (BadTransformException if it is not affine)."""
         self._check_cap(TransformGroup.ALLOW_TRANSFORM_WRITE, "setTransform")
-        self._transform = self._validated(t1, "setTransform")
+        self._transform._set_copy(self._validated(t1, "setTransform"))  # in place: a pose store may hold _m
+        self._tserial += 1
         self._invalidate_bounds()
+
+    @property
+    def _transform_serial(self) -> int:
+        """How many times the transform was set (``setTransform`` and a pose store's writes): what
+        WakeupOnTransformChange compares."""
+        pose = self._pose
+        return self._tserial if pose is None else self._tserial + int(pose[0].writes[pose[1]])
+
+    @property
+    def revision(self) -> int:
+        """A counter bumped by every change of state, a pose store's writes included."""
+        pose = self._pose
+        return self._revision if pose is None else self._revision + int(pose[0].writes[pose[1]])
 
     def get_transform(self, t1: Transform3D | None = None) -> Transform3D:
         """Copy this group's transform into ``t1`` when given; return it (or a new copy)."""
@@ -69,6 +85,7 @@ class TransformGroup(Group):
     def _duplicate_attributes(self, original, force_duplicate) -> None:
         super()._duplicate_attributes(original, force_duplicate)
         self._transform = Transform3D(original._transform)
+        self._pose = None
 
     def _contribution(self):
         """The children's bounds moved by this group's transform (cached with the bounds)."""

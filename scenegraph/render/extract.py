@@ -92,6 +92,7 @@ from ..nodes.switch import Switch
 from ..nodes.transform_group import TransformGroup
 from ..nodes.universe import Locale
 from ._environment import ENV_LEAVES, EnvState, active_background, assign, snapshot
+from ._pose_plan import PosePlan
 from .data import (
     BackgroundData, DrawItem, FrameDiff, MaterialData, ResolvedAppearance, TexGenData, TextureData,
     TextureUnitData,
@@ -379,6 +380,8 @@ class SceneExtractor:
         self._touched: dict[int, DrawItem] = {}  # items whose shape changed: re-check their lights
         self._revisions: dict[tuple, list] = {}  # item key -> [(id(geometry), revision)] last resolved
         self._bounds: dict[tuple, tuple] = {}  # item key -> (world, stamp, world bounds): cached bounds
+        self._plans: dict[int, PosePlan] = {}  # id(PoseStore) -> the plan for the groups it holds
+        self._pending_stores: dict[int, object] = {}  # stores that published moves since the last sync
         add_observer(self._on_change)
 
     @property
@@ -403,8 +406,26 @@ class SceneExtractor:
     def _on_change(self, kind: str, obj, other) -> None:
         if not self._built:
             return
+        if kind == "poses":  # a PoseStore wrote the transforms of many groups: see sync
+            self._pending_stores[id(obj)] = obj
+            plan = self._plans.get(id(obj))
+            if plan is not None:
+                plan.stale = True
+            return
+        if kind == "poses_released":
+            self._drop_plan(id(obj))
+            return
+        if self._plans and ((kind in ("attached", "detached") and self._ours(other))
+                            or (kind == "relinked" and id(obj) in self._places)):
+            self._drop_plans()  # the plans' subtrees are walked again from settled places
         if kind == "changed":
             if isinstance(obj, (TransformGroup, Switch, Shape3D)) and id(obj) in self._places:
+                for key, plan in list(self._plans.items()):
+                    if plan.covers(obj):
+                        if isinstance(obj, Switch):
+                            self._drop_plan(key)  # what is shown below changes: walk it again
+                        else:
+                            plan.stale = True
                 self._dirty_nodes[id(obj)] = obj
             elif isinstance(obj, ENV_LEAVES):
                 if id(obj) in self._places:
@@ -555,7 +576,15 @@ class SceneExtractor:
         diff = self._diff
         dirty_nodes, self._dirty_nodes = self._dirty_nodes, {}
         for node in dirty_nodes.values():
+            covered = self._plans and self._plan_for_dirty(node)
             for path, (_n, world, visible) in list(self._places.get(id(node), {}).items()):
+                if covered:  # below batched groups: its world comes from the plan; a shape is restyled
+                    item = self.items.get(path + (id(node),)) if isinstance(node, Shape3D) else None
+                    if item is not None:
+                        self._touched[id(item)] = item
+                        if self._restyle(item):
+                            diff.restyled.append(item)
+                    continue
                 if isinstance(node, Shape3D):
                     item = self.items.get(path + (id(node),))
                     if item is not None:
@@ -563,6 +592,7 @@ class SceneExtractor:
                         if self._restyle(item):
                             diff.restyled.append(item)
                 self._walk(node, path, world, visible, diff)
+        plan_moved = self._compute_plans()
         dirty_components, self._dirty_components = self._dirty_components, {}
         restyled = {id(i) for i in diff.restyled}
         for component in dirty_components.values():
@@ -571,9 +601,51 @@ class SceneExtractor:
                 if item is not None and id(item) not in restyled and self._restyle(item):
                     restyled.add(id(item))
                     diff.restyled.append(item)
+        if plan_moved:
+            if diff.moved:  # moved by a walk too: one list, made unique by _publish
+                diff.moved.extend(plan_moved)
+                plan_moved = []
+            else:
+                diff.moved = plan_moved
         self._refresh_environment(diff)
         self._diff = FrameDiff()
-        return self._publish(diff)
+        return self._publish(diff, unique_moved=bool(plan_moved))
+
+    # -- batched poses (scenegraph.render._pose_plan) ------------------------------
+    def _plan_for_dirty(self, node) -> bool:
+        """Whether a plan serves ``node``'s world; drops the plans a change of ``node`` would move."""
+        if any(plan.covers(node) for plan in self._plans.values()):
+            return True
+        if isinstance(node, (TransformGroup, Switch)):
+            for key, plan in list(self._plans.items()):
+                if id(node) in plan.ancestor_ids:
+                    self._drop_plan(key)
+        return False
+
+    def _compute_plans(self) -> list:
+        """Bring the plans up to date; returns the items they moved (unique, current)."""
+        pending, self._pending_stores = self._pending_stores, {}
+        for key, store in pending.items():
+            if key not in self._plans and not store.released:
+                self._plans[key] = PosePlan(self, store, ENV_LEAVES)
+        moved: list = []
+        for plan in self._plans.values():
+            if plan.stale:
+                plan.compute(moved, self._place_env)
+        return moved
+
+    def _drop_plan(self, key: int) -> None:
+        """Stop serving worlds from a plan: bring it up to date, then write its worlds into the places."""
+        plan = self._plans.pop(key, None)
+        if plan is None:
+            return
+        if plan.stale:
+            plan.compute(self._diff.moved, self._place_env)
+        plan.settle(self._places)
+
+    def _drop_plans(self) -> None:
+        for key in list(self._plans):
+            self._drop_plan(key)
 
     # -- lights, fogs, backgrounds ------------------------------------------------
     def _refresh_environment(self, diff: FrameDiff) -> None:
@@ -638,7 +710,7 @@ class SceneExtractor:
                 return ids
             node = next(iter(places.values()))[0]
 
-    def _publish(self, diff: FrameDiff) -> FrameDiff:
+    def _publish(self, diff: FrameDiff, unique_moved: bool = False) -> FrameDiff:
         """Net effect for a backend: it sees each instance object added once and removed once.
 
         Only the keys touched by additions or removals are compared, so the
@@ -661,7 +733,7 @@ class SceneExtractor:
         return FrameDiff(
             added,
             removed,
-            _unique(diff.moved, skip, items),
+            diff.moved if unique_moved and not skip else _unique(diff.moved, skip, items),
             _unique(diff.visibility, skip, items),
             _unique(diff.restyled, skip, items),
             _unique(diff.relit, skip, items),

@@ -1,0 +1,314 @@
+"""The RotationInterpolators of a frame run together, with numpy: the scheduler's fast path.
+
+A universe animated by a thousand RotationInterpolators spends its frame in
+Python call overhead if each runs ``processStimulus`` on its own (an Alpha
+value, a Transform3D product, a ``setTransform`` with its checks and
+notifications, then ``wakeupOn``).  :class:`InterpolatorBatch` keeps the
+scheduler's *steady* interpolators -- the ones armed with their default
+``WakeupOnElapsedFrames(0)`` that would do exactly what
+``Interpolator.processStimulus`` does -- in arrays, and runs them as one:
+
+* Alpha values from :class:`~scenegraph.behaviors._alpha_batch.AlphaBatch`
+  (bit-identical to ``Alpha.value()``);
+* the angle ``(1 - a)·min + a·max`` in double, ``Math.sin``/``Math.cos`` per
+  lane, and ``axis · rotY · axis⁻¹`` with the float operations of
+  ``Transform3D.mul`` in the same order, so every target matrix is the one
+  the one-by-one path writes, bit for bit;
+* the target matrices are rows of a :class:`~scenegraph.nodes._poses.PoseStore`,
+  written with one scatter; each target still gets the classification,
+  transform-change count and bounds invalidation ``setTransform`` gives it, and
+  renderers are told once (``PoseStore.publish``);
+* activation: a BoundingSphere scheduling region is moved by the
+  behavior's local-to-vworld transform (its ancestors' rows multiplied
+  bottom-up, as ``Node.getLocalToVworld`` does) and tested against the
+  activation spheres with ``BoundingSphere.intersect``'s arithmetic; other
+  regions take the scheduler's own test.
+
+What stays one by one: interpolators of other classes or subclasses,
+finished or paused Alphas (they re-arm passively and leave the batch),
+targets without ALLOW_TRANSFORM_WRITE (the error is the scheduler's to
+report), targets shared by two interpolators, axes the Transform3D fast
+product does not cover, and non-finite angles.  Any change to a member, its
+Alpha (``alpha_epoch``) or the graph makes the scheduler rebuild the batch
+at the next frame.  One difference from the one-by-one path: members read the
+clock once, at the frame's time; Alpha.value() read by each interpolator
+reads it at its call (the same time on a ManualClock).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..bounds._bounds import BoundingSphere
+from ..math.transform3d import _AFFINE_BIT, _CONGRUENT_BIT, AFFINE, CONGRUENT, Transform3D
+from ..nodes._poses import PoseStore
+from ..nodes.switch import Switch
+from ..nodes.transform_group import TransformGroup
+from ._alpha_batch import AlphaBatch
+from ._sandwich import _RIGID_DIRTY, _RIGID_TYPE
+from .interpolators import RotationInterpolator
+
+__all__ = ["InterpolatorBatch", "batchable"]
+
+#: What ``Interpolator.processStimulus`` (not overridden) does for these classes is done here.
+BATCHED_TYPES = (RotationInterpolator,)
+_OWN_METHODS = ("process_stimulus", "processStimulus", "initialize", "_update", "compute_transform")
+_WRITE = TransformGroup.ALLOW_TRANSFORM_WRITE
+
+
+class _NoParent:
+    _bounds_valid = False
+
+
+_NO_PARENT = _NoParent()
+
+
+def batchable(behavior, scheduler) -> bool:
+    """Whether ``behavior`` runs exactly as a batch member would (the module doc's list)."""
+    if type(behavior) not in BATCHED_TYPES or any(name in behavior.__dict__ for name in _OWN_METHODS):
+        return False
+    if behavior._condition is not behavior.default_wakeup_criterion or not behavior._enable:
+        return False
+    if not behavior._live_count or behavior._scheduler is not scheduler:
+        return False
+    alpha, target = behavior._alpha, behavior._target
+    if alpha is None or alpha._paused or alpha._clock is not scheduler._clock:
+        return False
+    if not isinstance(target, TransformGroup):
+        return False
+    if (target._live_count or target._compiled) and not target._caps >> _WRITE & 1:
+        return False
+    axis, inverse = behavior._axis, behavior._axis_inverse
+    dirty = axis._dirty | _RIGID_DIRTY | inverse._dirty
+    if dirty & (_CONGRUENT_BIT | _AFFINE_BIT) or not axis._type & _RIGID_TYPE & inverse._type & CONGRUENT:
+        return False
+    if not axis._type & inverse._type & AFFINE:
+        return False  # a projective axis: Transform3D.mul's general product, one by one
+    return not behavior._current_transform._auto_normalize
+
+
+def _stored_state(behavior) -> tuple[int, int]:
+    """(type, dirty) a target's Transform3D has after the one-by-one ``setTransform`` of this member."""
+    out = Transform3D()
+    behavior.compute_transform(0.25, out)
+    stored = Transform3D(out)  # setTransform copies, then checks is_affine on the copy
+    stored.is_affine()
+    return stored._type, stored._dirty | 0  # an int copy
+
+
+def _chain(node) -> tuple[list, bool]:
+    """(TransformGroups above ``node``, bottom-up; whether a Switch is above it)."""
+    groups, switched = [], False
+    parent = node._parent_node()
+    while parent is not None:
+        if isinstance(parent, TransformGroup):
+            groups.append(parent)
+        elif isinstance(parent, Switch):
+            switched = True
+        parent = parent._parent_node()
+    return groups, switched
+
+
+def _constants(axis: np.ndarray, inverse: np.ndarray) -> np.ndarray:
+    """What ``axis · rotY(θ) · axis⁻¹`` computes without θ, per lane: (27, n) float64.
+
+    ``Transform3D.mul`` of two affine matrices evaluates ``a0·b0 + a1·b4 + a2·b8 (+ a3)``
+    left to right; with ``b = rotY`` half of those terms do not depend on the angle
+    (``a1·0.0``, the whole middle and last columns), and in the second product the
+    terms of those columns neither.  They are computed here once, with the same
+    operations, so that :meth:`InterpolatorBatch._write` does only the rest.
+    Rows: 0-2 ``a1·0.0`` of each axis row; 3-5 the first product's column 1;
+    6-8 its column 3; 9-17 ``p1·inv[4+c]`` (c = 0..2) for each row; 18-20 ``p1·inv[7]``.
+    """
+    A = axis.reshape(-1, 16).T
+    V = inverse.reshape(-1, 16).T
+    out = np.empty((21, A.shape[1]))
+    with np.errstate(all="ignore"):
+        for r in range(3):
+            a0, a1, a2, a3 = A[4 * r], A[4 * r + 1], A[4 * r + 2], A[4 * r + 3]
+            out[r] = a1 * 0.0
+            p1 = a0 * 0.0 + a1 * 1.0 + a2 * 0.0
+            out[3 + r] = p1
+            out[6 + r] = a0 * 0.0 + a1 * 0.0 + a2 * 0.0 + a3
+            for c in range(3):
+                out[9 + 3 * r + c] = p1 * V[4 + c]
+            out[18 + r] = p1 * V[7]
+    return out
+
+
+class InterpolatorBatch:
+    """The batched members of one scheduler, in scheduling order (interval, then the order they went live)."""
+
+    def __init__(self, scheduler, members: list) -> None:
+        members = sorted(members, key=lambda b: (b._interval, b._live_seq))
+        targets, kept = set(), []
+        for b in members:  # a target written by two members: both stay one by one (order matters)
+            tid = id(b._target)
+            if tid in targets:
+                kept = [k for k in kept if k._target is not b._target]
+                continue
+            targets.add(tid)
+            kept.append(b)
+        members = kept
+        chains = [_chain(b) for b in members]
+        groups = [b._target for b in members] + [g for chain, _ in chains for g in chain]
+        self.store = PoseStore(groups)
+        held = self.store.row_of
+        members = [b for b in members if id(b._target) in held]
+        chains = [_chain(b) for b in members]
+        self.members = members
+        n = len(members)
+        self.keys = np.array([(b._interval << 40) | b._live_seq for b in members], dtype=np.int64)
+        self.rows = np.array([held[id(b._target)] for b in members], dtype=np.intp)
+        self.targets = [b._target for b in members]
+        self.alphas = AlphaBatch([b._alpha for b in members])
+        self.minimum = np.array([b._minimum_angle for b in members], dtype=np.float64)
+        self.maximum = np.array([b._maximum_angle for b in members], dtype=np.float64)
+        self.prev = np.array([b._prev_alpha_value for b in members], dtype=np.float32)
+        axis = np.array([b._axis._m for b in members]).reshape(n, 4, 4)
+        inverse = np.array([b._axis_inverse._m for b in members]).reshape(n, 4, 4)
+        self.axis = np.ascontiguousarray(axis.reshape(n, 16).T)  # (16, n): one row per element
+        self.inverse = np.ascontiguousarray(inverse.reshape(n, 16).T)
+        self.constants = _constants(axis, inverse)
+        stored = [_stored_state(b) for b in members]
+        self.per_target = [(t._transform, kind, dirty, t, t._parent_node() or _NO_PARENT)
+                           for t, (kind, dirty) in zip(self.targets, stored)]
+        self._activation_lanes(chains)
+
+    # -- activation --------------------------------------------------------------------------------
+    def _activation_lanes(self, chains) -> None:
+        """Split members into vector lanes (a finite BoundingSphere, rows for every group above) and the rest."""
+        held, fast, slow, spheres, ladders = self.store.row_of, [], [], [], []
+        for i, (b, (chain, switched)) in enumerate(zip(self.members, chains)):
+            bounds = b._scheduling_bounds
+            ok = (b._scheduling_leaf is None and type(bounds) is BoundingSphere and not bounds._empty
+                  and not bounds._infinite and not switched and all(id(g) in held for g in chain))
+            if ok:
+                fast.append(i)
+                spheres.append((bounds._cx, bounds._cy, bounds._cz, bounds._r))
+                ladders.append([held[id(g)] for g in chain])
+            else:
+                slow.append(i)
+        self.fast = np.array(fast, dtype=np.intp)
+        self.slow = slow
+        self.local_spheres = np.ascontiguousarray(np.array(spheres, dtype=np.float64).reshape(len(fast), 4).T)
+        self._identity = np.broadcast_to(np.eye(4), (len(fast), 4, 4)).copy()
+        depth = max((len(lad) for lad in ladders), default=0)
+        # step d multiplies, for the lanes whose chain has a d-th group from the bottom, that group's row
+        self.steps = []
+        for d in range(depth):
+            lanes = [j for j, lad in enumerate(ladders) if len(lad) > d]
+            rows = np.array([lad[d] for lad in ladders if len(lad) > d], dtype=np.intp)
+            self.steps.append((None if len(lanes) == len(ladders) else np.array(lanes, dtype=np.intp), rows))
+
+    def active(self, scheduler, spheres) -> np.ndarray:
+        """Which members are active now (the scheduler's ``is_active``, vectorized where it can be)."""
+        result = np.zeros(len(self.members), dtype=bool)
+        usable = [sphere for sphere in spheres if not sphere._empty]
+        fast = self.fast
+        if any(sphere._infinite for sphere in usable):
+            result[fast] = True
+        elif usable and len(fast):
+            matrices = self.store.matrices
+            m = self._identity.copy()
+            for lanes, rows in self.steps:  # Node._local_to_vworld_matrix: matrix = tg @ matrix, upwards
+                if lanes is None:
+                    m = matrices[rows] @ m
+                else:
+                    m[lanes] = matrices[rows] @ m[lanes]
+            m = np.ascontiguousarray(m.reshape(-1, 16).T)  # 16 rows of lanes
+            x, y, z, r = self.local_spheres
+            with np.errstate(all="ignore"):  # BoundingSphere.transform, then intersect(BoundingSphere)
+                cx = m[0] * x + m[1] * y + m[2] * z + m[3]
+                cy = m[4] * x + m[5] * y + m[6] * z + m[7]
+                cz = m[8] * x + m[9] * y + m[10] * z + m[11]
+                a = m[0] * m[0] + m[4] * m[4] + m[8] * m[8]
+                b = m[1] * m[1] + m[5] * m[5] + m[9] * m[9]
+                c = m[2] * m[2] + m[6] * m[6] + m[10] * m[10]
+                np.copyto(a, b, where=b > a)
+                np.copyto(a, c, where=c > a)
+                radius = r * np.sqrt(a)
+                hit = None
+                for sphere in usable:
+                    rs = radius + sphere._r
+                    dx, dy, dz = cx - sphere._cx, cy - sphere._cy, cz - sphere._cz
+                    meets = dx * dx + dy * dy + dz * dz <= rs * rs  # a NaN radius (empty sphere): False
+                    hit = meets if hit is None else hit | meets
+            result[fast] = hit
+        for i in self.slow:
+            result[i] = scheduler.is_active(self.members[i])
+        return result
+
+    # -- running -----------------------------------------------------------------------------------
+    def run(self, lanes: np.ndarray, values: np.ndarray, finished: np.ndarray, ran: list) -> tuple[list, list]:
+        """Run the members at ``lanes`` (active and due) as ``Interpolator.processStimulus`` would.
+
+        ``values``/``finished`` are this frame's Alpha values and finished flags for every member.
+        Returns (finished, odd): the members run whose Alpha is finished (they re-arm passively and
+        leave the batch) and the members not run because their angle is not finite (the caller runs
+        them one by one, then they leave); ``ran`` gets every member run, in order.
+        """
+        if not len(lanes):
+            return [], []
+        members, odd = self.members, []
+        v = values[lanes]
+        changed = lanes[v != self.prev[lanes]]  # NaN != NaN: a NaN value always writes, as in Java
+        if len(changed):
+            a = values[changed].astype(np.float64)
+            angle = (1.0 - a) * self.minimum[changed] + a * self.maximum[changed]
+            finite = np.isfinite(angle)
+            if not finite.all():
+                odd = [members[i] for i in changed[~finite].tolist()]
+                lanes = lanes[~np.isin(lanes, changed[~finite])]
+                changed, angle = changed[finite], angle[finite]
+            self._write(changed, angle)
+            self.prev[changed] = values[changed]
+        ran.extend(members[i] for i in lanes.tolist())
+        done = lanes[finished[lanes]]
+        return [members[i] for i in done.tolist()], odd
+
+    def _write(self, lanes: np.ndarray, angle: np.ndarray) -> None:
+        """Target rows for ``lanes`` := axis · rotY(angle) · axis⁻¹; each target as setTransform leaves it."""
+        n = len(lanes)
+        if not n:
+            return
+        angles = angle.tolist()
+        sin = np.fromiter(map(math.sin, angles), np.float64, n)  # Math.sin, as Transform3D.rotY
+        cos = np.fromiter(map(math.cos, angles), np.float64, n)
+        whole = n == len(self.members)
+        A = self.axis if whole else self.axis[:, lanes]
+        V = self.inverse if whole else self.inverse[:, lanes]
+        K = self.constants if whole else self.constants[:, lanes]
+        neg = -sin
+        out = np.empty((n, 4, 4))
+        with np.errstate(all="ignore"):
+            for r in range(3):  # first = axis · rotY (affine · affine), then first · inverse
+                a0, a2 = A[4 * r], A[4 * r + 2]
+                p0 = a0 * cos + K[r] + a2 * neg  # column 1 of first (K[3 + r]) is in the K[9..20] terms
+                p2 = a0 * sin + K[r] + a2 * cos
+                for c in range(3):
+                    out[:, r, c] = p0 * V[c] + K[9 + 3 * r + c] + p2 * V[8 + c]
+                out[:, r, 3] = p0 * V[3] + K[18 + r] + p2 * V[11] + K[6 + r]
+        out[:, 3] = (0.0, 0.0, 0.0, 1.0)
+        rows = self.rows[lanes]
+        self.store.matrices[rows] = out
+        self.store.writes[rows] += 1  # the targets' transform-change serial and revision
+        per_target = self.per_target if n == len(self.members) else [self.per_target[i] for i in lanes.tolist()]
+        for t, kind, dirty, target, parent in per_target:  # what setTransform leaves besides the matrix
+            t._type = kind
+            t._dirty = dirty
+            t._auto_normalize = False
+            target._contrib_cache = None
+            if parent._bounds_valid:
+                parent._invalidate_bounds_quietly()
+        self.store.publish(rows)
+
+    def release(self, scheduler) -> None:
+        """Hand every member back to the one-by-one path, armed for the next frame."""
+        for i, b in enumerate(self.members):
+            b._prev_alpha_value = float(self.prev[i])
+            if b._condition is b.default_wakeup_criterion:
+                b.default_wakeup_criterion._arm(b, scheduler)
+        self.store.release()
