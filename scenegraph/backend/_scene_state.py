@@ -306,6 +306,8 @@ class SceneState:
         self._pbr_nodes = 0
         self._light_nodes: list = []
         self._mirrored = None
+        self._layout = 0  # bumped by every apply that adds, removes, restyles or shows/hides instances
+        self._move_memo = None  # (moved sequence, _layout, pose updates) of the last tuple moved
 
     def _count(self, name: str, n: int = 1) -> None:
         self.stats[name] += n
@@ -320,6 +322,8 @@ class SceneState:
             return entry if isinstance(entry, DrawItem) else items[entry]
 
         self.meshes.collect()  # spares of collected geometry go at the next frame even if nothing changed
+        if diff.removed or diff.added or diff.restyled or diff.visibility:
+            self._layout += 1  # what a remembered pose-update count depends on
         for entry in diff.removed:
             self._remove(entry.key if isinstance(entry, DrawItem) else entry)
         for entry in diff.added:
@@ -402,8 +406,17 @@ class SceneState:
             self._count("visibility_toggles")
             self._show(inst, _shown(item))
 
-    def _move_all(self, items: list) -> None:
-        """Moved items: the pose is ``item.world``, read at the draw; only the count and the tags change."""
+    def _move_all(self, items) -> None:
+        """Moved items: the pose is ``item.world``, read at the draw; only the count and the tags change.
+
+        The same sequence object moved again (a pose plan's items, frame after frame) with no instance
+        added, removed, restyled or shown/hidden since costs nothing per item: its count is remembered.
+        """
+        memo = self._move_memo
+        if memo is not None and memo[0] is items and memo[1] == self._layout:
+            if memo[2]:
+                self._count("pose_updates", memo[2])
+            return
         instances, updates = self.instances, 0
         for item in items:
             inst = instances.get(item.key)
@@ -415,6 +428,7 @@ class SceneState:
                 updates += inst.drawn
         if updates:
             self._count("pose_updates", updates)
+        self._move_memo = (items, self._layout, updates) if isinstance(items, tuple) else None
 
     def _show(self, inst: _Instance, shown: bool) -> None:
         if shown == inst.shown:

@@ -44,6 +44,7 @@ import numpy as np
 from ..bounds._bounds import BoundingSphere
 from ..math.transform3d import _AFFINE_BIT, _CONGRUENT_BIT, AFFINE, CONGRUENT, Transform3D
 from ..nodes._poses import PoseStore
+from ..nodes.node import BOUNDS_EPOCH
 from ..nodes.switch import Switch
 from ..nodes.transform_group import TransformGroup
 from ._alpha_batch import AlphaBatch
@@ -173,8 +174,10 @@ class InterpolatorBatch:
         self.inverse = np.ascontiguousarray(inverse.reshape(n, 16).T)
         self.constants = _constants(axis, inverse)
         stored = [_stored_state(b) for b in members]
-        self.per_target = [(t._transform, kind, dirty, t, t._parent_node() or _NO_PARENT)
-                           for t, (kind, dirty) in zip(self.targets, stored)]
+        self.kinds = np.array([kind for kind, _ in stored], dtype=np.int64)
+        self.dirties = np.array([dirty for _, dirty in stored], dtype=np.int64)
+        self.per_target = [(t, t._parent_node() or _NO_PARENT) for t in self.targets]
+        self.bounds_epoch = None  # BOUNDS_EPOCH when every target's bounds were last invalidated
         self._activation_lanes(chains)
 
     # -- activation --------------------------------------------------------------------------------
@@ -212,8 +215,14 @@ class InterpolatorBatch:
             result[fast] = True
         elif usable and len(fast):
             matrices = self.store.matrices
-            m = self._identity.copy()
-            for lanes, rows in self.steps:  # Node._local_to_vworld_matrix: matrix = tg @ matrix, upwards
+            steps = self.steps
+            if steps and steps[0][0] is None and np.isfinite(matrices).all():
+                # Node._local_to_vworld_matrix starts with tg @ identity: for finite matrices that is tg
+                # up to the sign of zeros, which no step of the test below can tell apart
+                m, steps = matrices[steps[0][1]], steps[1:]
+            else:
+                m = self._identity.copy()
+            for lanes, rows in steps:  # Node._local_to_vworld_matrix: matrix = tg @ matrix, upwards
                 if lanes is None:
                     m = matrices[rows] @ m
                 else:
@@ -242,32 +251,28 @@ class InterpolatorBatch:
         return result
 
     # -- running -----------------------------------------------------------------------------------
-    def run(self, lanes: np.ndarray, values: np.ndarray, finished: np.ndarray, ran: list) -> tuple[list, list]:
+    def run(self, lanes: np.ndarray, values: np.ndarray, finished: np.ndarray, ran: list) -> list | None:
         """Run the members at ``lanes`` (active and due) as ``Interpolator.processStimulus`` would.
 
         ``values``/``finished`` are this frame's Alpha values and finished flags for every member.
-        Returns (finished, odd): the members run whose Alpha is finished (they re-arm passively and
-        leave the batch) and the members not run because their angle is not finite (the caller runs
-        them one by one, then they leave); ``ran`` gets every member run, in order.
+        Returns the members run whose Alpha is finished (they re-arm passively and leave the batch);
+        ``ran`` gets every member run, in order.  Returns None, having done nothing, when an angle is
+        not finite (Transform3D.rotY's general path): the caller runs these lanes one by one.
         """
         if not len(lanes):
-            return [], []
-        members, odd = self.members, []
-        v = values[lanes]
-        changed = lanes[v != self.prev[lanes]]  # NaN != NaN: a NaN value always writes, as in Java
+            return []
+        members = self.members
+        changed = lanes[values[lanes] != self.prev[lanes]]  # NaN != NaN: a NaN value always writes, as in Java
         if len(changed):
             a = values[changed].astype(np.float64)
             angle = (1.0 - a) * self.minimum[changed] + a * self.maximum[changed]
-            finite = np.isfinite(angle)
-            if not finite.all():
-                odd = [members[i] for i in changed[~finite].tolist()]
-                lanes = lanes[~np.isin(lanes, changed[~finite])]
-                changed, angle = changed[finite], angle[finite]
+            if not np.isfinite(angle).all():
+                return None
             self._write(changed, angle)
             self.prev[changed] = values[changed]
-        ran.extend(members[i] for i in lanes.tolist())
+        ran.extend(members if len(lanes) == len(members) else [members[i] for i in lanes.tolist()])
         done = lanes[finished[lanes]]
-        return [members[i] for i in done.tolist()], odd
+        return [members[i] for i in done.tolist()]
 
     def _write(self, lanes: np.ndarray, angle: np.ndarray) -> None:
         """Target rows for ``lanes`` := axis · rotY(angle) · axis⁻¹; each target as setTransform leaves it."""
@@ -293,16 +298,20 @@ class InterpolatorBatch:
                 out[:, r, 3] = p0 * V[3] + K[18 + r] + p2 * V[11] + K[6 + r]
         out[:, 3] = (0.0, 0.0, 0.0, 1.0)
         rows = self.rows[lanes]
-        self.store.matrices[rows] = out
-        self.store.writes[rows] += 1  # the targets' transform-change serial and revision
-        per_target = self.per_target if n == len(self.members) else [self.per_target[i] for i in lanes.tolist()]
-        for t, kind, dirty, target, parent in per_target:  # what setTransform leaves besides the matrix
-            t._type = kind
-            t._dirty = dirty
-            t._auto_normalize = False
-            target._contrib_cache = None
-            if parent._bounds_valid:
-                parent._invalidate_bounds_quietly()
+        store = self.store
+        store.matrices[rows] = out
+        store.writes[rows] += 1  # the targets' transform-change serial and revision
+        store.types[rows] = self.kinds[lanes]  # the classification setTransform leaves
+        store.dirty[rows] = self.dirties[lanes]
+        store.normalize[rows] = False
+        if BOUNDS_EPOCH[0] != self.bounds_epoch:  # some bounds were computed since the last write
+            per_target = self.per_target if whole else [self.per_target[i] for i in lanes.tolist()]
+            for target, parent in per_target:
+                target._contrib_cache = None
+                if parent._bounds_valid:
+                    parent._invalidate_bounds_quietly()
+            if whole:
+                self.bounds_epoch = BOUNDS_EPOCH[0]
         self.store.publish(rows)
 
     def release(self, scheduler) -> None:

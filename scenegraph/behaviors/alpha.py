@@ -53,8 +53,9 @@ __all__ = ["Alpha", "default_alpha_clock"]
 
 _DEFAULT_CLOCK = ManualClock()
 
-#: Bumped by every method that changes an Alpha (constructor, setters, start time, pause/resume, clock,
-#: clone): a cache built from Alphas' state (``_alpha_batch.AlphaBatch``) is stale once it moves.
+#: Bumped by every method that changes an existing Alpha (setters, start time, pause/resume, clock): a
+#: cache built from Alphas' state (``_alpha_batch.AlphaBatch``) is stale once it moves.  Making a new
+#: Alpha (or a copy) does not move it: no cache holds that Alpha yet.
 _EPOCH = [0]
 
 
@@ -143,7 +144,6 @@ class Alpha(NodeComponent):
         else:
             p = {key: given.get(key, default) for key, default in _DEFAULTS.items()}
             self._init_all(*(p[key] for key in _PARAMETERS))
-        _EPOCH[0] += 1
 
     def _init_all(self, loop_count, mode, trigger, phase, inc, inc_ramp, at_one, dec, dec_ramp,
                   at_zero) -> None:
@@ -177,7 +177,6 @@ class Alpha(NodeComponent):
     def _duplicate_attributes(self, original, force_duplicate: bool) -> None:
         super()._duplicate_attributes(original, force_duplicate)
         self._clock = None                     # a copy reads a clock once a live behavior uses it
-        _EPOCH[0] += 1
 
     # -- the clock ------------------------------------------------------------------------------
     def _set_clock(self, clock: Clock | None) -> None:

@@ -225,9 +225,11 @@ class BehaviorScheduler:
             for i in lanes.tolist():
                 self._run_member_alone(batch, i, ran)
             return end
-        done, odd = batch.run(lanes, values, finished, ran)
-        for member in odd:
-            self._run_member_alone(batch, batch.members.index(member), ran)
+        done = batch.run(lanes, values, finished, ran)
+        if done is None:  # a non-finite angle: Transform3D's general path, one by one, in order
+            for i in lanes.tolist():
+                self._run_member_alone(batch, i, ran)
+            return end
         for member in done:
             criterion = member._passive_wakeup_criterion
             criterion._arm(member, self)
@@ -239,8 +241,8 @@ class BehaviorScheduler:
         """One member through ``processStimulus``, as if it were not batched."""
         member = batch.members[i]
         condition = member._condition
-        if member._scheduler is not self or condition is None or not member._enable:
-            return
+        if member._scheduler is not self or condition is None:
+            return  # removed, or its condition changed, by a behavior that ran before it (as in process)
         member._prev_alpha_value = float(batch.prev[i])
         condition._triggered = True
         member._condition = None

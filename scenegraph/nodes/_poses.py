@@ -9,8 +9,14 @@ one gather (``store.matrices[rows]``) and write them with one scatter, and
 tell the renderers once which rows moved (:meth:`publish`) where a
 ``setTransform`` per group would notify a thousand times.
 
+While held, the group's Transform3D also keeps its classification (Java3D's
+type and dirty bits, the auto-normalize flag) in the store's ``types``,
+``dirty`` and ``normalize`` arrays (its class is :class:`_HeldTransform3D`,
+whose ``_type``/``_dirty``/``_auto_normalize`` read and write them), so a batch
+can set a thousand classifications with one assignment too.
+
 A group belongs to at most one store at a time (``TransformGroup._pose``);
-:meth:`release` gives every group back a matrix of its own.
+:meth:`release` gives every group back a matrix and a classification of its own.
 """
 
 from __future__ import annotations
@@ -18,8 +24,29 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.scene_graph_object import notify
+from ..math.transform3d import Transform3D
 
 __all__ = ["PoseStore"]
+
+_STATE = ("_type", "_dirty", "_auto_normalize")
+
+
+def _held(array_name: str, cast):
+    def get(self):
+        return cast(getattr(self._held_store, array_name)[self._held_row])
+
+    def put(self, value):
+        getattr(self._held_store, array_name)[self._held_row] = value
+
+    return property(get, put)
+
+
+class _HeldTransform3D(Transform3D):
+    """A Transform3D whose matrix is a row of a PoseStore and whose classification is in its arrays."""
+
+    _type = _held("types", int)
+    _dirty = _held("dirty", int)
+    _auto_normalize = _held("normalize", bool)
 
 
 class PoseStore:
@@ -39,11 +66,17 @@ class PoseStore:
         self.groups = held
         self.matrices = np.empty((len(held), 4, 4))
         self.writes = np.zeros(len(held), dtype=np.int64)  # per row: transforms written (serial, revision)
+        self.types = np.zeros(len(held), dtype=np.int64)
+        self.dirty = np.zeros(len(held), dtype=np.int64)
+        self.normalize = np.zeros(len(held), dtype=bool)
         self.row_of: dict[int, int] = {}
         for row, group in enumerate(held):
             t = group._transform
             self.matrices[row] = t._m
+            self.types[row], self.dirty[row], self.normalize[row] = t._type, t._dirty, t._auto_normalize
             t._m = self.matrices[row]
+            t._held_store, t._held_row = self, row
+            t.__class__ = _HeldTransform3D
             group._pose = (self, row)
             self.row_of[id(group)] = row
         self.released = False
@@ -69,6 +102,12 @@ class PoseStore:
                 t = group._transform
                 if t._m.base is self.matrices:
                     t._m = t._m.copy()
+                if type(t) is _HeldTransform3D:
+                    state = [getattr(t, name) for name in _STATE]
+                    t.__class__ = Transform3D
+                    for name, value in zip(_STATE, state):
+                        setattr(t, name, value)
+                    del t._held_store, t._held_row
                 group._pose = None
                 writes = int(self.writes[self.row_of[id(group)]])
                 group._tserial += writes

@@ -421,10 +421,16 @@ class Leaf(Node):
     """Java3D ``Leaf``: a node with no children (abstract)."""
 
 
+#: Counts the calls of :func:`_local_bounds` that computed something: while it stands still, no node's
+#: bounds became valid and no TransformGroup cached a contribution (what a batched pose write invalidates).
+BOUNDS_EPOCH = [0]
+
+
 def _local_bounds(node: Node) -> Bounds | None:
     """The node's local bounds, computing stale ones bottom-up without recursion."""
     if node._bounds_valid:
         return node._bounds_cache
+    BOUNDS_EPOCH[0] += 1
     stack = [(node, False)]
     while stack:
         current, expanded = stack.pop()

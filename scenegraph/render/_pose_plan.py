@@ -8,7 +8,9 @@ matrix a TransformGroup gives its children, ``parent slot (or the static world
 above) @ the group's matrix``.  Each frame :meth:`PosePlan.compute` evaluates
 the slots level by level with stacked matrix products (numpy's ``matmul``, the
 same operation ``_walk`` uses, so the worlds are bit-identical), and hands the
-draw items whose world changed to the diff.
+draw items whose world changed to the diff.  While a plan serves them, the
+items' ``world`` arrays are rows of one array written in place (a moved item
+keeps its ``world`` object; compare values, not identity).
 
 The plan holds while the graph's structure and the Switches inside it stay as
 they were; the extractor drops it (writing the current worlds back into its
@@ -85,73 +87,114 @@ class PosePlan:
             while parent is not None:
                 self.ancestor_ids.add(id(parent))
                 parent = parent.render_parent()
-        self._levels(parents, sources, bases)
-        self.item_slots = np.array([s for _i, s in self.item_refs], dtype=np.intp)
-        self.items = [i for i, _s in self.item_refs]
+        new = self._levels(parents, sources, bases)
+        self.node_refs = [(node, path, new[slot], visible) for node, path, slot, visible in self.node_refs]
+        self.env_refs = [(node, key, new[slot], shown) for node, key, slot, shown in self.env_refs]
+        self.items = tuple(item for item, _slot in self.item_refs)
+        self.item_slots = np.array([new[slot] for _item, slot in self.item_refs], dtype=np.intp)
+        self.item_worlds: np.ndarray | None = None  # the items' worlds (each item.world is a row, in place)
         self.worlds: np.ndarray | None = None
         self.stale = True
+        self._force = False
 
-    def _levels(self, parents, sources, bases) -> None:
-        """Group the slots by depth: each level is one gather and one stacked product."""
+    def touch(self) -> None:
+        """A group or shape the plan serves changed by itself (``setTransform``): evaluate everything."""
+        self.stale = self._force = True
+
+    def _levels(self, parents, sources, bases) -> list:
+        """Number the slots level by level (each level a contiguous block: one gather, one stacked
+        product); returns the new number of each slot."""
         depth = []
         for parent in parents:
             depth.append(0 if parent < 0 else depth[parent] + 1)
         self.count = len(parents)
-        row_of, self.levels = self.store.row_of, []
+        order = sorted(range(self.count), key=lambda s: (depth[s], s))
+        new = [0] * self.count
+        for index, slot in enumerate(order):
+            new[slot] = index
+        row_of, holds, self.levels, start = self.store.row_of, self.store.holds, [], 0
         for d in range(max(depth, default=-1) + 1):
-            slots = [s for s in range(self.count) if depth[s] == d]
-            rows = [(i, row_of[id(sources[s])]) for i, s in enumerate(slots) if self.store.holds(sources[s])]
-            others = [(i, sources[s]) for i, s in enumerate(slots) if not self.store.holds(sources[s])]
+            slots = [s for s in order if depth[s] == d]
+            stop = start + len(slots)
+            held = [holds(sources[s]) for s in slots]
             above = (np.stack([bases[s] for s in slots]) if d == 0
-                     else np.array([parents[s] for s in slots], dtype=np.intp))
-            self.levels.append((
-                np.array(slots, dtype=np.intp), above,
-                np.array([i for i, _ in rows], dtype=np.intp), np.array([r for _, r in rows], dtype=np.intp),
-                np.array([i for i, _ in others], dtype=np.intp), [g for _, g in others],
-            ))
+                     else np.array([new[parents[s]] for s in slots], dtype=np.intp))
+            at_rows = np.array([i for i, h in enumerate(held) if h], dtype=np.intp)
+            rows = np.array([row_of[id(sources[s])] for s, h in zip(slots, held) if h], dtype=np.intp)
+            at_others = np.array([i for i, h in enumerate(held) if not h], dtype=np.intp)
+            others = [sources[s] for s, h in zip(slots, held) if not h]
+            self.levels.append((start, stop, above, at_rows, rows, at_others, others))
+            start = stop
+        return new
 
     def covers(self, node) -> bool:
         return id(node) in self.node_ids
 
-    def compute(self, moved: list, place_env) -> None:
-        """Evaluate every slot from the groups' current matrices; items whose world changed go to ``moved``."""
-        worlds = np.empty((self.count, 4, 4))
-        matrices = self.store.matrices
-        for d, (slots, above, at_rows, rows, at_others, others) in enumerate(self.levels):
-            local = np.empty((len(slots), 4, 4))
+    def compute(self, place_env) -> tuple | list:
+        """Evaluate the slots from the groups' current matrices; returns the items whose world changed
+        (the plan's own tuple when all did: read it, do not keep it).
+
+        A level is evaluated again only if one of its store rows was written since the last compute, one
+        of its groups is not in the store, or a slot of the level above changed; the items' worlds are
+        rows of one array, updated in place.
+        """
+        matrices, writes = self.store.matrices, self.store.writes
+        first = self.worlds is None
+        if first:
+            self.worlds = np.empty((self.count, 4, 4))
+            self._seen = writes.copy()
+        worlds, seen = self.worlds, self._seen
+        force, self._force = first or self._force, False
+        changed = np.zeros(self.count, dtype=bool)
+        above_changed = False
+        for d, (start, stop, above, at_rows, rows, at_others, others) in enumerate(self.levels):
+            written = len(rows) and (seen[rows] != writes[rows]).any()
+            if not (force or written or others or above_changed):
+                continue
+            local = np.empty((stop - start, 4, 4))
             if len(rows):
                 local[at_rows] = matrices[rows]
             if others:
                 local[at_others] = np.stack([g._transform._m for g in others])
-            worlds[slots] = (above if d == 0 else worlds[above]) @ local
-        previous, self.worlds, self.stale = self.worlds, worlds, False
-        if previous is None:
-            changed = np.ones(self.count, dtype=bool)
-        else:
-            changed = (worlds != previous).reshape(self.count, 16).any(axis=1)  # NaN: always changed
-        if len(self.item_slots):
-            hit = changed[self.item_slots]
-            if hit.all():
-                items, at = self.items, self.item_slots
-            else:
-                chosen = np.flatnonzero(hit)
-                items, at = [self.items[i] for i in chosen.tolist()], self.item_slots[chosen]
-            for item, world in zip(items, worlds[at]):  # each world a view of one fresh array
-                item.world = world
-            moved.extend(items)
+            block = (above if d == 0 else worlds[above]) @ local
+            level_changed = (block != worlds[start:stop]).reshape(-1, 16).any(axis=1)  # NaN: changed
+            worlds[start:stop] = block
+            if first:
+                level_changed[:] = True
+            changed[start:stop] = level_changed
+            above_changed = bool(level_changed.any())
+        seen[...] = writes
+        self.stale = False
         for node, key, slot, shown in self.env_refs:
             if changed[slot]:
-                place_env(node, key, worlds[slot], shown)
+                place_env(node, key, worlds[slot].copy(), shown)
+        if not len(self.item_slots):
+            return ()
+        if self.item_worlds is None:
+            self.item_worlds = worlds[self.item_slots]
+            for item, world in zip(self.items, self.item_worlds):
+                item.world = world
+            return self.items
+        hit = changed[self.item_slots]
+        if hit.all():
+            self.item_worlds[...] = worlds[self.item_slots]
+            return self.items
+        chosen = np.flatnonzero(hit)
+        self.item_worlds[chosen] = worlds[self.item_slots[chosen]]
+        return [self.items[i] for i in chosen.tolist()]
 
     def settle(self, places: dict) -> None:
         """Write the current worlds into ``places`` (the extractor's), for the places this plan served."""
         worlds = self.worlds
         if worlds is None:
             return
+        worlds = worlds.copy()  # the places keep these; the plan's arrays are written in place
         for node, path, slot, visible in self.node_refs:
             entry = places.get(id(node))
             if entry is not None and path in entry:
                 entry[path] = (node, worlds[slot], visible)
+        for item, world in zip(self.items, worlds[self.item_slots]):
+            item.world = world
 
 
 def _depth(node) -> int:

@@ -425,7 +425,7 @@ class SceneExtractor:
                         if isinstance(obj, Switch):
                             self._drop_plan(key)  # what is shown below changes: walk it again
                         else:
-                            plan.stale = True
+                            plan.touch()
                 self._dirty_nodes[id(obj)] = obj
             elif isinstance(obj, ENV_LEAVES):
                 if id(obj) in self._places:
@@ -604,9 +604,9 @@ class SceneExtractor:
         if plan_moved:
             if diff.moved:  # moved by a walk too: one list, made unique by _publish
                 diff.moved.extend(plan_moved)
-                plan_moved = []
+                plan_moved = ()
             else:
-                diff.moved = plan_moved
+                diff.moved = plan_moved  # unique and current already (maybe the plan's tuple: read only)
         self._refresh_environment(diff)
         self._diff = FrameDiff()
         return self._publish(diff, unique_moved=bool(plan_moved))
@@ -628,11 +628,10 @@ class SceneExtractor:
         for key, store in pending.items():
             if key not in self._plans and not store.released:
                 self._plans[key] = PosePlan(self, store, ENV_LEAVES)
-        moved: list = []
-        for plan in self._plans.values():
-            if plan.stale:
-                plan.compute(moved, self._place_env)
-        return moved
+        moved = [m for plan in self._plans.values() if plan.stale for m in (plan.compute(self._place_env),) if m]
+        if len(moved) == 1:
+            return moved[0]  # one plan: its own sequence (a tuple when all its items moved)
+        return [item for part in moved for item in part]
 
     def _drop_plan(self, key: int) -> None:
         """Stop serving worlds from a plan: bring it up to date, then write its worlds into the places."""
@@ -640,7 +639,7 @@ class SceneExtractor:
         if plan is None:
             return
         if plan.stale:
-            plan.compute(self._diff.moved, self._place_env)
+            self._diff.moved.extend(plan.compute(self._place_env))
         plan.settle(self._places)
 
     def _drop_plans(self) -> None:
@@ -684,14 +683,14 @@ class SceneExtractor:
         shape = item.shape
         stamp = (shape.revision, tuple(self._revisions.get(item.key, ())))
         cached = self._bounds.get(item.key)
-        if cached is not None and cached[0] is item.world and cached[1] == stamp:
-            return cached[2]
+        if cached is not None and cached[1] == stamp and np.array_equal(cached[0], item.world):
+            return cached[2]  # by value: a pose plan moves an item's world in place
         local = shape.render_bounds()
         bounds = None
         if local is not None:
             bounds = local.clone()
             bounds.transform(item.world)
-        self._bounds[item.key] = (item.world, stamp, bounds)
+        self._bounds[item.key] = (item.world.copy(), stamp, bounds)
         return bounds
 
     def _ancestors(self, item: DrawItem) -> set:

@@ -274,9 +274,6 @@ def test_snapshot_is_taken_at_construction():
 
 # -- alpha_epoch -------------------------------------------------------------------------------------
 @pytest.mark.parametrize("call", [
-    lambda a: Alpha(),
-    lambda a: Alpha(2, 1000),
-    lambda a: Alpha(1, INC | DEC, 0, 0, 100, 10, 0, 100, 10, 0),
     lambda a: a.set_start_time(5),
     lambda a: a.setStartTime(6),
     lambda a: a.set_loop_count(3),
@@ -296,7 +293,6 @@ def test_snapshot_is_taken_at_construction():
     lambda a: (a.pause(100), alpha_epoch(), a.resume(200))[1],
     lambda a: a._set_clock(ManualClock()),
     lambda a: a._set_clock(None),
-    lambda a: a.clone_node_component(True),
 ])
 def test_epoch_moves_on_every_mutation(call):
     alpha = Alpha(-1, INC | DEC, 0, 0, 1000, 100, 0, 1000, 100, 0)
@@ -307,9 +303,12 @@ def test_epoch_moves_on_every_mutation(call):
     assert alpha_epoch() != before
 
 
-def test_epoch_stays_on_reads():
+def test_epoch_stays_on_reads_and_new_alphas():
+    """Reads change nothing; a new Alpha (or a copy) is in no batch yet, so making one moves nothing."""
     alpha = Alpha(2, 1000)
     before = alpha_epoch()
+    Alpha(1, INC | DEC, 0, 0, 100, 10, 0, 100, 10, 0)
+    alpha.clone_node_component(True)
     alpha.value(500)
     alpha.value()
     alpha.finished()
