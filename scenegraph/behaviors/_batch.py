@@ -90,8 +90,19 @@ def batchable(behavior, scheduler) -> bool:
     return not behavior._current_transform._auto_normalize
 
 
-def _stored_state(behavior) -> tuple[int, int]:
-    """(type, dirty) a target's Transform3D has after the one-by-one ``setTransform`` of this member."""
+def _stored_state(behavior, memo: dict) -> tuple[int, int]:
+    """(type, dirty) a target's Transform3D has after the one-by-one ``setTransform`` of this member.
+
+    It depends only on the classifications of the axis and its inverse (``memo`` is keyed by them).
+    """
+    axis, inverse = behavior._axis, behavior._axis_inverse
+    key = (axis._type, axis._dirty, inverse._type, inverse._dirty)
+    if key not in memo:
+        memo[key] = _simulate(behavior)
+    return memo[key]
+
+
+def _simulate(behavior) -> tuple[int, int]:
     out = Transform3D()
     behavior.compute_transform(0.25, out)
     stored = Transform3D(out)  # setTransform copies, then checks is_affine on the copy
@@ -152,13 +163,12 @@ class InterpolatorBatch:
                 continue
             targets.add(tid)
             kept.append(b)
-        members = kept
-        chains = [_chain(b) for b in members]
-        groups = [b._target for b in members] + [g for chain, _ in chains for g in chain]
+        chains = [_chain(b) for b in kept]
+        groups = [b._target for b in kept] + [g for chain, _ in chains for g in chain]
         self.store = PoseStore(groups)
         held = self.store.row_of
-        members = [b for b in members if id(b._target) in held]
-        chains = [_chain(b) for b in members]
+        members = [b for b in kept if id(b._target) in held]
+        chains = [c for b, c in zip(kept, chains) if id(b._target) in held]
         self.members = members
         n = len(members)
         self.keys = np.array([(b._interval << 40) | b._live_seq for b in members], dtype=np.int64)
@@ -173,7 +183,8 @@ class InterpolatorBatch:
         self.axis = np.ascontiguousarray(axis.reshape(n, 16).T)  # (16, n): one row per element
         self.inverse = np.ascontiguousarray(inverse.reshape(n, 16).T)
         self.constants = _constants(axis, inverse)
-        stored = [_stored_state(b) for b in members]
+        memo: dict = {}
+        stored = [_stored_state(b, memo) for b in members]
         self.kinds = np.array([kind for kind, _ in stored], dtype=np.int64)
         self.dirties = np.array([dirty for _, dirty in stored], dtype=np.int64)
         self.per_target = [(t, t._parent_node() or _NO_PARENT) for t in self.targets]

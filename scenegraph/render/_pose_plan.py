@@ -108,7 +108,7 @@ class PosePlan:
         for parent in parents:
             depth.append(0 if parent < 0 else depth[parent] + 1)
         self.count = len(parents)
-        order = sorted(range(self.count), key=lambda s: (depth[s], s))
+        order = sorted(range(self.count), key=depth.__getitem__)  # stable: by depth, then slot
         new = [0] * self.count
         for index, slot in enumerate(order):
             new[slot] = index
