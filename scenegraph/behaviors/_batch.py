@@ -1,4 +1,4 @@
-"""The RotationInterpolators of a frame run together, with numpy: the scheduler's fast path.
+"""The Rotation- and PositionInterpolators of a frame run together, with numpy: the scheduler's fast path.
 
 A universe animated by a thousand RotationInterpolators spends its frame in
 Python call overhead if each runs ``processStimulus`` on its own (an Alpha
@@ -10,10 +10,11 @@ scheduler's *steady* interpolators -- the ones armed with their default
 
 * Alpha values from :class:`~scenegraph.behaviors._alpha_batch.AlphaBatch`
   (bit-identical to ``Alpha.value()``);
-* the angle ``(1 - a)·min + a·max`` in double, ``Math.sin``/``Math.cos`` per
-  lane, and ``axis · rotY · axis⁻¹`` with the float operations of
-  ``Transform3D.mul`` in the same order, so every target matrix is the one
-  the one-by-one path writes, bit for bit;
+* the angle (position) ``(1 - a)·min + a·max`` in double, ``Math.sin``/``Math.cos``
+  per lane, and ``axis · rotY · axis⁻¹`` (``axis · translate(x, 0, 0) · axis⁻¹``)
+  with the float operations of ``Transform3D.mul`` in the same order (the
+  terms that do not depend on the angle computed once), so every target
+  matrix is the one the one-by-one path writes, bit for bit;
 * the target matrices are rows of a :class:`~scenegraph.nodes._poses.PoseStore`,
   written with one scatter; each target still gets the classification,
   transform-change count and bounds invalidation ``setTransform`` gives it, and
@@ -24,7 +25,8 @@ scheduler's *steady* interpolators -- the ones armed with their default
   activation spheres with ``BoundingSphere.intersect``'s arithmetic; other
   regions take the scheduler's own test.
 
-What stays one by one: interpolators of other classes or subclasses,
+What stays one by one: interpolators of other classes (ScaleInterpolator's
+classification depends on the scale's value) or subclasses,
 finished or paused Alphas (they re-arm passively and leave the batch),
 targets without ALLOW_TRANSFORM_WRITE (the error is the scheduler's to
 report), targets shared by two interpolators, axes the Transform3D fast
@@ -49,12 +51,12 @@ from ..nodes.switch import Switch
 from ..nodes.transform_group import TransformGroup
 from ._alpha_batch import AlphaBatch
 from ._sandwich import _RIGID_DIRTY, _RIGID_TYPE
-from .interpolators import RotationInterpolator
+from .interpolators import PositionInterpolator, RotationInterpolator
 
 __all__ = ["InterpolatorBatch", "batchable"]
 
 #: What ``Interpolator.processStimulus`` (not overridden) does for these classes is done here.
-BATCHED_TYPES = (RotationInterpolator,)
+BATCHED_TYPES = (RotationInterpolator, PositionInterpolator)
 _OWN_METHODS = ("process_stimulus", "processStimulus", "initialize", "_update", "compute_transform")
 _WRITE = TransformGroup.ALLOW_TRANSFORM_WRITE
 
@@ -82,12 +84,27 @@ def batchable(behavior, scheduler) -> bool:
     if (target._live_count or target._compiled) and not target._caps >> _WRITE & 1:
         return False
     axis, inverse = behavior._axis, behavior._axis_inverse
-    dirty = axis._dirty | _RIGID_DIRTY | inverse._dirty
-    if dirty & (_CONGRUENT_BIT | _AFFINE_BIT) or not axis._type & _RIGID_TYPE & inverse._type & CONGRUENT:
-        return False
-    if not axis._type & inverse._type & AFFINE:
+    local_type, local_dirty = _local_state(behavior)
+    dirty = axis._dirty | local_dirty | inverse._dirty
+    if dirty & (_CONGRUENT_BIT | _AFFINE_BIT) or not axis._type & local_type & inverse._type & CONGRUENT:
+        return False  # sandwich_values' condition: otherwise computeTransform takes Transform3D.mul
+    if not axis._type & inverse._type & local_type & AFFINE:
         return False  # a projective axis: Transform3D.mul's general product, one by one
     return not behavior._current_transform._auto_normalize
+
+
+_TRANSLATION_STATE: list = []
+
+
+def _local_state(behavior) -> tuple[int, int]:
+    """The classification of ``M(α)`` for a finite value: rotY's, or a translation's (set_translation)."""
+    if type(behavior) is RotationInterpolator:
+        return _RIGID_TYPE, _RIGID_DIRTY
+    if not _TRANSLATION_STATE:
+        local = Transform3D()
+        local.set_translation((0.5, 0.0, 0.0))
+        _TRANSLATION_STATE.append((local._type, local._dirty))
+    return _TRANSLATION_STATE[0]
 
 
 def _stored_state(behavior, memo: dict) -> tuple[int, int]:
@@ -96,7 +113,7 @@ def _stored_state(behavior, memo: dict) -> tuple[int, int]:
     It depends only on the classifications of the axis and its inverse (``memo`` is keyed by them).
     """
     axis, inverse = behavior._axis, behavior._axis_inverse
-    key = (axis._type, axis._dirty, inverse._type, inverse._dirty)
+    key = (type(behavior), axis._type, axis._dirty, inverse._type, inverse._dirty)
     if key not in memo:
         memo[key] = _simulate(behavior)
     return memo[key]
@@ -150,6 +167,29 @@ def _constants(axis: np.ndarray, inverse: np.ndarray) -> np.ndarray:
     return out
 
 
+def _translation_constants(axis: np.ndarray, inverse: np.ndarray) -> np.ndarray:
+    """What ``axis · translate(x, 0, 0) · axis⁻¹`` computes without x, per lane: (25, n) float64.
+
+    Rows 0-15: the product's elements but the last column (left 0 there); 16-18 ``a1·0.0`` and
+    19-21 ``a2·0.0`` of each axis row (the first product's last column is ``a0·x + a1·0 + a2·0 + a3``);
+    22-24 ``p0·inv[3] + p1·inv[7] + p2·inv[11]`` of each row (the second's, before ``+ p3``).
+    """
+    A = axis.reshape(-1, 16).T
+    V = inverse.reshape(-1, 16).T
+    out = np.zeros((25, A.shape[1]))
+    with np.errstate(all="ignore"):
+        for r in range(3):
+            a0, a1, a2 = A[4 * r], A[4 * r + 1], A[4 * r + 2]
+            p = [a0 * 1.0 + a1 * 0.0 + a2 * 0.0, a0 * 0.0 + a1 * 1.0 + a2 * 0.0, a0 * 0.0 + a1 * 0.0 + a2 * 1.0]
+            for c in range(3):
+                out[4 * r + c] = p[0] * V[c] + p[1] * V[4 + c] + p[2] * V[8 + c]
+            out[16 + r] = a1 * 0.0
+            out[19 + r] = a2 * 0.0
+            out[22 + r] = p[0] * V[3] + p[1] * V[7] + p[2] * V[11]
+        out[15] = 1.0  # the last row (0, 0, 0, 1)
+    return out
+
+
 class InterpolatorBatch:
     """The batched members of one scheduler, in scheduling order (interval, then the order they went live)."""
 
@@ -175,14 +215,20 @@ class InterpolatorBatch:
         self.rows = np.array([held[id(b._target)] for b in members], dtype=np.intp)
         self.targets = [b._target for b in members]
         self.alphas = AlphaBatch([b._alpha for b in members])
-        self.minimum = np.array([b._minimum_angle for b in members], dtype=np.float64)
-        self.maximum = np.array([b._maximum_angle for b in members], dtype=np.float64)
+        rotations = [type(b) is RotationInterpolator for b in members]
+        self.rotating = np.flatnonzero(rotations)  # the other lanes are PositionInterpolators
+        self.moving = np.flatnonzero(np.logical_not(rotations))
+        self.low = np.array([b._minimum_angle if r else b._start_position for b, r in zip(members, rotations)],
+                            dtype=np.float64)
+        self.high = np.array([b._maximum_angle if r else b._end_position for b, r in zip(members, rotations)],
+                             dtype=np.float64)
         self.prev = np.array([b._prev_alpha_value for b in members], dtype=np.float32)
         axis = np.array([b._axis._m for b in members]).reshape(n, 4, 4)
         inverse = np.array([b._axis_inverse._m for b in members]).reshape(n, 4, 4)
         self.axis = np.ascontiguousarray(axis.reshape(n, 16).T)  # (16, n): one row per element
         self.inverse = np.ascontiguousarray(inverse.reshape(n, 16).T)
         self.constants = _constants(axis, inverse)
+        self.translation_constants = _translation_constants(axis, inverse)
         memo: dict = {}
         stored = [_stored_state(b, memo) for b in members]
         self.kinds = np.array([kind for kind, _ in stored], dtype=np.int64)
@@ -276,38 +322,34 @@ class InterpolatorBatch:
         changed = lanes[values[lanes] != self.prev[lanes]]  # NaN != NaN: a NaN value always writes, as in Java
         if len(changed):
             a = values[changed].astype(np.float64)
-            angle = (1.0 - a) * self.minimum[changed] + a * self.maximum[changed]
-            if not np.isfinite(angle).all():
+            with np.errstate(all="ignore"):  # inf · 0 is NaN, as in Java: such lanes go one by one
+                blend = (1.0 - a) * self.low[changed] + a * self.high[changed]  # Java's float operands, in double
+            if not np.isfinite(blend).all():
                 return None
-            self._write(changed, angle)
+            self._write(changed, blend)
             self.prev[changed] = values[changed]
         ran.extend(members if len(lanes) == len(members) else [members[i] for i in lanes.tolist()])
         done = lanes[finished[lanes]]
         return [members[i] for i in done.tolist()]
 
-    def _write(self, lanes: np.ndarray, angle: np.ndarray) -> None:
-        """Target rows for ``lanes`` := axis · rotY(angle) · axis⁻¹; each target as setTransform leaves it."""
+    def _write(self, lanes: np.ndarray, blend: np.ndarray) -> None:
+        """Target rows for ``lanes`` := axis · M(blend) · axis⁻¹; each target as setTransform leaves it."""
         n = len(lanes)
         if not n:
             return
-        angles = angle.tolist()
-        sin = np.fromiter(map(math.sin, angles), np.float64, n)  # Math.sin, as Transform3D.rotY
-        cos = np.fromiter(map(math.cos, angles), np.float64, n)
         whole = n == len(self.members)
-        A = self.axis if whole else self.axis[:, lanes]
-        V = self.inverse if whole else self.inverse[:, lanes]
-        K = self.constants if whole else self.constants[:, lanes]
-        neg = -sin
         out = np.empty((n, 4, 4))
-        with np.errstate(all="ignore"):
-            for r in range(3):  # first = axis · rotY (affine · affine), then first · inverse
-                a0, a2 = A[4 * r], A[4 * r + 2]
-                p0 = a0 * cos + K[r] + a2 * neg  # column 1 of first (K[3 + r]) is in the K[9..20] terms
-                p2 = a0 * sin + K[r] + a2 * cos
-                for c in range(3):
-                    out[:, r, c] = p0 * V[c] + K[9 + 3 * r + c] + p2 * V[8 + c]
-                out[:, r, 3] = p0 * V[3] + K[18 + r] + p2 * V[11] + K[6 + r]
-        out[:, 3] = (0.0, 0.0, 0.0, 1.0)
+        if not len(self.moving):
+            self._rotations(out, lanes, blend, whole)
+        elif not len(self.rotating):
+            self._translations(out, lanes, blend, whole)
+        else:
+            turning = np.isin(lanes, self.rotating, assume_unique=True)
+            for mask, fill in ((turning, self._rotations), (~turning, self._translations)):
+                if mask.any():
+                    part = np.empty((int(mask.sum()), 4, 4))
+                    fill(part, lanes[mask], blend[mask], False)
+                    out[mask] = part
         rows = self.rows[lanes]
         store = self.store
         store.matrices[rows] = out
@@ -324,6 +366,36 @@ class InterpolatorBatch:
             if whole:
                 self.bounds_epoch = BOUNDS_EPOCH[0]
         self.store.publish(rows)
+
+    def _rotations(self, out: np.ndarray, lanes: np.ndarray, angle: np.ndarray, whole: bool) -> None:
+        """``out`` := axis · rotY(angle) · axis⁻¹ for rotating ``lanes`` (``_constants`` holds the rest)."""
+        n = len(lanes)
+        angles = angle.tolist()
+        sin = np.fromiter(map(math.sin, angles), np.float64, n)  # Math.sin, as Transform3D.rotY
+        cos = np.fromiter(map(math.cos, angles), np.float64, n)
+        A = self.axis if whole else self.axis[:, lanes]
+        V = self.inverse if whole else self.inverse[:, lanes]
+        K = self.constants if whole else self.constants[:, lanes]
+        neg = -sin
+        with np.errstate(all="ignore"):
+            for r in range(3):  # first = axis · rotY (affine · affine), then first · inverse
+                a0, a2 = A[4 * r], A[4 * r + 2]
+                p0 = a0 * cos + K[r] + a2 * neg  # column 1 of first (K[3 + r]) is in the K[9..20] terms
+                p2 = a0 * sin + K[r] + a2 * cos
+                for c in range(3):
+                    out[:, r, c] = p0 * V[c] + K[9 + 3 * r + c] + p2 * V[8 + c]
+                out[:, r, 3] = p0 * V[3] + K[18 + r] + p2 * V[11] + K[6 + r]
+        out[:, 3] = (0.0, 0.0, 0.0, 1.0)
+
+    def _translations(self, out: np.ndarray, lanes: np.ndarray, x: np.ndarray, whole: bool) -> None:
+        """``out`` := axis · translate(x, 0, 0) · axis⁻¹: only the last column depends on x."""
+        A = self.axis if whole else self.axis[:, lanes]
+        K = self.translation_constants if whole else self.translation_constants[:, lanes]
+        out[:] = K[:16].T.reshape(-1, 4, 4)  # everything but the last column is constant
+        with np.errstate(all="ignore"):
+            for r in range(3):
+                p3 = A[4 * r] * x + K[16 + r] + K[19 + r] + A[4 * r + 3]  # a0·x + a1·0 + a2·0 + a3
+                out[:, r, 3] = K[22 + r] + p3
 
     def release(self, scheduler) -> None:
         """Hand every member back to the one-by-one path, armed for the next frame."""

@@ -18,7 +18,7 @@ One frame (:meth:`BehaviorScheduler.process`, run by
 The set of behaviors to run is decided before the first one runs: what a
 behavior does (a post, a transform change) wakes others at the next frame.
 
-Steady RotationInterpolators (armed with their default criterion, doing
+Steady Rotation- and PositionInterpolators (armed with their default criterion, doing
 exactly what ``Interpolator.processStimulus`` does) run together with numpy
 (:mod:`scenegraph.behaviors._batch`), at their place in the same order: the
 batch is split around the other behaviors due in the frame, and anything that

@@ -170,11 +170,13 @@ class PosePlan:
                 place_env(node, key, worlds[slot].copy(), shown)
         if not len(self.item_slots):
             return ()
-        if self.item_worlds is None:
+        if self.item_worlds is None:  # first compute: moved are the items whose world is not what it was
+            before = np.stack([item.world for item in self.items])
             self.item_worlds = worlds[self.item_slots]
             for item, world in zip(self.items, self.item_worlds):
                 item.world = world
-            return self.items
+            differs = (self.item_worlds != before).reshape(len(self.items), 16).any(axis=1)
+            return self.items if differs.all() else [self.items[i] for i in np.flatnonzero(differs).tolist()]
         hit = changed[self.item_slots]
         if hit.all():
             self.item_worlds[...] = worlds[self.item_slots]

@@ -413,7 +413,12 @@ class SceneExtractor:
                 plan.stale = True
             return
         if kind == "poses_released":
-            self._drop_plan(id(obj))
+            if id(obj) in self._plans:
+                self._drop_plan(id(obj))
+            elif self._pending_stores.pop(id(obj), None) is not None:
+                for group in obj.groups:  # moves published, never planned: walk those groups again
+                    if id(group) in self._places:
+                        self._dirty_nodes[id(group)] = group
             return
         if self._plans and ((kind in ("attached", "detached") and self._ours(other))
                             or (kind == "relinked" and id(obj) in self._places)):

@@ -210,3 +210,22 @@ def test_assert_frame_fixture_writes_then_compares_goldens(tmp_path, assert_fram
     assert assert_frame(CUBE.build_scene(), 250, golden, (48, 48)).differing_pixels == 0
     with pytest.raises(AssertionError, match="does not match golden"):
         assert_frame(CUBE.build_scene(), 2250, golden, (48, 48))
+
+
+@pytest.mark.gl
+def test_mp4_through_the_real_ffmpeg_decodes_to_the_frames(tmp_path):
+    """The real imageio-ffmpeg (in the test extra): the file decodes to as many frames, of the size given,
+    each close to the frame drawn (H.264 is lossy: compared by mean error, not pixel for pixel)."""
+    imageio_ffmpeg = pytest.importorskip("imageio_ffmpeg")
+    out = tmp_path / "cube.mp4"
+    assert render_animation(CUBE.build_scene(), out, seconds=0.5, fps=10, size=(64, 48), progress=False) == [out]
+    reader = imageio_ffmpeg.read_frames(str(out))
+    meta = reader.__next__()
+    assert tuple(meta["size"]) == (64, 48) and meta["fps"] == pytest.approx(10.0)
+    decoded = [np.frombuffer(f, np.uint8).reshape(48, 64, 3) for f in reader]
+    drawn = [np.asarray(render_frame(CUBE.build_scene(), t, (64, 48))) for t in (0.0, 100.0, 200.0, 300.0, 400.0)]
+    assert len(decoded) == len(drawn) == 5
+    for got, want in zip(decoded, drawn):
+        assert np.abs(got.astype(int) - want.astype(int)).mean() < 6.0
+    assert np.abs(decoded[0].astype(int) - drawn[4].astype(int)).mean() > np.abs(
+        decoded[4].astype(int) - drawn[4].astype(int)).mean()  # the frames are in order, not all alike
