@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.scene_graph_object import notify
-from ..math.transform3d import Transform3D
+from ..math.transform3d import Transform3D, _restore
 
 __all__ = ["PoseStore"]
 
@@ -47,6 +47,10 @@ class _HeldTransform3D(Transform3D):
     _type = _held("types", int)
     _dirty = _held("dirty", int)
     _auto_normalize = _held("normalize", bool)
+
+    def __reduce__(self):  # a pickled copy is a plain Transform3D with the same state
+        state = (self._type, self._dirty, self._rot, self._scales, self._auto_normalize)
+        return (_restore, (Transform3D, self._mat(), state))
 
 
 class PoseStore:

@@ -44,20 +44,13 @@ from scenegraph import (
     WakeupOnTransformChange,
 )
 from scenegraph.behaviors.scheduler import BehaviorWarning
+from batch_reference import Bits, OneByOne, OneByOnePosition
 from scenegraph.simple_universe import SimpleUniverse
 from scenegraph.snapshot import offscreen_canvas
 from scenegraph.utils.geometry import ColorCube
 
 TWO_PI = 2.0 * math.pi
 EVERYWHERE = BoundingSphere(Point3d(0.0, 0.0, 0.0), 1000.0)
-
-
-class OneByOne(RotationInterpolator):
-    """A RotationInterpolator that is not the exact class: never batched (the reference path)."""
-
-
-class OneByOnePosition(PositionInterpolator):
-    """A PositionInterpolator that is not the exact class: never batched (the reference path)."""
 
 
 #: When set, every third interpolator ``Scene.spin`` makes is a PositionInterpolator (same arguments:
@@ -75,25 +68,6 @@ def _mix(request):
 
 
 # -- recording -----------------------------------------------------------------------------------------
-class Bits:
-    """Float64 values compared bit for bit (-0.0 != 0.0, NaN payloads count), shown as floats."""
-
-    __slots__ = ("raw",)
-
-    def __init__(self, values) -> None:
-        self.raw = np.array(values, dtype=np.float64).tobytes()
-
-    def __eq__(self, other) -> bool:
-        return isinstance(other, Bits) and self.raw == other.raw
-
-    def __hash__(self) -> int:
-        return hash(self.raw)
-
-    def __repr__(self) -> str:
-        values = np.frombuffer(self.raw, dtype=np.float64)
-        return "Bits(" + ", ".join(repr(float(v)) for v in values) + ")"
-
-
 def bounds_key(bounds):
     """A Bounds as comparable values (type, then its numbers bit for bit)."""
     if bounds is None:

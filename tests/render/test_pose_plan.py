@@ -44,34 +44,13 @@ from scenegraph import (
     WakeupOnElapsedFrames,
 )
 from scenegraph.render.extract import SceneExtractor
+from batch_reference import Bits, OneByOne
 from scenegraph.simple_universe import SimpleUniverse
 from scenegraph.snapshot import offscreen_canvas
 from scenegraph.utils.geometry import ColorCube
 
 TWO_PI = 2.0 * math.pi
 EVERYWHERE = BoundingSphere(Point3d(0.0, 0.0, 0.0), 1000.0)
-
-
-class OneByOne(RotationInterpolator):
-    """A RotationInterpolator that is not the exact class: never batched (the reference path)."""
-
-
-class Bits:
-    """Float64 values compared bit for bit (-0.0 != 0.0), shown as floats."""
-
-    __slots__ = ("raw",)
-
-    def __init__(self, values) -> None:
-        self.raw = np.array(values, dtype=np.float64).tobytes()
-
-    def __eq__(self, other) -> bool:
-        return isinstance(other, Bits) and self.raw == other.raw
-
-    def __hash__(self) -> int:
-        return hash(self.raw)
-
-    def __repr__(self) -> str:
-        return "Bits(" + ", ".join(repr(float(v)) for v in np.frombuffer(self.raw, dtype=np.float64)) + ")"
 
 
 # -- scenes ------------------------------------------------------------------------------------------------
