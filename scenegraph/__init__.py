@@ -98,6 +98,20 @@ __all__ += [
     "TCBKeyFrame", "TCBSplinePathInterpolator",
 ]
 
+from .components.appearance.pbr_material import PBRMaterial  # noqa: E402  (not a Java3D class)
+
+__all__ += ["PBRMaterial"]
+
+from .loaders import (  # noqa: E402
+    GltfLoader, IncorrectFormatException, Loader, LoaderBase, LoaderWarning, MeshFileLoader, ObjectFile,
+    ParsingErrorException, Scene, SceneBase, load,
+)
+
+__all__ += [
+    "load", "Loader", "LoaderBase", "Scene", "SceneBase", "IncorrectFormatException", "ParsingErrorException",
+    "ObjectFile", "GltfLoader", "MeshFileLoader", "LoaderWarning",
+]
+
 from . import _compat  # noqa: E402  (the flat layout's module paths, see docs/architecture.md)
 
 _compat.install()

@@ -7,7 +7,7 @@ import builtins
 import enum
 from typing import Any
 
-__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator']
+__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning']
 
 __version__: str
 
@@ -232,6 +232,8 @@ class Appearance(NodeComponent):
     ALLOW_LINE_ATTRIBUTES_WRITE: int
     ALLOW_MATERIAL_READ: int
     ALLOW_MATERIAL_WRITE: int
+    ALLOW_PBR_MATERIAL_READ: int
+    ALLOW_PBR_MATERIAL_WRITE: int
     ALLOW_POINT_ATTRIBUTES_READ: int
     ALLOW_POINT_ATTRIBUTES_WRITE: int
     ALLOW_POLYGON_ATTRIBUTES_READ: int
@@ -260,6 +262,8 @@ class Appearance(NodeComponent):
         """Java3D spelling of :meth:`get_line_attributes`. Java3D ``getLineAttributes()``: the LineAttributes, or None (defaults apply)."""
     def getMaterial(self) -> Any:
         """Java3D spelling of :meth:`get_material`. Java3D ``getMaterial()``: the Material, or None (defaults apply)."""
+    def getPbrMaterial(self) -> Any:
+        """Java3D spelling of :meth:`get_pbr_material`. Java3D ``getPbrMaterial()``: the PBRMaterial, or None (defaults apply)."""
     def getPointAttributes(self) -> Any:
         """Java3D spelling of :meth:`get_point_attributes`. Java3D ``getPointAttributes()``: the PointAttributes, or None (defaults apply)."""
     def getPolygonAttributes(self) -> Any:
@@ -284,6 +288,8 @@ class Appearance(NodeComponent):
         """Java3D ``getLineAttributes()``: the LineAttributes, or None (defaults apply)."""
     def get_material(self) -> Any:
         """Java3D ``getMaterial()``: the Material, or None (defaults apply)."""
+    def get_pbr_material(self) -> Any:
+        """Java3D ``getPbrMaterial()``: the PBRMaterial, or None (defaults apply)."""
     def get_point_attributes(self) -> Any:
         """Java3D ``getPointAttributes()``: the PointAttributes, or None (defaults apply)."""
     def get_polygon_attributes(self) -> Any:
@@ -313,6 +319,11 @@ class Appearance(NodeComponent):
     @material.setter
     def material(self, value: Any) -> None: ...
     @property
+    def pbr_material(self) -> Any:
+        """Java3D ``getPbrMaterial()``: the PBRMaterial, or None (defaults apply). Property over :meth:`get_pbr_material` / :meth:`set_pbr_material` (Java3D ``getPbrMaterial()`` / ``setPbrMaterial()``)."""
+    @pbr_material.setter
+    def pbr_material(self, value: Any) -> None: ...
+    @property
     def point_attributes(self) -> Any:
         """Java3D ``getPointAttributes()``: the PointAttributes, or None (defaults apply). Property over :meth:`get_point_attributes` / :meth:`set_point_attributes` (Java3D ``getPointAttributes()`` / ``setPointAttributes()``)."""
     @point_attributes.setter
@@ -335,6 +346,8 @@ class Appearance(NodeComponent):
         """Java3D spelling of :meth:`set_line_attributes`. Java3D ``setLineAttributes()``: set the LineAttributes; None means the defaults."""
     def setMaterial(self, component: Any) -> Any:
         """Java3D spelling of :meth:`set_material`. Java3D ``setMaterial()``: set the Material; None means the defaults."""
+    def setPbrMaterial(self, component: Any) -> Any:
+        """Java3D spelling of :meth:`set_pbr_material`. Java3D ``setPbrMaterial()``: set the PBRMaterial; None means the defaults."""
     def setPointAttributes(self, component: Any) -> Any:
         """Java3D spelling of :meth:`set_point_attributes`. Java3D ``setPointAttributes()``: set the PointAttributes; None means the defaults."""
     def setPolygonAttributes(self, component: Any) -> Any:
@@ -357,6 +370,8 @@ class Appearance(NodeComponent):
         """Java3D ``setLineAttributes()``: set the LineAttributes; None means the defaults."""
     def set_material(self, component: Any) -> Any:
         """Java3D ``setMaterial()``: set the Material; None means the defaults."""
+    def set_pbr_material(self, component: Any) -> Any:
+        """Java3D ``setPbrMaterial()``: set the PBRMaterial; None means the defaults."""
     def set_point_attributes(self, component: Any) -> Any:
         """Java3D ``setPointAttributes()``: set the PointAttributes; None means the defaults."""
     def set_polygon_attributes(self, component: Any) -> Any:
@@ -1483,6 +1498,11 @@ class GeometryUpdater(_JavaNames):
         """Java3D spelling of :meth:`update_data`."""
     def update_data(self, geometry: Any) -> None: ...
 
+class GltfLoader(LoaderBase):
+    """A loader of glTF 2.0 files (``.gltf``, ``.glb``): see the module doc for what becomes what."""
+    def load(self, path: Any) -> SceneBase:
+        """Read the glTF file at ``path``; IncorrectFormatException / ParsingErrorException name the file."""
+
 class GraphicsConfigTemplate3D(_JavaNames):
     """Java3D ``GraphicsConfigTemplate3D``: requested pixel-format attributes."""
     PREFERRED: int
@@ -1729,6 +1749,9 @@ class ImageComponent2D(ImageComponent):
 class ImageException(RuntimeError):
     """Java3D ``com.sun.j3d.utils.image.ImageException``: an image could not be loaded."""
     def __init__(self, message: str, filename: str | None = ...) -> None: ...
+
+class IncorrectFormatException(RuntimeError):
+    """Java3D ``com.sun.j3d.loaders.IncorrectFormatException``: the file is not of the loader's format."""
 
 class IndexedGeometryArray(GeometryArray):
     """Java3D ``IndexedGeometryArray`` (abstract): ``(vc, fmt[, tcs, tcsMap], indexCount)``."""
@@ -2189,6 +2212,57 @@ class Link(Leaf):
     @shared_group.setter
     def shared_group(self, value: SharedGroup | None) -> None: ...
 
+class Loader(_JavaNames):
+    """Java3D ``com.sun.j3d.loaders.Loader``: the interface of every model loader (use :class:`LoaderBase`)."""
+    LOAD_ALL: int
+    LOAD_BACKGROUND_NODES: int
+    LOAD_BEHAVIOR_NODES: int
+    LOAD_FOG_NODES: int
+    LOAD_LIGHT_NODES: int
+    LOAD_SOUND_NODES: int
+    LOAD_VIEW_GROUPS: int
+    def load(self, path: Any) -> Scene:
+        """Read the model file at ``path`` (relative paths are taken from the base path when one is set)."""
+
+class LoaderBase(Loader):
+    """Java3D ``com.sun.j3d.loaders.LoaderBase``: the flags and the base path a loader keeps."""
+    def __init__(self, flags: int = ...) -> None: ...
+    @property
+    def base_path(self) -> str | None:
+        """Property over :meth:`get_base_path` / :meth:`set_base_path` (Java3D ``getBasePath()`` / ``setBasePath()``)."""
+    @base_path.setter
+    def base_path(self, value: Any) -> None: ...
+    @property
+    def flags(self) -> int:
+        """Property over :meth:`get_flags` / :meth:`set_flags` (Java3D ``getFlags()`` / ``setFlags()``)."""
+    @flags.setter
+    def flags(self, value: int) -> None: ...
+    def getBasePath(self) -> str | None:
+        """Java3D spelling of :meth:`get_base_path`."""
+    def getBaseUrl(self) -> Any:
+        """Java3D spelling of :meth:`get_base_url`. Always None (URLs are not supported)."""
+    def getFlags(self) -> int:
+        """Java3D spelling of :meth:`get_flags`."""
+    def get_base_path(self) -> str | None: ...
+    def get_base_url(self) -> Any:
+        """Always None (URLs are not supported)."""
+    def get_flags(self) -> int: ...
+    def setBasePath(self, path_name: Any) -> None:
+        """Java3D spelling of :meth:`set_base_path`. The folder the model's references are read from (None: the loaded file's folder)."""
+    def setBaseUrl(self, url: Any) -> None:
+        """Java3D spelling of :meth:`set_base_url`. Not supported: this library reads local files only (module doc)."""
+    def setFlags(self, flags: int) -> None:
+        """Java3D spelling of :meth:`set_flags`. Which optional parts of a file to load (``LOAD_*`` bits, or'ed)."""
+    def set_base_path(self, path_name: Any) -> None:
+        """The folder the model's references are read from (None: the loaded file's folder)."""
+    def set_base_url(self, url: Any) -> None:
+        """Not supported: this library reads local files only (module doc)."""
+    def set_flags(self, flags: int) -> None:
+        """Which optional parts of a file to load (``LOAD_*`` bits, or'ed)."""
+
+class LoaderWarning(UserWarning):
+    """A part of a model file was skipped (a texture that cannot be read safely, an unsupported feature)."""
+
 class Locale(_JavaNames):
     """Java3D ``Locale``: a high-resolution origin in a universe, holding live branch graphs."""
     def __init__(self, universe: VirtualUniverse, x: Any = ..., y: Any = ..., z: Any = ...) -> None: ...
@@ -2600,6 +2674,10 @@ class Matrix4f(_Matrix4):
     @m33.setter
     def m33(self, value: Any) -> None: ...
 
+class MeshFileLoader(LoaderBase):
+    """Loads ``.ply``, ``.stl`` and ``.off`` files (module doc)."""
+    def load(self, path: Any) -> SceneBase: ...
+
 class MultiTransformGroup(_JavaNames):
     """Java3D ``MultiTransformGroup``: a chain of TransformGroups, index 0 on top."""
     def __init__(self, num_transforms: int = ...) -> None: ...
@@ -2767,6 +2845,20 @@ class NormalGenerator(_JavaNames):
     def set_crease_angle(self, radians: Any) -> None:
         """Crease angle in radians, clamped to [0, pi]."""
 
+class ObjectFile(LoaderBase):
+    """Java3D ``ObjectFile([flags[, radians]])``: loads Wavefront ``.obj`` files (module doc)."""
+    RESIZE: int
+    REVERSE: int
+    STRIPIFY: int
+    TRIANGULATE: int
+    def __init__(self, flags: int = ..., radians: float = ...) -> None: ...
+    def getCreaseAngle(self) -> float:
+        """Java3D spelling of :meth:`get_crease_angle`. The crease angle given to the constructor (radians; -1.0 by default, as Java3D)."""
+    def get_crease_angle(self) -> float:
+        """The crease angle given to the constructor (radians; -1.0 by default, as Java3D)."""
+    def load(self, path: Any) -> SceneBase:
+        """Read the OBJ file at ``path``; FileNotFoundError, IncorrectFormatException, ParsingErrorException."""
+
 class OrderedGroup(Group):
     """Java3D ``OrderedGroup``: children drawn in index order, or in ``childIndexOrder``."""
     ALLOW_CHILD_INDEX_ORDER_READ: int
@@ -2801,6 +2893,204 @@ class OrderedGroup(Group):
     def setChildIndexOrder(self, child_index_order: Any) -> None:
         """Java3D spelling of :meth:`set_child_index_order`."""
     def set_child_index_order(self, child_index_order: Any) -> None: ...
+
+class PBRMaterial(NodeComponent):
+    """A glTF 2.0 metallic-roughness material; a scenegraph extension, **not a Java3D class**."""
+    ALLOW_COMPONENT_READ: int
+    ALLOW_COMPONENT_WRITE: int
+    ALLOW_TEXTURE_READ: int
+    ALLOW_TEXTURE_WRITE: int
+    BLEND: str
+    MASK: str
+    OPAQUE: str
+    def __init__(self, base_color: Any = ..., metallic: Any = ..., roughness: Any = ..., emissive: Any = ..., alpha_mode: Any = ..., alpha_cutoff: Any = ..., double_sided: Any = ..., base_color_texture: Any = ..., metallic_roughness_texture: Any = ..., normal_texture: Any = ..., normal_scale: Any = ..., occlusion_texture: Any = ..., occlusion_strength: Any = ..., emissive_texture: Any = ...) -> None: ...
+    @property
+    def alpha_cutoff(self) -> Any:
+        """The alpha below which "MASK" drops a fragment (glTF alphaCutoff). Property over :meth:`get_alpha_cutoff` / :meth:`set_alpha_cutoff` (Java3D ``getAlphaCutoff()`` / ``setAlphaCutoff()``)."""
+    @alpha_cutoff.setter
+    def alpha_cutoff(self, value: Any) -> None: ...
+    @property
+    def alpha_mode(self) -> Any:
+        """How alpha is used (glTF alphaMode). Property over :meth:`get_alpha_mode` / :meth:`set_alpha_mode` (Java3D ``getAlphaMode()`` / ``setAlphaMode()``)."""
+    @alpha_mode.setter
+    def alpha_mode(self, value: Any) -> None: ...
+    @property
+    def base_color(self) -> Any:
+        """The base colour factor (glTF baseColorFactor), RGBA. Property over :meth:`get_base_color` / :meth:`set_base_color` (Java3D ``getBaseColor()`` / ``setBaseColor()``)."""
+    @base_color.setter
+    def base_color(self, value: Any) -> None: ...
+    @property
+    def base_color_texture(self) -> Any:
+        """The base colour texture (glTF baseColorTexture) (a Texture2D), or None. Property over :meth:`get_base_color_texture` / :meth:`set_base_color_texture` (Java3D ``getBaseColorTexture()`` / ``setBaseColorTexture()``)."""
+    @base_color_texture.setter
+    def base_color_texture(self, value: Any) -> None: ...
+    @property
+    def double_sided(self) -> Any:
+        """Whether back faces are drawn (glTF doubleSided). Property over :meth:`get_double_sided` / :meth:`set_double_sided` (Java3D ``getDoubleSided()`` / ``setDoubleSided()``)."""
+    @double_sided.setter
+    def double_sided(self, value: Any) -> None: ...
+    @property
+    def emissive(self) -> Any:
+        """The emitted colour (glTF emissiveFactor), RGB. Property over :meth:`get_emissive` / :meth:`set_emissive` (Java3D ``getEmissive()`` / ``setEmissive()``)."""
+    @emissive.setter
+    def emissive(self, value: Any) -> None: ...
+    @property
+    def emissive_texture(self) -> Any:
+        """The emissive texture (glTF emissiveTexture) (a Texture2D), or None. Property over :meth:`get_emissive_texture` / :meth:`set_emissive_texture` (Java3D ``getEmissiveTexture()`` / ``setEmissiveTexture()``)."""
+    @emissive_texture.setter
+    def emissive_texture(self, value: Any) -> None: ...
+    def getAlphaCutoff(self) -> Any:
+        """Java3D spelling of :meth:`get_alpha_cutoff`. The alpha below which "MASK" drops a fragment (glTF alphaCutoff)."""
+    def getAlphaMode(self) -> Any:
+        """Java3D spelling of :meth:`get_alpha_mode`. How alpha is used (glTF alphaMode)."""
+    def getBaseColor(self) -> Any:
+        """Java3D spelling of :meth:`get_base_color`. The base colour factor (glTF baseColorFactor), RGBA."""
+    def getBaseColorTexture(self) -> Any:
+        """Java3D spelling of :meth:`get_base_color_texture`. The base colour texture (glTF baseColorTexture) (a Texture2D), or None."""
+    def getDoubleSided(self) -> Any:
+        """Java3D spelling of :meth:`get_double_sided`. Whether back faces are drawn (glTF doubleSided)."""
+    def getEmissive(self) -> Any:
+        """Java3D spelling of :meth:`get_emissive`. The emitted colour (glTF emissiveFactor), RGB."""
+    def getEmissiveTexture(self) -> Any:
+        """Java3D spelling of :meth:`get_emissive_texture`. The emissive texture (glTF emissiveTexture) (a Texture2D), or None."""
+    def getMetallic(self) -> Any:
+        """Java3D spelling of :meth:`get_metallic`. The metalness factor (glTF metallicFactor)."""
+    def getMetallicRoughnessTexture(self) -> Any:
+        """Java3D spelling of :meth:`get_metallic_roughness_texture`. The metallic-roughness texture (glTF metallicRoughnessTexture) (a Texture2D), or None."""
+    def getNormalScale(self) -> Any:
+        """Java3D spelling of :meth:`get_normal_scale`. The scale of the normal texture's X and Y (glTF normalTexture.scale)."""
+    def getNormalTexture(self) -> Any:
+        """Java3D spelling of :meth:`get_normal_texture`. The normal map (glTF normalTexture) (a Texture2D), or None."""
+    def getOcclusionStrength(self) -> Any:
+        """Java3D spelling of :meth:`get_occlusion_strength`. How much the occlusion texture darkens (glTF occlusionTexture.strength)."""
+    def getOcclusionTexture(self) -> Any:
+        """Java3D spelling of :meth:`get_occlusion_texture`. The ambient occlusion texture (glTF occlusionTexture) (a Texture2D), or None."""
+    def getRoughness(self) -> Any:
+        """Java3D spelling of :meth:`get_roughness`. The roughness factor (glTF roughnessFactor)."""
+    def get_alpha_cutoff(self) -> Any:
+        """The alpha below which "MASK" drops a fragment (glTF alphaCutoff)."""
+    def get_alpha_mode(self) -> Any:
+        """How alpha is used (glTF alphaMode)."""
+    def get_base_color(self) -> Any:
+        """The base colour factor (glTF baseColorFactor), RGBA."""
+    def get_base_color_texture(self) -> Any:
+        """The base colour texture (glTF baseColorTexture) (a Texture2D), or None."""
+    def get_double_sided(self) -> Any:
+        """Whether back faces are drawn (glTF doubleSided)."""
+    def get_emissive(self) -> Any:
+        """The emitted colour (glTF emissiveFactor), RGB."""
+    def get_emissive_texture(self) -> Any:
+        """The emissive texture (glTF emissiveTexture) (a Texture2D), or None."""
+    def get_metallic(self) -> Any:
+        """The metalness factor (glTF metallicFactor)."""
+    def get_metallic_roughness_texture(self) -> Any:
+        """The metallic-roughness texture (glTF metallicRoughnessTexture) (a Texture2D), or None."""
+    def get_normal_scale(self) -> Any:
+        """The scale of the normal texture's X and Y (glTF normalTexture.scale)."""
+    def get_normal_texture(self) -> Any:
+        """The normal map (glTF normalTexture) (a Texture2D), or None."""
+    def get_occlusion_strength(self) -> Any:
+        """How much the occlusion texture darkens (glTF occlusionTexture.strength)."""
+    def get_occlusion_texture(self) -> Any:
+        """The ambient occlusion texture (glTF occlusionTexture) (a Texture2D), or None."""
+    def get_roughness(self) -> Any:
+        """The roughness factor (glTF roughnessFactor)."""
+    @property
+    def metallic(self) -> Any:
+        """The metalness factor (glTF metallicFactor). Property over :meth:`get_metallic` / :meth:`set_metallic` (Java3D ``getMetallic()`` / ``setMetallic()``)."""
+    @metallic.setter
+    def metallic(self, value: Any) -> None: ...
+    @property
+    def metallic_roughness_texture(self) -> Any:
+        """The metallic-roughness texture (glTF metallicRoughnessTexture) (a Texture2D), or None. Property over :meth:`get_metallic_roughness_texture` / :meth:`set_metallic_roughness_texture` (Java3D ``getMetallicRoughnessTexture()`` / ``setMetallicRoughnessTexture()``)."""
+    @metallic_roughness_texture.setter
+    def metallic_roughness_texture(self, value: Any) -> None: ...
+    @property
+    def normal_scale(self) -> Any:
+        """The scale of the normal texture's X and Y (glTF normalTexture.scale). Property over :meth:`get_normal_scale` / :meth:`set_normal_scale` (Java3D ``getNormalScale()`` / ``setNormalScale()``)."""
+    @normal_scale.setter
+    def normal_scale(self, value: Any) -> None: ...
+    @property
+    def normal_texture(self) -> Any:
+        """The normal map (glTF normalTexture) (a Texture2D), or None. Property over :meth:`get_normal_texture` / :meth:`set_normal_texture` (Java3D ``getNormalTexture()`` / ``setNormalTexture()``)."""
+    @normal_texture.setter
+    def normal_texture(self, value: Any) -> None: ...
+    @property
+    def occlusion_strength(self) -> Any:
+        """How much the occlusion texture darkens (glTF occlusionTexture.strength). Property over :meth:`get_occlusion_strength` / :meth:`set_occlusion_strength` (Java3D ``getOcclusionStrength()`` / ``setOcclusionStrength()``)."""
+    @occlusion_strength.setter
+    def occlusion_strength(self, value: Any) -> None: ...
+    @property
+    def occlusion_texture(self) -> Any:
+        """The ambient occlusion texture (glTF occlusionTexture) (a Texture2D), or None. Property over :meth:`get_occlusion_texture` / :meth:`set_occlusion_texture` (Java3D ``getOcclusionTexture()`` / ``setOcclusionTexture()``)."""
+    @occlusion_texture.setter
+    def occlusion_texture(self, value: Any) -> None: ...
+    def render_data(self) -> dict[Any, Any]:
+        """The material as drawn, for the renderer, read without capability checks."""
+    @property
+    def roughness(self) -> Any:
+        """The roughness factor (glTF roughnessFactor). Property over :meth:`get_roughness` / :meth:`set_roughness` (Java3D ``getRoughness()`` / ``setRoughness()``)."""
+    @roughness.setter
+    def roughness(self, value: Any) -> None: ...
+    def setAlphaCutoff(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_alpha_cutoff`. Set the alpha below which "MASK" drops a fragment (glTF alphaCutoff)."""
+    def setAlphaMode(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_alpha_mode`. Set how alpha is used (glTF alphaMode)."""
+    def setBaseColor(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_base_color`. Set the base colour factor (glTF baseColorFactor), RGBA."""
+    def setBaseColorTexture(self, texture: Any) -> Any:
+        """Java3D spelling of :meth:`set_base_color_texture`. Set the base colour texture (glTF baseColorTexture): a Texture2D, or None for none."""
+    def setDoubleSided(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_double_sided`. Set whether back faces are drawn (glTF doubleSided)."""
+    def setEmissive(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_emissive`. Set the emitted colour (glTF emissiveFactor), RGB."""
+    def setEmissiveTexture(self, texture: Any) -> Any:
+        """Java3D spelling of :meth:`set_emissive_texture`. Set the emissive texture (glTF emissiveTexture): a Texture2D, or None for none."""
+    def setMetallic(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_metallic`. Set the metalness factor (glTF metallicFactor)."""
+    def setMetallicRoughnessTexture(self, texture: Any) -> Any:
+        """Java3D spelling of :meth:`set_metallic_roughness_texture`. Set the metallic-roughness texture (glTF metallicRoughnessTexture): a Texture2D, or None for none."""
+    def setNormalScale(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_normal_scale`. Set the scale of the normal texture's X and Y (glTF normalTexture.scale)."""
+    def setNormalTexture(self, texture: Any) -> Any:
+        """Java3D spelling of :meth:`set_normal_texture`. Set the normal map (glTF normalTexture): a Texture2D, or None for none."""
+    def setOcclusionStrength(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_occlusion_strength`. Set how much the occlusion texture darkens (glTF occlusionTexture.strength)."""
+    def setOcclusionTexture(self, texture: Any) -> Any:
+        """Java3D spelling of :meth:`set_occlusion_texture`. Set the ambient occlusion texture (glTF occlusionTexture): a Texture2D, or None for none."""
+    def setRoughness(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_roughness`. Set the roughness factor (glTF roughnessFactor)."""
+    def set_alpha_cutoff(self, value: Any) -> Any:
+        """Set the alpha below which "MASK" drops a fragment (glTF alphaCutoff)."""
+    def set_alpha_mode(self, value: Any) -> Any:
+        """Set how alpha is used (glTF alphaMode)."""
+    def set_base_color(self, value: Any) -> Any:
+        """Set the base colour factor (glTF baseColorFactor), RGBA."""
+    def set_base_color_texture(self, texture: Any) -> Any:
+        """Set the base colour texture (glTF baseColorTexture): a Texture2D, or None for none."""
+    def set_double_sided(self, value: Any) -> Any:
+        """Set whether back faces are drawn (glTF doubleSided)."""
+    def set_emissive(self, value: Any) -> Any:
+        """Set the emitted colour (glTF emissiveFactor), RGB."""
+    def set_emissive_texture(self, texture: Any) -> Any:
+        """Set the emissive texture (glTF emissiveTexture): a Texture2D, or None for none."""
+    def set_metallic(self, value: Any) -> Any:
+        """Set the metalness factor (glTF metallicFactor)."""
+    def set_metallic_roughness_texture(self, texture: Any) -> Any:
+        """Set the metallic-roughness texture (glTF metallicRoughnessTexture): a Texture2D, or None for none."""
+    def set_normal_scale(self, value: Any) -> Any:
+        """Set the scale of the normal texture's X and Y (glTF normalTexture.scale)."""
+    def set_normal_texture(self, texture: Any) -> Any:
+        """Set the normal map (glTF normalTexture): a Texture2D, or None for none."""
+    def set_occlusion_strength(self, value: Any) -> Any:
+        """Set how much the occlusion texture darkens (glTF occlusionTexture.strength)."""
+    def set_occlusion_texture(self, texture: Any) -> Any:
+        """Set the ambient occlusion texture (glTF occlusionTexture): a Texture2D, or None for none."""
+    def set_roughness(self, value: Any) -> Any:
+        """Set the roughness factor (glTF roughnessFactor)."""
+
+class ParsingErrorException(RuntimeError):
+    """Java3D ``com.sun.j3d.loaders.ParsingErrorException``: the file is of the format but cannot be read."""
 
 class PathInterpolator(TransformInterpolator):
     """Java3D ``PathInterpolator``: the knots and the segment search of the path interpolators."""
@@ -3705,6 +3995,88 @@ class ScaleInterpolator(TransformInterpolator):
         """The scale at α = 1 (float)."""
     def set_minimum_scale(self, scale: float) -> None:
         """The scale at α = 0 (float)."""
+
+class Scene(_JavaNames):
+    """Java3D ``com.sun.j3d.loaders.Scene``: what a loader returns (see :class:`SceneBase`)."""
+
+class SceneBase(Scene):
+    """Java3D ``com.sun.j3d.loaders.SceneBase``: the scene group and the lists a loader fills with ``add*``."""
+    def __init__(self) -> None: ...
+    def addBackgroundNode(self, background: Any) -> None:
+        """Java3D spelling of :meth:`add_background_node`."""
+    def addBehaviorNode(self, behavior: Any) -> None:
+        """Java3D spelling of :meth:`add_behavior_node`."""
+    def addDescription(self, description: str) -> None:
+        """Java3D spelling of :meth:`add_description`. Java3D's ``addDescription``: sets (replaces) the description."""
+    def addFogNode(self, fog: Any) -> None:
+        """Java3D spelling of :meth:`add_fog_node`."""
+    def addHorizontalFov(self, hfov: float) -> None:
+        """Java3D spelling of :meth:`add_horizontal_fov`."""
+    def addLightNode(self, light: Any) -> None:
+        """Java3D spelling of :meth:`add_light_node`."""
+    def addNamedObject(self, name: str, obj: Any) -> None:
+        """Java3D spelling of :meth:`add_named_object`. Java3D's ``addNamedObject``: a taken name gets ``[1]``, ``[2]``, ... appended."""
+    def addSoundNode(self, sound: Any) -> None:
+        """Java3D spelling of :meth:`add_sound_node`."""
+    def addViewGroup(self, tg: Any) -> None:
+        """Java3D spelling of :meth:`add_view_group`."""
+    def add_background_node(self, background: Any) -> None: ...
+    def add_behavior_node(self, behavior: Any) -> None: ...
+    def add_description(self, description: str) -> None:
+        """Java3D's ``addDescription``: sets (replaces) the description."""
+    def add_fog_node(self, fog: Any) -> None: ...
+    def add_horizontal_fov(self, hfov: float) -> None: ...
+    def add_light_node(self, light: Any) -> None: ...
+    def add_named_object(self, name: str, obj: Any) -> None:
+        """Java3D's ``addNamedObject``: a taken name gets ``[1]``, ``[2]``, ... appended."""
+    def add_sound_node(self, sound: Any) -> None: ...
+    def add_view_group(self, tg: Any) -> None: ...
+    @property
+    def description(self) -> str | None:
+        """Property over :meth:`get_description` (Java3D ``getDescription()``)."""
+    def getBackgroundNodes(self) -> list[Any] | None:
+        """Java3D spelling of :meth:`get_background_nodes`."""
+    def getBehaviorNodes(self) -> list[Any] | None:
+        """Java3D spelling of :meth:`get_behavior_nodes`."""
+    def getDescription(self) -> str | None:
+        """Java3D spelling of :meth:`get_description`."""
+    def getFogNodes(self) -> list[Any] | None:
+        """Java3D spelling of :meth:`get_fog_nodes`."""
+    def getHorizontalFovs(self) -> list[Any] | None:
+        """Java3D spelling of :meth:`get_horizontal_fovs`. The horizontal fields of view (radians) of the view groups, in their order; None when none."""
+    def getLightNodes(self) -> list[Any] | None:
+        """Java3D spelling of :meth:`get_light_nodes`."""
+    def getNamedObjects(self) -> dict[Any, Any]:
+        """Java3D spelling of :meth:`get_named_objects`. Name -> scene graph object (the live table: Java3D returns its Hashtable)."""
+    def getSceneGroup(self) -> Any:
+        """Java3D spelling of :meth:`get_scene_group`. The BranchGroup holding the loaded model."""
+    def getSoundNodes(self) -> list[Any] | None:
+        """Java3D spelling of :meth:`get_sound_nodes`."""
+    def getViewGroups(self) -> list[Any] | None:
+        """Java3D spelling of :meth:`get_view_groups`. TransformGroups each holding a ViewPlatform (a camera of the file); None when there are none."""
+    def get_background_nodes(self) -> list[Any] | None: ...
+    def get_behavior_nodes(self) -> list[Any] | None: ...
+    def get_description(self) -> str | None: ...
+    def get_fog_nodes(self) -> list[Any] | None: ...
+    def get_horizontal_fovs(self) -> list[Any] | None:
+        """The horizontal fields of view (radians) of the view groups, in their order; None when none."""
+    def get_light_nodes(self) -> list[Any] | None: ...
+    def get_named_objects(self) -> dict[Any, Any]:
+        """Name -> scene graph object (the live table: Java3D returns its Hashtable)."""
+    def get_scene_group(self) -> Any:
+        """The BranchGroup holding the loaded model."""
+    def get_sound_nodes(self) -> list[Any] | None: ...
+    def get_view_groups(self) -> list[Any] | None:
+        """TransformGroups each holding a ViewPlatform (a camera of the file); None when there are none."""
+    @property
+    def named_objects(self) -> dict[Any, Any]:
+        """Name -> scene graph object (the live table: Java3D returns its Hashtable). Property over :meth:`get_named_objects` (Java3D ``getNamedObjects()``)."""
+    @property
+    def scene_group(self) -> Any:
+        """The BranchGroup holding the loaded model. Property over :meth:`get_scene_group` (Java3D ``getSceneGroup()``)."""
+    def setSceneGroup(self, scene: Any) -> None:
+        """Java3D spelling of :meth:`set_scene_group`."""
+    def set_scene_group(self, scene: Any) -> None: ...
 
 class SceneGraphCycleException(IllegalSceneGraphException, ValueError):
     """The scene graph contains a cycle."""
@@ -6755,3 +7127,6 @@ def to_floats(value: Any, n: int, what: str, *, finite: bool = ...) -> tuple[Any
 
 def snapshot(node_or_universe: Any, size: Any = ..., *, depth: bool = ...) -> Any:
     """Render a node, a branch graph or a universe once, off-screen, and return the image."""
+
+def load(path: Any, flags: int = ...) -> SceneBase:
+    """Load a model file (glTF/GLB, OBJ, PLY, STL, OFF) into a :class:`~scenegraph.loaders.SceneBase`."""

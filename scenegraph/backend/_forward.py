@@ -59,7 +59,7 @@ from .platform import choose_platform
 choose_platform()  # before anything imports OpenGL
 
 import pyrender  # noqa: E402
-from OpenGL import GL  # noqa: E402
+from OpenGL import GL, contextdata  # noqa: E402
 from pyrender.constants import GLTF, BufFlags, ProgramFlags, RenderFlags  # noqa: E402
 
 from ._lighting import MAX_LIGHTS, LightSet, fog_uniforms, normal_matrix, pack_lights  # noqa: E402
@@ -142,6 +142,8 @@ class FrameInfo:
 
 
 def _is_transparent(appearance) -> bool:
+    if appearance.pbr_material is not None:  # glTF: only alphaMode BLEND blends
+        return appearance.pbr_material.alpha_mode == "BLEND"
     return appearance.blended or appearance.transparency > 0.0
 
 
@@ -163,12 +165,67 @@ class _Program:
         return loc
 
 
+class _MaskedMeshProgram(pyrender.shader_program.ShaderProgram):
+    """pyrender's ``mesh.frag`` with glTF alphaMode MASK: fragments with alpha below the uniform
+    ``sg_alpha_cutoff`` are discarded, the others drawn opaque (alpha 1)."""
+
+    _ANCHOR = "out vec4 frag_color;"
+
+    def _load(self, shader_filename):
+        text = super()._load(shader_filename)
+        if not shader_filename.endswith("mesh.frag"):
+            return text
+        if self._ANCHOR not in text or text.rstrip()[-1:] != "}":
+            raise RuntimeError(f"{shader_filename}: not the pyrender mesh.frag this MASK patch expects")
+        text = text.replace(self._ANCHOR, self._ANCHOR + "\nuniform float sg_alpha_cutoff;", 1)
+        end = text.rstrip().rindex("}")
+        return text[:end] + "    if (frag_color.a < sg_alpha_cutoff) discard;\n    frag_color.a = 1.0;\n}\n"
+
+
+class _MaskPrograms:
+    """A stand-in for pyrender's ShaderProgramCache making :class:`_MaskedMeshProgram` programs.
+
+    ``Renderer._get_primitive_program`` picks the defines (vertex layout, lights, shadows); this
+    cache, put in place of the renderer's own for that call, builds the masked variant of the
+    program it asks for, from pyrender's shader folder.
+    """
+
+    def __init__(self, shader_dir: str) -> None:
+        self.shader_dir = shader_dir
+        self._programs: dict = {}
+
+    def get_program(self, vertex_shader, fragment_shader, geometry_shader=None, defines=None):
+        defines = dict(defines or {})
+        key = (contextdata.getContext(), vertex_shader, fragment_shader, geometry_shader,
+               tuple(sorted(defines.items())))  # fmt: skip
+        program = self._programs.get(key)
+        if program is None:
+            path = lambda name: None if name is None else os.path.join(self.shader_dir, name)  # noqa: E731
+            program = self._programs[key] = _MaskedMeshProgram(
+                vertex_shader=path(vertex_shader), fragment_shader=path(fragment_shader),
+                geometry_shader=path(geometry_shader), defines=defines,
+            )  # fmt: skip
+        return program
+
+    def clear(self) -> None:
+        for program in self._programs.values():
+            program.delete()
+        self._programs = {}
+
+
 class Programs:
     """The Java3D programs of one renderer, by (vertex layout, lit, flat, two-sided)."""
 
     def __init__(self) -> None:
         self._cache = pyrender.shader_program.ShaderProgramCache(shader_dir=SHADER_DIR)
         self._programs: dict = {}
+        self._masked: _MaskPrograms | None = None
+
+    def masked(self, pyrender_cache) -> _MaskPrograms:
+        """The cache of pyrender's PBR programs with alphaMode MASK (see :func:`_draw_pbr`)."""
+        if self._masked is None:
+            self._masked = _MaskPrograms(pyrender_cache.shader_dir)
+        return self._masked
 
     def get(self, prim, style) -> _Program:
         """The program drawing ``prim`` (a pyrender Primitive) as its PrimitiveStyle ``style`` says."""
@@ -216,6 +273,8 @@ class Programs:
     def clear(self) -> None:
         self._cache.clear()
         self._programs.clear()
+        if self._masked is not None:
+            self._masked.clear()
 
 
 class _State:
@@ -332,7 +391,7 @@ def _draw(renderer, scene, frame, state, draw: Draw, frozen, flags) -> None:
     style, item = draw.style, draw.item
     prim = draw.node.mesh.primitives[0]
     if style.pbr:
-        _draw_pbr(renderer, scene, draw, style, flags)
+        _draw_pbr(renderer, scene, draw, style, flags, frozen)
         state.forget()
         return
     app = style.appearance
@@ -496,12 +555,32 @@ def _set_offset(offset) -> None:
         GL.glPolygonOffset(factor, units)
 
 
-def _draw_pbr(renderer, scene, draw: Draw, style, flags) -> None:
-    """pyrender's own PBR draw of one primitive (glTF materials), lit by the mirrored pyrender lights."""
+def _draw_pbr(renderer, scene, draw: Draw, style, flags, frozen=False) -> None:
+    """pyrender's own PBR draw of one primitive (glTF materials), lit by the mirrored pyrender lights.
+
+    pyrender sets blending (alphaMode BLEND), culling (doubleSided) and the polygon mode; the depth
+    test is on, with writes off for a BLEND primitive when the View freezes the depth buffer for
+    transparent ones.  alphaMode MASK uses the same program with a discard of the fragments whose
+    alpha is below the cutoff (:class:`_MaskPrograms`; pyrender's shader has no alpha cutoff).
+    """
     prim, pose = draw.node.mesh.primitives[0], draw.item.world
+    pbr = style.appearance.pbr_material
     flags = flags & ~RenderFlags.FLAT
-    program = renderer._get_primitive_program(prim, flags, ProgramFlags.USE_MATERIAL)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(GL.GL_LESS)
+    GL.glDepthMask(not (frozen and pbr.alpha_mode == "BLEND"))
+    mask = pbr.alpha_mode == "MASK"
+    if mask:
+        own, renderer._program_cache = renderer._program_cache, renderer.sg_programs.masked(renderer._program_cache)
+        try:
+            program = renderer._get_primitive_program(prim, flags, ProgramFlags.USE_MATERIAL)
+        finally:
+            renderer._program_cache = own
+    else:
+        program = renderer._get_primitive_program(prim, flags, ProgramFlags.USE_MATERIAL)
     program._bind()
+    if mask:
+        program.set_uniform("sg_alpha_cutoff", float(pbr.alpha_cutoff))
     V, P = renderer._get_camera_matrices(scene)
     program.set_uniform("V", V)
     program.set_uniform("P", P)
@@ -520,3 +599,4 @@ def _draw_pbr(renderer, scene, draw: Draw, style, flags) -> None:
         GL.glLineWidth(1.0)
     renderer._reset_active_textures()
     GL.glDepthFunc(GL.GL_LEQUAL)
+    GL.glDepthMask(GL.GL_TRUE)

@@ -22,9 +22,12 @@ Rules (Java3D's RenderMolecule and JoglPipeline, as pyrender can draw them)
     * ``polygon_mode``: LINE -> ``wireframe``; POINT -> the triangles'
       vertices drawn as GLTF POINTS.  Culling and blending are GL state set at
       draw time from the primitive's :class:`PrimitiveStyle` (see :mod:`._forward`).
-    * ``appearance.pbr_material`` (a pyrender material, from a glTF model):
-      the primitive keeps that material and is drawn by pyrender's own PBR
-      shader (``PrimitiveStyle.pbr``).
+    * ``appearance.pbr_material`` (a :class:`~scenegraph.render.data.PBRMaterialData`, from a
+      PBRMaterial: glTF models): the primitive gets a ``pyrender.MetallicRoughnessMaterial`` with
+      its factors, alpha mode and cutoff, double-sidedness and five textures (GLTextures from the
+      TextureCache, their samplers from the texture data; ``TEXCOORD_0`` is uploaded when one is
+      set) and is drawn by pyrender's own PBR shader (``PrimitiveStyle.pbr``).  ``normal_scale``
+      and ``occlusion_strength`` are not applied (pyrender's shader has no such uniforms).
     * **Textured** (``appearance.texture``, texture unit 0): the texture
       coordinates of the set that ``texCoordSetMap[0]`` names are uploaded -
       ``(s, t)`` as ``TEXCOORD_0`` and, for TEXTURE_COORDINATE_3/4, ``(r, 1)``
@@ -61,7 +64,13 @@ import pyrender  # noqa: E402
 
 from ._textures import GLTexture  # noqa: E402
 
-__all__ = ["PrimitiveStyle", "BuiltMesh", "build_mesh"]
+_PBR_TEXTURES = (
+    ("base_color_texture", "baseColorTexture"), ("metallic_roughness_texture", "metallicRoughnessTexture"),
+    ("normal_texture", "normalTexture"), ("occlusion_texture", "occlusionTexture"),
+    ("emissive_texture", "emissiveTexture"),
+)  # fmt: skip
+
+__all__ = ["PrimitiveStyle", "BuiltMesh", "build_mesh", "is_blended_pbr"]
 
 _POINTS, _LINES, _TRIANGLES = 0, 1, 4
 _CULL_NONE = 0
@@ -136,6 +145,31 @@ def _texcoords(drawable: dict) -> tuple:
     return st, rq
 
 
+def is_blended_pbr(appearance: ResolvedAppearance) -> bool:
+    """Whether ``appearance`` is a PBR material with glTF alphaMode BLEND (drawn in the transparent pass)."""
+    return appearance.pbr_material is not None and appearance.pbr_material.alpha_mode == "BLEND"
+
+
+def _pbr_material(pbr, textures, mode: int, appearance: ResolvedAppearance):
+    """The ``pyrender.MetallicRoughnessMaterial`` of a PBRMaterialData; its textures from ``textures``."""
+    maps = {}
+    for stem, name in _PBR_TEXTURES:
+        data = getattr(pbr, stem)
+        if data is not None:
+            maps[name] = textures.get(data) if textures is not None else GLTexture(data)
+    return pyrender.MetallicRoughnessMaterial(
+        baseColorFactor=pbr.base_color,
+        metallicFactor=pbr.metallic,
+        roughnessFactor=pbr.roughness,
+        emissiveFactor=pbr.emissive,
+        alphaMode=pbr.alpha_mode,
+        alphaCutoff=pbr.alpha_cutoff,
+        doubleSided=pbr.double_sided,
+        wireframe=mode == _TRIANGLES and appearance.polygon_mode == _POLYGON_LINE,
+        **maps,
+    )
+
+
 def build_mesh(geometry, appearance: ResolvedAppearance, textures=None) -> BuiltMesh | None:
     """Build the pyrender Mesh drawing ``geometry`` with ``appearance``.
 
@@ -183,7 +217,11 @@ def build_mesh(geometry, appearance: ResolvedAppearance, textures=None) -> Built
         lit or (unit is not None and unit.texgen is not None and unit.texgen.mode in _NORMAL_TEXGEN)
     )
     if pbr:
-        material = appearance.pbr_material
+        material = _pbr_material(appearance.pbr_material, textures, mode, appearance)
+        if any(getattr(appearance.pbr_material, stem) is not None for stem, _ in _PBR_TEXTURES):
+            texcoord_0, _ = _texcoords(drawable)
+            if texcoord_0 is not None and len(texcoord_0) != len(coords):
+                texcoord_0 = None
     else:
         material = pyrender.MetallicRoughnessMaterial(
             baseColorFactor=(*base, alpha),
@@ -204,7 +242,7 @@ def build_mesh(geometry, appearance: ResolvedAppearance, textures=None) -> Built
         color_0=colors, indices=indices, mode=mode, material=material,
     )
     center = None
-    if alpha < 1.0 or appearance.blended:  # the bounds centre sorts transparent meshes back to front
+    if alpha < 1.0 or appearance.blended or is_blended_pbr(appearance):  # sorts transparent meshes back to front
         positions = prim.positions
         center = (positions.min(axis=0) + positions.max(axis=0)) / 2.0
     style = PrimitiveStyle(

@@ -59,7 +59,7 @@ choose_platform()  # before pyrender imports OpenGL
 import pyrender  # noqa: E402
 from OpenGL import GL  # noqa: E402
 
-__all__ = ["GLTexture", "TextureCache", "CLAMP", "UPLOAD_BAND_BYTES"]
+__all__ = ["GLTexture", "TextureCache", "CLAMP", "UPLOAD_BAND_BYTES", "sampler_for"]
 
 CLAMP, WRAP, CLAMP_TO_EDGE, CLAMP_TO_BOUNDARY = 2, 3, 4, 5
 _POINT = (2, 4)  # BASE_LEVEL_POINT, MULTI_LEVEL_POINT
@@ -96,6 +96,16 @@ def gl_wrap(mode: int, data) -> int:
     if data.min_filter in _POINT and data.mag_filter in _POINT:
         return GL.GL_CLAMP_TO_EDGE
     return GL.GL_CLAMP_TO_BORDER
+
+
+def sampler_for(data) -> pyrender.Sampler:
+    """The pyrender Sampler of a TextureData: its GL filters and wrap modes (what the upload sets)."""
+    return pyrender.Sampler(
+        magFilter=int(_MAG_FILTERS.get(data.mag_filter, GL.GL_LINEAR)),
+        minFilter=int(_MIN_FILTERS.get(data.min_filter, GL.GL_LINEAR)),
+        wrapS=int(gl_wrap(data.wrap_s, data)),
+        wrapT=int(gl_wrap(data.wrap_t, data)),
+    )
 
 
 #: The most bytes of RGBA texels converted at once when a level is uploaded (see GLTexture).
@@ -188,6 +198,9 @@ def _storage_levels(data, sizes) -> int:
 class GLTexture(pyrender.Texture):
     """One Java3D texture's GL texture object (see the module docstring); ``sg_data`` is its TextureData.
 
+    Its ``sampler`` (:func:`sampler_for`) states the same filters and wrap modes as the upload sets;
+    the same GLTexture serves a fixed-function texture unit and a PBR material's texture slots.
+
     Memory: the level images are read from the Texture's ImageComponent2Ds
     when the texture is uploaded (in the frame whose scene update made this
     GLTexture, so they match ``sg_data``), in bands of at most
@@ -200,7 +213,9 @@ class GLTexture(pyrender.Texture):
     """
 
     def __init__(self, data, count=None) -> None:
-        super().__init__(name=f"j3d-texture-{data.texture_id:#x}", width=data.width, height=data.height)
+        super().__init__(
+            name=f"j3d-texture-{data.texture_id:#x}", sampler=sampler_for(data), width=data.width, height=data.height
+        )
         self.sg_data = data
         self._count = count
 

@@ -1,7 +1,11 @@
-"""Command line: ``python -m scenegraph {snapshot,animate,tree} EXAMPLE.py ...`` (also ``scenegraph``).
+"""Command line: ``python -m scenegraph {snapshot,animate,tree,convert} EXAMPLE.py|MODEL ...`` (also ``scenegraph``).
 
 The commands import a Python file that defines ``build_scene()`` (returning
-a BranchGroup, a Node, or a universe).
+a BranchGroup, a Node, or a universe), or load a model file (glTF/GLB, OBJ,
+PLY, STL, OFF: :func:`scenegraph.load`).  A model is shown through its first
+camera, or framed by its bounds when it has none, with a headlight when it
+has no lights (:func:`scenegraph.loaders.viewing.model_universe`); its
+animations play in ``animate``.
 
 ``snapshot`` renders it off-screen, as a SimpleUniverse with the nominal
 viewing transform would show it, and writes a PNG:
@@ -13,6 +17,10 @@ PNGs or an MP4, chosen by ``-o``:
 ``python -m scenegraph animate examples/rotating_cube.py -o out/cube.gif --seconds 4 --fps 25``.
 Its errors (a bad number, an output it cannot tell, a file without
 ``build_scene()``) are one line on stderr and exit status 2.
+
+``convert`` writes it as GLB (:func:`scenegraph.loaders.export.write_glb`; with
+``--seconds`` its interpolators become glTF animations):
+``python -m scenegraph convert model.obj out/model.glb``.
 
 ``tree`` attaches it to a new VirtualUniverse's Locale (so it is live, as in a
 Java3D program) and prints the universe as a tree with each node's bounds.
@@ -32,20 +40,43 @@ import os
 import sys
 from pathlib import Path
 
-from ..exceptions import IllegalStateException
+from ..exceptions import IllegalArgumentException, IllegalStateException
+from ..loaders import FORMATS, IncorrectFormatException, ParsingErrorException, load
+from ..loaders.export import ExportError, write_glb
+from ..loaders.viewing import model_universe
 from ..nodes.group import BranchGroup
 from ..nodes.universe import Locale, VirtualUniverse
 from ..testing.animate import render_animation
-from ..testing.snapshot import snapshot
+from ..testing.snapshot import offscreen_canvas, snapshot
 from .tree import format_tree
 
 #: The exit status when stdout is closed before the output is written (128 + SIGPIPE, as a shell reports).
 EXIT_BROKEN_PIPE = 141
 
 
+class _Model:
+    """A model file standing in for an example module: ``build_scene(size)`` loads and frames it."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+
+    def build_scene(self, size=None):
+        try:
+            scene = load(self.path)
+        except (IncorrectFormatException, ParsingErrorException, OSError) as exc:
+            raise SystemExit(f"scenegraph: {exc}") from None
+        if size is None:  # tree: the model's own branch graph
+            return scene.get_scene_group()
+        return model_universe(scene, offscreen_canvas(size))
+
+
 def load_example(path: str):
-    """Import a Python file as a module; it must define ``build_scene()``."""
+    """Import a Python file as a module (it must define ``build_scene()``), or stand in for a model file."""
     file = Path(path)
+    if file.suffix.lower() in FORMATS:
+        if not file.is_file():
+            raise SystemExit(f"scenegraph: no such model file: {file}")
+        return _Model(file)
     if not file.is_file():
         raise SystemExit(f"scenegraph: no such example file: {file}")
     spec = importlib.util.spec_from_file_location(f"scenegraph_example_{file.stem}", file)
@@ -57,7 +88,7 @@ def load_example(path: str):
 
 
 def _cmd_tree(args) -> int:
-    scene = load_example(args.example).build_scene()
+    scene = load_example(args.example).build_scene()  # a model: its scene group
     if isinstance(scene, BranchGroup):
         universe = VirtualUniverse()
         Locale(universe).add_branch_graph(scene)
@@ -84,8 +115,13 @@ def _size(text: str) -> tuple[int, int]:
     return width, height
 
 
+def _build(example, size):
+    """The scene of an example module, or the framed universe of a model file at ``size``."""
+    return example.build_scene(size) if isinstance(example, _Model) else example.build_scene()
+
+
 def _cmd_snapshot(args) -> int:
-    image = snapshot(load_example(args.example).build_scene(), size=args.size)
+    image = snapshot(_build(load_example(args.example), args.size), size=args.size)
     out = Path(args.out) if args.out else Path("out") / (Path(args.example).stem + ".png")
     out.parent.mkdir(parents=True, exist_ok=True)
     image.save(out)
@@ -95,7 +131,7 @@ def _cmd_snapshot(args) -> int:
 
 def _cmd_animate(args) -> int:
     try:
-        scene = load_example(args.example).build_scene()
+        scene = _build(load_example(args.example), args.size)
         written = render_animation(
             scene, args.out, seconds=args.seconds, fps=args.fps, size=args.size, start_ms=args.start
         )
@@ -115,16 +151,38 @@ def _cmd_animate(args) -> int:
     return 0
 
 
+def _cmd_convert(args) -> int:
+    out = Path(args.out)
+    if out.suffix.lower() != ".glb":
+        print(f"scenegraph convert: {out}: the output must be a .glb file", file=sys.stderr)
+        return 2
+    try:
+        example = load_example(args.example)
+        scene = example.build_scene() if isinstance(example, _Model) else example.build_scene()
+        out.parent.mkdir(parents=True, exist_ok=True)
+        write_glb(scene, out, seconds=args.seconds, fps=args.fps)
+    except SystemExit as exc:
+        if not isinstance(exc.code, str):
+            raise
+        print(f"scenegraph convert: {exc.code.removeprefix('scenegraph: ')}", file=sys.stderr)
+        return 2
+    except (ExportError, ValueError, TypeError, IllegalArgumentException, IllegalStateException) as exc:
+        print(f"scenegraph convert: {exc}", file=sys.stderr)
+        return 2
+    print(f"wrote {out.resolve()}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="scenegraph", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
-    shot = sub.add_parser("snapshot", help="render an example file (with build_scene()) to a PNG")
-    shot.add_argument("example", help="path to a .py file defining build_scene()")
+    shot = sub.add_parser("snapshot", help="render an example file (with build_scene()) or a model file to a PNG")
+    shot.add_argument("example", help="a .py file defining build_scene(), or a model (.gltf .glb .obj .ply .stl .off)")
     shot.add_argument("--size", type=_size, default=(256, 256), help="WIDTHxHEIGHT in pixels (default 256x256)")
     shot.add_argument("--out", help="PNG to write (default out/<example>.png)")
     shot.set_defaults(func=_cmd_snapshot)
-    anim = sub.add_parser("animate", help="render an example file (with build_scene()) to a GIF, PNGs or MP4")
-    anim.add_argument("example", help="path to a .py file defining build_scene()")
+    anim = sub.add_parser("animate", help="render an example file (with build_scene()) or a model to a GIF, PNGs or MP4")
+    anim.add_argument("example", help="a .py file defining build_scene(), or a model (.gltf .glb .obj .ply .stl .off)")
     anim.add_argument("-o", "--out", required=True,
                       help="out.gif, out.mp4 (needs j3dgraph[mp4]), a folder, or a .png with %%d or {frame}")
     anim.add_argument("--seconds", type=float, required=True, help="length of the animation in seconds")
@@ -132,11 +190,18 @@ def main(argv: list[str] | None = None) -> int:
     anim.add_argument("--size", type=_size, default=(256, 256), help="WIDTHxHEIGHT (default 256x256)")
     anim.add_argument("--start", type=float, default=0.0, help="clock time of the first frame, ms (default 0)")
     anim.set_defaults(func=_cmd_animate)
-    tree = sub.add_parser("tree", help="print the scene graph of an example file (with build_scene())")
-    tree.add_argument("example", help="path to a .py file defining build_scene()")
+    tree = sub.add_parser("tree", help="print the scene graph of an example file (with build_scene()) or a model")
+    tree.add_argument("example", help="a .py file defining build_scene(), or a model (.gltf .glb .obj .ply .stl .off)")
     tree.add_argument("--out", help="also write the tree to this file")
     tree.add_argument("--no-bounds", action="store_true", help="leave out each node's bounds")
     tree.set_defaults(func=_cmd_tree)
+    conv = sub.add_parser("convert", help="write a model file or an example's scene as GLB")
+    conv.add_argument("example", help="a model (.gltf .glb .obj .ply .stl .off) or a .py file defining build_scene()")
+    conv.add_argument("out", help="the .glb to write")
+    conv.add_argument("--seconds", type=float, default=None,
+                      help="also sample the interpolators for this many seconds as glTF animations")
+    conv.add_argument("--fps", type=float, default=30.0, help="animation samples per second (default 30)")
+    conv.set_defaults(func=_cmd_convert)
     try:
         args = parser.parse_args(argv)  # inside: --help into a closed pipe fails here
         status = args.func(args)

@@ -1,5 +1,26 @@
-"""Model-file loaders (OBJ, glTF/GLB, PLY, ... through trimesh).
+"""Model-file loaders: Java3D's ``com.sun.j3d.loaders`` interface and the formats it reads.
 
-This package is part of the fixed layout; its classes arrive with the loaders
-issue.  Nothing here is imported by the core yet.
+``scenegraph.load(path)`` (:func:`load`) reads glTF/GLB, Wavefront OBJ, PLY,
+STL and OFF into a :class:`SceneBase` whose ``get_scene_group()`` is the
+BranchGroup to add to a universe.  The Java3D classes: :class:`Loader`,
+:class:`LoaderBase`, :class:`Scene`, :class:`SceneBase`,
+:class:`IncorrectFormatException`, :class:`ParsingErrorException`,
+:class:`ObjectFile` (Java3D's OBJ loader); and this library's
+:class:`GltfLoader` and :class:`MeshFileLoader` (PLY/STL/OFF, through
+trimesh).  :func:`write_glb` writes a scene graph back out as GLB.
+``docs/loaders.md`` says what each format becomes.
 """
+
+from ._dispatch import FORMATS, load, loader_for
+from ._safety import LoaderWarning
+from .export import ExportError, write_glb
+from .base import IncorrectFormatException, Loader, LoaderBase, ParsingErrorException, Scene, SceneBase
+from .gltf import GltfLoader
+from .mesh_files import MeshFileLoader
+from .objectfile import ObjectFile
+
+__all__ = [
+    "load", "loader_for", "FORMATS", "LoaderWarning", "IncorrectFormatException", "ParsingErrorException",
+    "Loader", "LoaderBase", "Scene", "SceneBase", "GltfLoader", "MeshFileLoader", "ObjectFile", "write_glb",
+    "ExportError",
+]

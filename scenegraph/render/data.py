@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 __all__ = [
-    "ResolvedAppearance", "MaterialData", "TextureData", "TexGenData", "TextureUnitData", "DrawItem",
+    "ResolvedAppearance", "MaterialData", "PBRMaterialData", "TextureData", "TexGenData", "TextureUnitData", "DrawItem",
     "FrameDiff", "CameraData", "LightData", "FogData", "BackgroundData", "Environment",
 ]
 
@@ -129,6 +129,34 @@ class TextureUnitData:
 
 
 @dataclass(frozen=True)
+class PBRMaterialData:
+    """A PBRMaterial (glTF 2.0 metallic-roughness), as a physically based shader takes it.
+
+    Factors as in glTF: ``base_color`` (r, g, b, a), ``metallic``, ``roughness``, ``emissive``
+    (r, g, b); ``alpha_mode`` "OPAQUE", "MASK" or "BLEND" with ``alpha_cutoff`` (MASK only);
+    ``double_sided``; ``normal_scale`` and ``occlusion_strength``.  Each texture is the
+    :class:`TextureData` of an enabled, complete Texture2D (its upload identity and sampler state,
+    the same as for a fixed-function texture), or None.  Equality is by value, so a backend keys
+    its material cache on the object itself.
+    """
+
+    base_color: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)
+    metallic: float = 1.0
+    roughness: float = 1.0
+    emissive: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    alpha_mode: str = "OPAQUE"
+    alpha_cutoff: float = 0.5
+    double_sided: bool = False
+    normal_scale: float = 1.0
+    occlusion_strength: float = 1.0
+    base_color_texture: TextureData | None = None
+    metallic_roughness_texture: TextureData | None = None
+    normal_texture: TextureData | None = None
+    occlusion_texture: TextureData | None = None
+    emissive_texture: TextureData | None = None
+
+
+@dataclass(frozen=True)
 class ResolvedAppearance:
     """What a Shape3D's Appearance means for drawing, with Java3D's defaults filled in.
 
@@ -151,8 +179,9 @@ class ResolvedAppearance:
     ``alpha_function``/``alpha_value`` come from RenderingAttributes (test
     constants ALWAYS=0 ... GREATER_OR_EQUAL=7); ``offset``/``offset_factor``
     and ``two_sided`` (back-face normal flip with culling not BACK) from
-    PolygonAttributes.  ``pbr_material`` is a pyrender material drawn with
-    pyrender's own PBR shader (glTF models), or None.
+    PolygonAttributes.  ``pbr_material`` is a :class:`PBRMaterialData` when the Appearance has a
+    PBRMaterial (glTF models): the shape is then drawn with a physically based shader, and
+    ``material``, ``texture`` and the transparency fields are not used for it; else None.
 
     ``texture`` is texture unit 0 (a :class:`TextureUnitData`) when the
     Appearance has an enabled, complete Texture (in its texture slot or in
@@ -181,7 +210,7 @@ class ResolvedAppearance:
     offset: float = 0.0
     offset_factor: float = 0.0
     two_sided: bool = False
-    pbr_material: object = None
+    pbr_material: PBRMaterialData | None = None
     texture: TextureUnitData | None = None
 
 

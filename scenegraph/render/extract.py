@@ -50,8 +50,11 @@ The render contract
     Background               ``render_data()``         dict: color, image, scale_mode, region, bounding_leaf
     BoundingLeaf             ``render_region()``       the local region Bounds or None
     NodeComponent            ``render_components()``   the components it references (restyle index)
-    Appearance               ``render_data()``         dict: each component slot, texture_unit_state,
-                                                       pbr_material
+    Appearance               ``render_data()``         dict: each component slot (pbr_material
+                                                       included), texture_unit_state
+    PBRMaterial              ``render_data()``         dict: the glTF factors, alpha mode / cutoff,
+                                                       double_sided, normal_scale, occlusion_strength
+                                                       and the five textures (Texture2D or None)
     Material, Coloring-,     ``render_data()``         dict of the fields the fixed-function pipeline uses
     Rendering-, Polygon-,                              (see each method)
     Transparency-, Line-,
@@ -94,8 +97,8 @@ from ..nodes.universe import Locale
 from ._environment import ENV_LEAVES, EnvState, active_background, assign, snapshot
 from ._pose_plan import PosePlan
 from .data import (
-    BackgroundData, DrawItem, FrameDiff, MaterialData, ResolvedAppearance, TexGenData, TextureData,
-    TextureUnitData,
+    BackgroundData, DrawItem, FrameDiff, MaterialData, PBRMaterialData, ResolvedAppearance, TexGenData,
+    TextureData, TextureUnitData,
 )
 
 __all__ = ["SceneExtractor", "SceneCompiler", "resolve_appearance", "active_background"]
@@ -126,8 +129,8 @@ def resolve_appearance(appearance: Appearance | None) -> ResolvedAppearance:
     _rendering(slots["rendering_attributes"], kw)
     _polygon(slots["polygon_attributes"], kw)
     _transparency(slots["transparency_attributes"], kw)
-    if slots["pbr_material"] is not None:  # set by model loaders (glTF): pyrender's own PBR
-        kw["pbr_material"] = slots["pbr_material"]
+    if slots["pbr_material"] is not None:  # a glTF material (model loaders): drawn with a PBR shader
+        kw["pbr_material"] = _pbr_material_data(slots["pbr_material"])
     if slots["line_attributes"] is not None:
         kw["line_width"] = float(slots["line_attributes"].render_data()["line_width"])
     if slots["point_attributes"] is not None:
@@ -248,6 +251,33 @@ def _texture_data(texture, t: dict | None = None) -> TextureData:
         anisotropy=anisotropy,
         source=texture,
         images=images,
+    )
+
+
+_PBR_TEXTURES = (
+    "base_color_texture", "metallic_roughness_texture", "normal_texture", "occlusion_texture", "emissive_texture",
+)  # fmt: skip
+
+
+def _pbr_material_data(material) -> PBRMaterialData:
+    """A PBRMaterial as plain data: its factors, and each enabled, complete texture as its TextureData."""
+    m = material.render_data()
+    textures = {}
+    for stem in _PBR_TEXTURES:
+        texture = m[stem]
+        t = texture.render_data() if texture is not None else None
+        textures[stem] = _texture_data(texture, t) if t is not None and t["complete"] else None
+    return PBRMaterialData(
+        base_color=tuple(float(v) for v in m["base_color"]),
+        metallic=float(m["metallic"]),
+        roughness=float(m["roughness"]),
+        emissive=tuple(float(v) for v in m["emissive"]),
+        alpha_mode=str(m["alpha_mode"]),
+        alpha_cutoff=float(m["alpha_cutoff"]),
+        double_sided=bool(m["double_sided"]),
+        normal_scale=float(m["normal_scale"]),
+        occlusion_strength=float(m["occlusion_strength"]),
+        **textures,
     )
 
 

@@ -616,10 +616,11 @@ def _ortho():
 
 @pytest.mark.gl
 def test_a_pbr_material_is_drawn_by_pyrenders_pbr_shader(monkeypatch, gl_renderer):
-    backend = pytest.importorskip("scenegraph.backend")
-    import pyrender
-
+    pytest.importorskip("scenegraph.backend")
+    from scenegraph import Appearance, PBRMaterial
     from scenegraph.backend import _forward
+    from scenegraph.render.data import PBRMaterialData
+    from scenegraph.render.extract import resolve_appearance
 
     calls = []
     original = _forward._draw_pbr
@@ -627,9 +628,10 @@ def test_a_pbr_material_is_drawn_by_pyrenders_pbr_shader(monkeypatch, gl_rendere
     light = LightData(("sun",), "directional", (1.0, 1.0, 1.0), direction=(0.0, 0.0, -1.0))
     env = Environment(lights={light.key: light})
     geometry = _sphere_geometry()
-    pbr = pyrender.MetallicRoughnessMaterial(
-        baseColorFactor=(0.5, 0.5, 0.5, 1.0), metallicFactor=0.0, roughnessFactor=0.8
+    pbr_appearance = resolve_appearance(
+        Appearance(pbr_material=PBRMaterial(base_color=(0.5, 0.5, 0.5, 1.0), metallic=0.0, roughness=0.8))
     )
+    assert isinstance(pbr_appearance.pbr_material, PBRMaterialData)
     ours = DrawItem(
         ("a",),
         None,
@@ -642,7 +644,7 @@ def test_a_pbr_material_is_drawn_by_pyrenders_pbr_shader(monkeypatch, gl_rendere
         lights=(light.key,),
     )
     theirs = DrawItem(
-        ("a",), None, np.eye(4), True, [geometry], ResolvedAppearance(pbr_material=pbr), lights=(light.key,)
+        ("a",), None, np.eye(4), True, [geometry], pbr_appearance, lights=(light.key,)
     )
     renderer = gl_renderer
     fixed, _ = renderer.render(_FakeCompiler([ours], env), _ortho())

@@ -134,6 +134,7 @@ BITS = {
         ALLOW_POLYGON_ATTRIBUTES_READ=14, ALLOW_POLYGON_ATTRIBUTES_WRITE=15, ALLOW_LINE_ATTRIBUTES_READ=16,
         ALLOW_LINE_ATTRIBUTES_WRITE=17, ALLOW_POINT_ATTRIBUTES_READ=18, ALLOW_POINT_ATTRIBUTES_WRITE=19,
         ALLOW_TEXTURE_UNIT_STATE_READ=20, ALLOW_TEXTURE_UNIT_STATE_WRITE=21,
+        ALLOW_PBR_MATERIAL_READ=22, ALLOW_PBR_MATERIAL_WRITE=23,  # scenegraph's own (PBRMaterial: not Java3D)
     ),
     Material: dict(ALLOW_COMPONENT_READ=0, ALLOW_COMPONENT_WRITE=1),
     ColoringAttributes: dict(
@@ -176,7 +177,7 @@ def test_default_read_bits_set_write_bits_clear(cls):
     obj = cls()
     for name, bit in BITS[cls].items():
         assert obj.get_capability(bit) is name.endswith("_READ"), name
-    assert not any(obj.get_capability(b) for b in range(22, 64))
+    assert not any(obj.get_capability(b) for b in range(max(BITS[cls].values()) + 1, 64))
 
 
 def test_enumerated_constants():

@@ -11,6 +11,7 @@ from ..texture import TexCoordGeneration, Texture, TextureAttributes, TextureUni
 from .coloring_attributes import ColoringAttributes
 from .line_attributes import LineAttributes
 from .material import Material
+from .pbr_material import PBRMaterial
 from .point_attributes import PointAttributes
 from .polygon_attributes import PolygonAttributes
 from .rendering_attributes import RenderingAttributes
@@ -85,6 +86,12 @@ class Appearance(NodeComponent):
     ``set_texture_unit_state(index, unit)`` / ``get_texture_unit_state(index)``
     without an array, or with an index outside it, raise IndexError (Java's
     NullPointerException / ArrayIndexOutOfBoundsException).
+
+    Beyond Java3D, ``pbr_material`` (``set_pbr_material`` / ``get_pbr_material``, guarded by
+    ``ALLOW_PBR_MATERIAL_READ`` (22) / ``ALLOW_PBR_MATERIAL_WRITE`` (23)) holds a
+    :class:`~scenegraph.PBRMaterial` (a glTF metallic-roughness material, set by model loaders): a
+    shape with one is drawn with a physically based shader, and the Material, texture and
+    transparency slots are not used.
     """
 
     ALLOW_MATERIAL_READ = 0
@@ -109,13 +116,15 @@ class Appearance(NodeComponent):
     ALLOW_POINT_ATTRIBUTES_WRITE = 19
     ALLOW_TEXTURE_UNIT_STATE_READ = 20
     ALLOW_TEXTURE_UNIT_STATE_WRITE = 21
-    _READ_CAPS = tuple(range(0, 22, 2))
+    ALLOW_PBR_MATERIAL_READ = 22
+    ALLOW_PBR_MATERIAL_WRITE = 23
+    _READ_CAPS = tuple(range(0, 24, 2))
 
     #: The component slots, in the order ``_live_refs`` reports them (then the texture unit states).
     _SLOTS = (
         "material", "coloring_attributes", "transparency_attributes", "rendering_attributes",
         "polygon_attributes", "line_attributes", "point_attributes",
-        "texture", "texture_attributes", "tex_coord_generation",
+        "texture", "texture_attributes", "tex_coord_generation", "pbr_material",
     )  # fmt: skip
     _TEXTURE_SLOTS = ("texture", "texture_attributes", "tex_coord_generation")
 
@@ -173,6 +182,8 @@ class Appearance(NodeComponent):
     get_point_attributes, set_point_attributes = _slot(
         "point_attributes", "POINT_ATTRIBUTES", PointAttributes
     )
+
+    get_pbr_material, set_pbr_material = _slot("pbr_material", "PBR_MATERIAL", PBRMaterial)
 
     get_texture, set_texture = _slot("texture", "TEXTURE", Texture, _no_unit_array)
     get_texture_attributes, set_texture_attributes = _slot(
@@ -279,6 +290,7 @@ class Appearance(NodeComponent):
         return 0 if self._texture_unit_state is None else len(self._texture_unit_state)
 
     material = java_property("get_material", "set_material")
+    pbr_material = java_property("get_pbr_material", "set_pbr_material")
     texture = java_property("get_texture", "set_texture")
     texture_attributes = java_property("get_texture_attributes", "set_texture_attributes")
     tex_coord_generation = java_property("get_tex_coord_generation", "set_tex_coord_generation")
@@ -296,10 +308,9 @@ class Appearance(NodeComponent):
         """Java3D ``AppearanceRetained`` state, for the renderer.
 
         The components as drawn, read without capability checks: one entry per slot of ``_SLOTS`` (the
-        component or None), ``texture_unit_state`` (None or a tuple of TextureUnitState / None) and
-        ``pbr_material`` (a pyrender material set by a model loader, or None).
+        component or None; ``pbr_material`` is the PBRMaterial or None) and ``texture_unit_state``
+        (None or a tuple of TextureUnitState / None).
         """
         data = {stem: getattr(self, "_" + stem) for stem in self._SLOTS}
         data["texture_unit_state"] = self._texture_unit_state
-        data["pbr_material"] = getattr(self, "_pbr_material", None)  # set by model loaders (glTF)
         return data
