@@ -3,7 +3,7 @@
 Prints, in one run:
 
 (a) a multi-node GLB written here with trimesh (``--nodes`` nodes, default 600,
-    in a three-level hierarchy, sharing ``--meshes`` meshes of about 2,000
+    in a three-level hierarchy, sharing ``--meshes`` meshes of about 1,300
     triangles each): best and median of ``--rounds`` loads through
     ``trimesh.load_scene(path)`` and through ``scenegraph.load(path)``
     (interleaved, same process), their ratio, and whether it is within the
@@ -31,32 +31,48 @@ TARGET_RATIO = 1.2
 
 
 def write_multi_node_glb(path: Path, nodes: int, meshes: int) -> None:
+    """A GLB of ``nodes`` nodes in a hierarchy sharing ``meshes`` meshes, written with ``write_glb``.
+
+    The meshes are trimesh icospheres and cylinders (about 1,300 triangles each, vertex colours),
+    made into IndexedTriangleArrays; the file is checked to load in trimesh before it is timed.
+    """
     import numpy as np
     import trimesh
 
+    from scenegraph import (Appearance, BranchGroup, IndexedTriangleArray, Material, Shape3D, Transform3D,
+                            TransformGroup, Vector3d)
+    from scenegraph.loaders import write_glb
+
     rng = np.random.default_rng(1)
-    shapes = [trimesh.creation.icosphere(subdivisions=3, radius=0.1) if k % 2 else trimesh.creation.box((0.2,) * 3)
-              for k in range(meshes)]
-    for k, mesh in enumerate(shapes):
-        if k % 2 == 0:  # a box has 12 triangles: subdivide it to the sphere's size
-            for _ in range(4):
-                mesh = mesh.subdivide()
-            shapes[k] = mesh
-        shapes[k].visual.face_colors = (rng.integers(0, 255, 3).tolist() + [255])
-    scene = trimesh.Scene()
-    parents = ["world"]
+    geometries = []
+    for k in range(meshes):
+        mesh = (trimesh.creation.icosphere(subdivisions=3, radius=0.1) if k % 2
+                else trimesh.creation.cylinder(radius=0.08, height=0.2, sections=320))
+        vertices, faces = np.asarray(mesh.vertices, np.float32), np.asarray(mesh.faces, np.int32)
+        array = IndexedTriangleArray(len(vertices), IndexedTriangleArray.COORDINATES | IndexedTriangleArray.COLOR_3,
+                                     faces.size)
+        array.set_coordinates(0, vertices.ravel().tolist())
+        array.set_colors(0, rng.uniform(0, 1, (len(vertices), 3)).astype(np.float32).ravel().tolist())
+        array.set_coordinate_indices(0, faces.ravel().tolist())
+        array.set_color_indices(0, faces.ravel().tolist())
+        geometries.append(array)
+    appearance = Appearance()
+    appearance.set_material(Material())
+    root = BranchGroup()
+    parents = [root]
     for i in range(nodes):
-        parent = parents[rng.integers(0, len(parents))] if i > 10 else "world"
-        matrix = trimesh.transformations.translation_matrix(rng.uniform(-1, 1, 3))
-        name = f"node{i}"
-        if i % 3 == 0:
-            scene.graph.update(frame_to=name, frame_from=parent, matrix=matrix)  # a group
-        else:
-            scene.add_geometry(shapes[i % meshes], geom_name=f"mesh{i % meshes}", node_name=name,
-                               parent_node_name=parent, transform=matrix)
+        parent = parents[rng.integers(0, len(parents))] if i > 10 else root
+        t = Transform3D()
+        t.set_translation(Vector3d(*rng.uniform(-1, 1, 3)))
+        group = TransformGroup(t)
+        group.set_name(f"node{i}")
+        if i % 3:
+            group.add_child(Shape3D(geometries[i % meshes], appearance))
+        parent.add_child(group)
         if len(parents) < nodes // 10:
-            parents.append(name)
-    path.write_bytes(scene.export(file_type="glb"))
+            parents.append(group)
+    write_glb(root, path)
+    trimesh.load_scene(path)
 
 
 def write_million_nodes(path: Path, count: int = 1_000_000) -> None:

@@ -46,8 +46,10 @@ def loader_for(path, flags: int = Loader.LOAD_ALL) -> LoaderBase:
     path = os.fspath(path)
     if os.path.isdir(path):
         raise IncorrectFormatException(f"{path}: is a folder, not a model file")
-    if not os.path.isfile(path):
+    if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: no such file")
+    if not os.path.isfile(path):  # a FIFO or a device: opening it could block
+        raise IncorrectFormatException(f"{path}: not a regular file")
     head = _head(path)
     if not head:
         raise IncorrectFormatException(f"{path}: empty file (0 bytes)")

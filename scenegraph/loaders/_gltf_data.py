@@ -24,12 +24,14 @@ import numpy as np
 from ._safety import read_bytes, resolve_reference
 from .base import IncorrectFormatException, ParsingErrorException
 
-__all__ = ["read_gltf", "read_accessor", "FILE_KEY", "MAX_ACCESSOR_ELEMENTS", "gltf_list", "gltf_index", "finite_or_raise"]
+__all__ = ["read_gltf", "read_accessor", "FILE_KEY", "MAX_ACCESSOR_ELEMENTS", "MAX_JSON_OBJECTS", "gltf_list", "gltf_index", "finite_or_raise"]
 
 #: Key of the dict returned by :func:`read_gltf` holding the model's path (for messages).
 FILE_KEY = "__scenegraph_file__"
 #: The most components (count x components per element) one accessor may hold.
 MAX_ACCESSOR_ELEMENTS = 1 << 28
+#: The most ``{`` a glTF JSON may hold (about one per node, accessor, material, ...), checked before parsing.
+MAX_JSON_OBJECTS = 400_000
 
 _GLB_MAGIC = b"glTF"
 _CHUNK_JSON = 0x4E4F534A
@@ -140,6 +142,12 @@ def _reject_constant(name):
 
 
 def _parse_json(model: str, text: bytes) -> dict:
+    objects = text.count(b"{")  # an upper bound on the JSON objects, counted before any is built
+    if objects > MAX_JSON_OBJECTS:
+        raise ParsingErrorException(
+            f"{model}: the glTF JSON holds about {objects} objects (nodes, accessors, ...): more than this "
+            f"loader reads ({MAX_JSON_OBJECTS}: the limit keeps a load within seconds and a gigabyte)"
+        )
     try:
         gltf = json.loads(text.decode("utf-8"), parse_constant=_reject_constant)
     except UnicodeDecodeError as exc:

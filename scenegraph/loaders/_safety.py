@@ -20,6 +20,7 @@ import binascii
 import io
 import os
 import re
+import stat
 import urllib.parse
 import warnings
 
@@ -61,6 +62,8 @@ def resolve_reference(model, uri: str, folder=None) -> tuple[str, bytes | str]:
     """
     if not isinstance(uri, str) or not uri:
         raise ReferenceRefused(f"{model}: an empty or non-text reference ({uri!r})")
+    if "\x00" in uri or "%00" in uri:
+        raise ReferenceRefused(f"{model}: reference {uri[:80]!r} contains a NUL byte")
     if uri.startswith("data:"):
         return "data", _data_uri(model, uri)
     if _SCHEME.match(uri) and not re.match(r"^[A-Za-z]:[\\/]", uri):
@@ -84,7 +87,7 @@ def _data_uri(model, uri: str) -> bytes:
         raise ReferenceRefused(f"{model}: a data: URI of {len(payload)} characters (limit {MAX_DATA_URI_BYTES} bytes)")
     if header.endswith(";base64"):
         try:
-            return base64.b64decode(payload, validate=False)
+            return base64.b64decode(payload, validate=True)  # a character outside base64 is an error
         except (binascii.Error, ValueError) as exc:
             raise ReferenceRefused(f"{model}: a data: URI that is not valid base64: {exc}") from None
     return urllib.parse.unquote_to_bytes(payload)
@@ -93,19 +96,24 @@ def _data_uri(model, uri: str) -> bytes:
 def read_bytes(model, path, limit: int = MAX_FILE_BYTES) -> bytes:
     """The bytes of ``path`` (a file ``model`` refers to, or the model itself), at most ``limit``."""
     try:
-        size = os.path.getsize(path)
+        info = os.stat(path)
+        if stat.S_ISDIR(info.st_mode):
+            raise ReferenceRefused(f"{model}: {path} is a folder, not a file")
+        if not stat.S_ISREG(info.st_mode):  # a FIFO, a device: opening or reading it could block
+            raise ReferenceRefused(f"{model}: {path} is not a regular file")
+        size = info.st_size
         if size > limit:
             raise ReferenceRefused(f"{model}: {path} is {size} bytes (limit {limit})")
         with open(path, "rb") as handle:
-            data = handle.read(limit + 1)
+            data = handle.read(size + 1)  # one byte more shows a file that grew; never a limit-sized buffer
     except ReferenceRefused:
         raise
     except FileNotFoundError:
         raise ReferenceRefused(f"{model}: {path}: no such file") from None
     except OSError as exc:
         raise ReferenceRefused(f"{model}: {path}: cannot be read ({exc.strerror or exc})") from None
-    if len(data) > limit:
-        raise ReferenceRefused(f"{model}: {path} grew past {limit} bytes while read")
+    if len(data) > size:
+        raise ReferenceRefused(f"{model}: {path} grew while it was read")
     return data
 
 

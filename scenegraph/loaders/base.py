@@ -107,6 +107,8 @@ class LoaderBase(Loader):
         if not os.path.isfile(path):
             if os.path.isdir(path):
                 raise IncorrectFormatException(f"{path}: is a folder, not a model file")
+            if os.path.exists(path):  # a FIFO or a device: opening it could block
+                raise IncorrectFormatException(f"{path}: not a regular file")
             raise FileNotFoundError(f"{path}: no such file")
         return path
 

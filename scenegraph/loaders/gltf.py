@@ -79,6 +79,8 @@ except ModuleNotFoundError as _missing:  # pragma: no cover - only while gltf_an
 __all__ = ["GltfLoader"]
 
 #: Extensions whose presence changes nothing we cannot read.
+_IDENTITY = Transform3D()
+_NUMBER_TYPES = frozenset({int, float})
 SUPPORTED_EXTENSIONS = frozenset({"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_materials_emissive_strength",
                                   "KHR_materials_unlit"})
 _DRACO = "KHR_draco_mesh_compression"
@@ -197,7 +199,10 @@ class _Builder:
             stack.extend((child, tg) for child in reversed(children))
 
     def node_group(self, index: int, node: dict) -> TransformGroup:
-        tg = TransformGroup(self.node_transform(index, node))
+        try:
+            tg = TransformGroup(self.node_transform(index, node))
+        except BadTransformException:
+            raise self.fail(f"nodes[{index}]: its transform is not affine (matrix last row not 0, 0, 0, 1)") from None
         self.node_groups[index] = tg
         name = node.get("name")
         if isinstance(name, str) and name:
@@ -219,8 +224,9 @@ class _Builder:
         what = f"nodes[{index}]"
         if node.get("matrix") is not None:
             m = self.floats(node["matrix"], 16, f"{what}.matrix").reshape(4, 4).T  # column-major in the file
-            if not np.allclose(m[3], (0.0, 0.0, 0.0, 1.0)):
-                raise self.fail(f"{what}.matrix is not affine (last row {m[3].tolist()})")
+            # a last row other than (0, 0, 0, 1): TransformGroup raises BadTransformException, below
+        elif "translation" not in node and "rotation" not in node and "scale" not in node:
+            return _IDENTITY  # TransformGroup copies it
         else:
             t = self.floats(node.get("translation", (0, 0, 0)), 3, f"{what}.translation")
             x, y, z, w = self.floats(node.get("rotation", (0, 0, 0, 1)), 4, f"{what}.rotation")
@@ -237,17 +243,15 @@ class _Builder:
             m = np.eye(4)
             m[:3, :3] = r * s
             m[:3, 3] = t
-        try:
-            return Transform3D(np.ascontiguousarray(m, dtype=np.float64))
-        except BadTransformException as exc:
-            raise self.fail(f"{what}: bad transform: {exc}") from None
+        return Transform3D(np.ascontiguousarray(m, dtype=np.float64))
 
     def floats(self, values, count: int, what: str) -> np.ndarray:
-        if (not isinstance(values, (list, tuple)) or len(values) != count
-                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values)):
+        if (type(values) is not list and type(values) is not tuple) or len(values) != count:
+            raise self.fail(f"{what} must be {count} numbers, got {values!r:.80}")
+        if not set(map(type, values)) <= _NUMBER_TYPES:  # JSON numbers only (not true/false, strings, ...)
             raise self.fail(f"{what} must be {count} numbers, got {values!r:.80}")
         array = np.array(values, dtype=np.float64)
-        if not np.isfinite(array).all():
+        if not np.isfinite(array).all():  # 1e999 in JSON reads as inf
             raise self.fail(f"{what} holds NaN or infinite values")
         return array
 

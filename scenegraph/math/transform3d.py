@@ -105,6 +105,9 @@ def _product(a, b, a_affine: bool, b_affine: bool):
     return out
 
 
+_EYE = np.eye(4)
+
+
 class Transform3D(JavaNames):
     """Java3D ``Transform3D``: a general 4x4 transform (row-major, column vectors).
 
@@ -135,14 +138,15 @@ class Transform3D(JavaNames):
     NEGATIVE_DETERMINANT = NEGATIVE_DETERMINANT
 
     def __init__(self, *args):
-        self._m = np.eye(4)
+        self._m = _EYE.copy()
         self._type = 0
         self._dirty = _ALL_DIRTY
         self._rot = None  # cached normalized rotation (row-major 3x3 list)
         self._scales = None  # cached scale factors (3 floats)
         self._auto_normalize = False
-        if not args:
-            self.set_identity()
+        if not args:  # set_identity's state, the matrix being the identity already
+            self._type = IDENTITY | SCALE | ORTHOGONAL | RIGID | CONGRUENT | AFFINE | TRANSLATION | _ORTHO
+            self._dirty = _SCALE_BIT | _ROTATION_BIT
         elif len(args) == 1:
             a = args[0]
             if isinstance(a, Transform3D):

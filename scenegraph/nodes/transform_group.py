@@ -36,11 +36,9 @@ class TransformGroup(Group):
 
     def __init__(self, t1: Transform3D | None = None) -> None:
         super().__init__()
-        self._transform = Transform3D()
         self._tserial = 0  # setTransform calls (with a pose store's writes: _transform_serial)
         self._pose = None  # (PoseStore, row) while a pose store holds this group's matrix
-        if t1 is not None:
-            self._transform = self._validated(t1, "TransformGroup(t1)")
+        self._transform = Transform3D() if t1 is None else self._validated(t1, "TransformGroup(t1)")
 
     def _validated(self, t, what: str) -> Transform3D:
         t = _as_transform(t, self, what)
