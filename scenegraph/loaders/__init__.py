@@ -6,8 +6,8 @@ BranchGroup to add to a universe.  The Java3D classes: :class:`Loader`,
 :class:`LoaderBase`, :class:`Scene`, :class:`SceneBase`,
 :class:`IncorrectFormatException`, :class:`ParsingErrorException`,
 :class:`ObjectFile` (Java3D's OBJ loader); and this library's
-:class:`GltfLoader` and :class:`MeshFileLoader` (PLY/STL/OFF, through
-trimesh).  :func:`write_glb` writes a scene graph back out as GLB.
+:class:`GltfLoader` and :class:`MeshFileLoader` (PLY/STL/OFF), each on its
+own strict parser.  :func:`write_glb` writes a scene graph back out as GLB.
 ``docs/loaders.md`` says what each format becomes.
 """
 

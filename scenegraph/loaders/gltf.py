@@ -250,10 +250,9 @@ class _Builder:
             raise self.fail(f"{what} must be {count} numbers, got {values!r:.80}")
         if not set(map(type, values)) <= _NUMBER_TYPES:  # JSON numbers only (not true/false, strings, ...)
             raise self.fail(f"{what} must be {count} numbers, got {values!r:.80}")
-        array = np.array(values, dtype=np.float64)
-        if not np.isfinite(array).all():  # 1e999 in JSON reads as inf
+        if not math.isfinite(sum(values)) and not all(map(math.isfinite, values)):  # 1e999 in JSON is inf
             raise self.fail(f"{what} holds NaN or infinite values")
-        return array
+        return np.array(values, dtype=np.float64)
 
     def animated_nodes(self) -> set[int]:
         nodes = set()

@@ -1,4 +1,4 @@
-"""MeshFileLoader: PLY, STL and OFF files as Shape3Ds, read through trimesh (a Java3D-style Loader).
+"""MeshFileLoader: PLY, STL and OFF files as Shape3Ds, read here (a Java3D-style Loader).
 
 ``MeshFileLoader().load(path)`` returns a :class:`SceneBase` whose scene group
 holds one Shape3D per body (an IndexedTriangleArray with normals and vertex or
@@ -6,25 +6,30 @@ face colours and a default, lit Material) or a PointArray for a point cloud
 (a PLY without faces).  Each shape is a named object (the body's name, or the
 file's base name).
 
-Where trimesh loses data, the file is read here
-    * PLY colours: trimesh drops the vertex colours of a PLY that also has
-      texture coordinates (``fuze.ply``, ``multi.ply``) and splits its
-      vertices; positions, faces and colours are taken from trimesh's raw
-      PLY elements (``metadata['_ply_raw']``) instead.
-    * OFF colours: trimesh drops the per-face (and per-vertex) colours of
-      OFF files; they are read from the file here.
+The format is told by the content where it has a magic (``ply``, ``OFF``), else
+by the extension (STL has none): a PLY named ``.stl`` is read as PLY, as
+``scenegraph.load`` does.  The readers are strict (``_mesh_parsers``):
+    * PLY: the header is validated (format line, element / property
+      declarations of known types, counts in range, ``end_header``); the body
+      must hold what the header declares (binary: its length against the
+      declared elements; ASCII: the count of values); vertex and face colours
+      (red/green/blue[/alpha]) are kept, texture coordinates and TextureFile
+      comments are ignored.
+    * STL: binary (84-byte header + exactly 50 bytes per declared triangle) or
+      ASCII (facet / outer loop / 3 vertex / endloop / endfacet, numbers
+      checked, ``endsolid``); several ``solid name ... endsolid`` bodies give one
+      Shape3D each, named after the body.
+    * OFF: counts, vertex and face lines checked; vertex and face colours kept.
 
 Errors: a file that is not of its format raises IncorrectFormatException, one
-that is but cannot be read (or holds NaN/inf coordinates, or indices out of
-range) ParsingErrorException, both naming the file; no trimesh or numpy
-exception escapes.
+that is but cannot be read (truncated, absurd counts, values that are not
+numbers, NaN/inf coordinates, indices out of range) ParsingErrorException, both
+naming the file and the reason; no numpy exception escapes.
 """
 
 from __future__ import annotations
 
-import io
 import os
-import warnings
 
 import numpy as np
 
@@ -33,11 +38,13 @@ from ..components.appearance.material import Material
 from ..components.geometry_array import COLOR_4, COORDINATES, NORMALS, IndexedTriangleArray, PointArray
 from ..nodes import BranchGroup, Shape3D
 from . import _safety
+from ._mesh_parsers import read_ply, read_stl
 from .base import IncorrectFormatException, LoaderBase, ParsingErrorException, SceneBase
 
 __all__ = ["MeshFileLoader"]
 
 _TYPES = {".ply": "ply", ".stl": "stl", ".off": "off"}
+_OFF_MAGIC = (b"OFF", b"COFF", b"NOFF", b"CNOFF", b"STOFF", b"4OFF", b"nOFF")
 
 
 class MeshFileLoader(LoaderBase):
@@ -45,30 +52,42 @@ class MeshFileLoader(LoaderBase):
 
     def load(self, path) -> SceneBase:
         path = self._resolve(path)
-        kind = _TYPES.get(os.path.splitext(path)[1].lower())
-        if kind is None:
-            raise IncorrectFormatException(f"{path}: not a PLY, STL or OFF file (by its extension)")
         data = _safety.read_bytes(path, path)
+        kind = _sniff(data) or _TYPES.get(os.path.splitext(path)[1].lower())
+        if kind is None:
+            raise IncorrectFormatException(f"{path}: not a PLY, STL or OFF file (by its content or extension)")
         _check_magic(path, kind, data)
-        loaded = _trimesh_load(path, kind, data)
         scene, group = SceneBase(), BranchGroup()
         scene.set_scene_group(group)
         default = os.path.splitext(os.path.basename(path))[0]
-        for name, body in _bodies(path, kind, loaded, data, default):
+        for name, body in _bodies(path, kind, data, default):
             group.add_child(body)
             body.set_name(name)
             scene.add_named_object(name, body)
         return scene
 
 
+def _sniff(data: bytes) -> str | None:
+    """"ply" or "off" when the first bytes say so (as ``_dispatch`` sniffs), else None."""
+    text = data[:256].lstrip(b"\xef\xbb\xbf \t\r\n")
+    if text[:4] in (b"ply\n", b"ply\r"):
+        return "ply"
+    words = text.split(None, 1)
+    if words and words[0] in _OFF_MAGIC:
+        return "off"
+    return None
+
+
 def _check_magic(path, kind: str, data: bytes) -> None:
+    if not data:
+        raise IncorrectFormatException(f"{path}: empty file (0 bytes), not a {kind.upper()} file")
     head = data[:512].lstrip()
     ok = {
         "ply": head[:3] == b"ply",
         "off": b"OFF" in head[:16].upper(),
         "stl": head[:5].lower() == b"solid" or (len(data) >= 84 and not _texty(data[:512])),
     }[kind]
-    if not ok or not data:
+    if not ok:
         raise IncorrectFormatException(f"{path}: not a {kind.upper()} file")
 
 
@@ -76,67 +95,28 @@ def _texty(head: bytes) -> bool:
     return b"\0" not in head and all(b >= 9 for b in head)
 
 
-def _trimesh_load(path, kind: str, data: bytes):
-    import trimesh
-
-    try:
-        with warnings.catch_warnings(), _quiet():
-            warnings.simplefilter("ignore")
-            kwargs = {"skip_materials": True} if kind == "ply" else {}
-            return trimesh.load(io.BytesIO(data), file_type=kind, process=False, **kwargs)
-    except Exception as exc:  # noqa: BLE001 - trimesh raises anything; none may escape
-        raise ParsingErrorException(f"{path}: cannot be read as {kind.upper()}: {type(exc).__name__}: {exc}") from None
-
-
-class _quiet:
-    """Silence trimesh's logger while it loads (it logs tracebacks for textures it cannot find)."""
-
-    def __enter__(self):
-        import logging
-
-        self._log = logging.getLogger("trimesh")
-        self._level = self._log.level
-        self._log.setLevel(logging.CRITICAL + 1)
-
-    def __exit__(self, *exc):
-        self._log.setLevel(self._level)
-
-
-def _bodies(path, kind, loaded, data: bytes, default: str):
-    import trimesh
-
-    if isinstance(loaded, trimesh.Scene):
-        out = []
-        for node in loaded.graph.nodes_geometry:
-            transform, geometry_name = loaded.graph[node]
-            geometry = loaded.geometry[geometry_name].copy()
-            geometry.apply_transform(transform)
-            out.append((str(geometry_name), _body(path, geometry)))
-        return out
-    if isinstance(loaded, trimesh.PointCloud):
-        return [(default, _points(path, np.asarray(loaded.vertices), _cloud_colors(loaded)))]
-    if not isinstance(loaded, trimesh.Trimesh):
-        raise ParsingErrorException(f"{path}: holds no mesh (trimesh gave {type(loaded).__name__})")
-    if kind == "ply":
-        raw = _ply_raw(path, loaded)
-        if raw is not None:
-            vertices, faces, vcolors, fcolors = raw
-            if len(faces) == 0:
-                return [(default, _points(path, vertices, vcolors))]
-            return [(default, _shape(path, vertices, faces, vcolors, fcolors))]
+def _bodies(path, kind: str, data: bytes, default: str) -> list:
     if kind == "off":
         return [(default, _shape(path, *_read_off(path, data)))]
-    return [(default, _body(path, loaded))]
-
-
-def _body(path, mesh, vcolors=None, fcolors=None):
-    if vcolors is None and fcolors is None:
-        visual = getattr(mesh, "visual", None)
-        if getattr(visual, "kind", None) == "vertex":
-            vcolors = np.asarray(visual.vertex_colors, dtype=np.float32) / 255.0
-        elif getattr(visual, "kind", None) == "face":
-            fcolors = np.asarray(visual.face_colors, dtype=np.float32) / 255.0
-    return _shape(path, np.asarray(mesh.vertices), np.asarray(mesh.faces), vcolors, fcolors)
+    if kind == "ply":
+        vertices, faces, vcolors, fcolors = _ply(path, read_ply(path, data))
+        if len(faces) == 0:
+            return [(default, _points(path, vertices, vcolors))]
+        return [(default, _shape(path, vertices, faces, vcolors, fcolors))]
+    bodies = [(name, corners) for name, corners in read_stl(path, data)]
+    if len(bodies) > 1:
+        bodies = [(name, corners) for name, corners in bodies if len(corners)] or bodies[:1]
+    if len(bodies) == 1:
+        bodies = [(default, bodies[0][1])]
+    out, seen = [], set()
+    for name, corners in bodies:
+        name = name or default
+        unique, k = name, 1
+        while unique in seen:
+            unique, k = f"{name}_{k}", k + 1
+        seen.add(unique)
+        out.append((unique, _shape(path, corners, np.arange(len(corners)).reshape(-1, 3))))
+    return out
 
 
 def _finite(path, vertices) -> np.ndarray:
@@ -207,69 +187,69 @@ def _points(path, vertices, colors=None):
     return Shape3D(pa, Appearance())
 
 
-def _cloud_colors(cloud):
-    colors = getattr(cloud, "colors", None)
-    if colors is None or len(colors) != len(cloud.vertices) or not len(colors):
-        return None
-    colors = np.asarray(colors, dtype=np.float32)
-    return colors / 255.0 if colors.max() > 1.0 else colors
-
-
-def _field(element, name):
-    data = element["data"]
-    if isinstance(data, dict):
-        return np.asarray(data[name]) if name in data else None
-    if data.dtype.names and name in data.dtype.names:
-        return data[name]
-    return None
-
-
-def _ply_raw(path, mesh):
-    """(vertices, triangles, vertex colours, face colours) from trimesh's raw PLY elements, or None."""
-    raw = getattr(mesh, "metadata", {}).get("_ply_raw")
-    if not raw or "vertex" not in raw:
-        return None
-    vertex = raw["vertex"]
-    try:
-        xyz = np.column_stack([_field(vertex, c).reshape(-1) for c in "xyz"])
-    except (AttributeError, TypeError, ValueError):
-        return None
+def _ply(path, elements: dict):
+    """(vertices, triangles, vertex colours, face colours) of the elements ``read_ply`` gave."""
+    vertex = elements.get("vertex")
+    if vertex is None or any(c not in vertex for c in "xyz"):
+        raise ParsingErrorException(f"{path}: the PLY has no vertex element with x, y and z properties")
+    xyz = np.column_stack([np.asarray(vertex[c], dtype=np.float64).reshape(-1) for c in "xyz"])
     vcolors = _colors(vertex)
     faces, fcolors = np.zeros((0, 3), np.int64), None
-    if "face" in raw and len(np.atleast_1d(raw["face"]["data"] if not isinstance(raw["face"]["data"], dict) else next(iter(raw["face"]["data"].values()), []))):
-        idx = _field(raw["face"], "vertex_indices")
+    face = elements.get("face")
+    if face is not None:
+        idx = face.get("vertex_indices", face.get("vertex_index"))
         if idx is None:
-            idx = _field(raw["face"], "vertex_index")
-        if idx is None:
-            return None
-        if idx.dtype.names:
-            idx = idx["f1"]
-        if idx.dtype == object:
-            return None
-        idx = np.asarray(idx, dtype=np.int64).reshape(len(idx), -1)
-        n = idx.shape[1]
-        faces = np.stack([idx[:, [0, i, i + 1]] for i in range(1, n - 1)], axis=1).reshape(-1, 3)
-        fc = _colors(raw["face"])
-        if fc is not None and vcolors is None:
-            fcolors = np.repeat(fc, n - 2, axis=0)
-        if len(faces) and (faces.min() < 0 or faces.max() >= len(xyz)):
-            raise ParsingErrorException(f"{path}: a face index is out of range ({len(xyz)} vertices)")
+            if any(len(v) for v in face.values()):
+                raise ParsingErrorException(f"{path}: the PLY face element has no vertex_indices list")
+            idx = np.zeros((0, 3), np.int64)
+        if not isinstance(idx, list) and idx.ndim != 2:
+            raise ParsingErrorException(f"{path}: the PLY face property vertex_indices is not a list")
+        faces, face_of = _triangulate(path, idx)
+        fc = _colors(face)
+        if fc is not None and vcolors is None and len(faces):
+            fcolors = fc[face_of]
     return xyz, faces, vcolors, fcolors
 
 
-def _colors(element):
-    channels = [_field(element, c) for c in ("red", "green", "blue", "alpha")]
-    if any(c is None for c in channels[:3]):
+def _triangulate(path, idx):
+    """Fans of the faces' corner lists (an (n, k) array or a list of arrays); triangles and the face of each."""
+    if not isinstance(idx, list):
+        count, n = idx.shape
+        if count == 0:
+            return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+        if n < 3:
+            raise ParsingErrorException(f"{path}: the PLY faces have {n} corners (fewer than 3)")
+        idx = np.asarray(idx, dtype=np.int64)
+        faces = np.stack([idx[:, [0, i, i + 1]] for i in range(1, n - 1)], axis=1).reshape(-1, 3)
+        return faces, np.repeat(np.arange(count), n - 2)
+    faces, face_of = [], []
+    for f, corners in enumerate(idx):
+        corners = np.asarray(corners, dtype=np.int64)
+        if len(corners) < 3:
+            raise ParsingErrorException(f"{path}: PLY face {f} has {len(corners)} corners (fewer than 3)")
+        faces.append(np.stack([corners[np.zeros(len(corners) - 2, np.int64)], corners[1:-1], corners[2:]], axis=1))
+        face_of.append(np.full(len(corners) - 2, f))
+    if not faces:
+        return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+    return np.concatenate(faces), np.concatenate(face_of)
+
+
+def _colors(element: dict):
+    channels = [element.get(c) for c in ("red", "green", "blue", "alpha")]
+    if any(c is None or isinstance(c, list) or c.ndim != 1 for c in channels[:3]):
         return None
-    present = [c.reshape(-1).astype(np.float32) for c in channels if c is not None]
+    present = [c.reshape(-1).astype(np.float32) for c in channels if c is not None and not isinstance(c, list)
+               and c.ndim == 1]
     scale = 255.0 if channels[0].dtype.kind in "ui" else 1.0
     return np.column_stack(present) / scale
 
 
 def _read_off(path, data: bytes):
-    """(vertices, triangles, vertex colours, face colours) of an OFF file, read here (trimesh drops colours)."""
+    """(vertices, triangles, vertex colours, face colours) of an OFF file (its colours included)."""
     lines = [ln.split("#", 1)[0].split() for ln in data.decode("utf-8", errors="replace").splitlines()]
     lines = [ln for ln in lines if ln]
+    if not lines:
+        raise ParsingErrorException(f"{path}: an OFF file without a header line")
     head = lines[0][0]
     rest = head[head.upper().find("OFF") + 3:]
     tokens = ([rest] if rest else []) + lines[0][1:]
@@ -278,8 +258,11 @@ def _read_off(path, data: bytes):
         nv, nf = int(counts[0]), int(counts[1])
     except (IndexError, ValueError):
         raise ParsingErrorException(f"{path}: the OFF header has no vertex and face counts") from None
-    if nv < 0 or nf < 0 or nv + nf > len(body):
-        raise ParsingErrorException(f"{path}: declares {nv} vertices and {nf} faces, holds {len(body)} lines")
+    if nv < 0 or nf < 0:
+        raise ParsingErrorException(f"{path}: the OFF header declares a negative count ({nv} vertices, {nf} faces)")
+    if nv + nf > len(body):
+        raise ParsingErrorException(f"{path}: truncated: the header declares {nv} vertices and {nf} faces "
+                                    f"({nv + nf} lines), the body holds {len(body)} lines")
     try:
         vertices = np.asarray([[float(v) for v in ln[:3]] for ln in body[:nv]], dtype=np.float64).reshape(-1, 3)
         faces, face_of, fextra = [], [], []

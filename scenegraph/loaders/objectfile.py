@@ -55,7 +55,8 @@ Differences from Java3D
     * ``mtllib`` and ``map_Kd`` keep their relative folders and spaces in
       file names (Java3D keeps the last token only, then the base name is
       tried); all references go through ``_safety.resolve_reference`` and a
-      missing or unreadable one is a LoaderWarning (Java3D: silently nothing).
+      missing or unreadable one, or an ``mtllib`` that is not MTL text at all
+      (a picture), is a LoaderWarning (Java3D: silently nothing).
     * Strict parsing: malformed numbers, NaN/inf, index 0 or an index beyond
       what has been read, faces under 3 corners, absurd sizes raise
       ParsingErrorException with file and line; binary data raises
@@ -83,7 +84,7 @@ from ..utils.geometry.stripifier import Stripifier
 from ..utils.image.texture_loader import TextureLoader
 from . import _safety
 from ._obj_parser import MtlMaterial, base_name, parse_mtl, parse_obj
-from .base import LoaderBase, ParsingErrorException, SceneBase
+from .base import IncorrectFormatException, LoaderBase, ParsingErrorException, SceneBase
 
 __all__ = ["ObjectFile"]
 
@@ -156,7 +157,11 @@ class ObjectFile(LoaderBase):
                 _safety.warn_skipped(path, f"mtllib {name!r} (line {line})", str(exc))
                 return
             if kind == "file" and os.path.isfile(target):
-                parse_mtl(target, materials)
+                try:
+                    parse_mtl(target, materials)
+                except IncorrectFormatException:  # not MTL text at all (a picture, binary data): skip it
+                    _safety.warn_skipped(path, f"mtllib {name!r} (line {line})", "not a Wavefront MTL file")
+                    return
                 if name in ref.split() and name != ref:
                     continue
                 return
