@@ -140,6 +140,40 @@ def _chain(node) -> tuple[list, bool]:
     return groups, switched
 
 
+_TRIG: list = []  # [True] when numpy's float64 sin/cos are the C library's, which math.sin/math.cos call
+
+
+def _numpy_trig_is_libm() -> bool:
+    """Whether ``np.sin``/``np.cos`` give ``math.sin``/``math.cos`` bit for bit (checked once per process).
+
+    numpy calls the C library's sin and cos unless it was built with its own SIMD versions for the
+    machine (AVX-512 builds), which differ from the library's in the last bit for a good share of
+    arguments: 65,536 arguments over the ranges angles take (small, ±2π·k, huge, tiny, signed zeros)
+    tell the two apart; any difference and the batch calls math.sin per lane.
+    """
+    if not _TRIG:
+        rng = np.random.default_rng(20261217)
+        sample = np.concatenate([
+            rng.uniform(-20.0, 20.0, 40000), rng.uniform(-1e7, 1e7, 12000), rng.normal(0.0, 1e-4, 8000),
+            np.arange(-2000, 2000) * (math.pi / 4.0), rng.uniform(-1e300, 1e300, 1532), [0.0, -0.0, 1e-310, -1e-310],
+        ])
+        values = sample.tolist()
+        exact = (np.array_equal(np.sin(sample).view(np.uint64), np.array(list(map(math.sin, values))).view(np.uint64))
+                 and np.array_equal(np.cos(sample).view(np.uint64),
+                                    np.array(list(map(math.cos, values))).view(np.uint64)))
+        _TRIG.append(exact)
+    return _TRIG[0]
+
+
+def _sin_cos(angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``math.sin``/``math.cos`` of every (finite) angle: numpy's when they are the same functions."""
+    if _numpy_trig_is_libm():
+        return np.sin(angle), np.cos(angle)
+    values = angle.tolist()
+    return (np.fromiter(map(math.sin, values), np.float64, len(values)),
+            np.fromiter(map(math.cos, values), np.float64, len(values)))
+
+
 def _constants(axis: np.ndarray, inverse: np.ndarray) -> np.ndarray:
     """What ``axis · rotY(θ) · axis⁻¹`` computes without θ, per lane: (27, n) float64.
 
@@ -228,6 +262,10 @@ class InterpolatorBatch:
         self.axis = np.ascontiguousarray(axis.reshape(n, 16).T)  # (16, n): one row per element
         self.inverse = np.ascontiguousarray(inverse.reshape(n, 16).T)
         self.constants = _constants(axis, inverse)
+        eye = np.eye(4).view(np.uint64)
+        self.plain_rotations = bool(
+            rotations and all(rotations) and (axis.view(np.uint64) == eye).all() and (inverse.view(np.uint64) == eye).all()
+        )  # all RotationInterpolators about the identity axis: _rotations folds the products
         self.translation_constants = _translation_constants(axis, inverse)
         memo: dict = {}
         stored = [_stored_state(b, memo) for b in members]
@@ -369,10 +407,18 @@ class InterpolatorBatch:
 
     def _rotations(self, out: np.ndarray, lanes: np.ndarray, angle: np.ndarray, whole: bool) -> None:
         """``out`` := axis · rotY(angle) · axis⁻¹ for rotating ``lanes`` (``_constants`` holds the rest)."""
-        n = len(lanes)
-        angles = angle.tolist()
-        sin = np.fromiter(map(math.sin, angles), np.float64, n)  # Math.sin, as Transform3D.rotY
-        cos = np.fromiter(map(math.cos, angles), np.float64, n)
+        sin, cos = _sin_cos(angle)  # Math.sin / Math.cos, as Transform3D.rotY (math.sin, bit for bit)
+        if self.plain_rotations and (whole or len(lanes) == len(self.members)):
+            # Every axis is exactly the identity: the two products fold to rotY's matrix with each zero
+            # +0.0 (x·1 = x, x·0 = ±0, y + (+0) = y but for y = -0; cos of a double is never 0)
+            out[:] = 0.0
+            out[:, 0, 0] = cos
+            out[:, 0, 2] = sin + 0.0
+            out[:, 1, 1] = 1.0
+            out[:, 2, 0] = -sin + 0.0
+            out[:, 2, 2] = cos
+            out[:, 3, 3] = 1.0
+            return
         A = self.axis if whole else self.axis[:, lanes]
         V = self.inverse if whole else self.inverse[:, lanes]
         K = self.constants if whole else self.constants[:, lanes]

@@ -192,7 +192,7 @@ class _Builder:
                 raise self.fail(f"nodes[{index}] is reached twice (a node cycle, or a node with two parents)")
             seen.add(index)
             tg = self.node_group(index, node)
-            parent.add_child(tg)
+            parent._append_fresh_child(tg)  # a fresh node under a group being built: no checks needed
             children = node.get("children", [])
             if not isinstance(children, list):
                 raise self.fail(f"nodes[{index}].children is not an array")
@@ -293,7 +293,7 @@ class _Builder:
             name = mesh.get("name")
             if isinstance(name, str) and name:
                 shape.set_name(name if len(primitives) == 1 else f"{name}[{number}]")
-            tg.add_child(shape)
+            tg._append_fresh_child(shape)
 
     def primitive_geometry(self, primitive, what: str):
         if not isinstance(primitive, dict) or not isinstance(primitive.get("attributes"), dict):

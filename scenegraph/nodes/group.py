@@ -353,10 +353,14 @@ class Group(Node):
         return self._children
 
     def _append_cloned_child(self, child) -> None:
+        """Append a child known to be fresh (no parent, not live; this group neither live nor compiled),
+        without addChild's checks: what cloneTree and the model loaders build with."""
         self._children.append(child)
         if child is not None:
             child._set_parent(self)
             self._invalidate_bounds()
+
+    _append_fresh_child = _append_cloned_child
 
     # -- internals used by bounds, liveness, traversal ------------------------
     def _graph_children(self):

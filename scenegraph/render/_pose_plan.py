@@ -92,7 +92,7 @@ class PosePlan:
         self.env_refs = [(node, key, new[slot], shown) for node, key, slot, shown in self.env_refs]
         self.items = tuple(item for item, _slot in self.item_refs)
         self.item_slots = np.array([new[slot] for _item, slot in self.item_refs], dtype=np.intp)
-        self.item_worlds: np.ndarray | None = None  # the items' worlds (each item.world is a row, in place)
+        self.item_worlds = None  # True once each item.world is a row of ``worlds`` (moved in place)
         self.worlds: np.ndarray | None = None
         self.stale = True
         self._force = False
@@ -151,10 +151,12 @@ class PosePlan:
             written = len(rows) and (seen[rows] != writes[rows]).any()
             if not (force or written or others or above_changed):
                 continue
-            local = np.empty((stop - start, 4, 4))
-            if len(rows):
-                local[at_rows] = matrices[rows]
-            if others:
+            if not others:  # every group of the level is a store row: one gather
+                local = matrices[rows]
+            else:
+                local = np.empty((stop - start, 4, 4))
+                if len(rows):
+                    local[at_rows] = matrices[rows]
                 local[at_others] = np.stack([g._transform._m for g in others])
             block = (above if d == 0 else worlds[above]) @ local
             level_changed = (block != worlds[start:stop]).reshape(-1, 16).any(axis=1)  # NaN: changed
@@ -172,18 +174,15 @@ class PosePlan:
             return ()
         if self.item_worlds is None:  # first compute: moved are the items whose world is not what it was
             before = np.stack([item.world for item in self.items])
-            self.item_worlds = worlds[self.item_slots]
-            for item, world in zip(self.items, self.item_worlds):
-                item.world = world
-            differs = (self.item_worlds != before).reshape(len(self.items), 16).any(axis=1)
+            self.item_worlds = True
+            for item, slot in zip(self.items, self.item_slots.tolist()):
+                item.world = worlds[slot]  # a row of the slots' array: later computes move it in place
+            differs = (worlds[self.item_slots] != before).reshape(len(self.items), 16).any(axis=1)
             return self.items if differs.all() else [self.items[i] for i in np.flatnonzero(differs).tolist()]
         hit = changed[self.item_slots]
         if hit.all():
-            self.item_worlds[...] = worlds[self.item_slots]
             return self.items
-        chosen = np.flatnonzero(hit)
-        self.item_worlds[chosen] = worlds[self.item_slots[chosen]]
-        return [self.items[i] for i in chosen.tolist()]
+        return [self.items[i] for i in np.flatnonzero(hit).tolist()]
 
     def settle(self, places: dict) -> None:
         """Write the current worlds into ``places`` (the extractor's), for the places this plan served."""
