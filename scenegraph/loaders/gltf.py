@@ -418,6 +418,10 @@ class _Builder:
         app.set_pbr_material(m)
         if m.get_alpha_mode() == "BLEND":
             app.set_transparency_attributes(TransparencyAttributes(TransparencyAttributes.BLENDED, 0.0))
+        return self.keep_appearance(material_index, material, app)
+
+    def keep_appearance(self, material_index, material: dict, app: Appearance) -> Appearance:
+        """The Appearance of a material, double-sided as it says (PolygonAttributes CULL_NONE), cached."""
         if material.get("doubleSided"):
             polygons = PolygonAttributes()
             polygons.set_cull_face(PolygonAttributes.CULL_NONE)
@@ -447,12 +451,7 @@ class _Builder:
             attributes = TextureAttributes()
             attributes.set_texture_mode(TextureAttributes.MODULATE)
             app.set_texture_attributes(attributes)
-        if material.get("doubleSided"):
-            polygons = PolygonAttributes()
-            polygons.set_cull_face(PolygonAttributes.CULL_NONE)
-            app.set_polygon_attributes(polygons)
-        self.appearances[material_index] = app
-        return app
+        return self.keep_appearance(material_index, material, app)
 
     def texture(self, info, what: str):
         if info is None:

@@ -18,6 +18,7 @@ from scenegraph.behaviors import Alpha, ManualClock
 from scenegraph.behaviors import _alpha_math as m
 from scenegraph.behaviors._alpha_batch import AlphaBatch, _long_to_float, _mfmod
 from scenegraph.behaviors.alpha import alpha_epoch
+from test_alpha import _replay  # how the Java3D dump's cases are rebuilt (tests/behaviors/test_alpha.py)
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "java3d_alpha" / "alpha.json"
 INC, DEC = Alpha.INCREASING_ENABLE, Alpha.DECREASING_ENABLE
@@ -26,18 +27,6 @@ LONG_MIN, LONG_MAX = m.LONG_MIN, m.LONG_MAX
 
 def _bits(values) -> np.ndarray:
     return np.asarray(values, dtype=np.float32).view(np.uint32)
-
-
-def _replay(ops: str) -> Alpha:
-    alpha = None
-    for op in ops.split(";"):
-        name, *numbers = op.strip().split(" ")
-        numbers = [int(n) for n in numbers]
-        if name == "new":
-            alpha = Alpha(*numbers)
-        else:
-            getattr(alpha, name)(*numbers)
-    return alpha
 
 
 def _cases():
