@@ -185,9 +185,14 @@ class _Builder:
         """Depth first, without recursion; a node met twice (a cycle, two parents) is an error."""
         seen: set[int] = set()
         stack = [(index, group) for index in reversed(roots)]
+        nodes = data.gltf_list(self.gltf, "nodes")
+        count = len(nodes)
         while stack:
             index, parent = stack.pop()
-            node = data.gltf_index(self.gltf, "nodes", index, "a scene or node child")
+            if type(index) is int and 0 <= index < count and type(nodes[index]) is dict:
+                node = nodes[index]
+            else:  # the checked lookup, for its message
+                node = data.gltf_index(self.gltf, "nodes", index, "a scene or node child")
             if index in seen:
                 raise self.fail(f"nodes[{index}] is reached twice (a node cycle, or a node with two parents)")
             seen.add(index)
@@ -220,7 +225,7 @@ class _Builder:
             self.add_light(tg, index, light.get("light"))
         return tg
 
-    def node_transform(self, index: int, node: dict) -> Transform3D:
+    def node_transform(self, index: int, node: dict):  # a (4, 4) matrix or the identity Transform3D
         what = f"nodes[{index}]"
         if node.get("matrix") is not None:
             m = self.floats(node["matrix"], 16, f"{what}.matrix").reshape(4, 4).T  # column-major in the file
@@ -243,7 +248,7 @@ class _Builder:
             m = np.eye(4)
             m[:3, :3] = r * s
             m[:3, 3] = t
-        return Transform3D(np.ascontiguousarray(m, dtype=np.float64))
+        return np.ascontiguousarray(m, dtype=np.float64)  # TransformGroup(matrix) copies it once
 
     def floats(self, values, count: int, what: str) -> np.ndarray:
         if (type(values) is not list and type(values) is not tuple) or len(values) != count:
