@@ -408,7 +408,7 @@ class InterpolatorBatch:
     def _rotations(self, out: np.ndarray, lanes: np.ndarray, angle: np.ndarray, whole: bool) -> None:
         """``out`` := axis · rotY(angle) · axis⁻¹ for rotating ``lanes`` (``_constants`` holds the rest)."""
         sin, cos = _sin_cos(angle)  # Math.sin / Math.cos, as Transform3D.rotY (math.sin, bit for bit)
-        if self.plain_rotations and (whole or len(lanes) == len(self.members)):
+        if self.plain_rotations:  # (every member turns about the identity, so any lanes do)
             # Every axis is exactly the identity: the two products fold to rotY's matrix with each zero
             # +0.0 (x·1 = x, x·0 = ±0, y + (+0) = y but for y = -0; cos of a double is never 0)
             out[:] = 0.0

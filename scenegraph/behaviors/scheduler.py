@@ -211,7 +211,8 @@ class BehaviorScheduler:
         self._batch_stamp = (alpha_epoch(), behavior_epoch())
         return self._batch
 
-    def _batch_intact(self, batch: InterpolatorBatch) -> bool:
+    def _batch_intact(self) -> bool:
+        """Whether nothing the batch was built from changed since (a behavior run this frame may change it)."""
         return not self._batch_dirty and (alpha_epoch(), behavior_epoch()) == self._batch_stamp
 
     def _run_members(self, batch, start: int, limit: int, frame_state, ran: list) -> int:
@@ -221,7 +222,7 @@ class BehaviorScheduler:
             return start
         values, finished, active = frame_state
         lanes = np.arange(start, end)[active[start:end]]
-        if not self._batch_intact(batch):  # changed by a behavior run this frame: one by one from here
+        if not self._batch_intact():  # changed by a behavior run this frame: one by one from here
             for i in lanes.tolist():
                 self._run_member_alone(batch, i, ran)
             return end
