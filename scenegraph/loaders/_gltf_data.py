@@ -15,7 +15,7 @@ being told; the rest of the dict is the file's JSON as parsed.
 
 from __future__ import annotations
 
-import json
+import orjson
 import os
 import struct
 
@@ -137,10 +137,6 @@ def _split_glb(model: str, data: bytes) -> tuple[bytes, bytes | None]:
     return chunks[0][1], bin_chunk
 
 
-def _reject_constant(name):
-    raise ValueError(f"{name} is not JSON")
-
-
 def _parse_json(model: str, text: bytes) -> dict:
     objects = text.count(b"{")  # an upper bound on the JSON objects, counted before any is built
     if objects > MAX_JSON_OBJECTS:
@@ -149,12 +145,12 @@ def _parse_json(model: str, text: bytes) -> dict:
             f"loader reads ({MAX_JSON_OBJECTS}: the limit keeps a load within seconds and a gigabyte)"
         )
     try:
-        gltf = json.loads(text.decode("utf-8"), parse_constant=_reject_constant)
+        # strict JSON: NaN, Infinity and numbers that overflow a double (1e400) are refused, as is
+        # nesting deeper than 1024 levels
+        gltf = orjson.loads(text.decode("utf-8"))
     except UnicodeDecodeError as exc:
         raise ParsingErrorException(f"{model}: the glTF JSON is not UTF-8 ({exc.reason} at byte {exc.start})") from None
-    except RecursionError:
-        raise ParsingErrorException(f"{model}: the glTF JSON is nested too deeply") from None
-    except ValueError as exc:
+    except orjson.JSONDecodeError as exc:
         raise ParsingErrorException(f"{model}: the glTF JSON cannot be parsed: {exc}") from None
     if not isinstance(gltf, dict):
         raise ParsingErrorException(f"{model}: the glTF JSON is not an object")

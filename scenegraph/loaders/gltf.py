@@ -52,6 +52,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from itertools import chain, repeat
 
 import numpy as np
 
@@ -61,8 +62,8 @@ from ..components import (
     IndexedTriangleArray, IndexedTriangleFanArray, IndexedTriangleStripArray, PBRMaterial, PolygonAttributes,
     Texture, TextureAttributes, TransparencyAttributes,
 )
-from ..exceptions import BadTransformException
 from ..math import Color3f, Point3d, Transform3D
+from ..math.transform3d import affine_last_row
 from ..nodes import BranchGroup, DirectionalLight, PointLight, Shape3D, SpotLight, TransformGroup, ViewPlatform
 from ..utils.image.texture_loader import ImageException, TextureLoader
 from . import _gltf_data as data
@@ -79,8 +80,8 @@ except ModuleNotFoundError as _missing:  # pragma: no cover - only while gltf_an
 __all__ = ["GltfLoader"]
 
 #: Extensions whose presence changes nothing we cannot read.
-_IDENTITY = Transform3D()
 _NUMBER_TYPES = frozenset({int, float})
+_NO_CHILDREN = ()  # node.get("children", _NO_CHILDREN): the member is absent
 SUPPORTED_EXTENSIONS = frozenset({"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_materials_emissive_strength",
                                   "KHR_materials_unlit"})
 _DRACO = "KHR_draco_mesh_compression"
@@ -114,6 +115,12 @@ class GltfLoader(LoaderBase):
             raise ParsingErrorException(f"{path}: cannot be read as glTF: {type(exc).__name__}: {exc}") from exc
 
 
+class _MeshParts(list):
+    """A mesh's drawable primitives as (geometry, appearance, name); ``deformed``: it has morph targets."""
+
+    deformed = False
+
+
 class _Builder:
     """One load: the JSON, the buffers, the caches of shared geometry, appearances and textures."""
 
@@ -121,7 +128,8 @@ class _Builder:
         self.path, self.flags = path, flags
         self.folder = base_path
         self.scene = SceneBase()
-        self.geometries: dict = {}
+        self.mesh_parts: dict[int, _MeshParts] = {}
+        self.matrices: dict = {}  # node index -> its row-major matrix, read before the walk
         self.appearances: dict = {}
         self.textures: dict = {}
         self.node_groups: dict[int, TransformGroup] = {}
@@ -185,10 +193,12 @@ class _Builder:
         """Depth first, without recursion; a node met twice (a cycle, two parents) is an error."""
         seen: set[int] = set()
         stack = [(index, group) for index in reversed(roots)]
+        pop, extend, node_group = stack.pop, stack.extend, self.node_group
         nodes = data.gltf_list(self.gltf, "nodes")
         count = len(nodes)
+        self.matrices = self.node_matrices(nodes)
         while stack:
-            index, parent = stack.pop()
+            index, parent = pop()
             if type(index) is int and 0 <= index < count and type(nodes[index]) is dict:
                 node = nodes[index]
             else:  # the checked lookup, for its message
@@ -196,68 +206,105 @@ class _Builder:
             if index in seen:
                 raise self.fail(f"nodes[{index}] is reached twice (a node cycle, or a node with two parents)")
             seen.add(index)
-            tg = self.node_group(index, node)
+            tg = node_group(index, node)
             parent._append_fresh_child(tg)  # a fresh node under a group being built: no checks needed
-            children = node.get("children", [])
-            if not isinstance(children, list):
-                raise self.fail(f"nodes[{index}].children is not an array")
-            stack.extend((child, tg) for child in reversed(children))
+            children = node.get("children", _NO_CHILDREN)
+            if children is not _NO_CHILDREN:
+                if type(children) is not list:
+                    raise self.fail(f"nodes[{index}].children is not an array")
+                extend(zip(reversed(children), repeat(tg)))
 
     def node_group(self, index: int, node: dict) -> TransformGroup:
-        try:
-            tg = TransformGroup(self.node_transform(index, node))
-        except BadTransformException:
-            raise self.fail(f"nodes[{index}]: its transform is not affine (matrix last row not 0, 0, 0, 1)") from None
+        tg = self.node_transform_group(index, node)
         self.node_groups[index] = tg
-        name = node.get("name")
-        if isinstance(name, str) and name:
+        get = node.get
+        name = get("name")
+        if type(name) is str and name:
             tg.set_name(name)
             self.scene.add_named_object(name, tg)
         if index in self.animated:
             tg.set_capability(TransformGroup.ALLOW_TRANSFORM_READ)
             tg.set_capability(TransformGroup.ALLOW_TRANSFORM_WRITE)
-        if node.get("mesh") is not None:
+        if get("mesh") is not None:
             self.add_mesh(tg, index, node)
-        if node.get("camera") is not None and self.flags & Loader.LOAD_VIEW_GROUPS:
-            self.add_camera(tg, index, node["camera"])
-        light = (node.get("extensions") or {}).get("KHR_lights_punctual") if isinstance(node.get("extensions"), dict) else None
-        if isinstance(light, dict) and self.flags & Loader.LOAD_LIGHT_NODES:
-            self.add_light(tg, index, light.get("light"))
+        if "camera" in node or "extensions" in node:
+            self.node_extras(tg, index, node)
         return tg
 
-    def node_transform(self, index: int, node: dict):  # a (4, 4) matrix or the identity Transform3D
-        what = f"nodes[{index}]"
-        if node.get("matrix") is not None:
-            m = self.floats(node["matrix"], 16, f"{what}.matrix").reshape(4, 4).T  # column-major in the file
-            # a last row other than (0, 0, 0, 1): TransformGroup raises BadTransformException, below
+    def node_extras(self, tg: TransformGroup, index: int, node: dict) -> None:
+        """A node's camera and light (what the loader's flags ask for)."""
+        if node.get("camera") is not None and self.flags & Loader.LOAD_VIEW_GROUPS:
+            self.add_camera(tg, index, node["camera"])
+        extensions = node.get("extensions")
+        light = extensions.get("KHR_lights_punctual") if isinstance(extensions, dict) else None
+        if isinstance(light, dict) and self.flags & Loader.LOAD_LIGHT_NODES:
+            self.add_light(tg, index, light.get("light"))
+
+    def node_transform_group(self, index: int, node: dict) -> TransformGroup:
+        """The node's TransformGroup, its transform from ``matrix`` or translation/rotation/scale (checked
+        here, as TransformGroup would: the group then holds the matrix without copying or checking it)."""
+        matrix = node.get("matrix")
+        if matrix is not None and index in self.matrices:
+            return TransformGroup._adopting(Transform3D._from_affine_array(self.matrices[index]))
+        if matrix is not None:
+            v = self.numbers(matrix, 16, f"nodes[{index}].matrix")  # column-major
+            if not affine_last_row(v[3], v[7], v[11], v[15]):
+                raise self.fail(f"nodes[{index}]: its transform is not affine (matrix last row not 0, 0, 0, 1)")
+            m = np.array(v, dtype=np.float64).reshape(4, 4).T.copy()
         elif "translation" not in node and "rotation" not in node and "scale" not in node:
-            return _IDENTITY  # TransformGroup copies it
+            return TransformGroup()
         else:
-            t = self.floats(node.get("translation", (0, 0, 0)), 3, f"{what}.translation")
-            x, y, z, w = self.floats(node.get("rotation", (0, 0, 0, 1)), 4, f"{what}.rotation")
-            s = self.floats(node.get("scale", (1, 1, 1)), 3, f"{what}.scale")
+            what = f"nodes[{index}]"
+            tx, ty, tz = self.numbers(node.get("translation", (0, 0, 0)), 3, f"{what}.translation")
+            x, y, z, w = self.numbers(node.get("rotation", (0, 0, 0, 1)), 4, f"{what}.rotation")
+            sx, sy, sz = self.numbers(node.get("scale", (1, 1, 1)), 3, f"{what}.scale")
             norm = math.sqrt(x * x + y * y + z * z + w * w)
             if norm < 1e-12:
                 raise self.fail(f"{what}.rotation is a zero quaternion")
             x, y, z, w = x / norm, y / norm, z / norm, w / norm
-            r = np.array([
-                [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-            ])
-            m = np.eye(4)
-            m[:3, :3] = r * s
-            m[:3, 3] = t
-        return np.ascontiguousarray(m, dtype=np.float64)  # TransformGroup(matrix) copies it once
+            # the unit quaternion's rotation, its columns scaled (finite: |entries| <= 1, finite scales)
+            m = np.array([
+                (1 - 2 * (y * y + z * z)) * sx, 2 * (x * y - z * w) * sy, 2 * (x * z + y * w) * sz, tx,
+                2 * (x * y + z * w) * sx, (1 - 2 * (x * x + z * z)) * sy, 2 * (y * z - x * w) * sz, ty,
+                2 * (x * z - y * w) * sx, 2 * (y * z + x * w) * sy, (1 - 2 * (x * x + y * y)) * sz, tz,
+                0.0, 0.0, 0.0, 1.0], dtype=np.float64).reshape(4, 4)
+        return TransformGroup._adopting(Transform3D._from_affine_array(m))
 
-    def floats(self, values, count: int, what: str) -> np.ndarray:
+    def node_matrices(self, nodes: list) -> dict:
+        """Every node's ``matrix`` as its own row-major (4, 4) array, read and checked in one step when
+        they are all well formed (16 finite numbers, an affine last row); else {} (each is then read
+        and checked by itself, when the walk reaches it, for its message)."""
+        indices = [i for i, node in enumerate(nodes) if type(node) is dict and node.get("matrix") is not None]
+        if not indices:
+            return {}
+        values = [nodes[i]["matrix"] for i in indices]
+        if not all(type(v) is list and len(v) == 16 for v in values):
+            return {}
+        if not set(map(type, chain.from_iterable(values))) <= _NUMBER_TYPES:
+            return {}
+        try:
+            columns = np.array(values, dtype=np.float64)
+        except OverflowError:  # an integer too large for a float
+            return {}
+        last = columns[:, 3::4]  # the last row of each column-major matrix
+        low, high = 1.0 - 1.0e-5, 1.0 + 1.0e-5  # affine_last_row's test, on every matrix at once
+        if not (np.isfinite(columns).all() and ((-1.0e-5 < last[:, :3]) & (last[:, :3] < 1.0e-5)).all()
+                and ((low < last[:, 3]) & (last[:, 3] < high)).all()):
+            return {}
+        return dict(zip(indices, columns.reshape(-1, 4, 4).transpose(0, 2, 1).copy()))
+
+    def numbers(self, values, count: int, what: str) -> list:
+        """``values`` checked to be a JSON array of ``count`` finite numbers."""
         if (type(values) is not list and type(values) is not tuple) or len(values) != count:
             raise self.fail(f"{what} must be {count} numbers, got {values!r:.80}")
         if not set(map(type, values)) <= _NUMBER_TYPES:  # JSON numbers only (not true/false, strings, ...)
             raise self.fail(f"{what} must be {count} numbers, got {values!r:.80}")
         if not math.isfinite(sum(values)) and not all(map(math.isfinite, values)):  # 1e999 in JSON is inf
             raise self.fail(f"{what} holds NaN or infinite values")
-        return np.array(values, dtype=np.float64)
+        return values
+
+    def floats(self, values, count: int, what: str) -> np.ndarray:
+        return np.array(self.numbers(values, count, what), dtype=np.float64)
 
     def animated_nodes(self) -> set[int]:
         nodes = set()
@@ -280,25 +327,35 @@ class _Builder:
     # -- meshes ----------------------------------------------------------------------------------------------
     def add_mesh(self, tg: TransformGroup, index: int, node: dict) -> None:
         mesh_index = node["mesh"]
+        parts = self.mesh_parts.get(mesh_index) if type(mesh_index) is int else None
+        if parts is None:
+            parts = self.read_mesh(index, mesh_index)
+        if node.get("skin") is not None or parts.deformed:
+            self.warn_once("rest pose", "skins and morph targets are not supported: loaded in the rest pose")
+        for geometry, appearance, name in parts:
+            shape = Shape3D(geometry, appearance)
+            if name is not None:
+                shape.set_name(name)
+            tg._append_fresh_child(shape)
+
+    def read_mesh(self, index: int, mesh_index) -> "_MeshParts":
+        """The (geometry, appearance, name) of each drawable primitive of ``meshes[mesh_index]``, read
+        once for every node that uses the mesh."""
         mesh = data.gltf_index(self.gltf, "meshes", mesh_index, f"nodes[{index}].mesh")
         primitives = mesh.get("primitives")
         if not isinstance(primitives, list) or not primitives:
             raise self.fail(f"meshes[{mesh_index}].primitives must be a non-empty array")
-        if node.get("skin") is not None or mesh.get("weights") or any(
-                isinstance(p, dict) and p.get("targets") for p in primitives):
-            self.warn_once("rest pose", "skins and morph targets are not supported: loaded in the rest pose")
+        name = mesh.get("name")
+        parts = _MeshParts()
+        parts.deformed = bool(mesh.get("weights")) or any(isinstance(p, dict) and p.get("targets") for p in primitives)
         for number, primitive in enumerate(primitives):
-            key = (mesh_index, number)
-            if key not in self.geometries:
-                self.geometries[key] = self.primitive_geometry(primitive, f"meshes[{mesh_index}].primitives[{number}]")
-            geometry, material = self.geometries[key]
+            geometry, material = self.primitive_geometry(primitive, f"meshes[{mesh_index}].primitives[{number}]")
             if geometry is None:
                 continue
-            shape = Shape3D(geometry, self.appearance(material))
-            name = mesh.get("name")
-            if isinstance(name, str) and name:
-                shape.set_name(name if len(primitives) == 1 else f"{name}[{number}]")
-            tg._append_fresh_child(shape)
+            part_name = (name if len(primitives) == 1 else f"{name}[{number}]") if isinstance(name, str) and name else None
+            parts.append((geometry, self.appearance(material), part_name))
+        self.mesh_parts[mesh_index] = parts
+        return parts
 
     def primitive_geometry(self, primitive, what: str):
         if not isinstance(primitive, dict) or not isinstance(primitive.get("attributes"), dict):

@@ -64,7 +64,15 @@ def _one(a: float) -> bool:
 
 
 def _finite(values) -> bool:
-    return all(math.isfinite(v) for v in values)
+    # a finite sum means every value is finite; a sum that overflowed to inf is checked value by value
+    return math.isfinite(sum(values)) or all(map(math.isfinite, values))
+
+
+def affine_last_row(m12: float, m13: float, m14: float, m15: float) -> bool:
+    """Whether ``(m12, m13, m14, m15)`` is the last row of an affine transform, as ``isAffine`` tests it
+    (the values being finite): 0, 0, 0, 1 within 1e-5."""
+    return (-1.0e-5 < m12 < 1.0e-5 and -1.0e-5 < m13 < 1.0e-5 and -1.0e-5 < m14 < 1.0e-5
+            and 1.0 - 1.0e-5 < m15 < 1.0 + 1.0e-5)
 
 
 def _zero_translation(m) -> bool:
@@ -106,6 +114,7 @@ def _product(a, b, a_affine: bool, b_affine: bool):
 
 
 _EYE = np.eye(4)
+_IDENTITY_TYPE = IDENTITY | SCALE | ORTHOGONAL | RIGID | CONGRUENT | AFFINE | TRANSLATION | _ORTHO
 
 
 class Transform3D(JavaNames):
@@ -138,21 +147,25 @@ class Transform3D(JavaNames):
     NEGATIVE_DETERMINANT = NEGATIVE_DETERMINANT
 
     def __init__(self, *args):
-        self._m = _EYE.copy()
-        self._type = 0
-        self._dirty = _ALL_DIRTY
         self._rot = None  # cached normalized rotation (row-major 3x3 list)
         self._scales = None  # cached scale factors (3 floats)
         self._auto_normalize = False
         if not args:  # set_identity's state, the matrix being the identity already
-            self._type = IDENTITY | SCALE | ORTHOGONAL | RIGID | CONGRUENT | AFFINE | TRANSLATION | _ORTHO
+            self._m = _EYE.copy()
+            self._type = _IDENTITY_TYPE
             self._dirty = _SCALE_BIT | _ROTATION_BIT
-        elif len(args) == 1:
-            a = args[0]
+            return
+        a = args[0] if len(args) == 1 else None
+        if type(a) is np.ndarray and a.shape == (4, 4) and a.dtype == np.float64:
+            self._m = a.copy()  # fast path used by the scene graph (a C-ordered copy)
+            self._type, self._dirty = 0, _ALL_DIRTY
+            return
+        self._m = _EYE.copy()
+        self._type = 0
+        self._dirty = _ALL_DIRTY
+        if len(args) == 1:
             if isinstance(a, Transform3D):
                 self._set_copy(a)
-            elif type(a) is np.ndarray and a.shape == (4, 4) and a.dtype == np.float64:
-                self._m[...] = a  # fast path used by the scene graph
             else:
                 self._set_array(to_floats(a, 16, "matrix"))
         elif len(args) in (3, 16):
@@ -165,6 +178,15 @@ class Transform3D(JavaNames):
         """Wrap a C-contiguous float64 (4, 4) array without copying or checking it."""
         t = cls.__new__(cls)
         t._m, t._type, t._dirty, t._rot, t._scales, t._auto_normalize = arr, 0, _ALL_DIRTY, None, None, False
+        return t
+
+    @classmethod
+    def _from_affine_array(cls, arr: np.ndarray) -> "Transform3D":
+        """:meth:`_from_array` for an array the caller has found finite with :func:`affine_last_row`:
+        its classification starts with what ``isAffine`` would find (the rest computed when asked)."""
+        t = cls.__new__(cls)
+        t._m, t._type, t._dirty, t._rot, t._scales, t._auto_normalize = (
+            arr, AFFINE, _ALL_DIRTY & ~_AFFINE_BIT, None, None, False)
         return t
 
     # -- storage ---------------------------------------------------------------------------
@@ -208,7 +230,7 @@ class Transform3D(JavaNames):
 
     def _classify_affine(self) -> None:
         m = self._mat()
-        if _finite(m) and _zero(m[12]) and _zero(m[13]) and _zero(m[14]) and _one(m[15]):
+        if affine_last_row(m[12], m[13], m[14], m[15]) and _finite(m):
             self._type |= AFFINE
         else:
             self._type &= ~AFFINE

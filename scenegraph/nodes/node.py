@@ -203,6 +203,10 @@ class Node(SceneGraphObject):
     def _invalidate_bounds_quietly(self) -> None:
         """:meth:`_invalidate_bounds` without the change notification (a batched pose write tells the
         renderers itself, once for all its groups)."""
+        if not self._bounds_valid and self._contrib_cache is None and getattr(self, "_links", None) is None:
+            parent = self._parent_node()
+            if parent is None or not parent._bounds_valid:
+                return  # stale already, and nothing above to walk: the walk below would change nothing
         stack = [self]
         while stack:
             node = stack.pop()

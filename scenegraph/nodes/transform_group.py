@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from .._naming import python_only
 from ..exceptions import BadTransformException
 from ..math.transform3d import Transform3D
@@ -12,8 +14,10 @@ __all__ = ["TransformGroup"]
 
 
 def _as_transform(value, owner, what: str) -> Transform3D:
-    if isinstance(value, Transform3D):
-        return Transform3D(value)
+    """A new Transform3D holding a copy of ``value``."""
+    if isinstance(value, Transform3D) or (type(value) is np.ndarray and value.shape == (4, 4)
+                                          and value.dtype == np.float64):
+        return Transform3D(value)  # no conversion can fail
     try:
         return Transform3D(value)
     except (TypeError, ValueError) as exc:
@@ -36,9 +40,21 @@ class TransformGroup(Group):
 
     def __init__(self, t1: Transform3D | None = None) -> None:
         super().__init__()
+        self._hold(Transform3D() if t1 is None else self._validated(t1, "TransformGroup(t1)"))
+
+    def _hold(self, transform: Transform3D) -> None:
         self._tserial = 0  # setTransform calls (with a pose store's writes: _transform_serial)
         self._pose = None  # (PoseStore, row) while a pose store holds this group's matrix
-        self._transform = Transform3D() if t1 is None else self._validated(t1, "TransformGroup(t1)")
+        self._transform = transform
+
+    @classmethod
+    def _adopting(cls, t1: Transform3D) -> "TransformGroup":
+        """A new group holding ``t1`` itself (affine, held by nothing else) as its transform, not a
+        checked copy: what the model loaders build with, having checked the matrix as they read it."""
+        group = cls.__new__(cls)
+        super(TransformGroup, group).__init__()
+        group._hold(t1)
+        return group
 
     def _validated(self, t, what: str) -> Transform3D:
         t = _as_transform(t, self, what)
@@ -95,7 +111,7 @@ class TransformGroup(Group):
 
     # -- the render contract (scenegraph.render.extract) ----------------------------------------
     @python_only
-    def render_matrix(self) -> "numpy.ndarray":
+    def render_matrix(self) -> np.ndarray:
         """Java3D ``TransformGroupRetained`` state, for the renderer.
 
         The local transform as a (4, 4) float64 matrix: the stored one, not a copy (do not modify).  What

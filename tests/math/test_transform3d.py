@@ -102,6 +102,22 @@ def test_is_affine_tolerance():
     assert T([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 + 5e-6]).is_affine()
     assert not T([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 2e-5, 1]).is_affine()
     assert not T([1, 0, 0, float("inf"), 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]).is_affine()
+    assert not T([1, 0, 0, float("nan"), 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]).is_affine()
+    # finite values whose sum overflows to inf are still finite (the quick sum is then checked value by value)
+    assert T([1e308, 0, 0, 1e308, 0, 1e308, 0, 1e308, 0, 0, 1, 0, 0, 0, 0, 1]).is_affine()
+    assert not T([1e308, 0, 0, 1e308, 0, 1e308, 0, float("-inf"), 0, 0, 1, 0, 0, 0, 0, 1]).is_affine()
+
+
+def test_ndarray_constructor_copies_into_a_c_ordered_matrix():
+    a = np.arange(16, dtype=np.float64).reshape(4, 4)
+    a[3] = (0, 0, 0, 1)
+    for source in (a, a.T.copy().T):  # C- and Fortran-ordered
+        t = T(source)
+        assert t._m.flags.c_contiguous and not np.shares_memory(t._m, source)
+        assert np.array_equal(t.to_array(), source)
+        source_before = source.copy()
+        t.set_identity()
+        assert np.array_equal(source, source_before)
 
 
 # -- Java3D numeric vectors ----------------------------------------------------------------------

@@ -140,6 +140,29 @@ def test_user_bounds_when_auto_compute_off():
     assert g.get_bounds().get_radius() == pytest.approx(math.sqrt(3))
 
 
+def test_stale_child_under_a_group_with_user_bounds_still_invalidates_it():
+    """Bounds stay right through the quick exit of a bounds invalidation (a stale node under a stale
+    parent): below a group with its own bounds (valid while its children are stale), after a move, and
+    for a fresh group added and filled under a valid one."""
+    top = Group()
+    middle = Group()
+    middle.set_bounds_auto_compute(False)
+    middle.set_bounds(BoundingSphere([0, 0, 0], 2))
+    top.add_child(middle)
+    tg = TransformGroup()
+    middle.add_child(tg)
+    assert top.get_bounds().get_radius() == pytest.approx(2)  # top and middle valid, tg stale
+    tg.add_child(unit_shape())
+    middle.set_bounds_auto_compute(True)
+    assert top.get_bounds().get_radius() == pytest.approx(math.sqrt(3))
+    tg.set_transform(translation(10, 0, 0))  # tg valid again: the walk goes up through middle and top
+    assert top.get_bounds().get_center() == pytest.approx([10, 0, 0])
+    fresh = Group()
+    tg.add_child(fresh)  # fresh is stale with no valid parent: nothing to walk
+    fresh.add_child(unit_shape())
+    assert top.get_bounds().get_center() == pytest.approx([10, 0, 0])
+
+
 def test_bounds_are_copies():
     shape = unit_shape()
     b = shape.get_bounds()
