@@ -58,11 +58,17 @@ from .platform import choose_platform
 
 choose_platform()  # before anything imports OpenGL
 
+import ctypes  # noqa: E402
+
 import pyrender  # noqa: E402
 from OpenGL import GL, contextdata  # noqa: E402
+from OpenGL.raw.GL.VERSION.GL_2_0 import glUniformMatrix3fv as _raw_matrix3  # noqa: E402
+from OpenGL.raw.GL.VERSION.GL_2_0 import glUniformMatrix4fv as _raw_matrix4  # noqa: E402
 from pyrender.constants import GLTF, BufFlags, ProgramFlags, RenderFlags  # noqa: E402
 
-from ._lighting import MAX_LIGHTS, LightSet, fog_uniforms, normal_matrix, pack_lights  # noqa: E402
+from ._lighting import MAX_LIGHTS, LightSet, fog_uniforms, normal_matrices, pack_lights  # noqa: E402
+
+_FLOAT_P = ctypes.POINTER(ctypes.c_float)
 
 __all__ = ["FrameInfo", "Programs", "draw_frame", "reset_gl_state", "SHADER_DIR"]
 
@@ -92,6 +98,7 @@ _CULL = {1: GL.GL_BACK, 2: GL.GL_FRONT}
 _CLAMP = 2  # Texture.CLAMP
 _COMBINE = 6  # TextureAttributes.COMBINE
 _EMPTY_LIGHTS = LightSet()
+_UNSET = object()
 
 
 class Draw:
@@ -156,7 +163,16 @@ class _Program:
         self.frame = None  # the frame whose V/P/lights were last set
         self.lights = None  # the light-set key last uploaded
         self.unit = None  # the TextureUnitData whose uniforms were last uploaded
+        self.appearance = None  # the ResolvedAppearance whose uniforms were last uploaded (this frame)
+        self.fog = _UNSET  # the fog uniforms last uploaded (this frame)
+        self.renormalize = None  # the normalize_normals value last uploaded (this frame)
         self.sampler_set = False
+
+    def forget_frame(self) -> None:
+        """Forget what was uploaded from the frame's data (so no scene data is held on after it)."""
+        self.unit = self.appearance = None
+        self.fog = _UNSET
+        self.renormalize = None
 
     def loc(self, name: str) -> int:
         loc = self._locs.get(name)
@@ -266,9 +282,9 @@ class Programs:
         return program
 
     def forget_units(self) -> None:
-        """Drop the texture units remembered by the programs (end of frame: no scene data held on)."""
+        """Drop what the programs remember of the frame's data (end of frame: no scene data held on)."""
         for program in self._programs.values():
-            program.unit = None
+            program.forget_frame()
 
     def clear(self) -> None:
         self._cache.clear()
@@ -307,6 +323,15 @@ class _Frame:
         self.light_sets: dict = {}
         self.token = object()
 
+    def prepare(self, draws) -> None:
+        """The per-draw matrices of ``draws`` (in drawing order), computed together: the world matrices
+        as float32 ``M32`` and the eye-space normal matrices ``N32`` with their normalize flags."""
+        worlds = np.array([draw.item.world for draw in draws], dtype=np.float64).reshape(-1, 4, 4)
+        self.M32 = np.ascontiguousarray(worlds, np.float32)
+        self.N32, self.renormalize = normal_matrices(self.V, worlds)
+        self.renormalize = self.renormalize.tolist()
+        self.M_address, self.N_address = self.M32.ctypes.data, self.N32.ctypes.data
+
     def lights(self, keys) -> LightSet:
         packed = self.light_sets.get(keys)
         if packed is None:
@@ -336,17 +361,18 @@ def draw_frame(renderer, scene, info, flags):
     frame = _Frame(scene, renderer, info)
     state = renderer.sg_state
     state.forget()
-    transparent = []
+    opaque, transparent = [], []
     for draw in info.draws:
-        if _is_transparent(draw.style.appearance):
-            transparent.append(draw)
-        else:
-            _draw(renderer, scene, frame, state, draw, False, flags)
+        (transparent if _is_transparent(draw.style.appearance) else opaque).append(draw)
     if transparent and info.sort_transparent:
         V = frame.V
         transparent.sort(key=lambda d: float((V @ (d.item.world @ [*d.style.center, 1.0]))[2]))
-    for draw in transparent:
-        _draw(renderer, scene, frame, state, draw, info.freeze_transparent, flags)
+    frame.prepare(opaque + transparent)
+    for k, draw in enumerate(opaque):
+        _draw(renderer, scene, frame, state, draw, k, False, flags)
+    frozen, first = info.freeze_transparent, len(opaque)
+    for k, draw in enumerate(transparent, first):
+        _draw(renderer, scene, frame, state, draw, k, frozen, flags)
     GL.glUseProgram(0)
     if "texture" in state.values:
         GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
@@ -387,7 +413,8 @@ def reset_gl_state(renderer) -> None:
     GL.glPointSize(1.0)
 
 
-def _draw(renderer, scene, frame, state, draw: Draw, frozen, flags) -> None:
+def _draw(renderer, scene, frame, state, draw: Draw, k: int, frozen, flags) -> None:
+    """Draw ``draw``, the ``k``-th of the frame (its matrices: ``frame.M32[k]``, ``frame.N32[k]``)."""
     style, item = draw.style, draw.item
     prim = draw.node.mesh.primitives[0]
     if style.pbr:
@@ -405,24 +432,29 @@ def _draw(renderer, scene, frame, state, draw: Draw, frozen, flags) -> None:
         program.frame, program.lights = frame.token, None
         GL.glUniformMatrix4fv(loc("V"), 1, GL.GL_TRUE, frame.V32)
         GL.glUniformMatrix4fv(loc("P"), 1, GL.GL_TRUE, frame.P32)
-    pose = item.world
-    GL.glUniformMatrix4fv(loc("M"), 1, GL.GL_TRUE, np.ascontiguousarray(pose, np.float32))
+    _raw_matrix4(loc("M"), 1, GL.GL_TRUE, ctypes.cast(frame.M_address + 64 * k, _FLOAT_P))
+    if style.lit or (style.texture is not None and app.texture.texgen is not None and app.texture.texgen.mode >= 2):
+        # lighting, or a normal-based texgen (SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP) on an unlit shape
+        _raw_matrix3(loc("normal_matrix"), 1, GL.GL_TRUE, ctypes.cast(frame.N_address + 36 * k, _FLOAT_P))
+        renormalize = frame.renormalize[k]
+        if program.renormalize is not renormalize:
+            GL.glUniform1i(loc("normalize_normals"), int(renormalize))
+            program.renormalize = renormalize
+    if program.appearance is not app:
+        program.appearance = app
+        _bind_appearance(program, style, app)
     if style.lit:
-        _bind_lighting(program, frame, app, pose, item)
-    else:
-        GL.glUniform4fv(loc("base_color"), 1, style.base_color)
+        _bind_lights(program, frame, item)
     if style.texture is not None:
-        _bind_texture(program, frame, state, app.texture, style.texture, pose, style.lit)
-    mode, color, params = fog_uniforms(frame.fog(item.fog))
-    GL.glUniform1i(loc("fog_mode"), mode)
-    if mode:
-        GL.glUniform3f(loc("fog_color"), *color)
-        GL.glUniform3f(loc("fog_params"), *params)
-    GL.glUniform1i(loc("alpha_function"), app.alpha_function)
-    if app.alpha_function:
-        GL.glUniform1f(loc("alpha_value"), app.alpha_value)
-    door = int((1.0 - app.screen_door) * 16) if app.screen_door > 0.0 else -1
-    GL.glUniform1i(loc("screen_door"), door)
+        _bind_texture(program, state, app.texture, style.texture)
+    fog = fog_uniforms(frame.fog(item.fog))
+    if program.fog != fog:
+        program.fog = fog
+        mode, color, params = fog
+        GL.glUniform1i(loc("fog_mode"), mode)
+        if mode:
+            GL.glUniform3f(loc("fog_color"), *color)
+            GL.glUniform3f(loc("fog_params"), *params)
     _gl_state(renderer, state, app, prim, style, frozen)
     prim._bind()
     instances = 1 if prim.poses is None else len(prim.poses)
@@ -433,20 +465,31 @@ def _draw(renderer, scene, frame, state, draw: Draw, frozen, flags) -> None:
     prim._unbind()
 
 
-def _bind_lighting(program, frame, app, pose, item) -> None:
+def _bind_appearance(program, style, app) -> None:
+    """The uniforms that come from the appearance alone: material (or the unlit colour), alpha test and
+    screen door."""
     loc = program.loc
-    normals, renormalize = normal_matrix(frame.V @ pose)
-    GL.glUniformMatrix3fv(loc("normal_matrix"), 1, GL.GL_TRUE, normals)
-    GL.glUniform1i(loc("normalize_normals"), int(renormalize))
-    m = app.material
-    GL.glUniform3f(loc("mat_emissive"), *m.emissive)
-    GL.glUniform3f(loc("mat_ambient"), *m.ambient)
-    GL.glUniform4f(loc("mat_diffuse"), *m.diffuse, 1.0 - app.transparency)
-    GL.glUniform3f(loc("mat_specular"), *m.specular)
-    GL.glUniform1f(loc("mat_shininess"), m.shininess)
-    GL.glUniform1i(loc("color_target"), m.color_target if app.use_vertex_colors else -1)
+    if style.lit:
+        m = app.material
+        GL.glUniform3f(loc("mat_emissive"), *m.emissive)
+        GL.glUniform3f(loc("mat_ambient"), *m.ambient)
+        GL.glUniform4f(loc("mat_diffuse"), *m.diffuse, 1.0 - app.transparency)
+        GL.glUniform3f(loc("mat_specular"), *m.specular)
+        GL.glUniform1f(loc("mat_shininess"), m.shininess)
+        GL.glUniform1i(loc("color_target"), m.color_target if app.use_vertex_colors else -1)
+    else:
+        GL.glUniform4fv(loc("base_color"), 1, style.base_color)
+    GL.glUniform1i(loc("alpha_function"), app.alpha_function)
+    if app.alpha_function:
+        GL.glUniform1f(loc("alpha_value"), app.alpha_value)
+    door = int((1.0 - app.screen_door) * 16) if app.screen_door > 0.0 else -1
+    GL.glUniform1i(loc("screen_door"), door)
+
+
+def _bind_lights(program, frame, item) -> None:
     keys = item.lights
     if program.lights != keys:
+        loc = program.loc
         program.lights = keys
         lights = frame.lights(keys)
         GL.glUniform3fv(loc("scene_ambient"), 1, lights.ambient)
@@ -464,7 +507,7 @@ _IDENTITY16 = np.eye(4, dtype=np.float32)
 _NO_COMBINE = (1, 1, (1, 3, 2), (1, 3, 2), (0, 0, 0), (2, 2, 2), 1, 1)
 
 
-def _bind_texture(program, frame, state, unit, texture, pose, lit) -> None:
+def _bind_texture(program, state, unit, texture) -> None:
     """Bind ``texture`` to unit 0 and send the texture-unit uniforms of ``unit`` (a TextureUnitData)."""
     loc = program.loc
     if not program.sampler_set:
@@ -477,10 +520,6 @@ def _bind_texture(program, frame, state, unit, texture, pose, lit) -> None:
         GL.glBindTexture(GL.GL_TEXTURE_2D, tid)
         state.values["texture"] = tid
     gen = unit.texgen
-    if gen is not None and gen.mode >= 2 and not lit:  # normal-based texgen on an unlit shape
-        normals, renormalize = normal_matrix(frame.V @ pose)
-        GL.glUniformMatrix3fv(loc("normal_matrix"), 1, GL.GL_TRUE, normals)
-        GL.glUniform1i(loc("normalize_normals"), int(renormalize))
     if program.unit == unit:
         return
     program.unit = unit
@@ -509,25 +548,29 @@ def _bind_texture(program, frame, state, unit, texture, pose, lit) -> None:
 
 
 def _gl_state(renderer, state, app, prim, style, frozen) -> None:
-    state.set("depth_test", app.depth_test, _enable(GL.GL_DEPTH_TEST))
-    state.set("depth_func", app.depth_function, lambda f: GL.glDepthFunc(_DEPTH_FUNCS[f]))
-    state.set("depth_write", app.depth_write and not frozen, lambda on: GL.glDepthMask(bool(on)))
-    blend = (app.src_blend, app.dst_blend) if _is_transparent(app) else None
+    points = prim.mode == GLTF.POINTS
+    wanted = (app.depth_test, app.depth_function, app.depth_write and not frozen,
+              (app.src_blend, app.dst_blend) if _is_transparent(app) else None, app.cull,
+              prim.mode == GLTF.TRIANGLES and app.polygon_mode == 1, (app.offset_factor, app.offset),
+              style.point_size if points else style.line_width, points)
+    values = state.values
+    if values.get("draw_state") == wanted:  # what the last draw set, unchanged since
+        return
+    depth_test, depth_func, depth_write, blend, cull, wire, offset, size, _ = wanted
+    state.set("depth_test", depth_test, _enable(GL.GL_DEPTH_TEST))
+    state.set("depth_func", depth_func, lambda f: GL.glDepthFunc(_DEPTH_FUNCS[f]))
+    state.set("depth_write", depth_write, lambda on: GL.glDepthMask(bool(on)))
     state.set("blend", blend, _set_blend)
-    state.set("cull", app.cull, _set_cull)
-    wire = prim.mode == GLTF.TRIANGLES and app.polygon_mode == 1
-    state.set(
-        "polygon_mode",
-        wire,
-        lambda w: GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE if w else GL.GL_FILL),
-    )
-    offset = (app.offset_factor, app.offset)
+    state.set("cull", cull, _set_cull)
+    state.set("polygon_mode", wire,
+              lambda w: GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE if w else GL.GL_FILL))
     state.set("offset", offset, _set_offset)
-    if prim.mode == GLTF.POINTS:
-        state.set("point_size", style.point_size, lambda s: GL.glPointSize(s))
+    if points:
+        state.set("point_size", size, lambda s: GL.glPointSize(s))
         state.set("program_point_size", False, _enable(GL.GL_PROGRAM_POINT_SIZE))
     else:
-        state.set("line_width", style.line_width, lambda w: GL.glLineWidth(w))
+        state.set("line_width", size, lambda w: GL.glLineWidth(w))
+    values["draw_state"] = wanted
 
 
 def _set_blend(blend) -> None:

@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-__all__ = ["MAX_LIGHTS", "LightSet", "pack_lights", "normal_matrix", "fog_uniforms"]
+__all__ = ["MAX_LIGHTS", "LightSet", "pack_lights", "normal_matrix", "normal_matrices", "fog_uniforms"]
 
 #: Directional, point and spot lights acting on one shape, all kinds together (ambient lights are
 #: summed and do not count).  Java3D's OpenGL pipeline allows 8 (GL_MAX_LIGHTS); 32 lets a shape
@@ -86,7 +86,14 @@ def pack_lights(lights, view: np.ndarray) -> LightSet:
 
 
 def normal_matrix(modelview: np.ndarray) -> tuple[np.ndarray, bool]:
-    """``(3x3 eye-space normal matrix, normalize?)`` for a modelview matrix.
+    """``(3x3 eye-space normal matrix, normalize?)`` for one modelview matrix: :func:`normal_matrices`."""
+    normals, renormalize = normal_matrices(np.eye(4), np.asarray(modelview, np.float64)[None])
+    return normals[0], bool(renormalize[0])
+
+
+def normal_matrices(view: np.ndarray, worlds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The eye-space normal matrices ``(N, 3, 3) float32`` and the normalize flags ``(N,) bool`` of the
+    modelviews ``view @ worlds[k]`` (``worlds``: ``(N, 4, 4)`` float64), computed together.
 
     OpenGL transforms normals by the inverse transpose of the modelview's 3x3;
     Java3D enables GL_RESCALE_NORMAL, which rescales by ``1/|third row of the
@@ -94,16 +101,32 @@ def normal_matrix(modelview: np.ndarray) -> tuple[np.ndarray, bool]:
     unit).  Under a non-uniform scale the normals are renormalised instead
     (GL_NORMALIZE).  A singular matrix gives zero normals.
     """
-    m = np.asarray(modelview, np.float64)[:3, :3]
+    m = (view @ worlds)[:, :3, :3]
     try:
         inverse = np.linalg.inv(m)
-    except np.linalg.LinAlgError:
-        return np.zeros((3, 3), np.float32), False
-    lengths = np.sqrt((m * m).sum(axis=0))
-    uniform = float(lengths.max() - lengths.min()) <= 1e-6 * float(lengths.max())
-    row = float(np.linalg.norm(inverse[2]))
-    scale = 1.0 / row if uniform and row > 0.0 else 1.0
-    return (inverse.T * scale).astype(np.float32), not uniform
+        singular = None
+    except np.linalg.LinAlgError:  # some are singular: invert the others one by one
+        inverse = np.zeros_like(m)
+        singular = np.zeros(len(m), bool)
+        for k in range(len(m)):
+            try:
+                inverse[k] = np.linalg.inv(m[k])
+            except np.linalg.LinAlgError:
+                singular[k] = True
+    lengths = np.sqrt((m * m).sum(axis=1))  # column lengths: the scale along each axis
+    longest = lengths.max(axis=1)
+    uniform = (longest - lengths.min(axis=1)) <= 1e-6 * longest
+    third = inverse[:, 2, :]
+    row = np.sqrt((third * third).sum(axis=1))
+    scale = np.ones(len(m))
+    rescaled = uniform & (row > 0.0)
+    scale[rescaled] = 1.0 / row[rescaled]
+    normals = np.ascontiguousarray(inverse.transpose(0, 2, 1) * scale[:, None, None], np.float32)  # C order
+    renormalize = ~uniform
+    if singular is not None:
+        normals[singular] = 0.0
+        renormalize[singular] = False
+    return normals, renormalize
 
 
 def fog_uniforms(fog) -> tuple[int, tuple, tuple]:
