@@ -16,11 +16,20 @@ Per primitive
     Java3D primitives use ``shaders/j3d.vert`` + ``j3d.frag`` (one program
     per vertex layout x lit x SHADE_FLAT x two-sided x textured), taken from pyrender's
     ``ShaderProgramCache`` pointed at this package's ``shaders/`` folder.
-    Uniform locations are looked up once per program; light arrays are
-    uploaded only when the light set changes between draws (a frame packs
-    each distinct set once, :func:`._lighting.pack_lights`); GL state
-    (depth, blend, cull, polygon mode and offset) is changed only when it
-    differs.  A textured primitive (``PrimitiveStyle.texture``, uploaded by pyrender
+    The opaque draws that share primitive (geometry), style (appearance),
+    lights and fog are one instanced draw (:func:`_instance_groups`, drawn at
+    the place of the first of them): each shape's world matrix, eye-space
+    normal matrix and normalize flag are a row of the instance buffer
+    (:mod:`._instances`), computed for the whole frame at once with numpy
+    (:func:`._lighting.normal_matrices`), the uniform ``M`` the identity — the
+    same float32 values the shader would get one draw at a time, so the same
+    pixels.  Transparent draws stay one per shape, in their order.
+    Uniform locations are looked up once per program; the appearance's
+    uniforms (material, alpha test, screen door) and the fog's are sent only
+    when they differ from what the program last drew this frame, light
+    arrays only when the light set changes (a frame packs each distinct set
+    once, :func:`._lighting.pack_lights`); GL state (depth, blend, cull,
+    polygon mode and offset) is changed only when it differs.  A textured primitive (``PrimitiveStyle.texture``, uploaded by pyrender
     with its mesh, :mod:`._textures`) is bound to texture unit 0; its
     texture-unit uniforms (mode, format, blend colour, boundary clamps,
     transform, texgen planes, COMBINE state) are re-sent only when the unit
@@ -58,17 +67,12 @@ from .platform import choose_platform
 
 choose_platform()  # before anything imports OpenGL
 
-import ctypes  # noqa: E402
-
 import pyrender  # noqa: E402
 from OpenGL import GL, contextdata  # noqa: E402
-from OpenGL.raw.GL.VERSION.GL_2_0 import glUniformMatrix3fv as _raw_matrix3  # noqa: E402
-from OpenGL.raw.GL.VERSION.GL_2_0 import glUniformMatrix4fv as _raw_matrix4  # noqa: E402
 from pyrender.constants import GLTF, BufFlags, ProgramFlags, RenderFlags  # noqa: E402
 
+from ._instances import InstanceBuffers, instance_rows  # noqa: E402
 from ._lighting import MAX_LIGHTS, LightSet, fog_uniforms, normal_matrices, pack_lights  # noqa: E402
-
-_FLOAT_P = ctypes.POINTER(ctypes.c_float)
 
 __all__ = ["FrameInfo", "Programs", "draw_frame", "reset_gl_state", "SHADER_DIR"]
 
@@ -269,6 +273,8 @@ class Programs:
                 defines["COLOR_0_LOC"] = loc
                 loc += 1
             defines["INST_M_LOC"] = loc
+            defines["INST_N_LOC"] = loc + 4
+            defines["INST_R_LOC"] = loc + 7
             if lit:
                 defines["J3D_LIT"] = 1
             if app.flat:
@@ -279,6 +285,7 @@ class Programs:
             if not gl_program._in_context():
                 gl_program._add_to_context()
             program = self._programs[key] = _Program(gl_program)
+            program.inst_loc = loc
         return program
 
     def forget_units(self) -> None:
@@ -324,13 +331,11 @@ class _Frame:
         self.token = object()
 
     def prepare(self, draws) -> None:
-        """The per-draw matrices of ``draws`` (in drawing order), computed together: the world matrices
-        as float32 ``M32`` and the eye-space normal matrices ``N32`` with their normalize flags."""
+        """The instance rows of ``draws`` (:func:`._instances.instance_rows`; row ``k`` for the
+        ``k``-th draw): world and eye-space normal matrices computed for all of them together."""
         worlds = np.array([draw.item.world for draw in draws], dtype=np.float64).reshape(-1, 4, 4)
-        self.M32 = np.ascontiguousarray(worlds, np.float32)
-        self.N32, self.renormalize = normal_matrices(self.V, worlds)
-        self.renormalize = self.renormalize.tolist()
-        self.M_address, self.N_address = self.M32.ctypes.data, self.N32.ctypes.data
+        normals, renormalize = normal_matrices(self.V, worlds)
+        self.rows = instance_rows(np.asarray(worlds, np.float32), normals, renormalize)
 
     def lights(self, keys) -> LightSet:
         packed = self.light_sets.get(keys)
@@ -367,12 +372,16 @@ def draw_frame(renderer, scene, info, flags):
     if transparent and info.sort_transparent:
         V = frame.V
         transparent.sort(key=lambda d: float((V @ (d.item.world @ [*d.style.center, 1.0]))[2]))
-    frame.prepare(opaque + transparent)
-    for k, draw in enumerate(opaque):
-        _draw(renderer, scene, frame, state, draw, k, False, flags)
-    frozen, first = info.freeze_transparent, len(opaque)
-    for k, draw in enumerate(transparent, first):
-        _draw(renderer, scene, frame, state, draw, k, frozen, flags)
+    groups = _instance_groups(opaque)
+    order = [draw for group in groups for draw in group] + transparent
+    frame.prepare(order)
+    renderer.sg_instances.release_gone()
+    start = 0
+    for group in groups:  # the opaque draws, those sharing primitive, style, lights and fog together
+        _draw(renderer, scene, frame, state, group, start, False, flags)
+        start += len(group)
+    for k, draw in enumerate(transparent, start):  # one by one, in order (sorted: back to front)
+        _draw(renderer, scene, frame, state, (draw,), k, info.freeze_transparent, flags)
     GL.glUseProgram(0)
     if "texture" in state.values:
         GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
@@ -413,10 +422,32 @@ def reset_gl_state(renderer) -> None:
     GL.glPointSize(1.0)
 
 
-def _draw(renderer, scene, frame, state, draw: Draw, k: int, frozen, flags) -> None:
-    """Draw ``draw``, the ``k``-th of the frame (its matrices: ``frame.M32[k]``, ``frame.N32[k]``)."""
+def _instance_groups(draws) -> list[list[Draw]]:
+    """``draws`` gathered into groups drawn as one instanced draw: the same primitive and style (so the
+    same program, appearance, texture and GL state), lights and fog; groups in the order of their first
+    draw, each keeping its draws' order.  glTF PBR draws stay one per group (pyrender draws them)."""
+    groups: dict = {}
+    for draw in draws:
+        style = draw.style
+        if style.pbr:
+            groups[draw] = [draw]
+            continue
+        item = draw.item
+        key = (draw.node.mesh, style, item.lights, item.fog)
+        group = groups.get(key)
+        if group is None:
+            groups[key] = [draw]
+        else:
+            group.append(draw)
+    return list(groups.values())
+
+
+def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
+    """Draw ``draws`` (one group of :func:`_instance_groups`), whose instance rows are ``frame.rows[k:]``."""
+    draw = draws[0]
     style, item = draw.style, draw.item
     prim = draw.node.mesh.primitives[0]
+    renderer.sg_draw_calls += 1
     if style.pbr:
         _draw_pbr(renderer, scene, draw, style, flags, frozen)
         state.forget()
@@ -432,14 +463,7 @@ def _draw(renderer, scene, frame, state, draw: Draw, k: int, frozen, flags) -> N
         program.frame, program.lights = frame.token, None
         GL.glUniformMatrix4fv(loc("V"), 1, GL.GL_TRUE, frame.V32)
         GL.glUniformMatrix4fv(loc("P"), 1, GL.GL_TRUE, frame.P32)
-    _raw_matrix4(loc("M"), 1, GL.GL_TRUE, ctypes.cast(frame.M_address + 64 * k, _FLOAT_P))
-    if style.lit or (style.texture is not None and app.texture.texgen is not None and app.texture.texgen.mode >= 2):
-        # lighting, or a normal-based texgen (SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP) on an unlit shape
-        _raw_matrix3(loc("normal_matrix"), 1, GL.GL_TRUE, ctypes.cast(frame.N_address + 36 * k, _FLOAT_P))
-        renormalize = frame.renormalize[k]
-        if program.renormalize is not renormalize:
-            GL.glUniform1i(loc("normalize_normals"), int(renormalize))
-            program.renormalize = renormalize
+        GL.glUniformMatrix4fv(loc("M"), 1, GL.GL_TRUE, _IDENTITY16)  # the instance rows hold the worlds
     if program.appearance is not app:
         program.appearance = app
         _bind_appearance(program, style, app)
@@ -456,13 +480,15 @@ def _draw(renderer, scene, frame, state, draw: Draw, k: int, frozen, flags) -> N
             GL.glUniform3f(loc("fog_color"), *color)
             GL.glUniform3f(loc("fog_params"), *params)
     _gl_state(renderer, state, app, prim, style, frozen)
-    prim._bind()
-    instances = 1 if prim.poses is None else len(prim.poses)
+    renderer.sg_instances.bind(prim, program.inst_loc)
+    instances = len(draws)
+    rows = frame.rows[k:k + instances]  # contiguous: a view
+    InstanceBuffers.upload(rows)
     if prim.indices is not None:
         GL.glDrawElementsInstanced(prim.mode, prim.indices.size, GL.GL_UNSIGNED_INT, None, instances)
     else:
         GL.glDrawArraysInstanced(prim.mode, 0, len(prim.positions), instances)
-    prim._unbind()
+    GL.glBindVertexArray(0)
 
 
 def _bind_appearance(program, style, app) -> None:

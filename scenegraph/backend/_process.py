@@ -13,7 +13,7 @@ __all__ = ["GL_LOCK", "STAT_NAMES"]
 #: The work counters in ``OffscreenRenderer.stats`` and each scene's stats.
 STAT_NAMES = (
     "mesh_builds", "mesh_evictions", "nodes_added", "nodes_removed",
-    "pose_updates", "visibility_toggles", "restyles", "frames", "texture_uploads",
+    "pose_updates", "visibility_toggles", "restyles", "frames", "texture_uploads", "draw_calls",
 )
 
 #: Serialises every use of the process's GL context and of the renderer's scenes (re-entrant).

@@ -92,6 +92,9 @@ class SampledRenderer(pyrender.Renderer):
         self._fb_config = None
         self.sg_programs = Programs()
         self.sg_state = _forward._State()
+        self.sg_instances = _forward.InstanceBuffers()
+        #: GL draw calls of the frame being drawn (``OffscreenRenderer.stats["draw_calls"]``).
+        self.sg_draw_calls = 0
         self.sg_backgrounds = BackgroundDrawer()
         #: ``(pyrender Scene, FrameInfo)`` of the Java3D frame being drawn (``OffscreenRenderer.draw``).
         self.sg_frame = None
@@ -118,6 +121,7 @@ class SampledRenderer(pyrender.Renderer):
 
     def delete(self):
         self.sg_programs.clear()
+        self.sg_instances.clear()
         super().delete()
 
     # -- recovery after a failed frame ------------------------------------------------------------------
@@ -137,6 +141,8 @@ class SampledRenderer(pyrender.Renderer):
         self._main_fb_dims, self._fb_config = (None, None), None
         _attempt(lambda: self._unload(scene))
         self._meshes, self._mesh_textures = set(), set()
+        _attempt(self.sg_instances.clear)
+        self.sg_instances.forget()
         _attempt(lambda: _forward.reset_gl_state(self))
         self.sg_state.forget()
         self.sg_programs.forget_units()

@@ -185,7 +185,8 @@ class OffscreenRenderer:
         ``nodes_removed``, ``pose_updates``, ``visibility_toggles``,
         ``restyles``, ``frames``, ``texture_uploads`` (GL texture objects
         created: one per texture state entering a scene, shared by the
-        meshes using it).  :meth:`scene_stats` gives one compiler's.
+        meshes using it), ``draw_calls`` (GL draw calls of the frames: shapes
+        sharing geometry, appearance, lights and fog are one instanced draw).  :meth:`scene_stats` gives one compiler's.
 
     Notes
     -----
@@ -300,11 +301,13 @@ class OffscreenRenderer:
             inner.read_depth = bool(depth)
             inner.orthographic = camera.projection == "parallel"
             inner.sg_frame = (state.scene, frame)
+            inner.sg_draw_calls = 0
             try:
                 out = gl.render(state.scene, renderer_module.FLAT)
             finally:
                 inner.sg_frame = None
             state._count("frames")
+            state._count("draw_calls", inner.sg_draw_calls)
         color, depth_im = out if isinstance(out, tuple) else (out, None)
         color = np.array(color[..., :3], np.uint8)
         return color, (np.array(depth_im, np.float32) if depth and depth_im is not None else None)

@@ -114,6 +114,7 @@ def _product(a, b, a_affine: bool, b_affine: bool):
 
 
 _EYE = np.eye(4)
+_F64 = np.dtype(np.float64)  # native float64: the dtype object numpy gives every such array
 _IDENTITY_TYPE = IDENTITY | SCALE | ORTHOGONAL | RIGID | CONGRUENT | AFFINE | TRANSLATION | _ORTHO
 
 
@@ -441,7 +442,15 @@ class Transform3D(JavaNames):
         """
         n = len(args)
         if n == 1:
-            self._set1(args[0])
+            a = args[0]
+            if type(a) is np.ndarray and a.dtype is _F64 and a.shape == (4, 4):
+                # fast path (what _set_array does for these 16 values): one copy, classification reset
+                self._m[...] = a
+                self._dirty = _ALL_DIRTY
+                if self._auto_normalize:
+                    self.normalize()
+                return
+            self._set1(a)
         elif n == 2:
             a, b = args
             if _is_number(a):

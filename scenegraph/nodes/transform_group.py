@@ -6,9 +6,11 @@ import numpy as np
 
 from .._naming import python_only
 from ..exceptions import BadTransformException
-from ..math.transform3d import Transform3D
+from ..math.transform3d import (
+    _AFFINE_BIT, _ALL_DIRTY, _F64, _ROTATION_BIT, _SCALE_BIT, AFFINE, Transform3D, _finite, affine_last_row,
+)
 from .group import Group
-from ..core.scene_graph_object import describe
+from ..core.scene_graph_object import _observers, describe, notify
 
 __all__ = ["TransformGroup"]
 
@@ -63,11 +65,48 @@ class TransformGroup(Group):
         return t
 
     def set_transform(self, t1: Transform3D) -> None:
-        """Copy ``t1`` into this group (BadTransformException if it is not affine)."""
-        self._check_cap(TransformGroup.ALLOW_TRANSFORM_WRITE, "setTransform")
-        self._transform._set_copy(self._validated(t1, "setTransform"))  # in place: a pose store may hold _m
+        """Copy ``t1`` into this group (BadTransformException if it is not affine).
+
+        ``t1`` is a Transform3D, or anything ``Transform3D(t1)`` takes (a (4, 4) array, 16 numbers).
+        """
+        if (self._live_count or self._compiled) and not self._caps >> 18 & 1:  # ALLOW_TRANSFORM_WRITE
+            self._require_cap(TransformGroup.ALLOW_TRANSFORM_WRITE, "setTransform")
+        # The fast paths leave this group's transform in the state the general path below leaves it
+        # (``_set_copy`` of a checked copy ``Transform3D(t1)``): the same matrix, type and dirty bits.
+        if isinstance(t1, Transform3D):
+            m, kind, dirty = t1._m, t1._type, t1._dirty
+            if dirty & _AFFINE_BIT:  # what is_affine() of the copy computes, t1 itself left as it is
+                values = m.ravel().tolist()
+                if not (affine_last_row(values[12], values[13], values[14], values[15]) and _finite(values)):
+                    raise BadTransformException(f"{describe(self)}: setTransform: non-affine transform\n{m}")
+                kind, dirty = kind | AFFINE, dirty & ~_AFFINE_BIT
+            elif not kind & AFFINE:
+                raise BadTransformException(f"{describe(self)}: setTransform: non-affine transform\n{m}")
+            target = self._transform
+            target._m[...] = m  # in place: a pose store may hold _m
+            target._type, target._dirty = kind, dirty | _ROTATION_BIT | _SCALE_BIT  # rot, scales not copied
+            target._auto_normalize = t1._auto_normalize
+        elif type(t1) is np.ndarray and t1.dtype is _F64 and t1.shape == (4, 4):
+            values = t1.ravel().tolist()
+            if not (affine_last_row(values[12], values[13], values[14], values[15]) and _finite(values)):
+                raise BadTransformException(f"{describe(self)}: setTransform: non-affine transform\n{t1}")
+            target = self._transform
+            target._m[...] = t1
+            target._type, target._dirty, target._auto_normalize = AFFINE, _ALL_DIRTY & ~_AFFINE_BIT, False
+        else:
+            self._transform._set_copy(self._validated(t1, "setTransform"))
         self._tserial += 1
-        self._invalidate_bounds()
+        # _invalidate_bounds(), inlined: _changed(), then the walk up (nothing to do when this group's
+        # bounds and its parent's are stale already, as after the previous move)
+        self._revision += 1
+        if self._live_count and _observers:
+            notify("changed", self)
+        if self._bounds_valid or self._contrib_cache is not None:  # (a TransformGroup has no _links)
+            self._invalidate_bounds_quietly()
+        else:
+            parent = self._parent_node()
+            if parent is not None and parent._bounds_valid:
+                self._invalidate_bounds_quietly()
 
     @property
     def _transform_serial(self) -> int:
@@ -119,3 +158,20 @@ class TransformGroup(Group):
         its hot path (Java3D ``TransformGroupRetained.getCurrentLocalToVworld``).
         """
         return self._transform._m
+
+
+def _fixed_arity_twin(cls, snake: str, camel: str) -> None:
+    """Replace ``cls.camel`` (the ``*args, **kwargs`` twin :class:`JavaNames` made) by one taking ``t1``
+    only: the same metadata, without packing the arguments (``setTransform`` is on the move path)."""
+    made, implementation = cls.__dict__[camel], cls.__dict__[snake]
+
+    def twin(self, t1):
+        return implementation(self, t1)
+
+    twin.__dict__.update(made.__dict__)  # __wrapped__, _alias_of
+    for attr in ("__module__", "__name__", "__qualname__", "__doc__", "__annotations__"):
+        setattr(twin, attr, getattr(made, attr))
+    setattr(cls, camel, twin)
+
+
+_fixed_arity_twin(TransformGroup, "set_transform", "setTransform")

@@ -86,6 +86,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..bounds._bounds import BoundingBox, BoundingSphere
 from ..components.appearance import Appearance, ColoringAttributes, PolygonAttributes, TransparencyAttributes
 from ..components.texture import TexCoordGeneration, Texture, TextureAttributes
 from ..core.scene_graph_object import NodeComponent, add_observer, remove_observer
@@ -436,6 +437,10 @@ class SceneExtractor:
     def _on_change(self, kind: str, obj, other) -> None:
         if not self._built:
             return
+        if kind == "changed" and type(obj) is TransformGroup and not self._plans:  # a move: the hot case
+            if id(obj) in self._places:
+                self._dirty_nodes[id(obj)] = obj
+            return
         if kind == "poses":  # a PoseStore wrote the transforms of many groups: see sync
             self._pending_stores[id(obj)] = obj
             plan = self._plans.get(id(obj))
@@ -610,8 +615,12 @@ class SceneExtractor:
                     self._walk(branch, (), _IDENTITY, True, self._diff)
         diff = self._diff
         dirty_nodes, self._dirty_nodes = self._dirty_nodes, {}
+        moves = []  # moved TransformGroups whose children are all Shape3Ds: placed together, after the walks
         for node in dirty_nodes.values():
             covered = self._plans and self._plan_for_dirty(node)
+            if not covered and isinstance(node, TransformGroup):
+                moves.append(node)
+                continue
             for path, (_n, world, visible) in list(self._places.get(id(node), {}).items()):
                 if covered:  # below batched groups: its world comes from the plan; a shape is restyled
                     item = self.items.get(path + (id(node),)) if isinstance(node, Shape3D) else None
@@ -627,6 +636,8 @@ class SceneExtractor:
                         if self._restyle(item):
                             diff.restyled.append(item)
                 self._walk(node, path, world, visible, diff)
+        if moves:
+            self._place_moves(moves, diff)
         plan_moved = self._compute_plans()
         dirty_components, self._dirty_components = self._dirty_components, {}
         restyled = {id(i) for i in diff.restyled}
@@ -645,6 +656,69 @@ class SceneExtractor:
         self._refresh_environment(diff)
         self._diff = FrameDiff()
         return self._publish(diff, unique_moved=bool(plan_moved))
+
+    def _place_moves(self, groups: list, diff: FrameDiff) -> None:
+        """What :meth:`_walk` does from each of ``groups`` (moved TransformGroups, no plan serving them):
+        those with a child that is not a Shape3D are walked; for the others, the worlds of their
+        children are computed in one stacked product and the shapes placed with them.
+
+        ``world_above @ group matrix`` is the product ``_walk`` evaluates (numpy's matmul, one (4, 4)
+        product per group either way), so the worlds are bit-identical.  Runs after the other walks of
+        the sync (the order of the walks does not change what they leave: each walk from a node places
+        its whole subtree from the current state), and places the shape-only groups after walking the
+        others, so a group's place reflects a group above it moved in the same frame.
+        """
+        places, items = self._places, self.items
+        simple = []
+        for group in groups:
+            group_places = places.get(id(group))
+            if not group_places:
+                continue
+            children = [c for c in group.render_children() if c is not None]
+            for child in children:
+                if not isinstance(child, Shape3D):
+                    for path, (_n, world, visible) in list(group_places.items()):
+                        self._walk(group, path, world, visible, diff)
+                    break
+            else:
+                simple.append((group, group_places, children))
+        entries, aboves, locals_ = [], [], []
+        for group, group_places, children in simple:
+            matrix = group.render_matrix()
+            for path, (_node, world, visible) in group_places.items():
+                entries.append((path, visible, children))
+                aboves.append(world)
+                locals_.append(matrix)
+        if not entries:
+            return
+        first = aboves[0]
+        above = first if all(world is first for world in aboves) else _stack(aboves)  # broadcast: same products
+        worlds = above @ _stack(locals_)
+        rows = list(worlds)  # one (4, 4) view per entry: the world its children get
+        placed, at = [], []  # the items placed again, and the entry of each
+        visibility = diff.visibility
+        for k, (path, visible, children) in enumerate(entries):
+            world = rows[k]
+            for child in children:
+                places.setdefault(id(child), {})[path] = (child, world, visible)
+                item = items.get(path + (id(child),))
+                if item is None:
+                    self._place_shape(child, path, world, visible, diff)
+                    continue
+                placed.append(item)
+                at.append(k)
+                if item.visible != visible:
+                    item.visible = visible
+                    visibility.append(item)
+        if not placed:
+            return
+        before = _stack([item.world for item in placed])
+        changed = (before != worlds[at]).reshape(len(placed), 16).any(axis=1)  # NaN: changed, as in _walk
+        moved = diff.moved
+        for i in np.flatnonzero(changed).tolist():
+            item = placed[i]
+            item.world = rows[at[i]]
+            moved.append(item)
 
     # -- batched poses (scenegraph.render._pose_plan) ------------------------------
     def _plan_for_dirty(self, node) -> bool:
@@ -704,10 +778,19 @@ class SceneExtractor:
             candidates = candidates.values()
         state, items = self._env_state, self.items
         added = {id(i) for i in diff.added}
-        for item in candidates:
-            if items.get(item.key) is not item:
+        many = _MANY <= len(candidates) and _plain_regions(state)
+        if many:
+            candidates = [item for item in candidates if items.get(item.key) is item]
+            results = _assign_many(candidates, state)
+        for index, item in enumerate(candidates):
+            if many:
+                lights, fog = results[index]
+                if lights is None:  # not computed together (no plain box, or fogs to choose between)
+                    lights, fog = assign(self._world_bounds(item), state, None)
+            elif items.get(item.key) is not item:
                 continue
-            lights, fog = assign(self._world_bounds(item), state, lambda item=item: self._ancestors(item))
+            else:
+                lights, fog = assign(self._world_bounds(item), state, lambda item=item: self._ancestors(item))
             if lights != item.lights or fog != item.fog:
                 item.lights, item.fog = lights, fog
                 if id(item) not in added:
@@ -773,6 +856,119 @@ class SceneExtractor:
             _unique(diff.relit, skip, items),
             diff.environment,
         )
+
+
+#: From how many instances on the lights and fog of the instances to re-check are computed together.
+_MANY = 8
+
+
+def _plain_regions(state) -> bool:
+    """Whether :func:`_assign_many` can test every region of ``state``: no scopes, and each region a
+    BoundingBox or BoundingSphere (any empty or infinite region too)."""
+    if state.scoped:
+        return False
+    for _key, region, _scopes in (*state.lights, *state.fogs):
+        if type(region) not in (BoundingBox, BoundingSphere) and not (region._empty or region._infinite):
+            return False
+    return True
+
+
+def _assign_many(items: list, state) -> list:
+    """:func:`._environment.assign` of each item's world bounds, computed with numpy for all of them.
+
+    Each item's world bounds are what ``SceneExtractor._world_bounds`` makes of them (the shape's local
+    BoundingBox transformed by ``item.world``: ``BoundingBox._transform_m``'s products and sums, in its
+    order), and each test is the scalar one (``BoundingBox._meets_finite``: the box/box comparisons,
+    ``_sphere_box_meet``'s distance), so the light sets are the same.  Returns ``(lights, fog)`` per
+    item, or ``(None, None)`` for the items left to the scalar path: local bounds that are not a finite,
+    non-empty BoundingBox, or more than one fog reaching the item (``closest_intersection`` picks one).
+    """
+    out: list = [(None, None)] * len(items)
+    if state.empty:
+        return [((), None)] * len(items)
+    boxes, where = [], []
+    for index, item in enumerate(items):
+        local = item.shape.render_bounds()
+        if local is None:
+            out[index] = ((), None)
+        elif type(local) is BoundingBox and not (local._empty or local._infinite):
+            boxes.append((local._lx, local._ly, local._lz, local._ux, local._uy, local._uz))
+            where.append(index)
+        elif local._empty:
+            out[index] = ((), None)
+    if not boxes:
+        return out
+    with np.errstate(all="ignore"):  # overflows and NaNs as Python floats have them, silently
+        return _assign_boxes(items, state, out, np.array(boxes), where)
+
+
+def _assign_boxes(items: list, state, out: list, local: np.ndarray, where: list) -> list:
+    """:func:`_assign_many` for the items at ``where``, whose local boxes are the rows of ``local``."""
+    m = _stack([items[i].world for i in where])
+    lo, hi = [], []
+    for i in range(3):  # BoundingBox._transform_m, axis by axis
+        a, b = m[:, i, 0] * local[:, 0], m[:, i, 0] * local[:, 3]
+        first = a <= b
+        mn, mx = np.where(first, a, b), np.where(first, b, a)
+        for j in (1, 2):
+            a, b = m[:, i, j] * local[:, j], m[:, i, j] * local[:, 3 + j]
+            first = a <= b
+            mn, mx = mn + np.where(first, a, b), mx + np.where(first, b, a)
+        lo.append(mn + m[:, i, 3])
+        hi.append(mx + m[:, i, 3])
+
+    def meets(region) -> np.ndarray:
+        if region._empty:
+            return np.zeros(len(where), dtype=bool)
+        if region._infinite:
+            return np.ones(len(where), dtype=bool)
+        if type(region) is BoundingBox:
+            return ((hi[0] > region._lx) & (region._ux > lo[0]) & (hi[1] > region._ly) & (region._uy > lo[1])
+                    & (hi[2] > region._lz) & (region._uz > lo[2]))
+        dis = None  # _sphere_box_meet
+        for c, l, h in ((region._cx, lo[0], hi[0]), (region._cy, lo[1], hi[1]), (region._cz, lo[2], hi[2])):
+            term = np.where(c < l, (c - l) * (c - l), np.where(c > h, (c - h) * (c - h), 0.0))
+            dis = term if dis is None else dis + term
+        return dis <= region._r * region._r
+
+    lights = [(key, meets(region)) for key, region, _scopes in state.lights]
+    fogs = [(key, meets(region)) for key, region, _scopes in state.fogs]
+    light_keys = [key for key, _hit in lights]
+    sets: dict = {}
+    light_codes = _codes([hit for _key, hit in lights], len(where))
+    fog_codes = _codes([hit for _key, hit in fogs], len(where))
+    fog_keys = [key for key, _hit in fogs]
+    for index, lcode, fcode in zip(where, light_codes, fog_codes):
+        result = sets.get((lcode, fcode))
+        if result is None:
+            acting = [fog_keys[k] for k in range(len(fog_keys)) if fcode >> k & 1]
+            if len(acting) > 1:
+                result = (None, None)
+            else:
+                keys = tuple(light_keys[k] for k in range(len(light_keys)) if lcode >> k & 1)
+                result = (keys, acting[0] if acting else None)
+            sets[(lcode, fcode)] = result
+        out[index] = result
+    return out
+
+
+def _codes(hits: list, count: int) -> list:
+    """Per item, the bits of the regions it meets (bit k: ``hits[k]``), as Python ints."""
+    if len(hits) <= 62:
+        codes = np.zeros(count, dtype=np.int64)
+        for k, hit in enumerate(hits):
+            codes |= hit.astype(np.int64) << k
+        return codes.tolist()
+    code = [0] * count
+    for k, hit in enumerate(hits):
+        if hit.any():
+            code = [c | (1 << k) if h else c for c, h in zip(code, hit.tolist())]
+    return code
+
+
+def _stack(matrices: list) -> np.ndarray:
+    """``np.stack`` of (4, 4) arrays (a third of its time: one concatenate)."""
+    return np.concatenate(matrices).reshape(len(matrices), 4, 4)
 
 
 def _unique(seq, skip: set, items: dict) -> list:

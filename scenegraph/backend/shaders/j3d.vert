@@ -3,8 +3,8 @@
 //   C = E + A_m * scene_ambient + sum_i att_i * spot_i * (D_m * L_i * max(N.L, 0) + S_m * L_i * max(N.H, 0)^shininess)
 // in eye space, non-local viewer (H = normalize(L + (0,0,1))), separate specular colour (the specular sum
 // is kept apart and added after the primary colour is clamped), each colour clamped to [0, 1], no gamma.
-// Defines (pyrender's ShaderProgramCache substitutes them): NORMAL_LOC, COLOR_0_LOC, INST_M_LOC (vertex
-// layout), J3D_LIT (lighting on), J3D_FLAT (SHADE_FLAT: colours not interpolated, GL's last vertex
+// Defines (pyrender's ShaderProgramCache substitutes them): NORMAL_LOC, COLOR_0_LOC, INST_M_LOC, INST_N_LOC,
+// INST_R_LOC (vertex layout), J3D_LIT (lighting on), J3D_FLAT (SHADE_FLAT: colours not interpolated, GL's last vertex
 // provokes), J3D_TWO_SIDED (two-sided lighting: back faces lit with the flipped normal),
 // J3D_MAX_LIGHTS (size of the light arrays), J3D_TEXTURE (texture unit 0 on), TEXCOORD_0_LOC /
 // TEXCOORD_1_LOC (the geometry's (s, t) and (r, q) texture coordinates).
@@ -29,7 +29,12 @@ layout(location = TEXCOORD_0_LOC) in vec2 texcoord_0;
 #ifdef TEXCOORD_1_LOC
 layout(location = TEXCOORD_1_LOC) in vec2 texcoord_1;
 #endif
+// Per instance (the draw loop's instance buffer, one row per drawn shape): the world matrix, the
+// eye-space normal matrix (inverse transpose, with GL_RESCALE_NORMAL's factor) and whether normals are
+// renormalised (GL_NORMALIZE, under a non-uniform scale).  The uniform M stays the identity.
 layout(location = INST_M_LOC) in mat4 inst_m;
+layout(location = INST_N_LOC) in mat3 normal_matrix;
+layout(location = INST_R_LOC) in float inst_renormalize;
 
 uniform mat4 M;
 uniform mat4 V;
@@ -43,15 +48,6 @@ uniform mat4 P;
 
 out float v_eye_depth;              // planar eye-space depth, for fog
 J3D_INTERP out vec4 v_color;        // unlit: the vertex colour; lit: primary colour + alpha
-#ifdef J3D_LIT
-uniform mat3 normal_matrix;         // eye-space normal transform (inverse transpose, GL_RESCALE_NORMAL factor)
-uniform int normalize_normals;      // 1 under a non-uniform scale (GL_NORMALIZE)
-#else
-#ifdef J3D_TEXTURE
-uniform mat3 normal_matrix;         // (texgen SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP)
-uniform int normalize_normals;
-#endif
-#endif
 #ifdef J3D_TEXTURE
 smooth out vec4 v_texcoord;         // (s, t, r, q) after texgen and the texture transform
 uniform mat4 tex_transform;         // TextureAttributes' texture transform
@@ -66,7 +62,7 @@ vec3 eye_normal()
 #else
     vec3 n = normal_matrix * vec3(0.0, 0.0, 1.0);  // GL's current normal
 #endif
-    return normalize_normals != 0 ? normalize(n) : n;
+    return inst_renormalize != 0.0 ? normalize(n) : n;
 }
 
 vec4 texture_coordinates(vec4 world, vec4 eye)
@@ -187,7 +183,7 @@ void main()
     if (color_target >= 0) diffuse.a *= color_0.a;
 #endif
     vec3 n = normal_matrix * normal;
-    if (normalize_normals != 0) n = normalize(n);
+    if (inst_renormalize != 0.0) n = normalize(n);
     shade(n, eye.xyz / eye.w, emissive, ambient, diffuse, specular, v_color, v_specular);
 #ifdef J3D_TWO_SIDED
     shade(-n, eye.xyz / eye.w, emissive, ambient, diffuse, specular, v_color_back, v_specular_back);

@@ -1,0 +1,94 @@
+"""Per-instance data of the Java3D draws: one buffer per pyrender primitive, refilled before each draw.
+
+The Java3D program (``shaders/j3d.vert``) takes the world matrix, the eye-space normal matrix and the
+normalize flag of what it draws as instanced vertex attributes (``inst_m``, ``normal_matrix``,
+``inst_renormalize``), with the uniform ``M`` left at the identity.  So a primitive's draw is an
+instanced draw of as many shapes as share it in one group of the frame (same primitive, style, lights
+and fog: :func:`._forward.draw_frame`), one buffer upload and one draw call for all of them, and a
+single shape is the same draw with one instance.
+
+:class:`InstanceBuffers` owns those buffers: it points the primitive's vertex array object (made by
+pyrender, :meth:`pyrender.Primitive._add_to_context`) at its buffer for the instance attributes (again
+after pyrender uploads the primitive anew), and deletes the buffers of primitives that left the
+context.  Imported lazily, after the platform was
+chosen (see :mod:`._renderer`).
+
+Row layout (:data:`ROW_FLOATS` float32 per instance): the world matrix column by column (16, the
+mat4 attribute's four vec4 columns), the normal matrix column by column (9, the mat3's three vec3
+columns), the normalize flag (1), padding (2).
+"""
+
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+from OpenGL import GL
+from OpenGL.raw.GL.VERSION.GL_1_5 import glBufferData as _raw_buffer_data
+from OpenGL.raw.GL.VERSION.GL_2_0 import glGetVertexAttribiv as _raw_get_attribute
+
+__all__ = ["InstanceBuffers", "ROW_FLOATS", "instance_rows"]
+
+ROW_FLOATS = 28
+_ROW_BYTES = ROW_FLOATS * 4
+
+
+def instance_rows(worlds32: np.ndarray, normals32: np.ndarray, renormalize: np.ndarray) -> np.ndarray:
+    """The ``(N, ROW_FLOATS)`` float32 instance rows of ``N`` draws (see the module doc)."""
+    n = len(worlds32)
+    rows = np.zeros((n, ROW_FLOATS), np.float32)
+    rows[:, 0:16] = worlds32.transpose(0, 2, 1).reshape(n, 16)
+    rows[:, 16:25] = normals32.transpose(0, 2, 1).reshape(n, 9)
+    rows[:, 25] = renormalize
+    return rows
+
+
+class InstanceBuffers:
+    """The instance buffer of each primitive the Java3D program draws (see the module doc)."""
+
+    def __init__(self) -> None:
+        self._buffers: dict = {}  # pyrender Primitive -> our buffer id
+        self._binding = ctypes.c_int(0)
+
+    def bind(self, prim, inst_loc: int) -> None:
+        """Bind ``prim``'s vertex array, its instance attributes (at ``inst_loc`` .. ``inst_loc + 7``)
+        reading from its instance buffer, which is left bound to GL_ARRAY_BUFFER."""
+        buffer = self._buffers.get(prim)
+        if buffer is None:
+            buffer = self._buffers[prim] = int(GL.glGenBuffers(1))
+        GL.glBindVertexArray(prim._vaid)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, buffer)
+        # pyrender may have uploaded the primitive again (a new vertex array, perhaps under the old
+        # number): the attribute's buffer tells, as no other live buffer can have ours' number
+        _raw_get_attribute(inst_loc, GL.GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING, ctypes.byref(self._binding))
+        if self._binding.value == buffer:
+            return
+        # (location, components, offset in floats): inst_m's 4 columns, normal_matrix's 3, the flag
+        layout = [(inst_loc + c, 4, 4 * c) for c in range(4)]
+        layout += [(inst_loc + 4 + c, 3, 16 + 3 * c) for c in range(3)] + [(inst_loc + 7, 1, 25)]
+        for location, size, offset in layout:
+            GL.glEnableVertexAttribArray(location)
+            GL.glVertexAttribPointer(location, size, GL.GL_FLOAT, GL.GL_FALSE, _ROW_BYTES,
+                                     ctypes.c_void_p(4 * offset))
+            GL.glVertexAttribDivisor(location, 1)
+
+    @staticmethod
+    def upload(rows: np.ndarray) -> None:
+        """Fill the bound instance buffer with ``rows`` (C-contiguous float32, ``ROW_FLOATS`` wide)."""
+        _raw_buffer_data(GL.GL_ARRAY_BUFFER, rows.nbytes, ctypes.c_void_p(rows.ctypes.data), GL.GL_STREAM_DRAW)
+
+    def release_gone(self) -> None:
+        """Delete the buffers of primitives that are no longer uploaded (their vertex array is gone)."""
+        gone = [prim for prim in self._buffers if prim._vaid is None]
+        if gone:
+            GL.glDeleteBuffers(len(gone), [self._buffers.pop(prim) for prim in gone])
+
+    def forget(self) -> None:
+        """Forget every buffer without deleting it (its context is gone, or was reset: see sg_recover)."""
+        self._buffers.clear()
+
+    def clear(self) -> None:
+        """Delete every buffer (the context is current)."""
+        if self._buffers:
+            GL.glDeleteBuffers(len(self._buffers), list(self._buffers.values()))
+        self._buffers.clear()
