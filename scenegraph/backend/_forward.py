@@ -123,7 +123,10 @@ class FrameInfo:
     ``environment``: the compiler's Environment (or None); ``clear_color``;
     ``background_image``: ``(ImageComponent2D, revision, scale mode)`` or None;
     ``sort_transparent`` (TRANSPARENCY_SORT_GEOMETRY) and
-    ``freeze_transparent`` (depthBufferFreezeTransparent).
+    ``freeze_transparent`` (depthBufferFreezeTransparent);
+    ``generation``: a number that changes whenever the draws, their world matrices, styles, lights or
+    fog may have changed, and ``cache``: a dict kept by the scene between frames, where the draw loop
+    keeps its work (groups, order, instance rows) for the same generation and view (None: no cache).
     """
 
     __slots__ = (
@@ -133,6 +136,8 @@ class FrameInfo:
         "background_image",
         "sort_transparent",
         "freeze_transparent",
+        "generation",
+        "cache",
     )
 
     def __init__(
@@ -143,8 +148,12 @@ class FrameInfo:
         background_image=None,
         sort_transparent=False,
         freeze_transparent=True,
+        generation=None,
+        cache=None,
     ) -> None:
         self.draws = draws
+        self.generation = generation
+        self.cache = cache
         self.environment = environment
         self.clear_color = clear_color
         self.background_image = background_image
@@ -366,15 +375,7 @@ def draw_frame(renderer, scene, info, flags):
     frame = _Frame(scene, renderer, info)
     state = renderer.sg_state
     state.forget()
-    opaque, transparent = [], []
-    for draw in info.draws:
-        (transparent if _is_transparent(draw.style.appearance) else opaque).append(draw)
-    if transparent and info.sort_transparent:
-        V = frame.V
-        transparent.sort(key=lambda d: float((V @ (d.item.world @ [*d.style.center, 1.0]))[2]))
-    groups = _instance_groups(opaque)
-    order = [draw for group in groups for draw in group] + transparent
-    frame.prepare(order)
+    groups, transparent = _frame_plan(frame, info)
     renderer.sg_instances.release_gone()
     start = 0
     for group in groups:  # the opaque draws, those sharing primitive, style, lights and fog together
@@ -420,6 +421,27 @@ def reset_gl_state(renderer) -> None:
     GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
     GL.glLineWidth(1.0)
     GL.glPointSize(1.0)
+
+
+def _frame_plan(frame, info) -> tuple[list, list]:
+    """The opaque draws' instance groups, the transparent draws in drawing order, and ``frame.rows``:
+    the frame cache's when nothing changed since the frame that made them (same generation and view)."""
+    key = None if info.cache is None or info.generation is None else (
+        info.generation, frame.V.tobytes(), info.sort_transparent)
+    if key is not None and info.cache.get("key") == key:
+        groups, transparent, frame.rows = info.cache["plan"]
+        return groups, transparent
+    opaque, transparent = [], []
+    for draw in info.draws:
+        (transparent if _is_transparent(draw.style.appearance) else opaque).append(draw)
+    if transparent and info.sort_transparent:
+        V = frame.V
+        transparent.sort(key=lambda d: float((V @ (d.item.world @ [*d.style.center, 1.0]))[2]))
+    groups = _instance_groups(opaque)
+    frame.prepare([draw for group in groups for draw in group] + transparent)
+    if key is not None:
+        info.cache["key"], info.cache["plan"] = key, (groups, transparent, frame.rows)
+    return groups, transparent
 
 
 def _instance_groups(draws) -> list[list[Draw]]:

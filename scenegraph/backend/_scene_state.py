@@ -307,6 +307,8 @@ class SceneState:
         self._light_nodes: list = []
         self._mirrored = None
         self._layout = 0  # bumped by every apply that adds, removes, restyles or shows/hides instances
+        self._generation = 0  # bumped by every apply of a diff that changes anything
+        self._frame_cache: dict = {}  # the draw loop's per-generation work (FrameInfo.cache)
         self._move_memo = None  # (moved sequence, _layout, pose updates) of the last tuple moved
 
     def _count(self, name: str, n: int = 1) -> None:
@@ -322,6 +324,8 @@ class SceneState:
             return entry if isinstance(entry, DrawItem) else items[entry]
 
         self.meshes.collect()  # spares of collected geometry go at the next frame even if nothing changed
+        if not diff.is_empty():
+            self._generation += 1  # what the draw loop's frame cache depends on
         if diff.removed or diff.added or diff.restyled or diff.visibility:
             self._layout += 1  # what a remembered pose-update count depends on
         for entry in diff.removed:
@@ -469,6 +473,7 @@ class SceneState:
             list(self._drawn), environment, tuple(float(c) for c in clear), image,
             sort_transparent=camera.transparency_sort == 1,
             freeze_transparent=bool(camera.depth_freeze_transparent),
+            generation=self._generation, cache=self._frame_cache,
         )
 
     def _mirror_lights(self, environment) -> None:

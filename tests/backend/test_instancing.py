@@ -166,3 +166,43 @@ def test_a_moved_instance_is_drawn_where_it_now_is():
     light.set_influencing_bounds(WIDE)
     expected_root.add_child(light)
     assert np.array_equal(after, np.asarray(snapshot(expected_root, size=(96, 96))))
+
+
+def test_the_frame_plan_is_reused_until_something_changes(monkeypatch):
+    """A frame with nothing changed since the last (same scene generation, same view) reuses the
+    groups, order and instance rows; a move, or another view, makes them again."""
+    from scenegraph.backend import _forward
+    from scenegraph.testing.snapshot import offscreen_universe
+
+    made = []
+    real = _forward._instance_groups
+    monkeypatch.setattr(_forward, "_instance_groups", lambda draws: made.append(len(draws)) or real(draws))
+    shared = cube()
+    universe = offscreen_universe((64, 64))
+    root = BranchGroup()
+    tg = TransformGroup(placed(0.0, 0.0, 0))
+    tg.set_capability(TransformGroup.ALLOW_TRANSFORM_WRITE)
+    tg.add_child(Shape3D(shared, appearance((1, 0, 0))))
+    root.add_child(tg)
+    root.add_child(Shape3D(shared, appearance((0, 1, 0))))
+    light = DirectionalLight()
+    light.set_influencing_bounds(WIDE)
+    root.add_child(light)
+    try:
+        universe.add_branch_graph(root)
+        first = np.asarray(snapshot(universe))
+        assert first.any()
+        again = np.asarray(snapshot(universe))
+        assert len(made) == 1 and np.array_equal(first, again)
+        tg.set_transform(placed(0.4, 0.3, 0))
+        moved = np.asarray(snapshot(universe))
+        assert len(made) == 2 and not np.array_equal(first, moved)
+        view = universe.get_viewing_platform().get_view_platform_transform()
+        t = Transform3D()
+        view.get_transform(t)
+        t.set_translation(Vector3d(0.1, 0.0, 2.6))
+        view.set_transform(t)
+        np.asarray(snapshot(universe))
+        assert len(made) == 3
+    finally:
+        universe.cleanup()
