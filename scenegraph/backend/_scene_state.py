@@ -283,6 +283,39 @@ def _shown(item: DrawItem) -> bool:
     return bool(item.visible and item.appearance.visible)
 
 
+class _Scene(pyrender.Scene):
+    """pyrender's Scene whose ``meshes`` set is kept between node additions and removals.
+
+    pyrender's renderer asks for ``scene.meshes`` every frame (``Renderer._update_context``), and the
+    property builds the set from every mesh node: 6,000 nodes cost milliseconds a frame.  The nodes
+    this backend adds keep their mesh, so the set only changes when a node comes or goes.
+    """
+
+    def __init__(self, *args, **kwargs) -> None:
+        self._meshes = None  # set before pyrender's __init__ adds any node
+        super().__init__(*args, **kwargs)
+
+    @property
+    def meshes(self):
+        """set of :class:`pyrender.Mesh`: the meshes in the scene (the same set until a node is added
+        or removed; do not modify it)."""
+        if self._meshes is None:
+            self._meshes = {node.mesh for node in self.mesh_nodes}
+        return self._meshes
+
+    def add_node(self, node, parent_node=None):
+        self._meshes = None
+        return super().add_node(node, parent_node)
+
+    def remove_node(self, node):
+        self._meshes = None
+        return super().remove_node(node)
+
+    def clear(self):
+        self._meshes = None
+        return super().clear()
+
+
 class SceneState:
     """One compiler's pyrender Scene and caches; ``stats`` counts the work done (see :data:`STAT_NAMES`).
 
@@ -294,7 +327,7 @@ class SceneState:
     """
 
     def __init__(self, totals: dict | None = None):
-        self.scene = pyrender.Scene(bg_color=(0.0, 0.0, 0.0, 1.0), ambient_light=(0.0, 0.0, 0.0))
+        self.scene = _Scene(bg_color=(0.0, 0.0, 0.0, 1.0), ambient_light=(0.0, 0.0, 0.0))
         self.stats = dict.fromkeys(STAT_NAMES, 0)
         self._totals = totals
         self.textures = TextureCache(self._count)

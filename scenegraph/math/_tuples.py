@@ -37,6 +37,9 @@ class _Component:
         obj._v[self.i] = obj._r(as_float(value, f"{type(obj).__name__}.{self.name}"))
 
 
+_PLAIN = frozenset({float, int})  # plain Python numbers (not bool, not numpy scalars)
+
+
 class _Values(JavaNames):
     """Storage and Python protocol shared by tuples and axis-angles."""
 
@@ -47,6 +50,11 @@ class _Values(JavaNames):
     _NAMES = ("x", "y", "z")
 
     def __init__(self, *args):
+        if len(args) == self._N and set(map(type, args)) <= _PLAIN and type(self).set is _Values.set:
+            # set()'s fast path, without the call (a class with its own set() goes through it)
+            r = self._r
+            self._v = list(map(float, args)) if r is float else [r(float(a)) for a in args]
+            return
         self._v = [0.0] * self._N
         if args:
             self.set(*args)
