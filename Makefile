@@ -36,6 +36,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_mesh_cache.py
 	$(PY) benchmarks/bench_behaviors.py
 	$(PY) benchmarks/bench_loaders.py
+	$(PY) benchmarks/bench_compile.py
 
 # Re-resolve the newest releases pyproject.toml allows, run the suite on them, and write the lock only if it passes.
 lock:
