@@ -71,7 +71,7 @@ import pyrender  # noqa: E402
 from OpenGL import GL, contextdata  # noqa: E402
 from pyrender.constants import GLTF, BufFlags, ProgramFlags, RenderFlags  # noqa: E402
 
-from ._instances import InstanceBuffers, instance_rows  # noqa: E402
+from ._instances import instance_rows  # noqa: E402
 from ._lighting import MAX_LIGHTS, LightSet, fog_uniforms, normal_matrices, pack_lights  # noqa: E402
 
 __all__ = ["FrameInfo", "Programs", "draw_frame", "reset_gl_state", "SHADER_DIR"]
@@ -383,6 +383,7 @@ def draw_frame(renderer, scene, info, flags):
         start += len(group)
     for k, draw in enumerate(transparent, start):  # one by one, in order (sorted: back to front)
         _draw(renderer, scene, frame, state, (draw,), k, info.freeze_transparent, flags)
+    GL.glBindVertexArray(0)
     GL.glUseProgram(0)
     if "texture" in state.values:
         GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
@@ -446,8 +447,10 @@ def _frame_plan(frame, info) -> tuple[list, list]:
 
 def _instance_groups(draws) -> list[list[Draw]]:
     """``draws`` gathered into groups drawn as one instanced draw: the same primitive and style (so the
-    same program, appearance, texture and GL state), lights and fog; groups in the order of their first
-    draw, each keeping its draws' order.  glTF PBR draws stay one per group (pyrender draws them)."""
+    same program, appearance, texture and GL state), lights and fog; each group keeps its draws'
+    order, the groups of one appearance follow each other, appearances in the order of their first
+    draw (opaque draws: Java3D's renderer orders them by state too).  glTF PBR draws stay one per group
+    (pyrender draws them)."""
     groups: dict = {}
     for draw in draws:
         style = draw.style
@@ -461,7 +464,11 @@ def _instance_groups(draws) -> list[list[Draw]]:
             groups[key] = [draw]
         else:
             group.append(draw)
-    return list(groups.values())
+    # the groups of one appearance together (its uniforms are sent once), in the order of their first draw
+    first: dict = {}
+    for group in groups.values():
+        first.setdefault(group[0].style.appearance, len(first))
+    return sorted(groups.values(), key=lambda group: first[group[0].style.appearance])
 
 
 def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
@@ -502,15 +509,12 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
             GL.glUniform3f(loc("fog_color"), *color)
             GL.glUniform3f(loc("fog_params"), *params)
     _gl_state(renderer, state, app, prim, style, frozen)
-    renderer.sg_instances.bind(prim, program.inst_loc)
     instances = len(draws)
-    rows = frame.rows[k:k + instances]  # contiguous: a view
-    InstanceBuffers.upload(rows)
+    renderer.sg_instances.draw_rows(prim, program.inst_loc, frame.rows, k, instances)
     if prim.indices is not None:
         GL.glDrawElementsInstanced(prim.mode, prim.indices.size, GL.GL_UNSIGNED_INT, None, instances)
     else:
         GL.glDrawArraysInstanced(prim.mode, 0, len(prim.positions), instances)
-    GL.glBindVertexArray(0)
 
 
 def _bind_appearance(program, style, app) -> None:

@@ -9,8 +9,9 @@ single shape is the same draw with one instance.
 
 :class:`InstanceBuffers` owns those buffers: it points the primitive's vertex array object (made by
 pyrender, :meth:`pyrender.Primitive._add_to_context`) at its buffer for the instance attributes (again
-after pyrender uploads the primitive anew), and deletes the buffers of primitives that left the
-context.  Imported lazily, after the platform was
+after pyrender uploads the primitive anew), uploads rows only when the buffer does not hold them, and
+deletes the buffers of primitives that left the context.  The vertex array is left bound after a draw
+(the frame unbinds it once, at its end).  Imported lazily, after the platform was
 chosen (see :mod:`._renderer`).
 
 Row layout (:data:`ROW_FLOATS` float32 per instance): the world matrix column by column (16, the
@@ -25,7 +26,7 @@ import ctypes
 import numpy as np
 from OpenGL import GL
 from OpenGL.raw.GL.VERSION.GL_1_5 import glBufferData as _raw_buffer_data
-from OpenGL.raw.GL.VERSION.GL_2_0 import glGetVertexAttribiv as _raw_get_attribute
+from OpenGL.raw.GL.VERSION.GL_1_5 import glBufferSubData as _raw_buffer_sub_data
 
 __all__ = ["InstanceBuffers", "ROW_FLOATS", "instance_rows"]
 
@@ -43,26 +44,56 @@ def instance_rows(worlds32: np.ndarray, normals32: np.ndarray, renormalize: np.n
     return rows
 
 
+class _Buffer:
+    """One primitive's instance buffer: its GL name, its capacity in bytes, the upload of the primitive
+    whose vertex array reads from it (pyrender's list of the primitive's buffers, a new list at each
+    upload), and which rows it holds."""
+
+    __slots__ = ("name", "capacity", "upload", "rows", "start", "count")
+
+    def __init__(self, name: int) -> None:
+        self.name, self.capacity, self.upload = name, 0, None
+        self.rows, self.start, self.count = None, 0, 0
+
+
 class InstanceBuffers:
     """The instance buffer of each primitive the Java3D program draws (see the module doc)."""
 
     def __init__(self) -> None:
-        self._buffers: dict = {}  # pyrender Primitive -> our buffer id
-        self._binding = ctypes.c_int(0)
+        self._buffers: dict = {}  # pyrender Primitive -> _Buffer
 
-    def bind(self, prim, inst_loc: int) -> None:
-        """Bind ``prim``'s vertex array, its instance attributes (at ``inst_loc`` .. ``inst_loc + 7``)
-        reading from its instance buffer, which is left bound to GL_ARRAY_BUFFER."""
-        buffer = self._buffers.get(prim)
-        if buffer is None:
-            buffer = self._buffers[prim] = int(GL.glGenBuffers(1))
+    def draw_rows(self, prim, inst_loc: int, rows: np.ndarray, start: int, count: int) -> None:
+        """Bind ``prim``'s vertex array with its instance attributes (at ``inst_loc`` ..
+        ``inst_loc + 7``) reading ``rows[start:start + count]`` from its instance buffer.
+
+        The rows are uploaded only when the buffer does not hold them already (the same rows array, a
+        frame reusing the previous frame's work).  A primitive pyrender uploaded again (a new vertex
+        array, perhaps under the old number) is told by its new list of buffers, and attached again."""
+        entry = self._buffers.get(prim)
+        if entry is None:
+            entry = self._buffers[prim] = _Buffer(int(GL.glGenBuffers(1)))
         GL.glBindVertexArray(prim._vaid)
-        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, buffer)
-        # pyrender may have uploaded the primitive again (a new vertex array, perhaps under the old
-        # number): the attribute's buffer tells, as no other live buffer can have ours' number
-        _raw_get_attribute(inst_loc, GL.GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING, ctypes.byref(self._binding))
-        if self._binding.value == buffer:
+        if entry.upload is not prim._buffers:
+            GL.glBindBuffer(GL.GL_ARRAY_BUFFER, entry.name)
+            self._attach(inst_loc)
+            entry.upload = prim._buffers
+        elif entry.rows is rows and entry.start == start and entry.count == count:
             return
+        else:
+            GL.glBindBuffer(GL.GL_ARRAY_BUFFER, entry.name)
+        data = rows[start:start + count]  # contiguous rows: a view
+        address = ctypes.c_void_p(data.ctypes.data)
+        if data.nbytes <= entry.capacity:
+            _raw_buffer_sub_data(GL.GL_ARRAY_BUFFER, 0, data.nbytes, address)
+        else:
+            entry.capacity = max(data.nbytes, 2 * entry.capacity)
+            _raw_buffer_data(GL.GL_ARRAY_BUFFER, entry.capacity, None, GL.GL_DYNAMIC_DRAW)
+            _raw_buffer_sub_data(GL.GL_ARRAY_BUFFER, 0, data.nbytes, address)
+        entry.rows, entry.start, entry.count = rows, start, count
+
+    @staticmethod
+    def _attach(inst_loc: int) -> None:
+        """Point the bound vertex array's instance attributes at the bound GL_ARRAY_BUFFER."""
         # (location, components, offset in floats): inst_m's 4 columns, normal_matrix's 3, the flag
         layout = [(inst_loc + c, 4, 4 * c) for c in range(4)]
         layout += [(inst_loc + 4 + c, 3, 16 + 3 * c) for c in range(3)] + [(inst_loc + 7, 1, 25)]
@@ -72,16 +103,11 @@ class InstanceBuffers:
                                      ctypes.c_void_p(4 * offset))
             GL.glVertexAttribDivisor(location, 1)
 
-    @staticmethod
-    def upload(rows: np.ndarray) -> None:
-        """Fill the bound instance buffer with ``rows`` (C-contiguous float32, ``ROW_FLOATS`` wide)."""
-        _raw_buffer_data(GL.GL_ARRAY_BUFFER, rows.nbytes, ctypes.c_void_p(rows.ctypes.data), GL.GL_STREAM_DRAW)
-
     def release_gone(self) -> None:
         """Delete the buffers of primitives that are no longer uploaded (their vertex array is gone)."""
         gone = [prim for prim in self._buffers if prim._vaid is None]
         if gone:
-            GL.glDeleteBuffers(len(gone), [self._buffers.pop(prim) for prim in gone])
+            GL.glDeleteBuffers(len(gone), [self._buffers.pop(prim).name for prim in gone])
 
     def forget(self) -> None:
         """Forget every buffer without deleting it (its context is gone, or was reset: see sg_recover)."""
@@ -90,5 +116,5 @@ class InstanceBuffers:
     def clear(self) -> None:
         """Delete every buffer (the context is current)."""
         if self._buffers:
-            GL.glDeleteBuffers(len(self._buffers), list(self._buffers.values()))
+            GL.glDeleteBuffers(len(self._buffers), [entry.name for entry in self._buffers.values()])
         self._buffers.clear()

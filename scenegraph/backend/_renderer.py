@@ -72,6 +72,7 @@ from OpenGL import error as gl_error  # noqa: E402
 from . import _forward  # noqa: E402
 from ._background import BackgroundDrawer  # noqa: E402
 from ._forward import Programs  # noqa: E402
+from ._instances import InstanceBuffers  # noqa: E402
 
 __all__ = ["FLAT", "SampledRenderer", "linear_depth", "make_pyrender_offscreen", "read_gl_limits",
            "read_gl_strings"]
@@ -92,7 +93,7 @@ class SampledRenderer(pyrender.Renderer):
         self._fb_config = None
         self.sg_programs = Programs()
         self.sg_state = _forward._State()
-        self.sg_instances = _forward.InstanceBuffers()
+        self.sg_instances = InstanceBuffers()
         #: GL draw calls of the frame being drawn (``OffscreenRenderer.stats["draw_calls"]``).
         self.sg_draw_calls = 0
         self.sg_backgrounds = BackgroundDrawer()
