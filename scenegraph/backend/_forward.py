@@ -72,6 +72,7 @@ from OpenGL import GL, contextdata  # noqa: E402
 from pyrender.constants import GLTF, BufFlags, ProgramFlags, RenderFlags  # noqa: E402
 
 from ._instances import instance_rows  # noqa: E402
+from ._merge import merge_key, merged_draw  # noqa: E402
 from ._lighting import MAX_LIGHTS, LightSet, fog_uniforms, normal_matrices, pack_lights  # noqa: E402
 
 __all__ = ["FrameInfo", "Programs", "draw_frame", "reset_gl_state", "SHADER_DIR"]
@@ -126,7 +127,9 @@ class FrameInfo:
     ``freeze_transparent`` (depthBufferFreezeTransparent);
     ``generation``: a number that changes whenever the draws, their world matrices, styles, lights or
     fog may have changed, and ``cache``: a dict kept by the scene between frames, where the draw loop
-    keeps its work (groups, order, instance rows) for the same generation and view (None: no cache).
+    keeps its work (groups, order, instance rows) for the same generation and view (None: no cache);
+    ``partition``: a number that changes whenever more than world matrices may have changed (the
+    merged meshes of static draws are kept while it stays the same).
     """
 
     __slots__ = (
@@ -138,6 +141,7 @@ class FrameInfo:
         "freeze_transparent",
         "generation",
         "cache",
+        "partition",
     )
 
     def __init__(
@@ -150,10 +154,12 @@ class FrameInfo:
         freeze_transparent=True,
         generation=None,
         cache=None,
+        partition=None,
     ) -> None:
         self.draws = draws
         self.generation = generation
         self.cache = cache
+        self.partition = partition
         self.environment = environment
         self.clear_color = clear_color
         self.background_image = background_image
@@ -375,7 +381,7 @@ def draw_frame(renderer, scene, info, flags):
     frame = _Frame(scene, renderer, info)
     state = renderer.sg_state
     state.forget()
-    groups, transparent = _frame_plan(frame, info)
+    groups, transparent = _frame_plan(renderer, scene, frame, info)
     renderer.sg_instances.release_gone()
     start = 0
     for group in groups:  # the opaque draws, those sharing primitive, style, lights and fog together
@@ -424,25 +430,67 @@ def reset_gl_state(renderer) -> None:
     GL.glPointSize(1.0)
 
 
-def _frame_plan(frame, info) -> tuple[list, list]:
-    """The opaque draws' instance groups, the transparent draws in drawing order, and ``frame.rows``:
-    the frame cache's when nothing changed since the frame that made them (same generation and view)."""
+def _frame_plan(renderer, scene, frame, info) -> tuple[list, list]:
+    """The opaque draws' groups (merged static meshes first, then the instance groups), the
+    transparent draws in drawing order, and ``frame.rows``: the frame cache's when nothing changed
+    since the frame that made them (same generation and view)."""
     key = None if info.cache is None or info.generation is None else (
         info.generation, frame.V.tobytes(), info.sort_transparent)
     if key is not None and info.cache.get("key") == key:
         groups, transparent, frame.rows = info.cache["plan"]
         return groups, transparent
+    merged, others = _partition(renderer, scene, info)
     opaque, transparent = [], []
-    for draw in info.draws:
+    for draw in others:
         (transparent if _is_transparent(draw.style.appearance) else opaque).append(draw)
     if transparent and info.sort_transparent:
         V = frame.V
         transparent.sort(key=lambda d: float((V @ (d.item.world @ [*d.style.center, 1.0]))[2]))
-    groups = _instance_groups(opaque)
+    groups = [[draw] for draw in merged] + _instance_groups(opaque)
     frame.prepare([draw for group in groups for draw in group] + transparent)
     if key is not None:
         info.cache["key"], info.cache["plan"] = key, (groups, transparent, frame.rows)
     return groups, transparent
+
+
+def _partition(renderer, scene, info) -> tuple[list, list]:
+    """``(merged, others)``: the merged meshes of the static draws (:mod:`._merge`), and every other
+    draw in scene order; kept in ``info.cache`` while ``info.partition`` stays the same."""
+    cache = info.cache
+    if cache is None or info.partition is None:  # nothing to keep merged meshes in: none made
+        return [], list(info.draws)
+    if cache.get("partition_key") == info.partition:
+        return cache["partition"]
+    merges: dict = {}
+    others = []
+    for draw in info.draws:
+        k = merge_key(draw, _is_transparent(draw.style.appearance))
+        if k is None:
+            others.append(draw)
+        else:
+            merges.setdefault(k, []).append(draw)
+    old = cache.get("merged", {})
+    kept: dict = {}
+    merged = []
+    for k, members in merges.items():
+        if len(members) < 2:
+            others.extend(members)
+            continue
+        ident = (k, tuple((id(d), id(d.node.mesh), id(d.item)) for d in members))
+        entry = old.pop(ident, None)
+        if entry is None:
+            draw = merged_draw(members, Draw)
+            scene.add_node(draw.node)  # pyrender deletes its GL objects with the scene's
+            draw.node.mesh.primitives[0]._add_to_context()
+            renderer._meshes.add(draw.node.mesh)  # uploaded: pyrender's next frame must not upload it again
+            entry = (draw, members)  # the members keep their ids from being reused while kept
+        kept[ident] = entry
+        merged.append(entry[0])
+    for stale, _members in old.values():
+        scene.remove_node(stale.node)  # pyrender deletes it from the context at the next frame
+    cache["merged"], cache["partition_key"] = kept, info.partition
+    cache["partition"] = (merged, others)
+    return merged, others
 
 
 def _instance_groups(draws) -> list[list[Draw]]:

@@ -341,6 +341,7 @@ class SceneState:
         self._mirrored = None
         self._layout = 0  # bumped by every apply that adds, removes, restyles or shows/hides instances
         self._generation = 0  # bumped by every apply of a diff that changes anything
+        self._partition = 0  # bumped by every apply that changes more than world matrices
         self._frame_cache: dict = {}  # the draw loop's per-generation work (FrameInfo.cache)
         self._move_memo = None  # (moved sequence, _layout, pose updates) of the last tuple moved
 
@@ -359,6 +360,8 @@ class SceneState:
         self.meshes.collect()  # spares of collected geometry go at the next frame even if nothing changed
         if not diff.is_empty():
             self._generation += 1  # what the draw loop's frame cache depends on
+        if diff.removed or diff.added or diff.restyled or diff.visibility or diff.relit or diff.environment:
+            self._partition += 1  # what the draw loop's merged static meshes depend on
         if diff.removed or diff.added or diff.restyled or diff.visibility:
             self._layout += 1  # what a remembered pose-update count depends on
         for entry in diff.removed:
@@ -506,7 +509,7 @@ class SceneState:
             list(self._drawn), environment, tuple(float(c) for c in clear), image,
             sort_transparent=camera.transparency_sort == 1,
             freeze_transparent=bool(camera.depth_freeze_transparent),
-            generation=self._generation, cache=self._frame_cache,
+            generation=self._generation, cache=self._frame_cache, partition=self._partition,
         )
 
     def _mirror_lights(self, environment) -> None:

@@ -230,6 +230,9 @@ class DrawItem:
     act on this instance (enabled, region intersecting its world bounds, in
     scope); ``fog`` the key of the fog that applies (in
     :attr:`Environment.fogs`), or None.
+    ``static``: the instance is in a compiled branch graph and nothing on its path can move, hide
+    or re-report it (see :func:`scenegraph.render.extract.mergeable`): a backend may draw it
+    merged with other static instances of the same appearance.
     """
 
     key: tuple
@@ -240,6 +243,7 @@ class DrawItem:
     appearance: ResolvedAppearance = field(default_factory=ResolvedAppearance)
     lights: tuple = ()
     fog: object = None
+    static: bool = False
 
 
 @dataclass

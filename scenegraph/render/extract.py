@@ -373,6 +373,37 @@ def _components(appearance: Appearance | None) -> list[NodeComponent]:
     return out
 
 
+# Capability bits that keep a node's shapes apart (Java3D's compile keeps what they expose):
+_REPORTING = (1 << 6) | (1 << 8)  # Node ALLOW_PICKABLE_WRITE, ALLOW_COLLIDABLE_WRITE
+_SHAPE_WRITES = (1 << 13) | (1 << 15)  # Shape3D ALLOW_GEOMETRY_WRITE, ALLOW_APPEARANCE_WRITE
+_TRANSFORM_WRITE = 1 << 18  # TransformGroup ALLOW_TRANSFORM_WRITE
+
+
+def mergeable(shape, path: tuple) -> bool:
+    """Whether a renderer may draw this instance of ``shape`` merged with others: what Java3D's
+    ``compile()`` is allowed to do.
+
+    True when the shape was compiled (its branch graph was), is not reached through a Link
+    (``path`` empty), cannot have its geometry or appearance replaced, and no node from it up to
+    its Locale lets pickable or collidable be written, lets its transform be written (a
+    TransformGroup with ALLOW_TRANSFORM_WRITE: which every behavior moving it needs), or chooses
+    what is shown (a Switch, and so LOD).  Merging is the renderer's alone: the scene graph is never
+    changed, so bounds, ``getLocalToVworld``, pick and collision reports (ENABLE_PICK_REPORTING, which
+    every Primitive sets) still see every shape, and those flags do not keep shapes apart.
+    """
+    if path or not shape._compiled or shape._caps & (_REPORTING | _SHAPE_WRITES):
+        return False
+    node = shape._parent_node()
+    while node is not None:
+        caps = node._caps
+        if caps & _REPORTING or isinstance(node, Switch):
+            return False
+        if isinstance(node, TransformGroup) and caps & _TRANSFORM_WRITE:
+            return False
+        node = node._parent_node()
+    return True
+
+
 class SceneExtractor:
     """Plain draw data for one VirtualUniverse, updated incrementally.
 
@@ -529,7 +560,8 @@ class SceneExtractor:
         key = path + (id(shape),)
         item = self.items.get(key)
         if item is None:
-            item = DrawItem(key, shape, world, visible, [], resolve_appearance(shape.render_parts()[1]))
+            item = DrawItem(key, shape, world, visible, [], resolve_appearance(shape.render_parts()[1]),
+                            static=mergeable(shape, path))
             self._restyle(item)
             self.items[key] = item
             diff.added.append(item)
