@@ -29,13 +29,29 @@ a directory, or a path holding ``%d`` (``%04d``) or ``{frame}`` (``{frame:04d}``
 ``*.mp4``
     an H.264 video through ``imageio-ffmpeg`` (the optional extra:
     ``pip install 'j3dgraph[mp4]'``), frames streamed to ffmpeg as they are drawn.
+
+Frames in parallel
+    ``render_animation(make_scene, path, ..., executor=pool)`` takes a *scene
+    factory* (a picklable callable returning what ``scene`` may be, since a
+    scene graph cannot be pickled) and any :class:`concurrent.futures.Executor`:
+    a process pool (:func:`process_pool`) or a Dask cluster
+    (``distributed.Client(...).get_executor()``).  The frames are split into
+    contiguous chunks; each task builds the scene once, brings it to the state
+    the serial run has at its first frame by running the behaviors at every
+    earlier frame time without drawing (``VirtualUniverse.process_behaviors``,
+    the frame of behaviors ``Canvas3D.render`` runs before it draws), and
+    returns its frames as one ``uint8`` array.  The frames are the serial
+    ones, bit for bit; the writer stays in the calling process.
 """
 
 from __future__ import annotations
 
 import math
+import multiprocessing
+import os
 import re
 import sys
+from concurrent.futures import BrokenExecutor, ProcessPoolExecutor
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -48,7 +64,10 @@ from ..nodes.universe import VirtualUniverse
 from . import assertions
 from .snapshot import _size, _views, offscreen_canvas, offscreen_universe
 
-__all__ = ["render_animation", "render_frame", "assert_frame_matches", "animation_times", "MP4_EXTRA_HINT"]
+__all__ = [
+    "render_animation", "render_frame", "assert_frame_matches", "animation_times", "process_pool",
+    "MP4_EXTRA_HINT",
+]
 
 #: How to install what ``.mp4`` output needs.
 MP4_EXTRA_HINT = "pip install 'j3dgraph[mp4]'"
@@ -180,8 +199,16 @@ def _scene_canvas(scene, size):
         universe.cleanup()
 
 
-def _frames(canvas, times):
-    """Yield the ``(H, W, 3) uint8`` frame at each time (ms), in order."""
+def _frames(canvas, times, skip=0):
+    """Yield the ``(H, W, 3) uint8`` frame at each time (ms) of ``times[skip:]``, in order.
+
+    The first ``skip`` times are frames whose behaviors run (the clock set to
+    each time, then ``VirtualUniverse.process_behaviors``: what
+    ``Canvas3D.render(time=t)`` does before it draws) but that are not drawn,
+    so the frames yielded are those of a run that drew every frame.  The
+    Canvas3D callbacks (``pre_render``, ``post_swap``, ...) are not called for
+    the frames not drawn.
+    """
     universe = canvas._active_universe()  # None: canvas.render says what is missing
     clock = universe.get_clock() if universe is not None else None
     if isinstance(clock, ManualClock) and times and times[0] < clock.current_time_millis():
@@ -190,7 +217,12 @@ def _frames(canvas, times):
             f"render_animation: the universe's ManualClock already shows {now:g} ms and cannot go back to "
             f"{times[0]:g} ms; start at {now:g} or later, or pass a fresh scene"
         )
-    for t in times:
+    if skip and not isinstance(clock, ManualClock):
+        canvas.render(time=times[0])  # raises before drawing: no universe, or not a ManualClock
+    for t in times[:skip]:
+        clock.set_time(t)
+        universe.process_behaviors()
+    for t in times[skip:]:
         yield canvas.render(time=t)
 
 
@@ -217,20 +249,23 @@ class _Progress:
 
 
 def render_animation(
-    scene, path, *, seconds, fps=25, size=(256, 256), start_ms=0, progress=None
+    scene, path, *, seconds, fps=25, size=(256, 256), start_ms=0, progress=None, executor=None, chunks=None
 ) -> list[Path]:
     """Render ``scene`` at ``fps`` frames per second for ``seconds`` and write the frames to ``path``.
 
     Parameters
     ----------
-    scene : Node, BranchGroup or VirtualUniverse
+    scene : Node, BranchGroup, VirtualUniverse, or a callable returning one
         What :func:`scenegraph.snapshot` takes.  A detached node is put in a
         fresh SimpleUniverse (off-screen canvas of ``size``, nominal viewing
         transform, its ManualClock at 0) for the length of the call and
         detached again.  A universe renders through its first off-screen
         canvas (lent a buffer of ``size`` if it has none, or a new one is
         added to its first View); its clock must be a ManualClock showing at
-        most ``start_ms``.
+        most ``start_ms``.  A *scene factory* (a callable taking no argument
+        that returns a fresh one of those, e.g. a top-level ``make_scene`` or
+        a ``functools.partial`` of one) is what ``executor`` needs; without an
+        executor it is called once here and its scene rendered serially.
     path : str or os.PathLike
         Where to write; the kind of output follows from it (module docstring).
         Folders are made as needed.
@@ -244,6 +279,20 @@ def render_animation(
     progress : bool or None
         A progress line on stderr: None (default) only when stderr is a
         terminal, True always, False never.
+    executor : concurrent.futures.Executor or None
+        Render the frames there, in contiguous chunks (module docstring):
+        :func:`process_pool`, a ``ProcessPoolExecutor`` with the ``spawn`` or
+        ``forkserver`` context, or ``distributed.Client(...).get_executor()``.
+        ``scene`` must then be a factory, picklable by the executor (a
+        process pool pickles it: a top-level function or a
+        ``functools.partial`` of one; Dask also takes closures).  None
+        (default): render in this process.
+    chunks : int or None
+        How many chunks (tasks) the frames are split into with ``executor``:
+        default one per worker (:func:`process_pool`'s and Dask's are known;
+        otherwise ``os.cpu_count()``), at most one per frame.  Each chunk
+        builds the scene once and runs the behaviors of every frame before it.
+        Ignored without an executor.
 
     Returns
     -------
@@ -253,13 +302,25 @@ def render_animation(
     Raises
     ------
     ValueError
-        Bad ``seconds``/``fps``/``start_ms``/``size``, a path whose kind cannot
-        be told, or a clock already past ``start_ms``.
+        Bad ``seconds``/``fps``/``start_ms``/``size``/``chunks``, a path whose
+        kind cannot be told, a clock already past ``start_ms``, or a
+        ProcessPoolExecutor using the ``fork`` start method.
+    TypeError
+        ``executor`` with a scene instead of a factory, something that is not
+        an Executor, or a factory returning something else than a scene.
     ImportError
         ``.mp4`` without imageio-ffmpeg installed (the message names the extra).
+    concurrent.futures.process.BrokenProcessPool
+        A worker process died (the message names the frames it had).
+
+    An exception raised by a chunk (its factory, its behaviors, its drawing)
+    is raised here again, of the same type when possible, with the frame range
+    and the original message; its worker traceback is the ``__cause__``.
     """
     times = animation_times(seconds, fps, start_ms)
     size = _size(size)
+    factory = _factory_of(scene, executor)
+    tasks = _chunk_count(executor, chunks, len(times)) if executor is not None else None
     path = Path(path)
     kind = _output_kind(path)
     ffmpeg = _import_imageio_ffmpeg() if kind == "mp4" else None
@@ -267,8 +328,8 @@ def render_animation(
     bar = _Progress(len(times), progress)
     written: list[Path] = []
     try:
-        with _scene_canvas(scene, size) as canvas:
-            frames = enumerate(_frames(canvas, times), 1)
+        with _frame_source(scene, factory, executor, tasks, size, times) as source:
+            frames = enumerate(source, 1)
             if kind in ("dir", "pattern"):
                 from PIL import Image
 
@@ -284,6 +345,166 @@ def render_animation(
     finally:
         bar.close()
     return written
+
+
+# -- frames in parallel ------------------------------------------------------------------------------
+def _is_scene(obj) -> bool:
+    return isinstance(obj, (Node, VirtualUniverse))
+
+
+def _factory_of(scene, executor):
+    """The scene factory, or None for a scene; TypeError/ValueError for what cannot work."""
+    if executor is not None:
+        if not callable(getattr(executor, "submit", None)):
+            raise TypeError(
+                "render_animation: executor must be a concurrent.futures.Executor (with submit()), "
+                f"got {type(executor).__name__}"
+            )
+        _refuse_fork(executor)
+    if _is_scene(scene):
+        if executor is not None:
+            raise TypeError(
+                f"render_animation(executor=...) needs a scene factory, got a {type(scene).__name__}: "
+                "a scene graph cannot be sent to a worker (it holds GL state and weak references); pass a "
+                "picklable callable that builds it, such as a top-level make_scene function or "
+                "functools.partial(...) of one"
+            )
+        return None
+    if callable(scene):
+        return scene
+    raise TypeError(
+        "render_animation takes a Node, a BranchGroup, a VirtualUniverse or a scene factory (a callable "
+        f"returning one), got {type(scene).__name__}"
+    )
+
+
+def _refuse_fork(executor) -> None:
+    context = getattr(executor, "_mp_context", None) if isinstance(executor, ProcessPoolExecutor) else None
+    if context is not None and context.get_start_method() == "fork":
+        raise ValueError(
+            "render_animation: the ProcessPoolExecutor starts its workers with 'fork' (Python's default on "
+            "Linux before 3.14); a forked copy of a process that has drawn (it holds a GL context) hangs in "
+            "its first GL call. Use scenegraph.testing.process_pool(workers), or "
+            "ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context('spawn'))"
+        )
+
+
+def _worker_count(executor) -> int:
+    if isinstance(executor, ProcessPoolExecutor):
+        return int(getattr(executor, "_max_workers", 0) or os.cpu_count() or 1)
+    client = getattr(executor, "_client", None)  # distributed's ClientExecutor
+    nthreads = getattr(client, "nthreads", None)
+    if callable(nthreads):
+        try:
+            count = sum(nthreads().values())
+        except Exception:  # noqa: BLE001 - a client that cannot say: fall back on this machine's count
+            count = 0
+        if count > 0:
+            return count
+    return os.cpu_count() or 1
+
+
+def _chunk_count(executor, chunks, frames: int) -> int:
+    if chunks is None:
+        return max(1, min(_worker_count(executor), frames))
+    if isinstance(chunks, bool) or not isinstance(chunks, int) or chunks < 1:
+        raise ValueError(f"render_animation: chunks must be an int >= 1, got {chunks!r}")
+    return min(chunks, frames)
+
+
+def _chunks(count: int, tasks: int) -> list[tuple[int, int]]:
+    """``tasks`` contiguous ``(start, stop)`` ranges covering ``range(count)``, sizes differing by <= 1."""
+    bounds = [count * i // tasks for i in range(tasks + 1)]
+    return [(a, b) for a, b in zip(bounds, bounds[1:]) if b > a]
+
+
+def _factory_name(factory) -> str:
+    inner = getattr(factory, "func", factory)  # functools.partial
+    return getattr(inner, "__qualname__", None) or type(factory).__name__
+
+
+def _build(factory):
+    """Call the scene factory; TypeError when it returns something else than a scene."""
+    scene = factory()
+    if not _is_scene(scene):
+        raise TypeError(
+            f"render_animation: the scene factory {_factory_name(factory)} returned a value of type "
+            f"{type(scene).__name__}; "
+            "it must return a Node, a BranchGroup or a VirtualUniverse"
+        )
+    return scene
+
+
+def _render_chunk(factory, size, times, start, stop):
+    """The frames ``times[start:stop]`` of a fresh scene as one ``(n, H, W, 3) uint8`` array (one task)."""
+    import numpy as np
+
+    with _scene_canvas(_build(factory), size) as canvas:
+        return np.stack(list(_frames(canvas, times[:stop], skip=start)))
+
+
+def _chunk_error(exc: BaseException, start: int, stop: int, total: int) -> BaseException:
+    """``exc`` again, with the frame range in its message (of its type when it can be made with one)."""
+    where = f"frames {start}..{stop - 1} of {total}"
+    if isinstance(exc, BrokenExecutor):
+        message = (
+            f"render_animation: a worker process died while rendering {where} (killed, out of memory, or a "
+            f"crash in native code such as GL); the pool cannot be used again: {exc}"
+        )
+    else:
+        message = f"render_animation: {where} failed in a worker: {type(exc).__name__}: {exc}"
+        if "pickle" in str(exc).lower():
+            message = (
+                f"render_animation: {where} could not be sent to a worker: {type(exc).__name__}: {exc} "
+                "(a process pool pickles the scene factory: use a top-level function of an importable "
+                "module, or functools.partial of one)"
+            )
+    try:
+        again = type(exc)(message)
+    except Exception:  # noqa: BLE001 - an exception type that takes other arguments
+        again = RuntimeError(message)
+    return again if isinstance(again, Exception) else RuntimeError(message)
+
+
+def _parallel_frames(executor, factory, size, times, tasks):
+    """Yield the frames of the chunks in order as they come back; on an error cancel the rest and raise it."""
+    ranges = _chunks(len(times), tasks)
+    futures = []
+    try:
+        for start, stop in ranges:
+            futures.append(executor.submit(_render_chunk, factory, size, times, start, stop))
+        for (start, stop), future in zip(ranges, futures):
+            try:
+                block = future.result()
+            except Exception as exc:
+                raise _chunk_error(exc, start, stop, len(times)) from exc
+            yield from block
+    finally:
+        for future in futures:
+            future.cancel()
+
+
+@contextmanager
+def _frame_source(scene, factory, executor, tasks, size, times):
+    """The frames to write, in order: drawn here, or gathered from ``executor``."""
+    if executor is not None:
+        yield _parallel_frames(executor, factory, size, times, tasks)
+        return
+    with _scene_canvas(_build(factory) if factory is not None else scene, size) as canvas:
+        yield _frames(canvas, times)
+
+
+def process_pool(workers=None, context="spawn"):
+    """A ``ProcessPoolExecutor`` for :func:`render_animation`, workers started by ``spawn`` or ``forkserver``.
+
+    ``fork`` is refused: a forked copy of a process holding a GL context hangs
+    in its first GL call.  ``workers`` defaults to ``os.cpu_count()``.  Use it
+    as a context manager (``with process_pool(2) as pool: ...``) so the worker
+    processes end with the block.
+    """
+    if context not in ("spawn", "forkserver"):
+        raise ValueError(f"process_pool: context must be 'spawn' or 'forkserver', got {context!r}")
+    return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context(context))
 
 
 def _write_gif(path: Path, frames, fps: float, bar: _Progress) -> Path:
