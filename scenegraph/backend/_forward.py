@@ -439,14 +439,10 @@ def _frame_plan(renderer, scene, frame, info) -> tuple[list, list]:
     if key is not None and info.cache.get("key") == key:
         groups, transparent, frame.rows = info.cache["plan"]
         return groups, transparent
-    merged, others = _partition(renderer, scene, info)
-    opaque, transparent = [], []
-    for draw in others:
-        (transparent if _is_transparent(draw.style.appearance) else opaque).append(draw)
+    groups, transparent = _partition(renderer, scene, info)
     if transparent and info.sort_transparent:
         V = frame.V
-        transparent.sort(key=lambda d: float((V @ (d.item.world @ [*d.style.center, 1.0]))[2]))
-    groups = [[draw] for draw in merged] + _instance_groups(opaque)
+        transparent = sorted(transparent, key=lambda d: float((V @ (d.item.world @ [*d.style.center, 1.0]))[2]))
     frame.prepare([draw for group in groups for draw in group] + transparent)
     if key is not None:
         info.cache["key"], info.cache["plan"] = key, (groups, transparent, frame.rows)
@@ -454,11 +450,13 @@ def _frame_plan(renderer, scene, frame, info) -> tuple[list, list]:
 
 
 def _partition(renderer, scene, info) -> tuple[list, list]:
-    """``(merged, others)``: the merged meshes of the static draws (:mod:`._merge`), and every other
-    draw in scene order; kept in ``info.cache`` while ``info.partition`` stays the same."""
+    """``(groups, transparent)``: the opaque draws' groups — the merged meshes of the static draws
+    (:mod:`._merge`), then the instance groups of the others (:func:`_instance_groups`) — and the
+    transparent draws in scene order; kept in ``info.cache`` while ``info.partition`` stays the same
+    (only world matrices changed)."""
     cache = info.cache
     if cache is None or info.partition is None:  # nothing to keep merged meshes in: none made
-        return [], list(info.draws)
+        return _split(info.draws)
     if cache.get("partition_key") == info.partition:
         return cache["partition"]
     merges: dict = {}
@@ -488,9 +486,18 @@ def _partition(renderer, scene, info) -> tuple[list, list]:
         merged.append(entry[0])
     for stale, _members in old.values():
         scene.remove_node(stale.node)  # pyrender deletes it from the context at the next frame
+    groups, transparent = _split(others)
     cache["merged"], cache["partition_key"] = kept, info.partition
-    cache["partition"] = (merged, others)
-    return merged, others
+    cache["partition"] = ([[draw] for draw in merged] + groups, transparent)
+    return cache["partition"]
+
+
+def _split(draws) -> tuple[list, list]:
+    """``(instance groups of the opaque draws, the transparent draws)``, in scene order."""
+    opaque, transparent = [], []
+    for draw in draws:
+        (transparent if _is_transparent(draw.style.appearance) else opaque).append(draw)
+    return _instance_groups(opaque), transparent
 
 
 def _instance_groups(draws) -> list[list[Draw]]:

@@ -170,16 +170,24 @@ def test_a_moved_instance_is_drawn_where_it_now_is():
 
 def test_the_frame_plan_is_reused_until_something_changes(monkeypatch):
     """A frame with nothing changed since the last (same scene generation, same view) reuses the
-    groups, order and instance rows; a move, or another view, makes them again."""
+    instance rows; a move makes new rows but keeps the groups (only world matrices changed); another
+    view makes new rows too; a new shape makes new groups."""
     from scenegraph.backend import _forward
     from scenegraph.testing.snapshot import offscreen_universe
 
-    made = []
-    real = _forward._instance_groups
-    monkeypatch.setattr(_forward, "_instance_groups", lambda draws: made.append(len(draws)) or real(draws))
+    grouped, rows = [], []
+    real_groups, real_prepare = _forward._instance_groups, _forward._Frame.prepare
+
+    def prepare(frame, draws):
+        real_prepare(frame, draws)
+        rows.append(frame.rows)
+
+    monkeypatch.setattr(_forward, "_instance_groups", lambda draws: grouped.append(len(draws)) or real_groups(draws))
+    monkeypatch.setattr(_forward._Frame, "prepare", prepare)
     shared = cube()
     universe = offscreen_universe((64, 64))
     root = BranchGroup()
+    root.set_capability(BranchGroup.ALLOW_CHILDREN_EXTEND)
     tg = TransformGroup(placed(0.0, 0.0, 0))
     tg.set_capability(TransformGroup.ALLOW_TRANSFORM_WRITE)
     tg.add_child(Shape3D(shared, appearance((1, 0, 0))))
@@ -193,16 +201,22 @@ def test_the_frame_plan_is_reused_until_something_changes(monkeypatch):
         first = np.asarray(snapshot(universe))
         assert first.any()
         again = np.asarray(snapshot(universe))
-        assert len(made) == 1 and np.array_equal(first, again)
+        assert (len(grouped), len(rows)) == (1, 1) and np.array_equal(first, again)
         tg.set_transform(placed(0.4, 0.3, 0))
         moved = np.asarray(snapshot(universe))
-        assert len(made) == 2 and not np.array_equal(first, moved)
+        assert (len(grouped), len(rows)) == (1, 2) and not np.array_equal(first, moved)
+        assert not np.array_equal(rows[0], rows[1])
         view = universe.get_viewing_platform().get_view_platform_transform()
         t = Transform3D()
         view.get_transform(t)
         t.set_translation(Vector3d(0.1, 0.0, 2.6))
         view.set_transform(t)
         np.asarray(snapshot(universe))
-        assert len(made) == 3
+        assert (len(grouped), len(rows)) == (1, 3)
+        extra = BranchGroup()
+        extra.add_child(Shape3D(shared, appearance((0, 0, 1))))
+        root.add_child(extra)
+        np.asarray(snapshot(universe))
+        assert (len(grouped), len(rows)) == (2, 4)
     finally:
         universe.cleanup()
