@@ -21,9 +21,9 @@ Per primitive
     the place of the first of them): each shape's world matrix, eye-space
     normal matrix and normalize flag are a row of the instance buffer
     (:mod:`._instances`), computed for the whole frame at once with numpy
-    (:func:`._lighting.normal_matrices`), the uniform ``M`` the identity — the
-    same float32 values the shader would get one draw at a time, so the same
-    pixels.  Transparent draws stay one per shape, in their order.
+    (:func:`._lighting.normal_matrices`) — the same float32 values the shader
+    would get one draw at a time, so the same pixels; the shader multiplies
+    matrices by vectors only (world, eye, clip coordinates in turn).  Transparent draws stay one per shape, in their order.
     Uniform locations are looked up once per program; the appearance's
     uniforms (material, alpha test, screen door) and the fog's are sent only
     when they differ from what the program last drew this frame, light
@@ -547,7 +547,6 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
         program.frame, program.lights = frame.token, None
         GL.glUniformMatrix4fv(loc("V"), 1, GL.GL_TRUE, frame.V32)
         GL.glUniformMatrix4fv(loc("P"), 1, GL.GL_TRUE, frame.P32)
-        GL.glUniformMatrix4fv(loc("M"), 1, GL.GL_TRUE, _IDENTITY16)  # the instance rows hold the worlds
     if program.appearance is not app:
         program.appearance = app
         _bind_appearance(program, style, app)

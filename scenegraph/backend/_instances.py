@@ -2,7 +2,7 @@
 
 The Java3D program (``shaders/j3d.vert``) takes the world matrix, the eye-space normal matrix and the
 normalize flag of what it draws as instanced vertex attributes (``inst_m``, ``normal_matrix``,
-``inst_renormalize``), with the uniform ``M`` left at the identity.  So a primitive's draw is an
+``inst_renormalize``).  So a primitive's draw is an
 instanced draw of as many shapes as share it in one group of the frame (same primitive, style, lights
 and fog: :func:`._forward.draw_frame`), one buffer upload and one draw call for all of them, and a
 single shape is the same draw with one instance.

@@ -31,12 +31,12 @@ layout(location = TEXCOORD_1_LOC) in vec2 texcoord_1;
 #endif
 // Per instance (the draw loop's instance buffer, one row per drawn shape): the world matrix, the
 // eye-space normal matrix (inverse transpose, with GL_RESCALE_NORMAL's factor) and whether normals are
-// renormalised (GL_NORMALIZE, under a non-uniform scale).  The uniform M stays the identity.
+// renormalised (GL_NORMALIZE, under a non-uniform scale).  Vertices go world = inst_m * p, eye = V * world,
+// clip = P * eye: matrix-vector products only (no matrix product per vertex).
 layout(location = INST_M_LOC) in mat4 inst_m;
 layout(location = INST_N_LOC) in mat3 normal_matrix;
 layout(location = INST_R_LOC) in float inst_renormalize;
 
-uniform mat4 M;
 uniform mat4 V;
 uniform mat4 P;
 
@@ -163,11 +163,12 @@ void shade(vec3 n, vec3 eye, vec3 emissive, vec3 ambient, vec4 diffuse, vec3 spe
 
 void main()
 {
-    gl_Position = P * V * M * inst_m * vec4(position, 1);
-    vec4 eye = V * M * inst_m * vec4(position, 1.0);
+    vec4 world = inst_m * vec4(position, 1.0);
+    vec4 eye = V * world;
+    gl_Position = P * eye;
     v_eye_depth = abs(eye.z / eye.w);
 #ifdef J3D_TEXTURE
-    v_texcoord = texture_coordinates(M * inst_m * vec4(position, 1.0), eye);
+    v_texcoord = texture_coordinates(world, eye);
 #endif
 #ifdef J3D_LIT
     vec3 emissive = mat_emissive;
