@@ -103,6 +103,7 @@ _CULL = {1: GL.GL_BACK, 2: GL.GL_FRONT}
 _CLAMP = 2  # Texture.CLAMP
 _COMBINE = 6  # TextureAttributes.COMBINE
 _EMPTY_LIGHTS = LightSet()
+_NO_SPHERE = (0.0, 0.0, 0.0, -1.0)  # a draw that is never culled
 _UNSET = object()
 
 
@@ -440,6 +441,7 @@ def _frame_plan(renderer, scene, frame, info) -> tuple[list, list]:
         groups, transparent, frame.rows = info.cache["plan"]
         return groups, transparent
     groups, transparent = _partition(renderer, scene, info)
+    groups, transparent = _cull(frame, groups, transparent)
     if transparent and info.sort_transparent:
         V = frame.V
         transparent = sorted(transparent, key=lambda d: float((V @ (d.item.world @ [*d.style.center, 1.0]))[2]))
@@ -447,6 +449,36 @@ def _frame_plan(renderer, scene, frame, info) -> tuple[list, list]:
     if key is not None:
         info.cache["key"], info.cache["plan"] = key, (groups, transparent, frame.rows)
     return groups, transparent
+
+
+def _cull(frame, groups, transparent) -> tuple[list, list]:
+    """``groups`` and ``transparent`` without the draws whose bounding sphere lies wholly outside the
+    view frustum (a plane of ``P @ V`` has it on its outer side): they would draw no pixel.  Draws
+    without a sphere (points, lines, polygons drawn as points or lines, whose pixels reach past their
+    vertices) are kept."""
+    draws = [draw for group in groups for draw in group] + transparent
+    spheres = np.array([draw.style.sphere or _NO_SPHERE for draw in draws], dtype=np.float64).reshape(-1, 4)
+    cullable = spheres[:, 3] >= 0.0
+    if not cullable.any():
+        return groups, transparent
+    worlds = np.array([draw.item.world for draw in draws], dtype=np.float64).reshape(-1, 4, 4)
+    centers = np.einsum("nij,nj->ni", worlds[:, :3, :3], spheres[:, :3]) + worlds[:, :3, 3]
+    radii = spheres[:, 3] * np.sqrt((worlds[:, :3, :3] ** 2).sum(axis=(1, 2)))  # Frobenius >= any stretch
+    m = frame.P @ frame.V
+    planes = np.array([m[3] + m[0], m[3] - m[0], m[3] + m[1], m[3] - m[1], m[3] + m[2], m[3] - m[2]])
+    planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+    distances = centers @ planes[:, :3].T + planes[:, 3]  # (draws, planes), > 0 inside
+    outside = cullable & (distances < -(radii[:, None] * (1.0 + 1e-6) + 1e-9)).any(axis=1)
+    if not outside.any():
+        return groups, transparent
+    keep = (~outside).tolist()
+    culled, k = [], 0
+    for group in groups:
+        kept = [draw for draw, shown in zip(group, keep[k:k + len(group)]) if shown]
+        k += len(group)
+        if kept:
+            culled.append(kept)
+    return culled, [draw for draw, shown in zip(transparent, keep[k:]) if shown]
 
 
 def _partition(renderer, scene, info) -> tuple[list, list]:

@@ -21,12 +21,15 @@ chosen (see :mod:`._renderer`).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pyrender
 from pyrender.constants import GLTF
 
 from ..render.data import DrawItem
 from ._lighting import normal_matrices
+from ._meshes import bounding_sphere
 
 __all__ = ["merge_key", "merged_draw", "MERGED_KEY"]
 
@@ -83,4 +86,5 @@ def merged_draw(draws, draw_class):
     )
     head = draws[0].item
     item = DrawItem((MERGED_KEY, head.key), None, _IDENTITY, True, [], head.appearance, head.lights, head.fog)
-    return draw_class(pyrender.Node(mesh=pyrender.Mesh([merged])), draws[0].style, item)
+    style = replace(draws[0].style, sphere=bounding_sphere(merged.positions))  # culled as one
+    return draw_class(pyrender.Node(mesh=pyrender.Mesh([merged])), style, item)

@@ -74,7 +74,7 @@ __all__ = ["PrimitiveStyle", "BuiltMesh", "build_mesh", "is_blended_pbr"]
 
 _POINTS, _LINES, _TRIANGLES = 0, 1, 4
 _CULL_NONE = 0
-_POLYGON_POINT, _POLYGON_LINE = 0, 1
+_POLYGON_POINT, _POLYGON_LINE, _POLYGON_FILL = 0, 1, 2
 
 
 @dataclass(frozen=True, eq=False)
@@ -84,7 +84,9 @@ class PrimitiveStyle:
     ``appearance`` the ResolvedAppearance it was built for; ``lit`` (Material with lighting and
     normals, not PBR); ``pbr`` (drawn by pyrender's PBR program); ``texture`` the GLTexture bound to
     unit 0, or None; ``base_color`` the unlit RGBA (float32); ``point_size`` / ``line_width``;
-    ``center`` the bounds centre of a transparent primitive (back-to-front sorting), else None.
+    ``center`` the bounds centre of a transparent primitive (back-to-front sorting), else None;
+    ``sphere`` ``(cx, cy, cz, radius)`` around its vertices, in its own coordinates, where the view's
+    frustum may cull it (filled triangles), else None.
     """
 
     appearance: ResolvedAppearance
@@ -95,6 +97,7 @@ class PrimitiveStyle:
     point_size: float
     line_width: float
     center: np.ndarray | None
+    sphere: tuple | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -103,6 +106,15 @@ class BuiltMesh:
 
     mesh: object
     style: PrimitiveStyle
+
+
+def bounding_sphere(positions) -> tuple | None:
+    """``(cx, cy, cz, r)``: the sphere about the centre of ``positions``' box holding every one of them."""
+    p = np.asarray(positions, np.float64)
+    if not len(p) or not np.isfinite(p).all():
+        return None
+    center = (p.min(axis=0) + p.max(axis=0)) / 2.0
+    return (*center.tolist(), float(np.sqrt(((p - center) ** 2).sum(axis=1).max())))
 
 
 def _topology(drawable: dict, appearance: ResolvedAppearance) -> tuple[int, np.ndarray]:
@@ -248,5 +260,6 @@ def build_mesh(geometry, appearance: ResolvedAppearance, textures=None) -> Built
     style = PrimitiveStyle(
         appearance, lit and not pbr, pbr, texture, np.array([*base, alpha], np.float32),
         float(appearance.point_size), float(appearance.line_width), center,
+        bounding_sphere(prim.positions) if mode == _TRIANGLES and appearance.polygon_mode == _POLYGON_FILL else None,
     )
     return BuiltMesh(pyrender.Mesh([prim]), style)

@@ -220,3 +220,28 @@ def test_the_frame_plan_is_reused_until_something_changes(monkeypatch):
         assert (len(grouped), len(rows)) == (2, 4)
     finally:
         universe.cleanup()
+
+
+def test_shapes_outside_the_view_are_not_drawn_and_the_picture_is_the_same(monkeypatch):
+    """View-frustum culling by bounding spheres: cubes left and right far outside the view, others
+    straddling its edges; the culled frame equals the frame drawing everything."""
+    from scenegraph.backend import _forward
+
+    def scene():
+        root = BranchGroup()
+        for k in range(30):
+            x = -3.0 + 0.2 * k  # from far left to far right: the view spans about -0.41 .. 0.41 at z = 0
+            tg = TransformGroup(placed(x, 0.05 * (k % 5) - 0.1, k))
+            tg.add_child(Shape3D(cube(0.08), appearance((1, 0.5, 0))))  # a geometry each: a draw each
+            root.add_child(tg)
+        lights_ = DirectionalLight(Color3f(1, 1, 1), Vector3f(-0.4, -0.5, -1))
+        lights_.set_influencing_bounds(WIDE)
+        root.add_child(lights_)
+        return root
+
+    culled, culled_draws = render(scene())
+    with monkeypatch.context() as patch:
+        patch.setattr(_forward, "_cull", lambda frame, groups, transparent: (groups, transparent))
+        everything, all_draws = render(scene())
+    assert all_draws == 30 and 3 <= culled_draws <= 15  # generous spheres: more kept than show
+    assert np.array_equal(culled, everything) and culled.any()
