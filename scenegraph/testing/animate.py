@@ -498,13 +498,26 @@ def process_pool(workers=None, context="spawn"):
     """A ``ProcessPoolExecutor`` for :func:`render_animation`, workers started by ``spawn`` or ``forkserver``.
 
     ``fork`` is refused: a forked copy of a process holding a GL context hangs
-    in its first GL call.  ``workers`` defaults to ``os.cpu_count()``.  Use it
+    in its first GL call.  ``workers`` defaults to ``os.cpu_count()``; each worker's
+    Mesa llvmpipe rasterises on ``cores // workers`` threads (``LP_NUM_THREADS``, unless
+    set already), so the workers do not crowd each other's cores.  Use it
     as a context manager (``with process_pool(2) as pool: ...``) so the worker
     processes end with the block.
     """
     if context not in ("spawn", "forkserver"):
         raise ValueError(f"process_pool: context must be 'spawn' or 'forkserver', got {context!r}")
-    return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context(context))
+    cores = os.cpu_count() or 1
+    count = workers if workers is not None else cores
+    # Mesa's llvmpipe rasterises on a thread per core in every process: each worker gets its share
+    # (a user's own LP_NUM_THREADS wins)
+    threads = str(max(1, cores // max(1, count)))
+    return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context(context),
+                               initializer=_share_cores, initargs=(threads,))
+
+
+def _share_cores(threads: str) -> None:
+    """Worker start-up of :func:`process_pool`: llvmpipe's thread count, before any GL context exists."""
+    os.environ.setdefault("LP_NUM_THREADS", threads)
 
 
 def _write_gif(path: Path, frames, fps: float, bar: _Progress) -> Path:
