@@ -11,6 +11,9 @@ frame:
 - **sync**: ``renderer.update(extractor)``, the extractor's ``sync()`` and the
   backend's application of the diff (everything up to, not including, the GL draw).
 
+- **bulk**: the same moves written by ``TransformGroupArray.set_transforms`` (one (K, 4, 4) array a
+  frame), then the sync (where the scenegraph measured has it; the baseline may not).
+
 Also timed per 1,000 calls: ``tg.setTransform(ndarray)`` directly (a (4, 4)
 float64 array) and ``Transform3D.set(ndarray)`` alone.
 
@@ -139,7 +142,26 @@ def measure(n: int, frames: int) -> dict:
         direct.append(t1 - t0)
         set_only.append(t2 - t1)
         renderer.update(extractor)
+    bulk, bulk_sync, bulk_exact = [], [], None
+    try:
+        from scenegraph import TransformGroupArray
+    except ImportError:  # an older scenegraph (the baseline)
+        TransformGroupArray = None
+    if TransformGroupArray is not None:
+        with TransformGroupArray(tgs) as array:
+            for f in range(frames + 1):
+                t0 = time.perf_counter()
+                array.set_transforms(mats[f])
+                t1 = time.perf_counter()
+                renderer.update(extractor)
+                t2 = time.perf_counter()
+                if f:
+                    bulk.append(t1 - t0)
+                    bulk_sync.append(t2 - t1)
+            worlds = np.stack([extractor.items[(id(tg.render_children()[0]),)].world for tg in tgs])
+            bulk_exact = bool(np.array_equal(worlds, mats[frames]))
     return {"user": user, "sync": sync, "direct": direct, "set": set_only, "exact": exact, "work": work,
+            "bulk": bulk, "bulk_sync": bulk_sync, "bulk_exact": bulk_exact,
             "where": os.path.dirname(os.path.dirname(sys.modules["scenegraph"].__file__))}
 
 
@@ -160,6 +182,9 @@ def report(results: dict, n: int, frames: int) -> None:
         cells = []
         for name in names:
             v = values(results[name]) if values else results[name][key]
+            if not v:
+                cells.append("n/a")
+                continue
             med, best = _ms(v)
             cells.append(f"{med:>11.2f} / {best:>6.2f}")
         print(f"{label:<46}" + "".join(f"{c:>22}" for c in cells))
@@ -170,6 +195,12 @@ def report(results: dict, n: int, frames: int) -> None:
         values=lambda r: [a + b for a, b in zip(r["user"], r["sync"])])
     row("tg.setTransform(ndarray) x n", "direct")
     row("t.set(ndarray) x n", "set")
+    row("bulk: TransformGroupArray.set_transforms", "bulk")
+    row("sync after the bulk write", "bulk_sync")
+    row(f"bulk + sync (target {TARGET_MS:.0f} ms)", values=lambda r: [a + b for a, b in zip(r["bulk"], r["bulk_sync"])])
+    for name in names:
+        if results[name]["bulk_exact"] is not None:
+            print(f"  {name}: worlds after the bulk writes exact: {results[name]['bulk_exact']}")
     if len(names) == 2:
         a, b = (results[k] for k in names)
         tot = [statistics.median([x + y for x, y in zip(r["user"], r["sync"])]) for r in (a, b)]

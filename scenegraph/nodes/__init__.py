@@ -4,6 +4,7 @@ from ..core.scene_graph_object import Enumeration, NodeComponent, SceneGraphObje
 from .node import Leaf, Node
 from .group import BranchGroup, Group, SharedGroup
 from .transform_group import TransformGroup
+from .transform_group_array import TransformGroupArray
 from .switch import BitSet, OrderedGroup, Switch
 from ..components.geometry import Geometry
 from .leaf import Link, Shape3D, ViewPlatform
@@ -27,7 +28,7 @@ from ..components.geometry_array import __all__ as _geometry_all
 
 __all__ = [
     "SceneGraphObject", "NodeComponent", "Enumeration", "Node", "Leaf", "Group", "BranchGroup",
-    "SharedGroup", "TransformGroup", "Switch", "OrderedGroup", "BitSet", "Geometry", "Shape3D", "Link",
+    "SharedGroup", "TransformGroup", "TransformGroupArray", "Switch", "OrderedGroup", "BitSet", "Geometry", "Shape3D", "Link",
     "ViewPlatform", "Appearance", "Material", "ColoringAttributes", "TransparencyAttributes",
     "PolygonAttributes", "LineAttributes", "PointAttributes", "RenderingAttributes", *_geometry_all,
 ]
