@@ -346,10 +346,9 @@ class _Frame:
         self.light_sets: dict = {}
         self.token = object()
 
-    def prepare(self, draws) -> None:
-        """The instance rows of ``draws`` (:func:`._instances.instance_rows`; row ``k`` for the
-        ``k``-th draw): world and eye-space normal matrices computed for all of them together."""
-        worlds = np.array([draw.item.world for draw in draws], dtype=np.float64).reshape(-1, 4, 4)
+    def prepare(self, worlds: np.ndarray) -> None:
+        """The instance rows of the draws whose world matrices are ``worlds`` (``(N, 4, 4)``, in drawing
+        order; :func:`._instances.instance_rows`): eye-space normal matrices computed for all together."""
         normals, renormalize = normal_matrices(self.V, worlds)
         self.rows = instance_rows(np.asarray(worlds, np.float32), normals, renormalize)
 
@@ -440,28 +439,32 @@ def _frame_plan(renderer, scene, frame, info) -> tuple[list, list]:
     if key is not None and info.cache.get("key") == key:
         groups, transparent, frame.rows = info.cache["plan"]
         return groups, transparent
-    groups, transparent = _partition(renderer, scene, info)
-    groups, transparent = _cull(frame, groups, transparent)
+    groups, transparent, draws, spheres = _partition(renderer, scene, info)
+    worlds = np.array([draw.item.world for draw in draws], dtype=np.float64).reshape(-1, 4, 4)
+    outside = _outside(frame, spheres, worlds)
+    if outside is not None:
+        groups, transparent = _without(groups, transparent, outside.tolist())
+        worlds = worlds[~outside]
     if transparent and info.sort_transparent:
-        V = frame.V
-        transparent = sorted(transparent, key=lambda d: float((V @ (d.item.world @ [*d.style.center, 1.0]))[2]))
-    frame.prepare([draw for group in groups for draw in group] + transparent)
+        V, first = frame.V, len(worlds) - len(transparent)
+        depths = [float((V @ (world @ [*draw.style.center, 1.0]))[2])
+                  for draw, world in zip(transparent, worlds[first:])]
+        order = sorted(range(len(transparent)), key=depths.__getitem__)
+        transparent = [transparent[i] for i in order]
+        worlds[first:] = worlds[first:][order]
+    frame.prepare(worlds)
     if key is not None:
         info.cache["key"], info.cache["plan"] = key, (groups, transparent, frame.rows)
     return groups, transparent
 
 
-def _cull(frame, groups, transparent) -> tuple[list, list]:
-    """``groups`` and ``transparent`` without the draws whose bounding sphere lies wholly outside the
-    view frustum (a plane of ``P @ V`` has it on its outer side): they would draw no pixel.  Draws
-    without a sphere (points, lines, polygons drawn as points or lines, whose pixels reach past their
-    vertices) are kept."""
-    draws = [draw for group in groups for draw in group] + transparent
-    spheres = np.array([draw.style.sphere or _NO_SPHERE for draw in draws], dtype=np.float64).reshape(-1, 4)
+def _outside(frame, spheres: np.ndarray, worlds: np.ndarray):
+    """Which draws (rows of ``spheres``: ``(cx, cy, cz, r)`` in their own coordinates, ``r < 0``: never
+    culled) have a bounding sphere wholly outside the view frustum (a plane of ``P @ V`` has it on its
+    outer side): they would draw no pixel.  A bool array, or None when none is."""
     cullable = spheres[:, 3] >= 0.0
     if not cullable.any():
-        return groups, transparent
-    worlds = np.array([draw.item.world for draw in draws], dtype=np.float64).reshape(-1, 4, 4)
+        return None
     centers = np.einsum("nij,nj->ni", worlds[:, :3, :3], spheres[:, :3]) + worlds[:, :3, 3]
     radii = spheres[:, 3] * np.sqrt((worlds[:, :3, :3] ** 2).sum(axis=(1, 2)))  # Frobenius >= any stretch
     m = frame.P @ frame.V
@@ -469,26 +472,29 @@ def _cull(frame, groups, transparent) -> tuple[list, list]:
     planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
     distances = centers @ planes[:, :3].T + planes[:, 3]  # (draws, planes), > 0 inside
     outside = cullable & (distances < -(radii[:, None] * (1.0 + 1e-6) + 1e-9)).any(axis=1)
-    if not outside.any():
-        return groups, transparent
-    keep = (~outside).tolist()
-    culled, k = [], 0
+    return outside if outside.any() else None
+
+
+def _without(groups, transparent, outside: list) -> tuple[list, list]:
+    """``groups`` and ``transparent`` without the draws ``outside`` marks (in their order)."""
+    kept_groups, k = [], 0
     for group in groups:
-        kept = [draw for draw, shown in zip(group, keep[k:k + len(group)]) if shown]
+        kept = [draw for draw, out in zip(group, outside[k:k + len(group)]) if not out]
         k += len(group)
         if kept:
-            culled.append(kept)
-    return culled, [draw for draw, shown in zip(transparent, keep[k:]) if shown]
+            kept_groups.append(kept)
+    return kept_groups, [draw for draw, out in zip(transparent, outside[k:]) if not out]
 
 
-def _partition(renderer, scene, info) -> tuple[list, list]:
-    """``(groups, transparent)``: the opaque draws' groups — the merged meshes of the static draws
-    (:mod:`._merge`), then the instance groups of the others (:func:`_instance_groups`) — and the
-    transparent draws in scene order; kept in ``info.cache`` while ``info.partition`` stays the same
-    (only world matrices changed)."""
+def _partition(renderer, scene, info) -> tuple:
+    """``(groups, transparent, draws, spheres)``: the opaque draws' groups — the merged meshes of the
+    static draws (:mod:`._merge`), then the instance groups of the others (:func:`_instance_groups`) —
+    the transparent draws in scene order, all of them in that order, and their bounding spheres
+    (``(N, 4)``; radius -1: never culled); kept in ``info.cache`` while ``info.partition`` stays the
+    same (only world matrices changed)."""
     cache = info.cache
     if cache is None or info.partition is None:  # nothing to keep merged meshes in: none made
-        return _split(info.draws)
+        return _with_spheres(*_split(info.draws))
     if cache.get("partition_key") == info.partition:
         return cache["partition"]
     merges: dict = {}
@@ -520,8 +526,14 @@ def _partition(renderer, scene, info) -> tuple[list, list]:
         scene.remove_node(stale.node)  # pyrender deletes it from the context at the next frame
     groups, transparent = _split(others)
     cache["merged"], cache["partition_key"] = kept, info.partition
-    cache["partition"] = ([[draw] for draw in merged] + groups, transparent)
+    cache["partition"] = _with_spheres([[draw] for draw in merged] + groups, transparent)
     return cache["partition"]
+
+
+def _with_spheres(groups, transparent) -> tuple:
+    draws = [draw for group in groups for draw in group] + transparent
+    spheres = np.array([draw.style.sphere or _NO_SPHERE for draw in draws], dtype=np.float64).reshape(-1, 4)
+    return groups, transparent, draws, spheres
 
 
 def _split(draws) -> tuple[list, list]:

@@ -178,8 +178,8 @@ def test_the_frame_plan_is_reused_until_something_changes(monkeypatch):
     grouped, rows = [], []
     real_groups, real_prepare = _forward._instance_groups, _forward._Frame.prepare
 
-    def prepare(frame, draws):
-        real_prepare(frame, draws)
+    def prepare(frame, worlds):
+        real_prepare(frame, worlds)
         rows.append(frame.rows)
 
     monkeypatch.setattr(_forward, "_instance_groups", lambda draws: grouped.append(len(draws)) or real_groups(draws))
@@ -241,7 +241,7 @@ def test_shapes_outside_the_view_are_not_drawn_and_the_picture_is_the_same(monke
 
     culled, culled_draws = render(scene())
     with monkeypatch.context() as patch:
-        patch.setattr(_forward, "_cull", lambda frame, groups, transparent: (groups, transparent))
+        patch.setattr(_forward, "_outside", lambda frame, spheres, worlds: None)
         everything, all_draws = render(scene())
     assert all_draws == 30 and 3 <= culled_draws <= 15  # generous spheres: more kept than show
     assert np.array_equal(culled, everything) and culled.any()
