@@ -46,7 +46,6 @@ import numpy as np
 from ..bounds._bounds import BoundingSphere
 from ..math.transform3d import _AFFINE_BIT, _CONGRUENT_BIT, AFFINE, CONGRUENT, Transform3D
 from ..nodes._poses import PoseStore
-from ..nodes.node import BOUNDS_EPOCH
 from ..nodes.switch import Switch
 from ..nodes.transform_group import TransformGroup
 from ._alpha_batch import AlphaBatch
@@ -61,11 +60,6 @@ _OWN_METHODS = ("process_stimulus", "processStimulus", "initialize", "_update", 
 _WRITE = TransformGroup.ALLOW_TRANSFORM_WRITE
 
 
-class _NoParent:
-    _bounds_valid = False
-
-
-_NO_PARENT = _NoParent()
 
 
 def batchable(behavior, scheduler) -> bool:
@@ -271,8 +265,7 @@ class InterpolatorBatch:
         stored = [_stored_state(b, memo) for b in members]
         self.kinds = np.array([kind for kind, _ in stored], dtype=np.int64)
         self.dirties = np.array([dirty for _, dirty in stored], dtype=np.int64)
-        self.per_target = [(t, t._parent_node() or _NO_PARENT) for t in self.targets]
-        self.bounds_epoch = None  # BOUNDS_EPOCH when every target's bounds were last invalidated
+        self.per_target = [(t, t._parent_node()) for t in self.targets]
         self._activation_lanes(chains)
 
     # -- activation --------------------------------------------------------------------------------
@@ -388,22 +381,9 @@ class InterpolatorBatch:
                     part = np.empty((int(mask.sum()), 4, 4))
                     fill(part, lanes[mask], blend[mask], False)
                     out[mask] = part
-        rows = self.rows[lanes]
-        store = self.store
-        store.matrices[rows] = out
-        store.writes[rows] += 1  # the targets' transform-change serial and revision
-        store.types[rows] = self.kinds[lanes]  # the classification setTransform leaves
-        store.dirty[rows] = self.dirties[lanes]
-        store.normalize[rows] = False
-        if BOUNDS_EPOCH[0] != self.bounds_epoch:  # some bounds were computed since the last write
-            per_target = self.per_target if whole else [self.per_target[i] for i in lanes.tolist()]
-            for target, parent in per_target:
-                target._contrib_cache = None
-                if parent._bounds_valid:
-                    parent._invalidate_bounds_quietly()
-            if whole:
-                self.bounds_epoch = BOUNDS_EPOCH[0]
-        self.store.publish(rows)
+        pairs = (lambda: self.per_target) if whole else (lambda: [self.per_target[i] for i in lanes.tolist()])
+        # the classification setTransform leaves
+        self.store.write(self.rows[lanes], out, self.kinds[lanes], self.dirties[lanes], pairs, whole)
 
     def _rotations(self, out: np.ndarray, lanes: np.ndarray, angle: np.ndarray, whole: bool) -> None:
         """``out`` := axis · rotY(angle) · axis⁻¹ for rotating ``lanes`` (``_constants`` holds the rest)."""

@@ -25,6 +25,7 @@ import numpy as np
 
 from ..core.scene_graph_object import notify
 from ..math.transform3d import Transform3D, _restore
+from .node import BOUNDS_EPOCH
 
 __all__ = ["PoseStore"]
 
@@ -74,6 +75,7 @@ class PoseStore:
         self.dirty = np.zeros(len(held), dtype=np.int64)
         self.normalize = np.zeros(len(held), dtype=bool)
         self.row_of: dict[int, int] = {}
+        self.bounds_epoch = None  # BOUNDS_EPOCH when every row's bounds were last invalidated (write)
         for row, group in enumerate(held):
             t = group._transform
             self.matrices[row] = t._m
@@ -89,6 +91,27 @@ class PoseStore:
         """Whether ``group``'s matrix is a row of this store (and still in it)."""
         pose = group._pose
         return pose is not None and pose[0] is self and group._transform._m.base is self.matrices
+
+    def write(self, rows: np.ndarray, matrices, types, dirty, pairs, whole: bool) -> None:
+        """Rows ``rows`` := ``matrices``, each group left as ``setTransform`` leaves it, the renderers told
+        once: its classification (``types``, ``dirty``; auto-normalize off), its transform-change serial
+        and revision bumped, its contribution to its parent's bounds and the parent's bounds invalidated.
+
+        ``pairs()`` gives the ``(group, parent)`` of the rows written (parent None at a root); it is called
+        only when some bounds were computed since this store's last write of every row (``whole``)."""
+        self.matrices[rows] = matrices
+        self.writes[rows] += 1  # the groups' transform-change serial and revision
+        self.types[rows] = types
+        self.dirty[rows] = dirty
+        self.normalize[rows] = False
+        if BOUNDS_EPOCH[0] != self.bounds_epoch:  # some bounds were computed since the last write
+            for group, parent in pairs():
+                group._contrib_cache = None
+                if parent is not None and parent._bounds_valid:
+                    parent._invalidate_bounds_quietly()
+            if whole:
+                self.bounds_epoch = BOUNDS_EPOCH[0]
+        self.publish(rows)
 
     def publish(self, rows: np.ndarray) -> None:
         """Tell the change observers that the groups at ``rows`` got new transforms (kind ``"poses"``)."""

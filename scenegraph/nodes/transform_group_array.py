@@ -23,7 +23,6 @@ from ..core.scene_graph_object import describe
 from ..exceptions import BadTransformException, CapabilityNotSetException
 from ..math.transform3d import _AFFINE_BIT, _ALL_DIRTY, AFFINE
 from ._poses import PoseStore
-from .node import BOUNDS_EPOCH
 from .transform_group import TransformGroup
 
 __all__ = ["TransformGroupArray"]
@@ -54,7 +53,6 @@ class TransformGroupArray:
             seen.add(id(group))
         self._store = PoseStore(groups)
         self._groups = groups
-        self._bounds_epoch = None
 
     def __len__(self) -> int:
         return len(self._groups)
@@ -93,22 +91,10 @@ class TransformGroupArray:
             k = int(np.flatnonzero(bad)[0])
             raise BadTransformException(
                 f"{describe(self._groups[k])}: set_transforms: matrices[{k}] is a non-affine transform\n{m[k]}")
-        store = self._store
-        store.matrices[...] = m
-        store.writes += 1  # the groups' transform-change serial and revision
-        store.types[:] = AFFINE  # what setTransform(ndarray) leaves: affine, the rest computed when asked
-        store.dirty[:] = _ALL_DIRTY & ~_AFFINE_BIT
-        store.normalize[:] = False
-        if BOUNDS_EPOCH[0] != self._bounds_epoch:  # some bounds were computed since the last write
-            for group in self._groups:
-                group._contrib_cache = None
-                parent = group._parent_node()
-                if group._bounds_valid:
-                    group._invalidate_bounds_quietly()
-                elif parent is not None and parent._bounds_valid:
-                    parent._invalidate_bounds_quietly()
-            self._bounds_epoch = BOUNDS_EPOCH[0]
-        store.publish(np.arange(len(self._groups)))
+        everything = np.arange(len(self._groups))
+        # what setTransform(ndarray) leaves: affine, the rest of the classification computed when asked
+        self._store.write(everything, m, AFFINE, _ALL_DIRTY & ~_AFFINE_BIT,
+                          lambda: [(group, group._parent_node()) for group in self._groups], True)
 
     def release(self) -> None:
         """Give every group a matrix of its own again (the same values); the array is then empty."""
