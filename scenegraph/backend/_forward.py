@@ -73,7 +73,7 @@ from pyrender.constants import GLTF, BufFlags, ProgramFlags, RenderFlags  # noqa
 
 from ._instances import instance_rows  # noqa: E402
 from ._merge import merge_key, merged_draw  # noqa: E402
-from ._lighting import MAX_LIGHTS, LightSet, fog_uniforms, normal_matrices, pack_lights  # noqa: E402
+from ._lighting import LightSet, fog_uniforms, normal_matrices, pack_lights  # noqa: E402
 
 __all__ = ["FrameInfo", "Programs", "draw_frame", "reset_gl_state", "SHADER_DIR"]
 
@@ -263,15 +263,23 @@ class Programs:
             self._masked = _MaskPrograms(pyrender_cache.shader_dir)
         return self._masked
 
-    def get(self, prim, style) -> _Program:
-        """The program drawing ``prim`` (a pyrender Primitive) as its PrimitiveStyle ``style`` says."""
+    def get(self, prim, style, lights: LightSet, fog_mode: int) -> _Program:
+        """The program drawing ``prim`` (a pyrender Primitive) as its PrimitiveStyle ``style`` says, lit by
+        ``lights`` (when ``style.lit``), with the fog ``fog_mode`` (:func:`fog_uniforms`: 0 none).
+
+        One program per combination met (the lights' kinds in order, the fog, the alpha test and screen
+        door on or off, the colour target of vertex colours), each with only the code it needs."""
         app = style.appearance
         lit = style.lit
         textured = style.texture is not None
-        key = (prim.buf_flags, lit, app.flat, lit and app.two_sided, textured)
+        kinds = lights.kinds if lit else None
+        colored = prim.buf_flags & BufFlags.COLOR_0
+        target = app.material.color_target if lit and colored and app.use_vertex_colors else None
+        key = (prim.buf_flags, lit, app.flat, lit and app.two_sided, textured, kinds, fog_mode,
+               app.alpha_function != 0, app.screen_door > 0.0, target)
         program = self._programs.get(key)
         if program is None:
-            defines = {"J3D_MAX_LIGHTS": MAX_LIGHTS}
+            defines = {"J3D_MAX_LIGHTS": max(1, len(kinds or ""))}
             loc = 1
             if prim.buf_flags & BufFlags.NORMAL:
                 defines["NORMAL_LOC"] = loc
@@ -293,6 +301,16 @@ class Programs:
             defines["INST_R_LOC"] = loc + 7
             if lit:
                 defines["J3D_LIT"] = 1
+                if kinds:
+                    defines["J3D_LIGHTS"] = " ".join(f"J3D_{kind}({i})" for i, kind in enumerate(kinds))
+                if target is not None:
+                    defines["J3D_COLOR_TARGET"] = target
+            if fog_mode:
+                defines["J3D_LINEAR_FOG" if fog_mode == 1 else "J3D_EXPONENTIAL_FOG"] = 1
+            if key[7]:
+                defines["J3D_ALPHA_TEST"] = 1
+            if key[8]:
+                defines["J3D_SCREEN_DOOR"] = 1
             if app.flat:
                 defines["J3D_FLAT"] = 1
             if key[3]:
@@ -581,7 +599,9 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
         state.forget()
         return
     app = style.appearance
-    program = renderer.sg_programs.get(prim, style)
+    lights = frame.lights(item.lights) if style.lit else None
+    fog = fog_uniforms(frame.fog(item.fog))
+    program = renderer.sg_programs.get(prim, style, lights, fog[0])
     glp = program.gl
     if state.values.get("program") is not glp:
         GL.glUseProgram(glp._program_id)
@@ -595,14 +615,12 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
         program.appearance = app
         _bind_appearance(program, style, app)
     if style.lit:
-        _bind_lights(program, frame, item)
+        _bind_lights(program, item.lights, lights)
     if style.texture is not None:
         _bind_texture(program, state, app.texture, style.texture)
-    fog = fog_uniforms(frame.fog(item.fog))
     if program.fog != fog:
         program.fog = fog
         mode, color, params = fog
-        GL.glUniform1i(loc("fog_mode"), mode)
         if mode:
             GL.glUniform3f(loc("fog_color"), *color)
             GL.glUniform3f(loc("fog_params"), *params)
@@ -629,21 +647,19 @@ def _bind_appearance(program, style, app) -> None:
         GL.glUniform1i(loc("color_target"), m.color_target if app.use_vertex_colors else -1)
     else:
         GL.glUniform4fv(loc("base_color"), 1, style.base_color)
-    GL.glUniform1i(loc("alpha_function"), app.alpha_function)
-    if app.alpha_function:
+    if app.alpha_function:  # (the program has the test: J3D_ALPHA_TEST)
+        GL.glUniform1i(loc("alpha_function"), app.alpha_function)
         GL.glUniform1f(loc("alpha_value"), app.alpha_value)
-    door = int((1.0 - app.screen_door) * 16) if app.screen_door > 0.0 else -1
-    GL.glUniform1i(loc("screen_door"), door)
+    if app.screen_door > 0.0:  # (J3D_SCREEN_DOOR)
+        GL.glUniform1i(loc("screen_door"), int((1.0 - app.screen_door) * 16))
 
 
-def _bind_lights(program, frame, item) -> None:
-    keys = item.lights
+def _bind_lights(program, keys, lights: LightSet) -> None:
+    """Send ``lights`` (the packed set of the light keys ``keys``) unless the program holds them."""
     if program.lights != keys:
         loc = program.loc
         program.lights = keys
-        lights = frame.lights(keys)
         GL.glUniform3fv(loc("scene_ambient"), 1, lights.ambient)
-        GL.glUniform1i(loc("n_lights"), lights.count)
         if lights.count:
             n = lights.count
             GL.glUniform4fv(loc("light_position"), n, lights.position[:n])

@@ -14,7 +14,8 @@ Uniform layout (``j3d.vert``): arrays of :data:`MAX_LIGHTS` entries,
 ``light_position`` vec4 (eye space; w = 0 for directional, xyz = unit vector
 towards the light), ``light_color`` vec3, ``light_attenuation`` vec3,
 ``light_spot`` vec4 (eye-space unit axis, cos(cut-off) or -2 for none),
-``light_exponent`` float; ``n_lights``; ``scene_ambient`` vec3.
+``light_exponent`` float; ``scene_ambient`` vec3.  The program drawing a set is made for its
+:attr:`LightSet.kinds` (the ``J3D_LIGHTS`` define: each light's code is what its kind needs).
 """
 
 from __future__ import annotations
@@ -37,10 +38,11 @@ _PI_F = float(np.float32(math.pi))
 class LightSet:
     """The packed uniforms of one set of lights seen from one view (see the module doc)."""
 
-    __slots__ = ("count", "position", "color", "attenuation", "spot", "exponent", "ambient")
+    __slots__ = ("count", "kinds", "position", "color", "attenuation", "spot", "exponent", "ambient")
 
     def __init__(self) -> None:
         self.count = 0
+        self.kinds = ""  # per light, in order: "D" directional, "P" point (or a spot with no cone), "S" spot
         self.position = np.zeros((MAX_LIGHTS, 4), np.float32)
         self.color = np.zeros((MAX_LIGHTS, 3), np.float32)
         self.attenuation = np.zeros((MAX_LIGHTS, 3), np.float32)
@@ -62,6 +64,7 @@ def pack_lights(lights, view: np.ndarray) -> LightSet:
     rotation = view[:3, :3]
     ambient = np.zeros(3)
     i = 0
+    kinds = []
     for light in lights:
         if light.kind == "ambient":
             ambient += light.color
@@ -72,6 +75,7 @@ def pack_lights(lights, view: np.ndarray) -> LightSet:
         if light.kind == "directional":
             out.position[i, :3] = _unit(-(rotation @ np.asarray(light.direction)))
             out.position[i, 3] = 0.0
+            kinds.append("D")
         else:
             out.position[i] = view @ np.array([*light.position, 1.0])
             out.attenuation[i] = light.attenuation
@@ -79,8 +83,12 @@ def pack_lights(lights, view: np.ndarray) -> LightSet:
                 out.spot[i, :3] = _unit(rotation @ np.asarray(light.direction))
                 out.spot[i, 3] = math.cos(light.spread)
                 out.exponent[i] = light.concentration
+                kinds.append("S")
+            else:
+                kinds.append("P")
         i += 1
     out.count = i
+    out.kinds = "".join(kinds)
     out.ambient[:] = np.minimum(ambient, 1.0)
     return out
 

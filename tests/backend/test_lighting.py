@@ -51,6 +51,7 @@ from scenegraph import (
     Vector3f,
     VirtualUniverse,
 )
+from scenegraph.backend._lighting import pack_lights
 from scenegraph.render.extract import SceneExtractor
 from scenegraph.render.data import CameraData, DrawItem, Environment, FrameDiff, LightData, MaterialData
 from scenegraph.render.data import ResolvedAppearance
@@ -685,3 +686,51 @@ def test_the_appearance_example_renders_a_lit_sphere_and_a_red_cone(tmp_path, ca
     assert (turned[:, :128].sum(axis=2) > 0).sum() == (left.sum(axis=2) > 0).sum()  # the sphere did not
     path = example.main(out_dir=tmp_path)
     assert path.exists() and capsys.readouterr().out.strip() == str(path)
+
+
+# -- the program made for each light set (j3d.vert's J3D_LIGHTS) -----------------------------------------
+def test_packed_lights_name_their_kinds_in_order():
+    view = np.eye(4)
+    lights = [
+        LightData(("a",), "ambient", (0.1, 0.1, 0.1)),
+        LightData(("s",), "spot", (1.0, 1.0, 1.0), position=(0.0, 0.0, 1.0), spread=0.5, concentration=2.0),
+        LightData(("d",), "directional", (1.0, 1.0, 1.0)),
+        LightData(("p",), "point", (1.0, 1.0, 1.0), position=(0.0, 1.0, 0.0)),
+        LightData(("wide",), "spot", (1.0, 1.0, 1.0), position=(1.0, 0.0, 0.0)),  # spread pi: no cone
+    ]
+    packed = pack_lights(lights, view)
+    assert packed.kinds == "SDPP" and packed.count == 4
+    assert packed.spot[0, 3] == np.float32(math.cos(0.5)) and packed.spot[3, 3] == -2.0
+
+
+@pytest.mark.gl
+def test_each_light_set_is_drawn_by_a_program_made_for_it():
+    """Two shapes in one frame under different light sets (a point light reaching one only) and a third
+    lit by a spot light: each gets the colour of the fixed-function equation for its own lights, and the
+    renderer made a program per light set (the kinds in scene order)."""
+    m = material(ambient=(0.2, 0.2, 0.2), diffuse=(0.8, 0.6, 0.4), specular=(0.3, 0.3, 0.3), shininess=8.0)
+
+    def flat_triangle(cx):  # flat shaded: the colour of its last vertex, (cx, 0.2, 0)
+        coords = [(cx - 0.2, -0.2, 0.0), (cx + 0.2, -0.2, 0.0), (cx, 0.2, 0.0)]
+        return Shape3D(triangle(coords, [(0, 0, 1)] * 3), lit_appearance(m, flat=True))
+
+    sun = bounded(DirectionalLight(Color3f(0.5, 0.5, 0.5), Vector3f(0, 0, -1)))
+    lamp = bounded(PointLight(Color3f(0.4, 0.3, 0.2), Point3f(-0.6, 0.0, 0.5), Point3f(1.0, 0.5, 0.0)),
+                   BoundingSphere(Point3d(-0.6, 0, 0), 0.3))
+    spot = bounded(SpotLight(Color3f(0.3, 0.3, 0.3), Point3f(0.6, 0.0, 0.8), Point3f(1.0, 0.0, 0.0),
+                             Vector3f(0, 0, -1), 0.6, 1.0), BoundingSphere(Point3d(0.6, 0, 0), 0.3))
+    ambient = bounded(AmbientLight(Color3f(0.25, 0.25, 0.25)))
+    frame = render(flat_triangle(-0.6), flat_triangle(0.0), flat_triangle(0.6), sun, lamp, spot, ambient)
+    mt = mat_tuple(m)
+    directional = ("directional", sun._color, sun._direction)
+    point = ("point", lamp._color, lamp._position, lamp._attenuation)
+    cone = ("spot", spot._color, spot._position, spot._attenuation, (0, 0, -1), spot._spread_angle, 1.0)
+    a = (0.25, 0.25, 0.25)
+    for cx, lights in ((-0.6, [directional, point]), (0.0, [directional]), (0.6, [directional, cone])):
+        expected = level(fixed_function((cx, 0.2, 0.0), (0, 0, 1), mt, lights, a))
+        assert close(at(frame, cx, -0.1), expected), (cx, at(frame, cx, -0.1), expected)
+    from scenegraph.backend.offscreen import _pyrender_offscreen
+
+    programs = _pyrender_offscreen(N, N)._renderer.sg_programs._programs
+    made = {key[5] for key in programs if key[1]}
+    assert {"DP", "D", "DS"} <= made

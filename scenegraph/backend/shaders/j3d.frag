@@ -1,7 +1,9 @@
 #version 330 core
 // Java3D's fixed-function pipeline, per fragment: texture environment (J3D_TEXTURE) on the primary colour,
 // colour sum (+ separate specular, added after texturing), fog from the planar eye-space depth,
-// screen-door stipple, alpha test.  No gamma.  See j3d.vert for the defines.
+// screen-door stipple, alpha test.  No gamma.  See j3d.vert for the defines; this stage's own: the fog
+// (J3D_LINEAR_FOG or J3D_EXPONENTIAL_FOG; neither: none), J3D_ALPHA_TEST (RenderingAttributes' alpha
+// test is not ALWAYS), J3D_SCREEN_DOOR (a screen-door transparency pattern).
 //
 // Texture environment (GL 1.x, table 3.22/3.23; Cf, Af the fragment colour, Ct, At the texel, Cc, Ac
 // the blend colour), by texture format as OpenGL stores it (texels arrive expanded to RGBA: L -> (L,L,L,1),
@@ -111,7 +113,6 @@ vec4 texture_environment(vec4 cf)
 }
 #endif
 
-uniform int fog_mode;               // 0 none, 1 LinearFog, 2 ExponentialFog
 uniform vec3 fog_color;
 uniform vec3 fog_params;            // front, back, density (world units)
 uniform int alpha_function;         // RenderingAttributes test: 0 ALWAYS ... 7 GREATER_OR_EQUAL
@@ -155,15 +156,20 @@ void main()
     c = texture_environment(c);
 #endif
 #endif
-    if (screen_door >= 0) {
-        ivec2 p = ivec2(gl_FragCoord.xy) & 3;
-        if (BAYER[p.y * 4 + p.x] >= screen_door) discard;
-    }
-    if (alpha_function != 0 && !passes(alpha_function, c.a, alpha_value)) discard;
-    if (fog_mode != 0) {
-        float f = fog_mode == 1 ? (fog_params.y - v_eye_depth) / (fog_params.y - fog_params.x)
-                                : exp(-fog_params.z * v_eye_depth);
-        c.rgb = mix(fog_color, c.rgb, clamp(f, 0.0, 1.0));
-    }
+#ifdef J3D_SCREEN_DOOR
+    ivec2 p = ivec2(gl_FragCoord.xy) & 3;
+    if (BAYER[p.y * 4 + p.x] >= screen_door) discard;
+#endif
+#ifdef J3D_ALPHA_TEST
+    if (!passes(alpha_function, c.a, alpha_value)) discard;
+#endif
+#ifdef J3D_LINEAR_FOG
+    float f = (fog_params.y - v_eye_depth) / (fog_params.y - fog_params.x);
+    c.rgb = mix(fog_color, c.rgb, clamp(f, 0.0, 1.0));
+#endif
+#ifdef J3D_EXPONENTIAL_FOG
+    float f = exp(-fog_params.z * v_eye_depth);
+    c.rgb = mix(fog_color, c.rgb, clamp(f, 0.0, 1.0));
+#endif
     frag_color = c;
 }

@@ -3,11 +3,15 @@
 //   C = E + A_m * scene_ambient + sum_i att_i * spot_i * (D_m * L_i * max(N.L, 0) + S_m * L_i * max(N.H, 0)^shininess)
 // in eye space, non-local viewer (H = normalize(L + (0,0,1))), separate specular colour (the specular sum
 // is kept apart and added after the primary colour is clamped), each colour clamped to [0, 1], no gamma.
-// Defines (pyrender's ShaderProgramCache substitutes them): NORMAL_LOC, COLOR_0_LOC, INST_M_LOC, INST_N_LOC,
+// Defines (pyrender's ShaderProgramCache substitutes them as text: "#ifdef X" becomes "#if 1" or "#if 0",
+// each X its value; so never "defined(X)"): NORMAL_LOC, COLOR_0_LOC, INST_M_LOC, INST_N_LOC,
 // INST_R_LOC (vertex layout), J3D_LIT (lighting on), J3D_FLAT (SHADE_FLAT: colours not interpolated, GL's last vertex
 // provokes), J3D_TWO_SIDED (two-sided lighting: back faces lit with the flipped normal),
-// J3D_MAX_LIGHTS (size of the light arrays), J3D_TEXTURE (texture unit 0 on), TEXCOORD_0_LOC /
-// TEXCOORD_1_LOC (the geometry's (s, t) and (r, q) texture coordinates).
+// J3D_MAX_LIGHTS (size of the light arrays), J3D_LIGHTS (the light set, in order: J3D_D(0) J3D_P(1) ...;
+// see shade), J3D_COLOR_TARGET (the Material colour target vertex colours replace, when they do),
+// J3D_TEXTURE (texture unit 0 on), TEXCOORD_0_LOC / TEXCOORD_1_LOC (the geometry's (s, t) and (r, q)
+// texture coordinates).  The draw loop makes one program per combination it meets, so a draw runs
+// only the code its lights and appearance need.
 // Texture coordinates (J3D_TEXTURE) as GL's fixed-function vertex stage makes them: the geometry's
 // (s, t, r, q) - GL's current (0, 0, 0, 1) where it has none - with the coordinates TexCoordGeneration
 // generates replaced (GL's texgen formulas: OBJECT_LINEAR plane . object position, EYE_LINEAR
@@ -113,49 +117,73 @@ uniform vec3 mat_ambient;
 uniform vec4 mat_diffuse;           // alpha = 1 - transparency
 uniform vec3 mat_specular;
 uniform float mat_shininess;
-uniform int color_target;           // Material colour target replaced by vertex colours (-1: none)
 uniform vec3 scene_ambient;         // the acting AmbientLights, summed and clamped
-uniform int n_lights;
 uniform vec4 light_position[J3D_MAX_LIGHTS];     // eye space; w = 0: direction towards the light
 uniform vec3 light_color[J3D_MAX_LIGHTS];
 uniform vec3 light_attenuation[J3D_MAX_LIGHTS];  // constant, linear, quadratic
-uniform vec4 light_spot[J3D_MAX_LIGHTS];         // eye-space unit axis, cos(cut-off) (-2: no cone)
+uniform vec4 light_spot[J3D_MAX_LIGHTS];         // eye-space unit axis, cos(cut-off)
 uniform float light_exponent[J3D_MAX_LIGHTS];
+
+// One light's terms added to the primary (c) and specular (s) sums.  The program is made for its
+// light set: J3D_LIGHTS lists the lights in order, J3D_D(i) directional, J3D_P(i) point (no cone),
+// J3D_S(i) spot, so each light's code is only what its kind needs and the loop is unrolled.
+void add_light(int i, vec3 l, float att, vec3 n, vec4 diffuse, vec3 specular, inout vec3 c, inout vec3 s)
+{
+    float ndotl = dot(n, l);
+    if (ndotl > 0.0) {
+        c += att * ndotl * diffuse.rgb * light_color[i];
+        float ndoth = max(dot(n, normalize(l + vec3(0.0, 0.0, 1.0))), 0.0);
+        s += att * pow(ndoth, mat_shininess) * specular * light_color[i];
+    }
+}
+
+float attenuation(int i, vec3 eye, out vec3 l)
+{
+    vec3 d = light_position[i].xyz - eye;
+    float dist = length(d);
+    l = d / dist;
+    vec3 k = light_attenuation[i];
+    return 1.0 / (k.x + k.y * dist + k.z * dist * dist);
+}
+
+void directional_light(int i, vec3 n, vec4 diffuse, vec3 specular, inout vec3 c, inout vec3 s)
+{
+    add_light(i, light_position[i].xyz, 1.0, n, diffuse, specular, c, s);
+}
+
+void point_light(int i, vec3 n, vec3 eye, vec4 diffuse, vec3 specular, inout vec3 c, inout vec3 s)
+{
+    vec3 l;
+    float att = attenuation(i, eye, l);
+    add_light(i, l, att, n, diffuse, specular, c, s);
+}
+
+void spot_light(int i, vec3 n, vec3 eye, vec4 diffuse, vec3 specular, inout vec3 c, inout vec3 s)
+{
+    vec3 l;
+    float att = attenuation(i, eye, l);
+    vec4 spot = light_spot[i];
+    float cosine = dot(-l, spot.xyz);
+    if (cosine < spot.w) {
+        att = 0.0;
+    } else if (light_exponent[i] != 0.0) {
+        att *= pow(max(cosine, 0.0), light_exponent[i]);
+    }
+    add_light(i, l, att, n, diffuse, specular, c, s);
+}
+
+#define J3D_D(i) directional_light(i, n, diffuse, specular, c, s);
+#define J3D_P(i) point_light(i, n, eye, diffuse, specular, c, s);
+#define J3D_S(i) spot_light(i, n, eye, diffuse, specular, c, s);
 
 void shade(vec3 n, vec3 eye, vec3 emissive, vec3 ambient, vec4 diffuse, vec3 specular,
            out vec4 primary, out vec3 secondary)
 {
     vec3 c = emissive + ambient * scene_ambient;
     vec3 s = vec3(0.0);
-    for (int i = 0; i < n_lights; i++) {
-        vec4 lp = light_position[i];
-        vec3 l;
-        float att = 1.0;
-        if (lp.w == 0.0) {
-            l = lp.xyz;
-        } else {
-            vec3 d = lp.xyz - eye;
-            float dist = length(d);
-            l = d / dist;
-            vec3 k = light_attenuation[i];
-            att = 1.0 / (k.x + k.y * dist + k.z * dist * dist);
-            vec4 spot = light_spot[i];
-            if (spot.w > -1.5) {
-                float cosine = dot(-l, spot.xyz);
-                if (cosine < spot.w) {
-                    att = 0.0;
-                } else if (light_exponent[i] != 0.0) {
-                    att *= pow(max(cosine, 0.0), light_exponent[i]);
-                }
-            }
-        }
-        float ndotl = dot(n, l);
-        if (ndotl > 0.0) {
-            c += att * ndotl * diffuse.rgb * light_color[i];
-            float ndoth = max(dot(n, normalize(l + vec3(0.0, 0.0, 1.0))), 0.0);
-            s += att * pow(ndoth, mat_shininess) * specular * light_color[i];
-        }
-    }
+#ifdef J3D_LIGHTS
+    J3D_LIGHTS
+#endif
     primary = vec4(clamp(c, 0.0, 1.0), clamp(diffuse.a, 0.0, 1.0));
     secondary = clamp(s, 0.0, 1.0);
 }
@@ -175,13 +203,21 @@ void main()
     vec3 ambient = mat_ambient;
     vec4 diffuse = mat_diffuse;
     vec3 specular = mat_specular;
-#ifdef COLOR_0_LOC
-    // GL_COLOR_MATERIAL: the vertex colour replaces the target colour; its alpha scales the material's.
-    if (color_target == 0 || color_target == 4) ambient = color_0.rgb;
-    if (color_target == 1) emissive = color_0.rgb;
-    if (color_target == 2 || color_target == 4) diffuse.rgb = color_0.rgb;
-    if (color_target == 3) specular = color_0.rgb;
-    if (color_target >= 0) diffuse.a *= color_0.a;
+#ifdef J3D_COLOR_TARGET
+    // (defined with COLOR_0_LOC only) GL_COLOR_MATERIAL: the vertex colour replaces the target colour; its alpha scales the material's.
+#if J3D_COLOR_TARGET == 0 || J3D_COLOR_TARGET == 4
+    ambient = color_0.rgb;
+#endif
+#if J3D_COLOR_TARGET == 1
+    emissive = color_0.rgb;
+#endif
+#if J3D_COLOR_TARGET == 2 || J3D_COLOR_TARGET == 4
+    diffuse.rgb = color_0.rgb;
+#endif
+#if J3D_COLOR_TARGET == 3
+    specular = color_0.rgb;
+#endif
+    diffuse.a *= color_0.a;
 #endif
     vec3 n = normal_matrix * normal;
     if (inst_renormalize != 0.0) n = normalize(n);
