@@ -76,7 +76,7 @@ class BehaviorScheduler:
         self._batch_dirty = True
         self._batch_stamp = None  # (alpha_epoch, behavior_epoch) the batch was built at
         self._refused: set = set()  # ids of BATCHED_TYPES behaviors the last build left out
-        add_observer(self._graph_changed)
+        add_observer(self._graph_changed, kinds=("attached", "detached"))
 
     # -- clock and the context the criteria read --------------------------------------------
     def set_clock(self, clock: Clock) -> None:

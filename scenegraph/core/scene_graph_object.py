@@ -271,36 +271,47 @@ class SceneGraphObject(JavaNames):
 
 
 # -- change observers: how renderers learn what changed in a live graph -------
-_observers: list = []
+_observers: list = []  # (weak reference to the callback, the kinds it takes or None for all)
+_by_kind: dict = {}  # kind -> the references of the observers taking it (rebuilt after every change)
 
 
-def add_observer(callback) -> None:
+def add_observer(callback, kinds=None) -> None:
     """Register ``callback(kind, obj, other)``, called for every change of a live object.
 
     ``kind`` is "changed" (``obj``'s state changed: its ``revision`` was bumped),
     "attached" (``obj`` became live under ``other``, a Group or a Locale),
-    "detached" (``obj`` was removed from ``other``) or "relinked" (the Link
-    ``obj`` now references another SharedGroup; ``other`` is the old one).
+    "detached" (``obj`` was removed from ``other``), "relinked" (the Link
+    ``obj`` now references another SharedGroup; ``other`` is the old one),
+    "poses" (the PoseStore ``obj`` wrote the transforms of the groups at the
+    rows ``other``) or "poses_released".  ``kinds`` (a collection of those)
+    limits the calls to those kinds: a "changed" is sent on every move of a
+    TransformGroup, so an observer not interested spares it a call.
     Bound methods are held weakly, so a dropped observer unregisters itself.
     """
     ref = weakref.WeakMethod(callback) if hasattr(callback, "__self__") else (lambda: callback)
-    _observers.append(ref)
+    _observers.append((ref, None if kinds is None else frozenset(kinds)))
+    _by_kind.clear()
 
 
 def remove_observer(callback) -> None:
-    _observers[:] = [r for r in _observers if r() is not None and r() != callback]
+    _observers[:] = [(r, k) for r, k in _observers if r() is not None and r() != callback]
+    _by_kind.clear()
 
 
 def notify(kind: str, obj, other=None) -> None:
+    refs = _by_kind.get(kind)
+    if refs is None:
+        refs = _by_kind[kind] = tuple(r for r, kinds in _observers if kinds is None or kind in kinds)
     dead = False
-    for ref in tuple(_observers):
+    for ref in refs:
         callback = ref()
         if callback is None:
             dead = True
         else:
             callback(kind, obj, other)
     if dead:
-        _observers[:] = [r for r in _observers if r() is not None]
+        _observers[:] = [(r, k) for r, k in _observers if r() is not None]
+        _by_kind.clear()
 
 
 def _change_live(start: SceneGraphObject, delta: int) -> list[SceneGraphObject]:

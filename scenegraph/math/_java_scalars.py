@@ -59,6 +59,11 @@ def jmax(a: float, b: float) -> float:
     return a if a > b else b
 
 
+# The numbers the fast paths take as they are: Python's (not bool) and numpy's float64 (a float subclass,
+# so float() of it is exact; what indexing a float64 array hands user code).
+_PLAIN = frozenset({float, int, np.float64})
+
+
 def jmin(a: float, b: float) -> float:
     return a if a < b else b
 
@@ -85,7 +90,7 @@ def to_floats(value, n: int, what: str, *, finite: bool = False) -> tuple:
     vals = getattr(value, "_v", None)
     if vals is not None and len(vals) == n:
         out = tuple(vals)
-    elif type(value) in (list, tuple) and len(value) == n and all(type(v) in (float, int) for v in value):
+    elif type(value) in (list, tuple) and len(value) == n and all(type(v) in _PLAIN for v in value):
         out = tuple(map(float, value))
     else:
         out = _to_floats_slow(value, n, what)

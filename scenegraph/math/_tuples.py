@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._java_scalars import as_float, f32, jacos, jdiv, jsqrt, to_floats
+from ._java_scalars import _PLAIN, as_float, f32, jacos, jdiv, jsqrt, to_floats
 from .._naming import JavaNames, java_property
 
 
@@ -35,9 +35,6 @@ class _Component:
 
     def __set__(self, obj, value):
         obj._v[self.i] = obj._r(as_float(value, f"{type(obj).__name__}.{self.name}"))
-
-
-_PLAIN = frozenset({float, int})  # plain Python numbers (not bool, not numpy scalars)
 
 
 class _Values(JavaNames):
@@ -72,7 +69,7 @@ class _Values(JavaNames):
     def set(self, *args) -> None:
         """Set from N numbers, or from one tuple / sequence / numpy array of N numbers."""
         if len(args) == self._N:
-            if all(type(a) is float or type(a) is int for a in args):
+            if all(type(a) in _PLAIN for a in args):
                 r = self._r
                 self._v = [r(float(a)) for a in args]
             else:
