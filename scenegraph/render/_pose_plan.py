@@ -15,6 +15,13 @@ keeps its ``world`` object; compare values, not identity).
 The plan holds while the graph's structure and the Switches inside it stay as
 they were; the extractor drops it (writing the current worlds back into its
 places, :meth:`settle`) before any such change is handled.
+
+A plan can also serve groups that no store holds (``store=None``, ``groups=``):
+the extractor makes one for the TransformGroups that user code moves with
+``setTransform``, one by one, frame after frame (a *loose* plan).  Its matrices
+are read from the groups at each compute (one stack of their ``(4, 4)``
+arrays), and a move only marks the plan stale instead of queuing the group for
+a walk.
 """
 
 from __future__ import annotations
@@ -30,12 +37,18 @@ __all__ = ["PosePlan"]
 
 
 class PosePlan:
-    """The slots below the groups of ``store`` that are placed in ``extractor`` (module doc)."""
+    """The slots below the groups of ``store`` (or, with ``store`` None, of ``groups``: a loose plan) that
+    are placed in ``extractor`` (module doc)."""
 
-    def __init__(self, extractor, store, env_leaves: tuple) -> None:
+    def __init__(self, extractor, store, env_leaves: tuple, groups=None) -> None:
         self.store = store
+        self.loose = store is None
+        self.idle = 0  # loose plans: syncs in a row in which none of its groups moved (the extractor's count)
         places, items = extractor._places, extractor.items
-        held = [g for g in store.groups if id(g) in places and store.holds(g)]
+        if store is None:
+            held = [g for g in groups if id(g) in places]
+        else:
+            held = [g for g in store.groups if id(g) in places and store.holds(g)]
         candidates = [(g, path) for g in held for path in places[id(g)]]
         candidates.sort(key=lambda c: (len(c[1]), _depth(c[0])))  # outer groups first
         wanted = {(id(g), path) for g, path in candidates}
@@ -112,7 +125,11 @@ class PosePlan:
         new = [0] * self.count
         for index, slot in enumerate(order):
             new[slot] = index
-        row_of, holds, self.levels, start = self.store.row_of, self.store.holds, [], 0
+        if self.store is None:
+            row_of, holds = {}, lambda group: False
+        else:
+            row_of, holds = self.store.row_of, self.store.holds
+        self.levels, start = [], 0
         for d in range(max(depth, default=-1) + 1):
             slots = [s for s in order if depth[s] == d]
             stop = start + len(slots)
@@ -138,11 +155,12 @@ class PosePlan:
         of its groups is not in the store, or a slot of the level above changed; the items' worlds are
         rows of one array, updated in place.
         """
-        matrices, writes = self.store.matrices, self.store.writes
+        store = self.store
+        matrices, writes = (None, None) if store is None else (store.matrices, store.writes)
         first = self.worlds is None
         if first:
             self.worlds = np.empty((self.count, 4, 4))
-            self._seen = writes.copy()
+            self._seen = None if store is None else writes.copy()
         worlds, seen = self.worlds, self._seen
         force, self._force = first or self._force, False
         changed = np.zeros(self.count, dtype=bool)
@@ -165,7 +183,8 @@ class PosePlan:
                 level_changed[:] = True
             changed[start:stop] = level_changed
             above_changed = bool(level_changed.any())
-        seen[...] = writes
+        if seen is not None:
+            seen[...] = writes
         self.stale = False
         for node, key, slot, shown in self.env_refs:
             if changed[slot]:

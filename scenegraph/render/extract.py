@@ -444,6 +444,8 @@ class SceneExtractor:
         self._bounds: dict[tuple, tuple] = {}  # item key -> (world, stamp, world bounds): cached bounds
         self._plans: dict[int, PosePlan] = {}  # id(PoseStore) -> the plan for the groups it holds
         self._pending_stores: dict[int, object] = {}  # stores that published moves since the last sync
+        self._loose_of: dict[int, PosePlan] = {}  # id(TransformGroup) -> the loose plan serving it
+        self._last_moves: set | None = None  # ids of the groups the last sync placed (_LOOSE_MIN or more)
         add_observer(self._on_change)
 
     @property
@@ -468,10 +470,15 @@ class SceneExtractor:
     def _on_change(self, kind: str, obj, other) -> None:
         if not self._built:
             return
-        if kind == "changed" and type(obj) is TransformGroup and not self._plans:  # a move: the hot case
-            if id(obj) in self._places:
-                self._dirty_nodes[id(obj)] = obj
-            return
+        if kind == "changed" and type(obj) is TransformGroup:  # a move: the hot case
+            loose = self._loose_of.get(id(obj))
+            if loose is not None:  # the plan reads every group's matrix when it computes
+                loose.stale = True
+                return
+            if not self._plans:
+                if id(obj) in self._places:
+                    self._dirty_nodes[id(obj)] = obj
+                return
         if kind == "poses":  # a PoseStore wrote the transforms of many groups: see sync
             self._pending_stores[id(obj)] = obj
             plan = self._plans.get(id(obj))
@@ -670,6 +677,7 @@ class SceneExtractor:
                 self._walk(node, path, world, visible, diff)
         if moves:
             self._place_moves(moves, diff)
+        self._plan_loose(moves)
         plan_moved = self._compute_plans()
         dirty_components, self._dirty_components = self._dirty_components, {}
         restyled = {id(i) for i in diff.restyled}
@@ -763,12 +771,37 @@ class SceneExtractor:
                     self._drop_plan(key)
         return False
 
+    def _plan_loose(self, moves: list) -> None:
+        """Serve with a loose plan those of the groups ``moves`` (just placed) that moved in the sync
+        before too (at least ``_LOOSE_MIN``): user code moving them with ``setTransform`` frame after frame.  Their next moves
+        only mark the plan stale, and it computes their worlds together (``_pose_plan``)."""
+        last, self._last_moves = self._last_moves, None
+        if len(moves) < _LOOSE_MIN:
+            return
+        again = moves if last is None else [group for group in moves if id(group) in last]
+        if last is None or len(again) < _LOOSE_MIN:
+            self._last_moves = set(map(id, moves))
+            return
+        plan = PosePlan(self, None, ENV_LEAVES, groups=again)
+        if not plan.roots:
+            return
+        self._plans[id(plan)] = plan
+        for node_id in plan.node_ids:
+            self._loose_of[node_id] = plan
+
     def _compute_plans(self) -> list:
         """Bring the plans up to date; returns the items they moved (unique, current)."""
         pending, self._pending_stores = self._pending_stores, {}
         for key, store in pending.items():
             if key not in self._plans and not store.released:
+                for other in [k for k, plan in self._plans.items() if plan.loose]:
+                    self._drop_plan(other)  # a store's groups may be a loose plan's: one plan per group
                 self._plans[key] = PosePlan(self, store, ENV_LEAVES)
+        for key, plan in list(self._plans.items()):
+            if plan.loose:
+                plan.idle = 0 if plan.stale else plan.idle + 1
+                if plan.idle > _LOOSE_IDLE:  # its groups stopped moving: walk them again when they do
+                    self._drop_plan(key)
         moved = [m for plan in self._plans.values() if plan.stale for m in (plan.compute(self._place_env),) if m]
         if len(moved) == 1:
             return moved[0]  # one plan: its own sequence (a tuple when all its items moved)
@@ -779,6 +812,10 @@ class SceneExtractor:
         plan = self._plans.pop(key, None)
         if plan is None:
             return
+        if plan.loose:
+            for node_id in plan.node_ids:
+                if self._loose_of.get(node_id) is plan:
+                    del self._loose_of[node_id]
         if plan.stale:
             self._diff.moved.extend(plan.compute(self._place_env))
         plan.settle(self._places)
@@ -892,6 +929,11 @@ class SceneExtractor:
 
 #: From how many instances on the lights and fog of the instances to re-check are computed together.
 _MANY = 8
+
+#: From how many TransformGroups moved one by one in two syncs in a row a loose plan serves them, and
+#: after how many syncs without a move of theirs it is dropped.
+_LOOSE_MIN = 32
+_LOOSE_IDLE = 8
 
 
 def _plain_regions(state) -> bool:

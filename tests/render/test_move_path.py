@@ -90,8 +90,9 @@ def _assert_like_fresh(universe, extractor) -> None:
         fresh.close()
 
 
-def _scene(n=40, lights=True):
-    """root -> n x (TG -> Shape3D); plus a TG holding a TG holding shapes, and lights with bounded regions."""
+def _scene(n=40, lights=True, prepare=None):
+    """root -> n x (TG -> Shape3D); plus a TG holding a TG holding shapes, and lights with bounded regions
+    (``prepare(root, tgs)`` is called before the branch goes live)."""
     root = BranchGroup()
     root.set_capability(Group.ALLOW_CHILDREN_WRITE)
     root.set_capability(Group.ALLOW_CHILDREN_EXTEND)
@@ -110,6 +111,8 @@ def _scene(n=40, lights=True):
             light = DirectionalLight(Color3f(1.0, 0.5, 0.2), Vector3f(0.0, -1.0, -float(i + 1)))
             light.set_influencing_bounds(region)
             root.add_child(light)
+    if prepare is not None:
+        prepare(root, tgs)
     universe = VirtualUniverse()
     Locale(universe).add_branch_graph(root)
     return universe, root, tgs
@@ -481,4 +484,101 @@ def test_moves_through_the_backend_pose_count():
         tg.set_transform(_random_rigid(rng))
     renderer.update(extractor)
     assert stats["pose_updates"] - before == 40
+    extractor.close()
+
+
+# -- loose plans: the same groups moved one by one, frame after frame ------------------------------------
+def _loose_plans(extractor) -> list:
+    return [plan for plan in extractor._plans.values() if plan.loose]
+
+
+def test_groups_moved_every_frame_are_served_by_a_loose_plan_with_a_walks_results():
+    rng = np.random.default_rng(21)
+    inner = _writable()  # a moved group below a moved group
+    inner.add_child(Shape3D(_geometry(), _appearance()))
+    universe, root, tgs = _scene(40, prepare=lambda root, tgs: tgs[0].add_child(inner))
+    extractor = SceneExtractor(universe)
+    extractor.sync()
+    for frame in range(6):
+        t = Transform3D()
+        for tg in tgs:
+            t.set(_random_rigid(rng, rng.uniform(0.5, 2.0)))
+            tg.setTransform(t)
+        if frame % 2:
+            inner.setTransform(_random_rigid(rng))
+        diff = extractor.sync()
+        assert len(diff.moved) >= 2 * len(tgs)
+        _assert_like_fresh(universe, extractor)
+        assert len(_loose_plans(extractor)) == (1 if frame >= 1 else 0)  # the same groups twice: a plan
+    # only some of them move: the others stay; an unchanged value moves nothing
+    for tg in tgs[::3]:
+        tg.setTransform(_random_rigid(rng))
+    assert len(extractor.sync().moved) == 2 * len(tgs[::3]) + 1  # (tgs[0] carries the inner shape)
+    _assert_like_fresh(universe, extractor)
+    for tg in tgs:
+        tg.setTransform(tg._transform._m.copy())
+    assert not extractor.sync().moved
+    extractor.close()
+
+
+def test_a_loose_plan_is_dropped_when_its_groups_stop_moving_and_on_structure_changes():
+    rng = np.random.default_rng(22)
+    universe, root, tgs = _scene(40)
+    extractor = SceneExtractor(universe)
+    extractor.sync()
+
+    def move_all():
+        for tg in tgs:
+            tg.setTransform(_random_rigid(rng))
+        extractor.sync()
+        _assert_like_fresh(universe, extractor)
+
+    move_all(), move_all()
+    assert _loose_plans(extractor)
+    for _ in range(extract._LOOSE_IDLE + 1):
+        extractor.sync()
+    assert not _loose_plans(extractor)
+    move_all()  # walked again, then planned again
+    move_all()
+    assert _loose_plans(extractor)
+    # a branch (with a group that then moves too) attached, then detached, while the plan serves the others
+    branch = BranchGroup()
+    branch.set_capability(BranchGroup.ALLOW_DETACH)
+    extra = _writable()
+    extra.add_child(Shape3D(_geometry(), _appearance()))
+    branch.add_child(extra)
+    root.add_child(branch)
+    assert not _loose_plans(extractor)  # dropped: the places are walked again from settled worlds
+    tgs.append(extra)
+    move_all(), move_all()
+    assert _loose_plans(extractor)
+    branch.detach()
+    tgs.remove(extra)
+    move_all(), move_all()
+    assert _loose_plans(extractor) and id(extra) not in extractor._loose_of
+    extractor.close()
+
+
+def test_a_transform_group_array_over_loosely_planned_groups():
+    from scenegraph import TransformGroupArray
+
+    rng = np.random.default_rng(23)
+    universe, root, tgs = _scene(40)
+    extractor = SceneExtractor(universe)
+    extractor.sync()
+    for _ in range(3):
+        for tg in tgs:
+            tg.setTransform(_random_rigid(rng))
+        extractor.sync()
+    assert _loose_plans(extractor)
+    with TransformGroupArray(tgs) as array:
+        for _ in range(3):
+            array.set_transforms(np.stack([_random_rigid(rng) for _ in tgs]))
+            extractor.sync()
+            _assert_like_fresh(universe, extractor)
+            assert not _loose_plans(extractor)
+    for tg in tgs:
+        tg.setTransform(_random_rigid(rng))
+    extractor.sync()
+    _assert_like_fresh(universe, extractor)
     extractor.close()
