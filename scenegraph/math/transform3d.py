@@ -560,9 +560,13 @@ class Transform3D(JavaNames):
 
     def set_translation(self, trans) -> None:
         """Replace only the translation (m03, m13, m23); rotation and scale are kept."""
-        t = to_floats(trans, 3, "trans")
-        self._m[:3, 3] = t
-        if not _finite(t):
+        vals = getattr(trans, "_v", None)  # a vecmath tuple (to_floats' first case, inlined: a move path)
+        x, y, z = vals if vals is not None and len(vals) == 3 else to_floats(trans, 3, "trans")
+        m = self._m
+        m[0, 3] = x
+        m[1, 3] = y
+        m[2, 3] = z
+        if not (math.isfinite(x + y + z) or (math.isfinite(x) and math.isfinite(y) and math.isfinite(z))):
             self._dirty = _ALL_DIRTY
             return
         self._type &= _NOT_SPECIAL

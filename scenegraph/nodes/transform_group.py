@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import types
+
 import numpy as np
 
 from .._naming import python_only
@@ -74,13 +76,10 @@ class TransformGroup(Group):
         # The fast paths leave this group's transform in the state the general path below leaves it
         # (``_set_copy`` of a checked copy ``Transform3D(t1)``): the same matrix, type and dirty bits.
         if isinstance(t1, Transform3D):
+            if t1._dirty & _AFFINE_BIT:  # t1.isAffine(), cached in t1 as that caches it (t1 reused: once)
+                t1._classify_affine()
             m, kind, dirty = t1._m, t1._type, t1._dirty
-            if dirty & _AFFINE_BIT:  # what is_affine() of the copy computes, t1 itself left as it is
-                values = m.ravel().tolist()
-                if not (affine_last_row(values[12], values[13], values[14], values[15]) and _finite(values)):
-                    raise BadTransformException(f"{describe(self)}: setTransform: non-affine transform\n{m}")
-                kind, dirty = kind | AFFINE, dirty & ~_AFFINE_BIT
-            elif not kind & AFFINE:
+            if not kind & AFFINE:
                 raise BadTransformException(f"{describe(self)}: setTransform: non-affine transform\n{m}")
             target = self._transform
             target._m[...] = m  # in place: a pose store may hold _m
@@ -161,13 +160,13 @@ class TransformGroup(Group):
 
 
 def _fixed_arity_twin(cls, snake: str, camel: str) -> None:
-    """Replace ``cls.camel`` (the ``*args, **kwargs`` twin :class:`JavaNames` made) by one taking ``t1``
-    only: the same metadata, without packing the arguments (``setTransform`` is on the move path)."""
+    """Replace ``cls.camel`` (the ``*args, **kwargs`` twin :class:`JavaNames` made) by a copy of the
+    implementation under the twin's name and metadata: no call in between (``setTransform`` is on the
+    move path)."""
     made, implementation = cls.__dict__[camel], cls.__dict__[snake]
-
-    def twin(self, t1):
-        return implementation(self, t1)
-
+    twin = types.FunctionType(implementation.__code__, implementation.__globals__, camel,
+                              implementation.__defaults__, implementation.__closure__)
+    twin.__kwdefaults__ = implementation.__kwdefaults__
     twin.__dict__.update(made.__dict__)  # __wrapped__, _alias_of
     for attr in ("__module__", "__name__", "__qualname__", "__doc__", "__annotations__"):
         setattr(twin, attr, getattr(made, attr))

@@ -175,14 +175,16 @@ def test_set_transform_leaves_the_general_paths_state(kind):
             value = m.copy()
         else:
             value = m.ravel().tolist()
-        before = None if not isinstance(value, Transform3D) else (value._type, value._dirty)
+        before = None if not isinstance(value, Transform3D) else (_bits(value._m).tolist(), value._auto_normalize)
         tg = _writable()
         tg.set_transform(value)
         t = tg._transform
         assert (_bits(t._m).tolist(), t._type, t._dirty, t._auto_normalize) == _general(None, value)
         assert tg.get_transform().get_type() == Transform3D(m).get_type()
-        if before is not None:
-            assert (value._type, value._dirty) == before  # the argument's own state is left alone
+        if before is not None:  # the argument's values are left alone; its affine test is cached in it, as
+            # Java3D's isAffine() caches it (TransformGroup.setTransform asks t1.isAffine())
+            assert (_bits(value._m).tolist(), value._auto_normalize) == before
+            assert value.get_type() == Transform3D(m).get_type() and not value._dirty & 0x01
 
 
 @pytest.mark.parametrize("bad", [
