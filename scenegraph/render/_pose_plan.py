@@ -109,6 +109,7 @@ class PosePlan:
         self.worlds: np.ndarray | None = None
         self.stale = True
         self._force = False
+        self.env = None  # the extractor's light-set cache for this plan's items (extract._PlanEnvironment)
 
     def touch(self) -> None:
         """A group or shape the plan serves changed by itself (``setTransform``): evaluate everything."""

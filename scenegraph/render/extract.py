@@ -841,10 +841,14 @@ class SceneExtractor:
                 candidates = list(self.items.values())
         elif self._env_state.empty:
             return
+        elif self._plan_environment(diff, touched):
+            return
         else:
             candidates = {id(i): i for i in (*diff.added, *diff.moved, *diff.restyled)}
             candidates.update(touched)
             candidates = candidates.values()
+        for plan in self._plans.values():
+            plan.env = None  # the light sets below may change other than through _plan_environment
         state, items = self._env_state, self.items
         added = {id(i) for i in diff.added}
         many = _MANY <= len(candidates) and _plain_regions(state)
@@ -864,6 +868,50 @@ class SceneExtractor:
                 item.lights, item.fog = lights, fog
                 if id(item) not in added:
                     diff.relit.append(item)
+
+    def _plan_environment(self, diff: FrameDiff, touched: dict) -> bool:
+        """The light sets of a frame in which only one plan's items moved, all of them, with the
+        environment unchanged; False (nothing done) for any other frame.
+
+        The plan keeps its items' local boxes and last region codes (:class:`_PlanEnvironment`), so only
+        the items whose codes changed are looked at one by one: the results of :func:`_assign_many`, from
+        the same products and comparisons (:func:`_region_codes`)."""
+        moved = diff.moved
+        if type(moved) is not tuple or diff.added or diff.restyled or touched or len(moved) < _MANY:
+            return False
+        plan = next((p for p in self._plans.values() if p.items is moved), None)
+        state = self._env_state
+        if plan is None or plan.item_worlds is None or not _plain_regions(state):
+            return False
+        if len(state.lights) > 62 or len(state.fogs) > 62:
+            return False
+        env = plan.env
+        if env is None or env.state is not state:
+            env = plan.env = _PlanEnvironment(plan, state)
+        m = plan.worlds[env.slots]
+        with np.errstate(all="ignore"):
+            lcodes, fcodes = _region_codes(m, env.local, state)
+        if env.lcodes is None:
+            changed = range(len(env.where))
+        else:
+            changed = np.flatnonzero((lcodes != env.lcodes) | (fcodes != env.fcodes)).tolist()
+        env.lcodes, env.fcodes = lcodes, fcodes
+        relit, items, where = diff.relit, plan.items, env.where
+        for k in changed:
+            item = items[where[k]]
+            lights, fog = env.sets.result(int(lcodes[k]), int(fcodes[k]))
+            if lights is None:  # fogs to choose between: the scalar path
+                lights, fog = assign(self._world_bounds(item), state, None)
+            if lights != item.lights or fog != item.fog:
+                item.lights, item.fog = lights, fog
+                relit.append(item)
+        for index in env.others:  # local bounds that are not a finite box: the scalar path
+            item = items[index]
+            lights, fog = assign(self._world_bounds(item), state, None)
+            if lights != item.lights or fog != item.fog:
+                item.lights, item.fog = lights, fog
+                relit.append(item)
+        return True
 
     def _world_bounds(self, item: DrawItem):
         """The instance's world bounds (the shape's local bounds transformed), cached while nothing moves."""
@@ -976,9 +1024,69 @@ def _assign_many(items: list, state) -> list:
         return _assign_boxes(items, state, out, np.array(boxes), where)
 
 
-def _assign_boxes(items: list, state, out: list, local: np.ndarray, where: list) -> list:
-    """:func:`_assign_many` for the items at ``where``, whose local boxes are the rows of ``local``."""
-    m = _stack([items[i].world for i in where])
+class _RegionSets:
+    """``(lights, fog)`` from region codes (bit k of the light code: ``state.lights[k]`` meets; the same
+    for fogs), made once per code pair; ``(None, None)`` when several fogs reach (``closest_intersection``
+    picks one: the scalar path)."""
+
+    def __init__(self, state) -> None:
+        self._light_keys = [key for key, _region, _scopes in state.lights]
+        self._fog_keys = [key for key, _region, _scopes in state.fogs]
+        self._sets: dict = {}
+
+    def result(self, lcode: int, fcode: int):
+        result = self._sets.get((lcode, fcode))
+        if result is None:
+            acting = [self._fog_keys[k] for k in range(len(self._fog_keys)) if fcode >> k & 1]
+            if len(acting) > 1:
+                result = (None, None)
+            else:
+                keys = tuple(self._light_keys[k] for k in range(len(self._light_keys)) if lcode >> k & 1)
+                result = (keys, acting[0] if acting else None)
+            self._sets[(lcode, fcode)] = result
+        return result
+
+
+class _PlanEnvironment:
+    """What :meth:`SceneExtractor._plan_environment` keeps for one plan and one environment state: its
+    items' local boxes (``where``: the items that have a finite box; ``others``: those whose bounds are
+    another kind, left to the scalar path) and the region codes their lights and fog were last set from."""
+
+    def __init__(self, plan, state) -> None:
+        self.state = state
+        boxes, self.where, self.others = [], [], []
+        for index, item in enumerate(plan.items):
+            local = item.shape.render_bounds()
+            if local is None or local._empty:
+                continue  # no light, no fog: what the general path gave it already
+            if type(local) is BoundingBox and not local._infinite:
+                boxes.append((local._lx, local._ly, local._lz, local._ux, local._uy, local._uz))
+                self.where.append(index)
+            else:
+                self.others.append(index)
+        self.local = np.array(boxes, dtype=np.float64).reshape(len(boxes), 6)
+        self.slots = plan.item_slots[np.array(self.where, dtype=np.intp)]
+        self.lcodes = self.fcodes = None
+        self.sets = _RegionSets(state)
+
+
+def _region_codes(m: np.ndarray, local: np.ndarray, state) -> tuple[np.ndarray, np.ndarray]:
+    """Per box (local boxes ``local`` (N, 6) moved by the worlds ``m`` (N, 4, 4)), the bits of the light and
+    of the fog regions of ``state`` it meets (62 of each at most), as ``(N,) int64`` arrays."""
+    lo, hi = _world_boxes(m, local)
+    count = len(local)
+    light_codes = np.zeros(count, dtype=np.int64)
+    for k, (_key, region, _scopes) in enumerate(state.lights):
+        light_codes |= _meets(region, lo, hi, count).astype(np.int64) << k
+    fog_codes = np.zeros(count, dtype=np.int64)
+    for k, (_key, region, _scopes) in enumerate(state.fogs):
+        fog_codes |= _meets(region, lo, hi, count).astype(np.int64) << k
+    return light_codes, fog_codes
+
+
+def _world_boxes(m: np.ndarray, local: np.ndarray) -> tuple[list, list]:
+    """The world boxes (per axis: lows, highs) of the local boxes ``local`` under the worlds ``m``:
+    ``BoundingBox._transform_m``'s products and sums, in its order."""
     lo, hi = [], []
     for i in range(3):  # BoundingBox._transform_m, axis by axis
         a, b = m[:, i, 0] * local[:, 0], m[:, i, 0] * local[:, 3]
@@ -990,39 +1098,38 @@ def _assign_boxes(items: list, state, out: list, local: np.ndarray, where: list)
             mn, mx = mn + np.where(first, a, b), mx + np.where(first, b, a)
         lo.append(mn + m[:, i, 3])
         hi.append(mx + m[:, i, 3])
+    return lo, hi
 
-    def meets(region) -> np.ndarray:
-        if region._empty:
-            return np.zeros(len(where), dtype=bool)
-        if region._infinite:
-            return np.ones(len(where), dtype=bool)
-        if type(region) is BoundingBox:
-            return ((hi[0] > region._lx) & (region._ux > lo[0]) & (hi[1] > region._ly) & (region._uy > lo[1])
-                    & (hi[2] > region._lz) & (region._uz > lo[2]))
-        dis = None  # _sphere_box_meet
-        for c, l, h in ((region._cx, lo[0], hi[0]), (region._cy, lo[1], hi[1]), (region._cz, lo[2], hi[2])):
-            term = np.where(c < l, (c - l) * (c - l), np.where(c > h, (c - h) * (c - h), 0.0))
-            dis = term if dis is None else dis + term
-        return dis <= region._r * region._r
 
-    lights = [(key, meets(region)) for key, region, _scopes in state.lights]
-    fogs = [(key, meets(region)) for key, region, _scopes in state.fogs]
-    light_keys = [key for key, _hit in lights]
-    sets: dict = {}
-    light_codes = _codes([hit for _key, hit in lights], len(where))
-    fog_codes = _codes([hit for _key, hit in fogs], len(where))
-    fog_keys = [key for key, _hit in fogs]
+def _meets(region, lo: list, hi: list, count: int) -> np.ndarray:
+    """Whether each world box meets ``region`` (``BoundingBox._meets_finite``'s comparisons, or
+    ``_sphere_box_meet``'s distance)."""
+    if region._empty:
+        return np.zeros(count, dtype=bool)
+    if region._infinite:
+        return np.ones(count, dtype=bool)
+    if type(region) is BoundingBox:
+        return ((hi[0] > region._lx) & (region._ux > lo[0]) & (hi[1] > region._ly) & (region._uy > lo[1])
+                & (hi[2] > region._lz) & (region._uz > lo[2]))
+    dis = None  # _sphere_box_meet
+    for c, l, h in ((region._cx, lo[0], hi[0]), (region._cy, lo[1], hi[1]), (region._cz, lo[2], hi[2])):
+        term = np.where(c < l, (c - l) * (c - l), np.where(c > h, (c - h) * (c - h), 0.0))
+        dis = term if dis is None else dis + term
+    return dis <= region._r * region._r
+
+
+def _assign_boxes(items: list, state, out: list, local: np.ndarray, where: list) -> list:
+    """:func:`_assign_many` for the items at ``where``, whose local boxes are the rows of ``local``."""
+    m = _stack([items[i].world for i in where])
+    lo, hi = _world_boxes(m, local)
+    count = len(where)
+    lights = [(key, _meets(region, lo, hi, count)) for key, region, _scopes in state.lights]
+    fogs = [(key, _meets(region, lo, hi, count)) for key, region, _scopes in state.fogs]
+    light_codes = _codes([hit for _key, hit in lights], count)
+    fog_codes = _codes([hit for _key, hit in fogs], count)
+    result = _RegionSets(state).result
     for index, lcode, fcode in zip(where, light_codes, fog_codes):
-        result = sets.get((lcode, fcode))
-        if result is None:
-            acting = [fog_keys[k] for k in range(len(fog_keys)) if fcode >> k & 1]
-            if len(acting) > 1:
-                result = (None, None)
-            else:
-                keys = tuple(light_keys[k] for k in range(len(light_keys)) if lcode >> k & 1)
-                result = (keys, acting[0] if acting else None)
-            sets[(lcode, fcode)] = result
-        out[index] = result
+        out[index] = result(lcode, fcode)
     return out
 
 

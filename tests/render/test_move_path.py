@@ -498,7 +498,11 @@ def test_groups_moved_every_frame_are_served_by_a_loose_plan_with_a_walks_result
     rng = np.random.default_rng(21)
     inner = _writable()  # a moved group below a moved group
     inner.add_child(Shape3D(_geometry(), _appearance()))
-    universe, root, tgs = _scene(40, prepare=lambda root, tgs: tgs[0].add_child(inner))
+    def prepare(root, tgs):
+        tgs[0].add_child(inner)
+        tgs[3].get_child(0).set_capability(Shape3D.ALLOW_BOUNDS_WRITE)
+
+    universe, root, tgs = _scene(40, prepare=prepare)
     extractor = SceneExtractor(universe)
     extractor.sync()
     for frame in range(6):
@@ -512,6 +516,21 @@ def test_groups_moved_every_frame_are_served_by_a_loose_plan_with_a_walks_result
         assert len(diff.moved) >= 2 * len(tgs)
         _assert_like_fresh(universe, extractor)
         assert len(_loose_plans(extractor)) == (1 if frame >= 1 else 0)  # the same groups twice: a plan
+    plan = _loose_plans(extractor)[0]
+    assert plan.env is not None  # the light sets of its frames came from the plan's boxes and codes
+    # a shape's bounds change under the plan (its light sets follow), then the moves go on
+    shape = tgs[3].get_child(0)
+    shape.set_bounds(BoundingBox(Point3d(3.0, 3.0, 3.0), Point3d(4.0, 4.0, 4.0)))
+    for tg in tgs:
+        tg.setTransform(_random_rigid(rng))
+    extractor.sync()
+    _assert_like_fresh(universe, extractor)
+    for _frame in range(2):
+        for tg in tgs:
+            tg.setTransform(_random_rigid(rng))
+        extractor.sync()
+        _assert_like_fresh(universe, extractor)
+    assert plan.env is not None and plan in _loose_plans(extractor)
     # only some of them move: the others stay; an unchanged value moves nothing
     for tg in tgs[::3]:
         tg.setTransform(_random_rigid(rng))
