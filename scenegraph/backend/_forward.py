@@ -458,7 +458,10 @@ def _frame_plan(renderer, scene, frame, info) -> tuple[list, list]:
         groups, transparent, frame.rows = info.cache["plan"]
         return groups, transparent
     groups, transparent, draws, spheres = _partition(renderer, scene, info)
-    worlds = np.array([draw.item.world for draw in draws], dtype=np.float64).reshape(-1, 4, 4)
+    if draws:  # one concatenate of the (4, 4) float64 worlds (np.array of a list of arrays costs twice that)
+        worlds = np.concatenate([draw.item.world for draw in draws], dtype=np.float64).reshape(-1, 4, 4)
+    else:
+        worlds = np.empty((0, 4, 4))
     outside = _outside(frame, spheres, worlds)
     if outside is not None:
         groups, transparent = _without(groups, transparent, outside.tolist())

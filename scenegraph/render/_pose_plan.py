@@ -176,7 +176,7 @@ class PosePlan:
                 local = np.empty((stop - start, 4, 4))
                 if len(rows):
                     local[at_rows] = matrices[rows]
-                local[at_others] = np.stack([g._transform._m for g in others])
+                local[at_others] = np.concatenate([g._transform._m for g in others]).reshape(-1, 4, 4)
             block = (above if d == 0 else worlds[above]) @ local
             level_changed = (block != worlds[start:stop]).reshape(-1, 16).any(axis=1)  # NaN: changed
             worlds[start:stop] = block

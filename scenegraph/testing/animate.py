@@ -41,7 +41,10 @@ Frames in parallel
     earlier frame time without drawing (``VirtualUniverse.process_behaviors``,
     the frame of behaviors ``Canvas3D.render`` runs before it draws), and
     returns its frames as one ``uint8`` array.  The frames are the serial
-    ones, bit for bit; the writer stays in the calling process.
+    ones, bit for bit; the writer stays in the calling process, except for
+    numbered PNGs on a ``ProcessPoolExecutor`` (workers on this machine,
+    sharing its files): each task then writes its own frames' files, so the
+    PNG encoding runs in parallel too and no frame crosses between processes.
 """
 
 from __future__ import annotations
@@ -327,6 +330,14 @@ def render_animation(
     (path if kind == "dir" else path.parent).mkdir(parents=True, exist_ok=True)
     bar = _Progress(len(times), progress)
     written: list[Path] = []
+    if executor is not None and kind in ("dir", "pattern") and isinstance(executor, ProcessPoolExecutor):
+        try:
+            for k, files in _parallel_files(executor, factory, size, times, tasks, (str(path), kind)):
+                written.extend(files)
+                bar.step(k)
+        finally:
+            bar.close()
+        return written
     try:
         with _frame_source(scene, factory, executor, tasks, size, times) as source:
             frames = enumerate(source, 1)
@@ -435,12 +446,23 @@ def _build(factory):
     return scene
 
 
-def _render_chunk(factory, size, times, start, stop):
-    """The frames ``times[start:stop]`` of a fresh scene as one ``(n, H, W, 3) uint8`` array (one task)."""
+def _render_chunk(factory, size, times, start, stop, out=None):
+    """The frames ``times[start:stop]`` of a fresh scene as one ``(n, H, W, 3) uint8`` array (one task);
+    with ``out`` (``(path, kind)``: numbered PNGs), written to their files instead: their paths."""
     import numpy as np
 
     with _scene_canvas(_build(factory), size) as canvas:
-        return np.stack(list(_frames(canvas, times[:stop], skip=start)))
+        frames = _frames(canvas, times[:stop], skip=start)
+        if out is None:
+            return np.stack(list(frames))
+        from PIL import Image
+
+        path, kind = Path(out[0]), out[1]
+        files = []
+        for k, frame in enumerate(frames, start):
+            files.append(_frame_path(path, kind, k))
+            Image.fromarray(frame).save(files[-1])
+        return files
 
 
 def _chunk_error(exc: BaseException, start: int, stop: int, total: int) -> BaseException:
@@ -466,22 +488,36 @@ def _chunk_error(exc: BaseException, start: int, stop: int, total: int) -> BaseE
     return again if isinstance(again, Exception) else RuntimeError(message)
 
 
-def _parallel_frames(executor, factory, size, times, tasks):
-    """Yield the frames of the chunks in order as they come back; on an error cancel the rest and raise it."""
+def _chunk_results(executor, factory, size, times, tasks, out=None):
+    """Yield ``((start, stop), what _render_chunk returned)`` per chunk, in order, as they come back; on an
+    error cancel the rest and raise it (with the frame range)."""
     ranges = _chunks(len(times), tasks)
     futures = []
     try:
         for start, stop in ranges:
-            futures.append(executor.submit(_render_chunk, factory, size, times, start, stop))
+            futures.append(executor.submit(_render_chunk, factory, size, times, start, stop, out))
         for (start, stop), future in zip(ranges, futures):
             try:
-                block = future.result()
+                result = future.result()
             except Exception as exc:
                 raise _chunk_error(exc, start, stop, len(times)) from exc
-            yield from block
+            yield (start, stop), result
     finally:
         for future in futures:
             future.cancel()
+
+
+def _parallel_frames(executor, factory, size, times, tasks):
+    """Yield the frames of the chunks in order as they come back; on an error cancel the rest and raise it."""
+    for _range, block in _chunk_results(executor, factory, size, times, tasks):
+        yield from block
+
+
+def _parallel_files(executor, factory, size, times, tasks, out):
+    """Yield ``(frames written so far, the files of one chunk)`` as the chunks (each writing its own PNGs:
+    ``out``) finish, in order; on an error cancel the rest and raise it."""
+    for (_start, stop), files in _chunk_results(executor, factory, size, times, tasks, out):
+        yield stop, files
 
 
 @contextmanager

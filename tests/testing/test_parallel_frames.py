@@ -123,6 +123,16 @@ def test_frames_from_two_worker_processes_are_the_serial_ones(tmp_path, pool, fa
 
 
 @pytest.mark.gl
+def test_numbered_pngs_are_written_by_the_workers_under_the_serial_names(tmp_path, pool):
+    serial = render_animation(stateful_scene, tmp_path / "s" / "f%03d.png", seconds=SECONDS, fps=FPS, size=SIZE)
+    parallel = render_animation(stateful_scene, tmp_path / "p" / "f%03d.png", seconds=SECONDS, fps=FPS,
+                                size=SIZE, executor=pool, chunks=3)
+    assert [p.name for p in parallel] == [p.name for p in serial] == [f"f{k:03d}.png" for k in range(8)]
+    assert all(p.parent == tmp_path / "p" and p.is_file() for p in parallel)
+    assert all(a.read_bytes() == b.read_bytes() for a, b in zip(serial, parallel))
+
+
+@pytest.mark.gl
 def test_a_factory_without_an_executor_renders_serially_here(tmp_path):
     direct = frames_of(render_animation(stateful_scene(), tmp_path / "a", seconds=0.3, fps=10, size=SIZE))
     made = frames_of(render_animation(stateful_scene, tmp_path / "b", seconds=0.3, fps=10, size=SIZE,
