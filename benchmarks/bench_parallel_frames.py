@@ -3,9 +3,10 @@
 The scene: ``--shapes`` (default 600) lit ``Sphere(0.05, GENERATE_NORMALS, divisions, ap)`` (Material,
 ``--divisions`` default 48; Java3D's default is 16), each under its own TransformGroup orbiting on a
 RotationInterpolator of its own period, four lights, drawn at 256x256 for ``--frames`` frames (default
-100) at 25 fps: heavy enough (about 0.17 s a frame on the project's 2-core machine) that drawing, not the
-start-up of the workers (2.5 to 4 s: interpreter and imports, GL context and shaders, first frame, exit),
-dominates.  Printed, in one run:
+100) at 25 fps: heavy enough (about 0.1 s a frame on the project's 2-core machine) that drawing, not the
+start-up of the workers (1.5 to 2.5 s: interpreter and imports, GL context and shaders, first frame, exit),
+dominates.  ``--shapes 2000 --divisions 15`` is the other case docs/testing.md quotes (frames light to
+rasterise: one core per worker).  Printed, in one run:
 
 * **serial**: ``render_animation(make_scene(), ...)`` in this process (the GL context already made by a
   warm-up frame, so no start-up);
