@@ -271,8 +271,8 @@ class SceneGraphObject(JavaNames):
 
 
 # -- change observers: how renderers learn what changed in a live graph -------
-_observers: list = []  # (weak reference to the callback, the kinds it takes or None for all)
-_by_kind: dict = {}  # kind -> the references of the observers taking it (rebuilt after every change)
+_observers: list = []  # (weak reference to the observer object or None, function, kinds or None for all)
+_by_kind: dict = {}  # kind -> the (reference, function) of the observers taking it (rebuilt after a change)
 
 
 def add_observer(callback, kinds=None) -> None:
@@ -286,31 +286,46 @@ def add_observer(callback, kinds=None) -> None:
     rows ``other``) or "poses_released".  ``kinds`` (a collection of those)
     limits the calls to those kinds: a "changed" is sent on every move of a
     TransformGroup, so an observer not interested spares it a call.
-    Bound methods are held weakly, so a dropped observer unregisters itself.
+    A bound method is held weakly (its object by a weak reference, its
+    function as it is), so a dropped observer unregisters itself.
     """
-    ref = weakref.WeakMethod(callback) if hasattr(callback, "__self__") else (lambda: callback)
-    _observers.append((ref, None if kinds is None else frozenset(kinds)))
+    owner = getattr(callback, "__self__", None)
+    if owner is not None:
+        entry = (weakref.ref(owner), callback.__func__)
+    else:
+        entry = (None, callback)
+    _observers.append((*entry, None if kinds is None else frozenset(kinds)))
     _by_kind.clear()
 
 
+def _is(entry, callback) -> bool:
+    ref, func, _kinds = entry
+    if ref is None:
+        return func is callback or func == callback
+    return func is getattr(callback, "__func__", None) and ref() is getattr(callback, "__self__", None)
+
+
 def remove_observer(callback) -> None:
-    _observers[:] = [(r, k) for r, k in _observers if r() is not None and r() != callback]
+    _observers[:] = [e for e in _observers if (e[0] is None or e[0]() is not None) and not _is(e, callback)]
     _by_kind.clear()
 
 
 def notify(kind: str, obj, other=None) -> None:
     refs = _by_kind.get(kind)
     if refs is None:
-        refs = _by_kind[kind] = tuple(r for r, kinds in _observers if kinds is None or kind in kinds)
+        refs = _by_kind[kind] = tuple((r, f) for r, f, kinds in _observers if kinds is None or kind in kinds)
     dead = False
-    for ref in refs:
-        callback = ref()
-        if callback is None:
+    for ref, func in refs:
+        if ref is None:
+            func(kind, obj, other)
+            continue
+        owner = ref()
+        if owner is None:
             dead = True
         else:
-            callback(kind, obj, other)
+            func(owner, kind, obj, other)
     if dead:
-        _observers[:] = [(r, k) for r, k in _observers if r() is not None]
+        _observers[:] = [e for e in _observers if e[0] is None or e[0]() is not None]
         _by_kind.clear()
 
 
