@@ -46,7 +46,7 @@ from .utils.image.texture_loader import ImageException, TextureLoader  # noqa: E
 
 __all__ += ["TextureLoader", "ImageException"]
 
-from .behaviors.awt import AWTEvent, WakeupOnAWTEvent  # noqa: E402
+from .behaviors.awt import AWTEvent, InputEvent, KeyEvent, MouseEvent, MouseWheelEvent, WakeupOnAWTEvent  # noqa: E402
 from .behaviors.behavior import Behavior  # noqa: E402
 from .behaviors.clock import Clock, ManualClock, RealTimeClock  # noqa: E402
 from .behaviors.regions import (  # noqa: E402
@@ -59,6 +59,7 @@ from .behaviors.wakeup import (  # noqa: E402
     WakeupOrOfAnds,
 )
 
+__all__ += ["InputEvent", "KeyEvent", "MouseEvent", "MouseWheelEvent"]
 __all__ += [
     "AWTEvent", "Behavior", "Clock", "ManualClock", "RealTimeClock", "WakeupAnd", "WakeupAndOfOrs",
     "WakeupCondition", "WakeupCriterion", "WakeupOnAWTEvent", "WakeupOnActivation", "WakeupOnBehaviorPost",
@@ -86,6 +87,11 @@ __all__ += [
     "TransparencyInterpolator",
 ]
 
+from .behaviors.billboard import Billboard  # noqa: E402
+from .behaviors.lod import LOD, DistanceLOD  # noqa: E402
+
+__all__ += ["Billboard", "DistanceLOD", "LOD"]
+
 from .utils.behaviors.interpolators import (  # noqa: E402
     CubicSplineCurve, CubicSplineSegment, KBCubicSplineCurve, KBCubicSplineSegment, KBKeyFrame,
     KBRotPosScaleSplinePathInterpolator, KBSplinePathInterpolator, RotPosScaleTCBSplinePathInterpolator,
@@ -96,6 +102,16 @@ __all__ += [
     "CubicSplineCurve", "CubicSplineSegment", "KBCubicSplineCurve", "KBCubicSplineSegment", "KBKeyFrame",
     "KBRotPosScaleSplinePathInterpolator", "KBSplinePathInterpolator", "RotPosScaleTCBSplinePathInterpolator",
     "TCBKeyFrame", "TCBSplinePathInterpolator",
+]
+
+from .utils.behaviors.mouse import (  # noqa: E402
+    MouseBehavior, MouseBehaviorCallback, MouseRotate, MouseTranslate, MouseWheelZoom, MouseZoom,
+)
+from .utils.behaviors.vp import OrbitBehavior, ViewPlatformAWTBehavior, ViewPlatformBehavior  # noqa: E402
+
+__all__ += [
+    "MouseBehavior", "MouseBehaviorCallback", "MouseRotate", "MouseTranslate", "MouseWheelZoom", "MouseZoom",
+    "OrbitBehavior", "ViewPlatformAWTBehavior", "ViewPlatformBehavior",
 ]
 
 from .components.appearance.pbr_material import PBRMaterial  # noqa: E402  (not a Java3D class)

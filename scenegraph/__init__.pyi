@@ -7,7 +7,7 @@ import builtins
 import enum
 from typing import Any
 
-__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning']
+__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning']
 
 __version__: str
 
@@ -609,6 +609,78 @@ class Behavior(Leaf):
     def wakeup_on(self, condition: WakeupCondition) -> None:
         """Arm ``condition`` (only from ``initialize`` or ``process_stimulus``, as Java3D)."""
 
+class Billboard(Behavior):
+    """Java3D ``Billboard``: keeps a TransformGroup's +Z axis pointing at the primary View's eye."""
+    ROTATE_ABOUT_AXIS: int
+    ROTATE_ABOUT_POINT: int
+    def __init__(self, tg: TransformGroup | None = ..., mode: int | None = ..., axis_or_point: Any = ..., *, axis: Any = ..., point: Any = ...) -> None: ...
+    @property
+    def alignment_axis(self) -> Vector3f:
+        """The alignment axis as given (not normalized); fills ``axis`` when given and returns it. Property over :meth:`get_alignment_axis` / :meth:`set_alignment_axis` (Java3D ``getAlignmentAxis()`` / ``setAlignmentAxis()``)."""
+    @alignment_axis.setter
+    def alignment_axis(self, value: Any) -> None: ...
+    @property
+    def alignment_mode(self) -> int:
+        """ROTATE_ABOUT_AXIS or ROTATE_ABOUT_POINT. Property over :meth:`get_alignment_mode` / :meth:`set_alignment_mode` (Java3D ``getAlignmentMode()`` / ``setAlignmentMode()``)."""
+    @alignment_mode.setter
+    def alignment_mode(self, value: int) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> Billboard:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new Billboard with this one's attributes."""
+    def clone_node(self, force_duplicate: bool = ...) -> Billboard:
+        """Java3D ``cloneNode``: a new Billboard with this one's attributes."""
+    def getAlignmentAxis(self, axis: Any = ...) -> Vector3f:
+        """Java3D spelling of :meth:`get_alignment_axis`. The alignment axis as given (not normalized); fills ``axis`` when given and returns it."""
+    def getAlignmentMode(self) -> int:
+        """Java3D spelling of :meth:`get_alignment_mode`. ROTATE_ABOUT_AXIS or ROTATE_ABOUT_POINT."""
+    def getRotationPoint(self, point: Any = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_rotation_point`. The rotation point; fills ``point`` when given and returns it."""
+    def getTarget(self) -> TransformGroup | None:
+        """Java3D spelling of :meth:`get_target`. The TransformGroup this billboard writes."""
+    def get_alignment_axis(self, axis: Any = ...) -> Vector3f:
+        """The alignment axis as given (not normalized); fills ``axis`` when given and returns it."""
+    def get_alignment_mode(self) -> int:
+        """ROTATE_ABOUT_AXIS or ROTATE_ABOUT_POINT."""
+    def get_rotation_point(self, point: Any = ...) -> Point3f:
+        """The rotation point; fills ``point`` when given and returns it."""
+    def get_target(self) -> TransformGroup | None:
+        """The TransformGroup this billboard writes."""
+    def initialize(self) -> None:
+        """Java3D ``Billboard.initialize``: arm the passive ``WakeupOnElapsedFrames(0, true)``."""
+    def processStimulus(self, criteria: Any) -> None:
+        """Java3D spelling of :meth:`process_stimulus`. Java3D ``Billboard.processStimulus``: write the target's rotation, then re-arm (module doc)."""
+    def process_stimulus(self, criteria: Any) -> None:
+        """Java3D ``Billboard.processStimulus``: write the target's rotation, then re-arm (module doc)."""
+    @property
+    def rotation_point(self) -> Point3f:
+        """The rotation point; fills ``point`` when given and returns it. Property over :meth:`get_rotation_point` / :meth:`set_rotation_point` (Java3D ``getRotationPoint()`` / ``setRotationPoint()``)."""
+    @rotation_point.setter
+    def rotation_point(self, value: Any) -> None: ...
+    def setAlignmentAxis(self, *axis: Any) -> None:
+        """Java3D spelling of :meth:`set_alignment_axis`. The axis of ROTATE_ABOUT_AXIS: ``(Vector3f)`` or ``(x, y, z)``, stored as Java floats."""
+    def setAlignmentMode(self, mode: int) -> None:
+        """Java3D spelling of :meth:`set_alignment_mode`. ROTATE_ABOUT_AXIS or ROTATE_ABOUT_POINT (IllegalArgumentException otherwise)."""
+    def setRotationPoint(self, *point: Any) -> None:
+        """Java3D spelling of :meth:`set_rotation_point`. The point ROTATE_ABOUT_POINT turns about: ``(Point3f)`` or ``(x, y, z)``, as Java floats."""
+    def setTarget(self, tg: TransformGroup | None) -> None:
+        """Java3D spelling of :meth:`set_target`. The TransformGroup this billboard writes (None: the billboard does nothing)."""
+    def set_alignment_axis(self, *axis: Any) -> None:
+        """The axis of ROTATE_ABOUT_AXIS: ``(Vector3f)`` or ``(x, y, z)``, stored as Java floats."""
+    def set_alignment_mode(self, mode: int) -> None:
+        """ROTATE_ABOUT_AXIS or ROTATE_ABOUT_POINT (IllegalArgumentException otherwise)."""
+    def set_rotation_point(self, *point: Any) -> None:
+        """The point ROTATE_ABOUT_POINT turns about: ``(Point3f)`` or ``(x, y, z)``, as Java floats."""
+    def set_target(self, tg: TransformGroup | None) -> None:
+        """The TransformGroup this billboard writes (None: the billboard does nothing)."""
+    @property
+    def target(self) -> TransformGroup | None:
+        """The TransformGroup this billboard writes. Property over :meth:`get_target` / :meth:`set_target` (Java3D ``getTarget()`` / ``setTarget()``)."""
+    @target.setter
+    def target(self, value: TransformGroup | None) -> None: ...
+    def updateNodeReferences(self, reference_table: Any) -> None:
+        """Java3D spelling of :meth:`update_node_references`. Java3D ``Billboard.updateNodeReferences``: the target becomes its copy made by the cloneTree."""
+    def update_node_references(self, reference_table: Any) -> None:
+        """Java3D ``Billboard.updateNodeReferences``: the target becomes its copy made by the cloneTree."""
+
 class BitSet:
     """``java.util.BitSet``, as far as Switch masks need it."""
     def __eq__(self, other: Any) -> bool: ...
@@ -1162,6 +1234,45 @@ class DirectionalLight(Light):
         """Java3D spelling of :meth:`set_direction`. Java3D ``setDirection``: ``(Vector3f)`` or ``(x, y, z)``, in the light's local coordinates."""
     def set_direction(self, *direction: Any) -> None:
         """Java3D ``setDirection``: ``(Vector3f)`` or ``(x, y, z)``, in the light's local coordinates."""
+
+class DistanceLOD(LOD):
+    """Java3D ``DistanceLOD``: selects the Switch child by the viewer's distance (module doc)."""
+    def __init__(self, distances: Any = ..., position: Any = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> DistanceLOD:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new DistanceLOD with this one's distances, position and switches."""
+    def clone_node(self, force_duplicate: bool = ...) -> DistanceLOD:
+        """Java3D ``cloneNode``: a new DistanceLOD with this one's distances, position and switches."""
+    def getDistance(self, which_distance: int) -> float:
+        """Java3D spelling of :meth:`get_distance`. The cut-off distance at ``which_distance``."""
+    def getPosition(self, position: Any = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_position`. The position; fills ``position`` when given and returns it."""
+    def get_distance(self, which_distance: int) -> float:
+        """The cut-off distance at ``which_distance``."""
+    def get_position(self, position: Any = ...) -> Point3f:
+        """The position; fills ``position`` when given and returns it."""
+    def initialize(self) -> None:
+        """Java3D ``DistanceLOD.initialize``: arm the passive ``WakeupOnElapsedFrames(0, true)``."""
+    def numDistances(self) -> int:
+        """Java3D spelling of :meth:`num_distances`. How many cut-off distances (one less than the levels of detail)."""
+    def num_distances(self) -> int:
+        """How many cut-off distances (one less than the levels of detail)."""
+    @property
+    def position(self) -> Point3f:
+        """The position; fills ``position`` when given and returns it. Property over :meth:`get_position` / :meth:`set_position` (Java3D ``getPosition()`` / ``setPosition()``)."""
+    @position.setter
+    def position(self, value: Any) -> None: ...
+    def processStimulus(self, criteria: Any) -> None:
+        """Java3D spelling of :meth:`process_stimulus`. Java3D ``DistanceLOD.processStimulus``: select the level for the viewer's distance, re-arm."""
+    def process_stimulus(self, criteria: Any) -> None:
+        """Java3D ``DistanceLOD.processStimulus``: select the level for the viewer's distance, re-arm."""
+    def setDistance(self, which_distance: int, distance: float) -> None:
+        """Java3D spelling of :meth:`set_distance`. Set the cut-off distance at ``which_distance`` (a Java double: kept as given)."""
+    def setPosition(self, *position: Any) -> None:
+        """Java3D spelling of :meth:`set_position`. Where the viewer's distance is measured from (local): ``(Point3f)`` or ``(x, y, z)``."""
+    def set_distance(self, which_distance: int, distance: float) -> None:
+        """Set the cut-off distance at ``which_distance`` (a Java double: kept as given)."""
+    def set_position(self, *position: Any) -> None:
+        """Where the viewer's distance is measured from (local): ``(Point3f)`` or ``(x, y, z)``."""
 
 class Enumeration:
     """A ``java.util.Enumeration`` over a snapshot, that is also a Python sequence."""
@@ -1919,6 +2030,50 @@ class IndexedTriangleFanArray(_TriangleFanPrimitives, IndexedGeometryStripArray)
 class IndexedTriangleStripArray(_TriangleStripPrimitives, IndexedGeometryStripArray):
     """Java3D ``IndexedTriangleStripArray``: odd triangles flipped so all keep the strip's winding."""
 
+class InputEvent(AWTEvent):
+    """``java.awt.event.InputEvent``: an event with a time and keyboard/mouse modifiers."""
+    ALT_DOWN_MASK: int
+    ALT_GRAPH_DOWN_MASK: int
+    ALT_GRAPH_MASK: int
+    ALT_MASK: int
+    BUTTON1_DOWN_MASK: int
+    BUTTON1_MASK: int
+    BUTTON2_DOWN_MASK: int
+    BUTTON2_MASK: int
+    BUTTON3_DOWN_MASK: int
+    BUTTON3_MASK: int
+    CTRL_DOWN_MASK: int
+    CTRL_MASK: int
+    META_DOWN_MASK: int
+    META_MASK: int
+    SHIFT_DOWN_MASK: int
+    SHIFT_MASK: int
+    def __init__(self, id: int, source: Any = ..., when: int = ..., modifiers: int = ..., **fields: Any) -> None: ...
+    def getModifiers(self) -> int:
+        """Java3D spelling of :meth:`get_modifiers`."""
+    def getModifiersEx(self) -> int:
+        """Java3D spelling of :meth:`get_modifiers_ex`."""
+    def getWhen(self) -> int:
+        """Java3D spelling of :meth:`get_when`."""
+    def get_modifiers(self) -> int: ...
+    def get_modifiers_ex(self) -> int: ...
+    def get_when(self) -> int: ...
+    def isAltDown(self) -> bool:
+        """Java3D spelling of :meth:`is_alt_down`."""
+    def isAltGraphDown(self) -> bool:
+        """Java3D spelling of :meth:`is_alt_graph_down`."""
+    def isControlDown(self) -> bool:
+        """Java3D spelling of :meth:`is_control_down`."""
+    def isMetaDown(self) -> bool:
+        """Java3D spelling of :meth:`is_meta_down`."""
+    def isShiftDown(self) -> bool:
+        """Java3D spelling of :meth:`is_shift_down`."""
+    def is_alt_down(self) -> bool: ...
+    def is_alt_graph_down(self) -> bool: ...
+    def is_control_down(self) -> bool: ...
+    def is_meta_down(self) -> bool: ...
+    def is_shift_down(self) -> bool: ...
+
 class Interpolator(Behavior):
     """Java3D ``Interpolator``: a Behavior driven by an :class:`~scenegraph.behaviors.alpha.Alpha`."""
     def __init__(self, alpha: Alpha | None = ...) -> None: ...
@@ -2031,6 +2186,150 @@ class KBSplinePathInterpolator(_SplinePath):
         """Java3D ``setKeyFrame``: replace the key frame given at ``index`` (no knot checks, as in Java3D)."""
     def set_key_frames(self, key_frames: Any) -> None:
         """Java3D ``setKeyFrames``: replace all the key frames (checked as in the constructor)."""
+
+class KeyEvent(InputEvent):
+    """``java.awt.event.KeyEvent(source, id, when, modifiers, keyCode, keyChar[, keyLocation])`` with AWT's virtual key codes (``VK_*``: the values of ``java.awt.event.KeyEvent``)."""
+    CHAR_UNDEFINED: str
+    KEY_LOCATION_LEFT: int
+    KEY_LOCATION_NUMPAD: int
+    KEY_LOCATION_RIGHT: int
+    KEY_LOCATION_STANDARD: int
+    KEY_LOCATION_UNKNOWN: int
+    VK_0: int
+    VK_1: int
+    VK_2: int
+    VK_3: int
+    VK_4: int
+    VK_5: int
+    VK_6: int
+    VK_7: int
+    VK_8: int
+    VK_9: int
+    VK_A: int
+    VK_ADD: int
+    VK_ALT: int
+    VK_B: int
+    VK_BACK_SPACE: int
+    VK_C: int
+    VK_COMMA: int
+    VK_CONTROL: int
+    VK_D: int
+    VK_DELETE: int
+    VK_DIVIDE: int
+    VK_DOWN: int
+    VK_E: int
+    VK_END: int
+    VK_ENTER: int
+    VK_EQUALS: int
+    VK_ESCAPE: int
+    VK_F: int
+    VK_F1: int
+    VK_F10: int
+    VK_F11: int
+    VK_F12: int
+    VK_F2: int
+    VK_F3: int
+    VK_F4: int
+    VK_F5: int
+    VK_F6: int
+    VK_F7: int
+    VK_F8: int
+    VK_F9: int
+    VK_G: int
+    VK_H: int
+    VK_HOME: int
+    VK_I: int
+    VK_INSERT: int
+    VK_J: int
+    VK_K: int
+    VK_KP_DOWN: int
+    VK_KP_LEFT: int
+    VK_KP_RIGHT: int
+    VK_KP_UP: int
+    VK_L: int
+    VK_LEFT: int
+    VK_M: int
+    VK_META: int
+    VK_MINUS: int
+    VK_MULTIPLY: int
+    VK_N: int
+    VK_O: int
+    VK_P: int
+    VK_PAGE_DOWN: int
+    VK_PAGE_UP: int
+    VK_PERIOD: int
+    VK_Q: int
+    VK_R: int
+    VK_RIGHT: int
+    VK_S: int
+    VK_SHIFT: int
+    VK_SLASH: int
+    VK_SPACE: int
+    VK_SUBTRACT: int
+    VK_T: int
+    VK_TAB: int
+    VK_U: int
+    VK_UNDEFINED: int
+    VK_UP: int
+    VK_V: int
+    VK_W: int
+    VK_X: int
+    VK_Y: int
+    VK_Z: int
+    def __init__(self, source: Any, id: int, when: int = ..., modifiers: int = ..., key_code: int = ..., key_char: str = ..., key_location: int = ...) -> None: ...
+    def getKeyChar(self) -> str:
+        """Java3D spelling of :meth:`get_key_char`."""
+    def getKeyCode(self) -> int:
+        """Java3D spelling of :meth:`get_key_code`."""
+    def getKeyLocation(self) -> int:
+        """Java3D spelling of :meth:`get_key_location`."""
+    def get_key_char(self) -> str: ...
+    def get_key_code(self) -> int: ...
+    def get_key_location(self) -> int: ...
+
+class LOD(Behavior):
+    """Java3D ``LOD``: an abstract behavior that selects one child of each Switch in its list."""
+    def __init__(self) -> None: ...
+    def addSwitch(self, switch_node: Switch) -> None:
+        """Java3D spelling of :meth:`add_switch`. Append ``switch_node`` to the list of switches."""
+    def add_switch(self, switch_node: Switch) -> None:
+        """Append ``switch_node`` to the list of switches."""
+    def getAllSwitches(self) -> Enumeration:
+        """Java3D spelling of :meth:`get_all_switches`. An Enumeration of the switches, in order."""
+    def getSwitch(self, index: int) -> Switch:
+        """Java3D spelling of :meth:`get_switch`. The switch at ``index``."""
+    def get_all_switches(self) -> Enumeration:
+        """An Enumeration of the switches, in order."""
+    def get_switch(self, index: int) -> Switch:
+        """The switch at ``index``."""
+    def indexOfSwitch(self, switch_node: Switch) -> int:
+        """Java3D spelling of :meth:`index_of_switch`. The index of ``switch_node`` in the list (by identity), or -1."""
+    def index_of_switch(self, switch_node: Switch) -> int:
+        """The index of ``switch_node`` in the list (by identity), or -1."""
+    def insertSwitch(self, switch_node: Switch, index: int) -> None:
+        """Java3D spelling of :meth:`insert_switch`. Insert ``switch_node`` at ``index`` (0 .. numSwitches())."""
+    def insert_switch(self, switch_node: Switch, index: int) -> None:
+        """Insert ``switch_node`` at ``index`` (0 .. numSwitches())."""
+    def numSwitches(self) -> int:
+        """Java3D spelling of :meth:`num_switches`. How many switches this LOD drives."""
+    def num_switches(self) -> int:
+        """How many switches this LOD drives."""
+    def removeAllSwitches(self) -> None:
+        """Java3D spelling of :meth:`remove_all_switches`. Remove every switch (last first, as Java3D)."""
+    def removeSwitch(self, index_or_switch: Any) -> None:
+        """Java3D spelling of :meth:`remove_switch`. ``removeSwitch(int index)``, or ``removeSwitch(Switch)`` (no change when it is not listed)."""
+    def remove_all_switches(self) -> None:
+        """Remove every switch (last first, as Java3D)."""
+    def remove_switch(self, index_or_switch: Any) -> None:
+        """``removeSwitch(int index)``, or ``removeSwitch(Switch)`` (no change when it is not listed)."""
+    def setSwitch(self, switch_node: Switch, index: int) -> None:
+        """Java3D spelling of :meth:`set_switch`. Replace the switch at ``index`` with ``switch_node``."""
+    def set_switch(self, switch_node: Switch, index: int) -> None:
+        """Replace the switch at ``index`` with ``switch_node``."""
+    def updateNodeReferences(self, reference_table: Any) -> None:
+        """Java3D spelling of :meth:`update_node_references`. Java3D ``LOD.updateNodeReferences``: each switch becomes its copy made by the cloneTree."""
+    def update_node_references(self, reference_table: Any) -> None:
+        """Java3D ``LOD.updateNodeReferences``: each switch becomes its copy made by the cloneTree."""
 
 class Leaf(Node):
     """Java3D ``Leaf``: a node with no children (abstract)."""
@@ -2678,6 +2977,155 @@ class MeshFileLoader(LoaderBase):
     """Loads ``.ply``, ``.stl`` and ``.off`` files (module doc)."""
     def load(self, path: Any) -> SceneBase: ...
 
+class MouseBehavior(Behavior):
+    """Java3D ``MouseBehavior``: the state and the event handling the mouse manipulators share (abstract)."""
+    INVERT_INPUT: int
+    MANUAL_WAKEUP: int
+    def __init__(self, *args: Any) -> None: ...
+    def addListener(self, c: Any) -> None:
+        """Java3D spelling of :meth:`add_listener`. Take the events of component ``c`` too (listener mode only: IllegalStateException otherwise)."""
+    def add_listener(self, c: Any) -> None:
+        """Take the events of component ``c`` too (listener mode only: IllegalStateException otherwise)."""
+    def getTransformGroup(self) -> TransformGroup | None:
+        """Java3D spelling of :meth:`get_transform_group`."""
+    def get_transform_group(self) -> TransformGroup | None: ...
+    def initialize(self) -> None: ...
+    def processMouseEvent(self, evt: MouseEvent) -> None:
+        """Java3D spelling of :meth:`process_mouse_event`. Track the button: pressed, released (which also ends a manual wakeup)."""
+    def processStimulus(self, criteria: Any) -> None:
+        """Java3D spelling of :meth:`process_stimulus`."""
+    def process_mouse_event(self, evt: MouseEvent) -> None:
+        """Track the button: pressed, released (which also ends a manual wakeup)."""
+    def process_stimulus(self, criteria: Any) -> None: ...
+    def setTransformGroup(self, transform_group: TransformGroup | None) -> None:
+        """Java3D spelling of :meth:`set_transform_group`. Work on ``transform_group`` from now on (the next drag is only remembered, as Java3D does)."""
+    def set_transform_group(self, transform_group: TransformGroup | None) -> None:
+        """Work on ``transform_group`` from now on (the next drag is only remembered, as Java3D does)."""
+    def setupCallback(self, callback: MouseBehaviorCallback | None) -> None:
+        """Java3D spelling of :meth:`setup_callback`. Call ``callback.transformChanged(type, transform)`` after every change."""
+    def setup_callback(self, callback: MouseBehaviorCallback | None) -> None:
+        """Call ``callback.transformChanged(type, transform)`` after every change."""
+    def transformChanged(self, transform: Transform3D) -> None:
+        """Java3D spelling of :meth:`transform_changed`. Called after every change with the transform just set (override it; does nothing)."""
+    def transform_changed(self, transform: Transform3D) -> None:
+        """Called after every change with the transform just set (override it; does nothing)."""
+    def wakeup(self) -> None:
+        """With MANUAL_WAKEUP: let the next drags act (until the button is released)."""
+
+class MouseBehaviorCallback:
+    """Java3D ``MouseBehaviorCallback``: ``transformChanged(type, transform)`` after each change."""
+    ROTATE: int
+    TRANSLATE: int
+    ZOOM: int
+    def transformChanged(self, type: int, transform: Transform3D) -> None: ...
+    def transform_changed(self, type: int, transform: Transform3D) -> None:
+        """Called with ROTATE, TRANSLATE or ZOOM and the transform just set (override it)."""
+
+class MouseEvent(InputEvent):
+    """``java.awt.event.MouseEvent(source, id, when, modifiers, x, y, clickCount, popupTrigger[, button])``."""
+    BUTTON1: int
+    BUTTON2: int
+    BUTTON3: int
+    NOBUTTON: int
+    def __init__(self, source: Any, id: int, when: int = ..., modifiers: int = ..., x: int = ..., y: int = ..., click_count: int = ..., popup_trigger: bool = ..., button: int = ...) -> None: ...
+    def getButton(self) -> int:
+        """Java3D spelling of :meth:`get_button`."""
+    def getClickCount(self) -> int:
+        """Java3D spelling of :meth:`get_click_count`."""
+    def getX(self) -> int:
+        """Java3D spelling of :meth:`get_x`."""
+    def getY(self) -> int:
+        """Java3D spelling of :meth:`get_y`."""
+    def get_button(self) -> int: ...
+    def get_click_count(self) -> int: ...
+    def get_x(self) -> int: ...
+    def get_y(self) -> int: ...
+    def isPopupTrigger(self) -> bool:
+        """Java3D spelling of :meth:`is_popup_trigger`."""
+    def is_popup_trigger(self) -> bool: ...
+
+class MouseRotate(MouseBehavior):
+    """Java3D ``MouseRotate``: a left drag turns the group about its own origin (dy about x, dx about y, ``x_factor = y_factor = 0.03`` rad per pixel), its translation kept."""
+    def __init__(self, *args: Any) -> None: ...
+    def doProcess(self, evt: MouseEvent) -> None:
+        """Java3D spelling of :meth:`do_process`."""
+    def do_process(self, evt: MouseEvent) -> None: ...
+    def getXFactor(self) -> float:
+        """Java3D spelling of :meth:`get_x_factor`."""
+    def getYFactor(self) -> float:
+        """Java3D spelling of :meth:`get_y_factor`."""
+    def get_x_factor(self) -> float: ...
+    def get_y_factor(self) -> float: ...
+    def initialize(self) -> None: ...
+    def setFactor(self, factor: float, y_factor: float | None = ...) -> None:
+        """Java3D spelling of :meth:`set_factor`. ``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
+    def set_factor(self, factor: float, y_factor: float | None = ...) -> None:
+        """``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
+
+class MouseTranslate(MouseBehavior):
+    """Java3D ``MouseTranslate``: a right drag (Meta down, Alt not) moves the group by ``(dx * x_factor, -dy * y_factor, 0)``, 0.02 units per pixel; a jump of 50 pixels or more is only remembered."""
+    def __init__(self, *args: Any) -> None: ...
+    def doProcess(self, evt: MouseEvent) -> None:
+        """Java3D spelling of :meth:`do_process`."""
+    def do_process(self, evt: MouseEvent) -> None: ...
+    def getXFactor(self) -> float:
+        """Java3D spelling of :meth:`get_x_factor`."""
+    def getYFactor(self) -> float:
+        """Java3D spelling of :meth:`get_y_factor`."""
+    def get_x_factor(self) -> float: ...
+    def get_y_factor(self) -> float: ...
+    def initialize(self) -> None: ...
+    def setFactor(self, factor: float, y_factor: float | None = ...) -> None:
+        """Java3D spelling of :meth:`set_factor`. ``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
+    def set_factor(self, factor: float, y_factor: float | None = ...) -> None:
+        """``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
+
+class MouseWheelEvent(MouseEvent):
+    """``java.awt.event.MouseWheelEvent(source, id, when, modifiers, x, y, clickCount, popupTrigger, scrollType, scrollAmount, wheelRotation)``: ``getUnitsToScroll()`` is ``scrollAmount * wheelRotation`` (negative: away from the user)."""
+    WHEEL_BLOCK_SCROLL: int
+    WHEEL_UNIT_SCROLL: int
+    def __init__(self, source: Any, id: int, when: int = ..., modifiers: int = ..., x: int = ..., y: int = ..., click_count: int = ..., popup_trigger: bool = ..., scroll_type: int = ..., scroll_amount: int = ..., wheel_rotation: int = ...) -> None: ...
+    def getScrollAmount(self) -> int:
+        """Java3D spelling of :meth:`get_scroll_amount`."""
+    def getScrollType(self) -> int:
+        """Java3D spelling of :meth:`get_scroll_type`."""
+    def getUnitsToScroll(self) -> int:
+        """Java3D spelling of :meth:`get_units_to_scroll`."""
+    def getWheelRotation(self) -> int:
+        """Java3D spelling of :meth:`get_wheel_rotation`."""
+    def get_scroll_amount(self) -> int: ...
+    def get_scroll_type(self) -> int: ...
+    def get_units_to_scroll(self) -> int: ...
+    def get_wheel_rotation(self) -> int: ...
+
+class MouseWheelZoom(MouseBehavior):
+    """Java3D ``MouseWheelZoom`` (1.3.2): each wheel event moves the group along z by ``unitsToScroll * z_factor`` (0.1), unit scrolling only; the first event after the group is set is only remembered."""
+    def __init__(self, *args: Any) -> None: ...
+    def doProcess(self, evt: MouseEvent) -> None:
+        """Java3D spelling of :meth:`do_process`."""
+    def do_process(self, evt: MouseEvent) -> None: ...
+    def getFactor(self) -> float:
+        """Java3D spelling of :meth:`get_factor`."""
+    def get_factor(self) -> float: ...
+    def initialize(self) -> None: ...
+    def setFactor(self, factor: float) -> None:
+        """Java3D spelling of :meth:`set_factor`."""
+    def set_factor(self, factor: float) -> None: ...
+
+class MouseZoom(MouseBehavior):
+    """Java3D ``MouseZoom``: a middle drag (Alt down, Meta not) moves the group along z by ``dy * z_factor``, 0.04 units per pixel."""
+    def __init__(self, *args: Any) -> None: ...
+    def doProcess(self, evt: MouseEvent) -> None:
+        """Java3D spelling of :meth:`do_process`."""
+    def do_process(self, evt: MouseEvent) -> None: ...
+    def getFactor(self) -> float:
+        """Java3D spelling of :meth:`get_factor`."""
+    def get_factor(self) -> float: ...
+    def initialize(self) -> None: ...
+    def setFactor(self, factor: float) -> None:
+        """Java3D spelling of :meth:`set_factor`."""
+    def set_factor(self, factor: float) -> None: ...
+
 class MultiTransformGroup(_JavaNames):
     """Java3D ``MultiTransformGroup``: a chain of TransformGroups, index 0 on top."""
     def __init__(self, num_transforms: int = ...) -> None: ...
@@ -2858,6 +3306,110 @@ class ObjectFile(LoaderBase):
         """The crease angle given to the constructor (radians; -1.0 by default, as Java3D)."""
     def load(self, path: Any) -> SceneBase:
         """Read the OBJ file at ``path``; FileNotFoundError, IncorrectFormatException, ParsingErrorException."""
+
+class OrbitBehavior(ViewPlatformAWTBehavior):
+    """Java3D ``OrbitBehavior``: ``()``, ``(c)``, ``(c, flags)`` with ``c`` a Canvas3D (module doc)."""
+    DISABLE_ROTATE: int
+    DISABLE_TRANSLATE: int
+    DISABLE_ZOOM: int
+    PROPORTIONAL_ZOOM: int
+    REVERSE_ALL: int
+    REVERSE_ROTATE: int
+    REVERSE_TRANSLATE: int
+    REVERSE_ZOOM: int
+    STOP_ZOOM: int
+    def __init__(self, c: Any = ..., flags: int = ...) -> None: ...
+    def getMinRadius(self) -> float:
+        """Java3D spelling of :meth:`get_min_radius`."""
+    def getRotXFactor(self) -> float:
+        """Java3D spelling of :meth:`get_rot_x_factor`."""
+    def getRotYFactor(self) -> float:
+        """Java3D spelling of :meth:`get_rot_y_factor`."""
+    def getRotateEnable(self) -> bool:
+        """Java3D spelling of :meth:`get_rotate_enable`."""
+    def getRotationCenter(self, center: Point3d) -> None:
+        """Java3D spelling of :meth:`get_rotation_center`."""
+    def getTransXFactor(self) -> float:
+        """Java3D spelling of :meth:`get_trans_x_factor`."""
+    def getTransYFactor(self) -> float:
+        """Java3D spelling of :meth:`get_trans_y_factor`."""
+    def getTranslateEnable(self) -> bool:
+        """Java3D spelling of :meth:`get_translate_enable`."""
+    def getZoomEnable(self) -> bool:
+        """Java3D spelling of :meth:`get_zoom_enable`."""
+    def getZoomFactor(self) -> float:
+        """Java3D spelling of :meth:`get_zoom_factor`."""
+    def get_min_radius(self) -> float: ...
+    def get_rot_x_factor(self) -> float: ...
+    def get_rot_y_factor(self) -> float: ...
+    def get_rotate_enable(self) -> bool: ...
+    def get_rotation_center(self, center: Point3d) -> None: ...
+    def get_trans_x_factor(self) -> float: ...
+    def get_trans_y_factor(self) -> float: ...
+    def get_translate_enable(self) -> bool: ...
+    def get_zoom_enable(self) -> bool: ...
+    def get_zoom_factor(self) -> float: ...
+    def integrateTransforms(self) -> None:
+        """Java3D spelling of :meth:`integrate_transforms`."""
+    def integrate_transforms(self) -> None: ...
+    def processAwtEvents(self, events: list[Any]) -> None:
+        """Java3D spelling of :meth:`process_awt_events`."""
+    def processMouseEvent(self, evt: MouseEvent) -> None:
+        """Java3D spelling of :meth:`process_mouse_event`."""
+    def process_awt_events(self, events: list[Any]) -> None: ...
+    def process_mouse_event(self, evt: MouseEvent) -> None: ...
+    def setMinRadius(self, r: float) -> None:
+        """Java3D spelling of :meth:`set_min_radius`. The radius STOP_ZOOM and proportional zoom stop at (IllegalArgumentException below 0)."""
+    def setProportionalZoom(self, state: bool) -> None:
+        """Java3D spelling of :meth:`set_proportional_zoom`."""
+    def setReverseRotate(self, state: bool) -> None:
+        """Java3D spelling of :meth:`set_reverse_rotate`."""
+    def setReverseTranslate(self, state: bool) -> None:
+        """Java3D spelling of :meth:`set_reverse_translate`."""
+    def setReverseZoom(self, state: bool) -> None:
+        """Java3D spelling of :meth:`set_reverse_zoom`."""
+    def setRotFactors(self, xfactor: float, yfactor: float) -> None:
+        """Java3D spelling of :meth:`set_rot_factors`."""
+    def setRotXFactor(self, xfactor: float) -> None:
+        """Java3D spelling of :meth:`set_rot_x_factor`."""
+    def setRotYFactor(self, yfactor: float) -> None:
+        """Java3D spelling of :meth:`set_rot_y_factor`."""
+    def setRotateEnable(self, enabled: bool) -> None:
+        """Java3D spelling of :meth:`set_rotate_enable`."""
+    def setRotationCenter(self, center: Point3d) -> None:
+        """Java3D spelling of :meth:`set_rotation_center`."""
+    def setTransFactors(self, xfactor: float, yfactor: float) -> None:
+        """Java3D spelling of :meth:`set_trans_factors`."""
+    def setTransXFactor(self, xfactor: float) -> None:
+        """Java3D spelling of :meth:`set_trans_x_factor`."""
+    def setTransYFactor(self, yfactor: float) -> None:
+        """Java3D spelling of :meth:`set_trans_y_factor`."""
+    def setTranslateEnable(self, enabled: bool) -> None:
+        """Java3D spelling of :meth:`set_translate_enable`."""
+    def setViewingPlatform(self, vp: Any) -> None:
+        """Java3D spelling of :meth:`set_viewing_platform`."""
+    def setZoomEnable(self, enabled: bool) -> None:
+        """Java3D spelling of :meth:`set_zoom_enable`."""
+    def setZoomFactor(self, zfactor: float) -> None:
+        """Java3D spelling of :meth:`set_zoom_factor`."""
+    def set_min_radius(self, r: float) -> None:
+        """The radius STOP_ZOOM and proportional zoom stop at (IllegalArgumentException below 0)."""
+    def set_proportional_zoom(self, state: bool) -> None: ...
+    def set_reverse_rotate(self, state: bool) -> None: ...
+    def set_reverse_translate(self, state: bool) -> None: ...
+    def set_reverse_zoom(self, state: bool) -> None: ...
+    def set_rot_factors(self, xfactor: float, yfactor: float) -> None: ...
+    def set_rot_x_factor(self, xfactor: float) -> None: ...
+    def set_rot_y_factor(self, yfactor: float) -> None: ...
+    def set_rotate_enable(self, enabled: bool) -> None: ...
+    def set_rotation_center(self, center: Point3d) -> None: ...
+    def set_trans_factors(self, xfactor: float, yfactor: float) -> None: ...
+    def set_trans_x_factor(self, xfactor: float) -> None: ...
+    def set_trans_y_factor(self, yfactor: float) -> None: ...
+    def set_translate_enable(self, enabled: bool) -> None: ...
+    def set_viewing_platform(self, vp: Any) -> None: ...
+    def set_zoom_enable(self, enabled: bool) -> None: ...
+    def set_zoom_factor(self, zfactor: float) -> None: ...
 
 class OrderedGroup(Group):
     """Java3D ``OrderedGroup``: children drawn in index order, or in ``childIndexOrder``."""
@@ -6172,6 +6724,60 @@ class ViewPlatform(Leaf):
     @view_attach_policy.setter
     def view_attach_policy(self, value: int) -> None: ...
 
+class ViewPlatformAWTBehavior(ViewPlatformBehavior):
+    """Java3D ``ViewPlatformAWTBehavior`` (abstract): queued AWT events, ``processAWTEvents`` and ``integrateTransforms`` once per frame while in motion (module doc)."""
+    KEY_LISTENER: int
+    MOUSE_LISTENER: int
+    MOUSE_MOTION_LISTENER: int
+    MOUSE_WHEEL_LISTENER: int
+    POST_ID: int
+    def __init__(self, *args: Any) -> None: ...
+    def initialize(self) -> None: ...
+    def integrateTransforms(self) -> None:
+        """Java3D spelling of :meth:`integrate_transforms`. Compute and set the new view platform transform (subclasses define it)."""
+    def integrate_transforms(self) -> None:
+        """Compute and set the new view platform transform (subclasses define it)."""
+    def processAwtEvents(self, events: list[Any]) -> None:
+        """Java3D spelling of :meth:`process_awt_events`. Handle the events queued since the last frame, in the order they came (subclasses define it)."""
+    def processStimulus(self, criteria: Any) -> None:
+        """Java3D spelling of :meth:`process_stimulus`."""
+    def process_awt_events(self, events: list[Any]) -> None:
+        """Handle the events queued since the last frame, in the order they came (subclasses define it)."""
+    def process_stimulus(self, criteria: Any) -> None: ...
+    def queueAwtEvent(self, e: Any) -> None:
+        """Java3D spelling of :meth:`queue_awt_event`. Queue ``e`` for the next frame (Java3D: what the listeners do with each event)."""
+    def queue_awt_event(self, e: Any) -> None:
+        """Queue ``e`` for the next frame (Java3D: what the listeners do with each event)."""
+    def setListenerFlags(self, listener_flags: int) -> None:
+        """Java3D spelling of :meth:`set_listener_flags`."""
+    def setViewingPlatform(self, vp: Any) -> None:
+        """Java3D spelling of :meth:`set_viewing_platform`."""
+    def set_listener_flags(self, listener_flags: int) -> None: ...
+    def set_viewing_platform(self, vp: Any) -> None: ...
+
+class ViewPlatformBehavior(Behavior):
+    """Java3D ``ViewPlatformBehavior`` (abstract): a behavior moving a ViewingPlatform's transform."""
+    def __init__(self) -> None: ...
+    def getHomeTransform(self, home: Transform3D) -> None:
+        """Java3D spelling of :meth:`get_home_transform`. Copy the home transform into ``home`` (which is left as it is when there is none)."""
+    def getViewingPlatform(self) -> Any:
+        """Java3D spelling of :meth:`get_viewing_platform`."""
+    def get_home_transform(self, home: Transform3D) -> None:
+        """Copy the home transform into ``home`` (which is left as it is when there is none)."""
+    def get_viewing_platform(self) -> Any: ...
+    def goHome(self) -> None:
+        """Java3D spelling of :meth:`go_home`. Set the view platform transform to the home transform, when both exist."""
+    def go_home(self) -> None:
+        """Set the view platform transform to the home transform, when both exist."""
+    def setHomeTransform(self, home: Transform3D | None) -> None:
+        """Java3D spelling of :meth:`set_home_transform`. The transform :meth:`go_home` restores (a copy; None: none)."""
+    def setViewingPlatform(self, vp: Any) -> None:
+        """Java3D spelling of :meth:`set_viewing_platform`. Called by ``ViewingPlatform.setViewPlatformBehavior`` (applications should not call it)."""
+    def set_home_transform(self, home: Transform3D | None) -> None:
+        """The transform :meth:`go_home` restores (a copy; None: none)."""
+    def set_viewing_platform(self, vp: Any) -> None:
+        """Called by ``ViewingPlatform.setViewPlatformBehavior`` (applications should not call it)."""
+
 class Viewer(_JavaNames):
     """Java3D ``Viewer``: a View with its PhysicalBody, PhysicalEnvironment and Canvas3D(s)."""
     def __init__(self, canvas: Any = ..., physical_body: PhysicalBody | None = ..., physical_environment: PhysicalEnvironment | None = ..., set_visible: bool = ...) -> None: ...
@@ -6217,6 +6823,8 @@ class ViewingPlatform(BranchGroup):
         """Java3D spelling of :meth:`get_universe`."""
     def getViewPlatform(self) -> ViewPlatform:
         """Java3D spelling of :meth:`get_view_platform`."""
+    def getViewPlatformBehavior(self) -> Any:
+        """Java3D spelling of :meth:`get_view_platform_behavior`. The ViewPlatformBehavior set, or None."""
     def getViewPlatformTransform(self) -> TransformGroup:
         """Java3D spelling of :meth:`get_view_platform_transform`. The bottom TransformGroup, just above the ViewPlatform."""
     def getViewers(self) -> list[Any] | None:
@@ -6225,6 +6833,8 @@ class ViewingPlatform(BranchGroup):
     def get_platform_geometry(self) -> BranchGroup | None: ...
     def get_universe(self) -> Any: ...
     def get_view_platform(self) -> ViewPlatform: ...
+    def get_view_platform_behavior(self) -> Any:
+        """The ViewPlatformBehavior set, or None."""
     def get_view_platform_transform(self) -> TransformGroup:
         """The bottom TransformGroup, just above the ViewPlatform."""
     def get_viewers(self) -> list[Any] | None:
@@ -6237,6 +6847,8 @@ class ViewingPlatform(BranchGroup):
         """Java3D spelling of :meth:`set_universe`."""
     def setViewPlatform(self, vp: ViewPlatform) -> None:
         """Java3D spelling of :meth:`set_view_platform`. Replace the ViewPlatform under the bottom TransformGroup; every Viewer follows it."""
+    def setViewPlatformBehavior(self, behavior: Any) -> None:
+        """Java3D spelling of :meth:`set_view_platform_behavior`. Java3D ``setViewPlatformBehavior``: ``behavior`` (a ViewPlatformBehavior, such as an OrbitBehavior) moves this platform's view platform transform; the one set before is detached and told ``setViewingPlatform(None)``; None removes it. Allowed while live, as in Java3D."""
     def set_nominal_viewing_transform(self) -> None:
         """Move the ViewPlatform to z = 1/tan(fov/2), so x in [-1, 1] at z = 0 fills the window width."""
     def set_platform_geometry(self, pg: BranchGroup | None) -> None:
@@ -6244,6 +6856,8 @@ class ViewingPlatform(BranchGroup):
     def set_universe(self, universe: Any) -> None: ...
     def set_view_platform(self, vp: ViewPlatform) -> None:
         """Replace the ViewPlatform under the bottom TransformGroup; every Viewer follows it."""
+    def set_view_platform_behavior(self, behavior: Any) -> None:
+        """Java3D ``setViewPlatformBehavior``: ``behavior`` (a ViewPlatformBehavior, such as an OrbitBehavior) moves this platform's view platform transform; the one set before is detached and told ``setViewingPlatform(None)``; None removes it. Allowed while live, as in Java3D."""
 
 class VirtualUniverse(_JavaNames):
     """Java3D ``VirtualUniverse``: the top of the scene graph, holding Locales."""

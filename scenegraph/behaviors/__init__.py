@@ -6,9 +6,11 @@ and the clock (:mod:`.clock`); ``docs/behaviors.md`` describes the model.
 """
 
 from .alpha import Alpha, default_alpha_clock
-from .awt import AWTEvent, WakeupOnAWTEvent
+from .awt import AWTEvent, InputEvent, KeyEvent, MouseEvent, MouseWheelEvent, WakeupOnAWTEvent
 from .behavior import Behavior
+from .billboard import Billboard
 from .clock import Clock, ManualClock, RealTimeClock
+from .lod import LOD, DistanceLOD
 from .regions import (
     WakeupOnCollisionEntry,
     WakeupOnCollisionExit,
@@ -50,3 +52,5 @@ __all__ += [
     "RotPosPathInterpolator", "RotPosScalePathInterpolator", "RotationInterpolator", "RotationPathInterpolator",
     "ScaleInterpolator", "SwitchValueInterpolator", "TransformInterpolator", "TransparencyInterpolator",
 ]
+__all__ += ["Billboard", "DistanceLOD", "LOD"]
+__all__ += ["InputEvent", "KeyEvent", "MouseEvent", "MouseWheelEvent"]

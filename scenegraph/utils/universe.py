@@ -28,6 +28,7 @@ from ..nodes.universe import Locale, VirtualUniverse
 from ..math.vecmath import Vector3d
 from ..view.physical import PhysicalBody, PhysicalEnvironment
 from ..view.view import View
+from .behaviors.vp import ViewPlatformBehavior
 
 __all__ = ["MultiTransformGroup", "SimpleUniverse", "Viewer", "ViewingPlatform"]
 
@@ -78,6 +79,7 @@ class ViewingPlatform(BranchGroup):
         self._viewers: list = []
         self._universe = None
         self._platform_geometry = None
+        self._behaviors: BranchGroup | None = None  # the BranchGroup holding the ViewPlatformBehavior
         for bit in (Group.ALLOW_CHILDREN_WRITE, Group.ALLOW_CHILDREN_EXTEND, BranchGroup.ALLOW_DETACH):
             self.set_capability(bit)
         self._mtg = MultiTransformGroup(num_transforms)
@@ -144,6 +146,46 @@ class ViewingPlatform(BranchGroup):
 
     def get_platform_geometry(self) -> BranchGroup | None:
         return self._platform_geometry
+
+    def set_view_platform_behavior(self, behavior) -> None:
+        """Java3D ``setViewPlatformBehavior``: ``behavior`` (a ViewPlatformBehavior, such as an
+        OrbitBehavior) moves this platform's view platform transform; the one set before is detached and
+        told ``setViewingPlatform(None)``; None removes it.  Allowed while live, as in Java3D."""
+        if behavior is not None and not isinstance(behavior, ViewPlatformBehavior):
+            raise TypeError(f"ViewingPlatform.setViewPlatformBehavior takes a ViewPlatformBehavior, got {behavior!r}")
+        if self._behaviors is not None:
+            self._remove_view_platform_behavior(self._behaviors.get_child(0))
+        if behavior is not None:
+            self._add_view_platform_behavior(behavior)
+
+    def get_view_platform_behavior(self):
+        """The ViewPlatformBehavior set, or None."""
+        return None if self._behaviors is None else self._behaviors.get_child(0)
+
+    def _add_view_platform_behavior(self, behavior) -> None:
+        behavior.set_viewing_platform(self)
+        if self._behaviors is None:
+            self._behaviors = BranchGroup()
+            self._behaviors.set_capability(BranchGroup.ALLOW_DETACH)
+            self._behaviors.set_capability(Group.ALLOW_CHILDREN_WRITE)
+        else:
+            self._behaviors.detach()
+        self._behaviors.add_child(behavior)
+        self.add_child(self._behaviors)
+
+    def _remove_view_platform_behavior(self, behavior) -> None:
+        if self._behaviors is None:
+            return
+        self._behaviors.detach()
+        for i in range(self._behaviors.num_children()):
+            if self._behaviors.get_child(i) is behavior:
+                behavior.set_viewing_platform(None)
+                self._behaviors.remove_child(i)
+                break
+        if self._behaviors.num_children() == 0:
+            self._behaviors = None
+        else:
+            self.add_child(self._behaviors)
 
     def get_viewers(self) -> list | None:
         """The Viewers using this platform (None when there are none, as in Java3D)."""
