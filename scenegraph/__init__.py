@@ -114,6 +114,10 @@ __all__ += [
     "OrbitBehavior", "ViewPlatformAWTBehavior", "ViewPlatformBehavior",
 ]
 
+from .utils.viewer import show  # noqa: E402  (not a Java3D function)
+
+__all__ += ["show"]
+
 from .components.appearance.pbr_material import PBRMaterial  # noqa: E402  (not a Java3D class)
 
 __all__ += ["PBRMaterial"]
@@ -127,6 +131,25 @@ __all__ += [
     "load", "Loader", "LoaderBase", "Scene", "SceneBase", "IncorrectFormatException", "ParsingErrorException",
     "ObjectFile", "GltfLoader", "MeshFileLoader", "LoaderWarning",
 ]
+
+from .utils.picking import PickCanvas, PickIntersection, PickResult, PickTool  # noqa: E402
+
+__all__ += ["PickTool", "PickCanvas", "PickResult", "PickIntersection"]
+
+from .nodes.oriented_shape3d import OrientedShape3D  # noqa: E402
+
+__all__ += ["OrientedShape3D"]
+
+from .utils.behaviors.keyboard import KeyNavigator, KeyNavigatorBehavior  # noqa: E402
+
+__all__ += ["KeyNavigator", "KeyNavigatorBehavior"]
+
+from . import _notebook  # noqa: E402  (Jupyter display: a Python extra)
+
+for _shown in (Node, VirtualUniverse):
+    _shown._repr_png_ = _notebook.repr_png
+Node._repr_html_ = _notebook.repr_html
+del _shown
 
 from . import _compat  # noqa: E402  (the flat layout's module paths, see docs/architecture.md)
 

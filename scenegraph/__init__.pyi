@@ -7,7 +7,7 @@ import builtins
 import enum
 from typing import Any
 
-__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning']
+__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'KeyNavigator', 'KeyNavigatorBehavior']
 
 __version__: str
 
@@ -863,6 +863,22 @@ class BranchGroup(Group):
         """Freeze the branch: from now on every node of it obeys its capability bits."""
     def detach(self) -> None:
         """Remove this branch from its parent Group or Locale."""
+    def pickAll(self, pick_shape: Any) -> Any:
+        """Java3D spelling of :meth:`pick_all`. Java3D ``pickAll(PickShape)``: SceneGraphPaths of every pickable Shape3D whose world bounds meet ``pick_shape``, or None. IllegalStateException if this BranchGroup is not live."""
+    def pickAllSorted(self, pick_shape: Any) -> Any:
+        """Java3D spelling of :meth:`pick_all_sorted`. Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None."""
+    def pickAny(self, pick_shape: Any) -> Any:
+        """Java3D spelling of :meth:`pick_any`. Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None."""
+    def pickClosest(self, pick_shape: Any) -> Any:
+        """Java3D spelling of :meth:`pick_closest`. Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None."""
+    def pick_all(self, pick_shape: Any) -> Any:
+        """Java3D ``pickAll(PickShape)``: SceneGraphPaths of every pickable Shape3D whose world bounds meet ``pick_shape``, or None. IllegalStateException if this BranchGroup is not live."""
+    def pick_all_sorted(self, pick_shape: Any) -> Any:
+        """Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None."""
+    def pick_any(self, pick_shape: Any) -> Any:
+        """Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None."""
+    def pick_closest(self, pick_shape: Any) -> Any:
+        """Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None."""
 
 class Canvas3D(_JavaNames):
     """Java3D ``Canvas3D``: a drawing surface for one View, on-screen or off-screen."""
@@ -870,6 +886,10 @@ class Canvas3D(_JavaNames):
     FIELD_LEFT: int
     FIELD_RIGHT: int
     def __init__(self, graphics_configuration: GraphicsConfiguration | None = ..., off_screen: bool = ...) -> None: ...
+    def closeWindow(self) -> None:
+        """Java3D spelling of :meth:`close_window`. Close this canvas's window, if one is open (``SimpleUniverse.cleanup`` does it)."""
+    def close_window(self) -> None:
+        """Close this canvas's window, if one is open (``SimpleUniverse.cleanup`` does it)."""
     def getCenterEyeInImagePlate(self, position: Any = ...) -> Point3d:
         """Java3D spelling of :meth:`get_center_eye_in_image_plate`. The derived (centre) eye in image-plate coordinates, meters; the manual eyes' mean without a View."""
     def getDepth(self) -> Any:
@@ -883,7 +903,7 @@ class Canvas3D(_JavaNames):
     def getInverseVworldProjection(self, left: Transform3D | None = ..., right: Transform3D | None = ...) -> Any:
         """Java3D spelling of :meth:`get_inverse_vworld_projection`. The inverse of :meth:`get_vworld_projection` (clip to virtual world)."""
     def getLeftEyeInImagePlate(self, position: Any = ...) -> Point3d:
-        """Java3D spelling of :meth:`get_left_eye_in_image_plate`. The left eye in image-plate coordinates: the centre eye (canvases are monoscopic)."""
+        """Java3D spelling of :meth:`get_left_eye_in_image_plate`. The left eye in image-plate coordinates: with stereo enabled, the PhysicalBody's left eye as the View's eyepoint policy places it; otherwise the centre eye (the canvas is monoscopic)."""
     def getLeftManualEyeInImagePlate(self, position: Any = ...) -> Point3d:
         """Java3D spelling of :meth:`get_left_manual_eye_in_image_plate`."""
     def getMonoscopicViewPolicy(self) -> int:
@@ -897,19 +917,25 @@ class Canvas3D(_JavaNames):
     def getPhysicalWidth(self) -> float:
         """Java3D spelling of :meth:`get_physical_width`. The canvas width in meters on its Screen3D."""
     def getRightEyeInImagePlate(self, position: Any = ...) -> Point3d:
-        """Java3D spelling of :meth:`get_right_eye_in_image_plate`. The right eye in image-plate coordinates: the centre eye (canvases are monoscopic)."""
+        """Java3D spelling of :meth:`get_right_eye_in_image_plate`. The right eye in image-plate coordinates (see :meth:`get_left_eye_in_image_plate`)."""
     def getRightManualEyeInImagePlate(self, position: Any = ...) -> Point3d:
         """Java3D spelling of :meth:`get_right_manual_eye_in_image_plate`."""
     def getScreen3D(self) -> Screen3D:
         """Java3D spelling of :meth:`get_screen3d`. The Screen3D this canvas is on."""
     def getSize(self) -> Any:
         """Java3D spelling of :meth:`get_size`."""
+    def getStereoAvailable(self) -> bool:
+        """Java3D spelling of :meth:`get_stereo_available`. Whether this canvas can draw stereo: an off-screen canvas can (:meth:`render_stereo`); an on-screen one cannot (its window is monoscopic)."""
+    def getStereoEnable(self) -> bool:
+        """Java3D spelling of :meth:`get_stereo_enable`."""
     def getView(self) -> View | None:
         """Java3D spelling of :meth:`get_view`. The View this canvas was added to (``View.addCanvas3D``), or None."""
     def getVworldProjection(self, left: Transform3D | None = ..., right: Transform3D | None = ...) -> Any:
         """Java3D spelling of :meth:`get_vworld_projection`. Java3D ``getVworldProjection``: virtual world to clip coordinates, ``ecToCc · vpcToEc · vworldToVpc``."""
     def getWidth(self) -> int:
         """Java3D spelling of :meth:`get_width`. Width in pixels: the off-screen buffer's for an off-screen canvas (0 without a buffer)."""
+    def getWindow(self) -> Any:
+        """Java3D spelling of :meth:`get_window`. The open window (``scenegraph.backend.window.CanvasWindow``), or None."""
     def get_center_eye_in_image_plate(self, position: Any = ...) -> Point3d:
         """The derived (centre) eye in image-plate coordinates, meters; the manual eyes' mean without a View."""
     def get_depth(self) -> Any:
@@ -921,7 +947,7 @@ class Canvas3D(_JavaNames):
     def get_inverse_vworld_projection(self, left: Transform3D | None = ..., right: Transform3D | None = ...) -> Any:
         """The inverse of :meth:`get_vworld_projection` (clip to virtual world)."""
     def get_left_eye_in_image_plate(self, position: Any = ...) -> Point3d:
-        """The left eye in image-plate coordinates: the centre eye (canvases are monoscopic)."""
+        """The left eye in image-plate coordinates: with stereo enabled, the PhysicalBody's left eye as the View's eyepoint policy places it; otherwise the centre eye (the canvas is monoscopic)."""
     def get_left_manual_eye_in_image_plate(self, position: Any = ...) -> Point3d: ...
     def get_monoscopic_view_policy(self) -> int: ...
     def get_off_screen_buffer(self) -> ImageComponent2D | None: ...
@@ -930,17 +956,22 @@ class Canvas3D(_JavaNames):
     def get_physical_width(self) -> float:
         """The canvas width in meters on its Screen3D."""
     def get_right_eye_in_image_plate(self, position: Any = ...) -> Point3d:
-        """The right eye in image-plate coordinates: the centre eye (canvases are monoscopic)."""
+        """The right eye in image-plate coordinates (see :meth:`get_left_eye_in_image_plate`)."""
     def get_right_manual_eye_in_image_plate(self, position: Any = ...) -> Point3d: ...
     def get_screen3d(self) -> Screen3D:
         """The Screen3D this canvas is on."""
     def get_size(self) -> Any: ...
+    def get_stereo_available(self) -> bool:
+        """Whether this canvas can draw stereo: an off-screen canvas can (:meth:`render_stereo`); an on-screen one cannot (its window is monoscopic)."""
+    def get_stereo_enable(self) -> bool: ...
     def get_view(self) -> View | None:
         """The View this canvas was added to (``View.addCanvas3D``), or None."""
     def get_vworld_projection(self, left: Transform3D | None = ..., right: Transform3D | None = ...) -> Any:
         """Java3D ``getVworldProjection``: virtual world to clip coordinates, ``ecToCc · vpcToEc · vworldToVpc``."""
     def get_width(self) -> int:
         """Width in pixels: the off-screen buffer's for an off-screen canvas (0 without a buffer)."""
+    def get_window(self) -> Any:
+        """The open window (``scenegraph.backend.window.CanvasWindow``), or None."""
     def isOffScreen(self) -> bool:
         """Java3D spelling of :meth:`is_off_screen`."""
     def isRendererRunning(self) -> bool:
@@ -952,6 +983,10 @@ class Canvas3D(_JavaNames):
         """Property over :meth:`get_off_screen_buffer` / :meth:`set_off_screen_buffer` (Java3D ``getOffScreenBuffer()`` / ``setOffScreenBuffer()``)."""
     @off_screen_buffer.setter
     def off_screen_buffer(self, value: ImageComponent2D | None) -> None: ...
+    def openWindow(self, title: str = ...) -> Any:
+        """Java3D spelling of :meth:`open_window`. Open this on-screen canvas's window now (a Python extra; Java3D shows a canvas with its AWT frame). The window draws continuously on its own thread until closed: every frame runs the universe's behaviors and draws through the off-screen path, so it shows what a snapshot shows; its mouse and keyboard input is posted to the universe as AWT events whose source is this canvas; resizing it resizes the canvas (the View's window policies apply). IllegalStateException for an off-screen canvas or where no window can be opened (no display)."""
+    def open_window(self, title: str = ...) -> Any:
+        """Open this on-screen canvas's window now (a Python extra; Java3D shows a canvas with its AWT frame). The window draws continuously on its own thread until closed: every frame runs the universe's behaviors and draws through the off-screen path, so it shows what a snapshot shows; its mouse and keyboard input is posted to the universe as AWT events whose source is this canvas; resizing it resizes the canvas (the View's window policies apply). IllegalStateException for an off-screen canvas or where no window can be opened (no display)."""
     def postRender(self) -> None:
         """Java3D spelling of :meth:`post_render`. Called after each frame is drawn, before it is stored (override it)."""
     def postSwap(self) -> None:
@@ -970,10 +1005,14 @@ class Canvas3D(_JavaNames):
         """Java3D spelling of :meth:`render_field`. Called once per frame with FIELD_ALL, between the opaque and transparent passes in Java3D."""
     def renderOffScreenBuffer(self) -> None:
         """Java3D spelling of :meth:`render_off_screen_buffer`. Draw one frame into the off-screen buffer (synchronously; see the module doc)."""
+    def renderStereo(self, time: float | None = ...) -> Any:
+        """Java3D spelling of :meth:`render_stereo`. Draw the left and the right eye images of one frame: ``(left, right)``, each ``(H, W, 3) uint8``."""
     def render_field(self, field_desc: int) -> None:
         """Called once per frame with FIELD_ALL, between the opaque and transparent passes in Java3D."""
     def render_off_screen_buffer(self) -> None:
         """Draw one frame into the off-screen buffer (synchronously; see the module doc)."""
+    def render_stereo(self, time: float | None = ...) -> Any:
+        """Draw the left and the right eye images of one frame: ``(left, right)``, each ``(H, W, 3) uint8``."""
     @property
     def screen3d(self) -> Screen3D:
         """Read-only: get_screen3d()."""
@@ -989,6 +1028,8 @@ class Canvas3D(_JavaNames):
         """Java3D spelling of :meth:`set_right_manual_eye_in_image_plate`."""
     def setSize(self, width: int, height: int | None = ...) -> None:
         """Java3D spelling of :meth:`set_size`. AWT ``setSize``: the on-screen size in pixels (ignored for off-screen canvases, as in Java3D)."""
+    def setStereoEnable(self, flag: bool) -> None:
+        """Java3D spelling of :meth:`set_stereo_enable`. Java3D ``setStereoEnable``: draw a left and a right eye image (see :meth:`render_stereo`)."""
     def set_left_manual_eye_in_image_plate(self, position: Any) -> None: ...
     def set_monoscopic_view_policy(self, policy: int) -> None: ...
     def set_off_screen_buffer(self, buffer: ImageComponent2D | None) -> None:
@@ -998,6 +1039,8 @@ class Canvas3D(_JavaNames):
     def set_right_manual_eye_in_image_plate(self, position: Any) -> None: ...
     def set_size(self, width: int, height: int | None = ...) -> None:
         """AWT ``setSize``: the on-screen size in pixels (ignored for off-screen canvases, as in Java3D)."""
+    def set_stereo_enable(self, flag: bool) -> None:
+        """Java3D ``setStereoEnable``: draw a left and a right eye image (see :meth:`render_stereo`)."""
     def startRenderer(self) -> None:
         """Java3D spelling of :meth:`start_renderer`."""
     def start_renderer(self) -> None: ...
@@ -2287,6 +2330,30 @@ class KeyEvent(InputEvent):
     def get_key_code(self) -> int: ...
     def get_key_location(self) -> int: ...
 
+class KeyNavigator(_JavaNames):
+    """Java3D ``KeyNavigator(targetTG)``: key state in, a new transform for ``targetTG`` each frame."""
+    def __init__(self, target_tg: TransformGroup, clock: Any = ...) -> None: ...
+    def integrateTransformChanges(self, now: float | None = ...) -> None:
+        """Java3D spelling of :meth:`integrate_transform_changes`. Write the target's transform for this frame from the keys down and the time since the last frame (``now``, ms; the clock given to the constructor when None)."""
+    def integrate_transform_changes(self, now: float | None = ...) -> None:
+        """Write the target's transform for this frame from the keys down and the time since the last frame (``now``, ms; the clock given to the constructor when None)."""
+    def processKeyEvent(self, key_event: KeyEvent) -> None:
+        """Java3D spelling of :meth:`process_key_event`. Take a KEY_PRESSED or KEY_RELEASED event into the key state."""
+    def process_key_event(self, key_event: KeyEvent) -> None:
+        """Take a KEY_PRESSED or KEY_RELEASED event into the key state."""
+
+class KeyNavigatorBehavior(Behavior):
+    """Java3D ``KeyNavigatorBehavior(targetTG)`` / ``(c, targetTG)``: the KeyNavigator driven by key events each frame (give it scheduling bounds). With a component ``c`` (Java3D's listener form: a Canvas3D, or None and ``addListener`` later) it takes only the key events whose source it is."""
+    def __init__(self, *args: Any) -> None: ...
+    def addListener(self, c: Any) -> None:
+        """Java3D spelling of :meth:`add_listener`. Take the key events of component ``c`` too (only when made with a component)."""
+    def add_listener(self, c: Any) -> None:
+        """Take the key events of component ``c`` too (only when made with a component)."""
+    def initialize(self) -> None: ...
+    def processStimulus(self, criteria: Any) -> None:
+        """Java3D spelling of :meth:`process_stimulus`."""
+    def process_stimulus(self, criteria: Any) -> None: ...
+
 class LOD(Behavior):
     """Java3D ``LOD``: an abstract behavior that selects one child of each Switch in its list."""
     def __init__(self) -> None: ...
@@ -2584,6 +2651,22 @@ class Locale(_JavaNames):
     def numBranchGraphs(self) -> int:
         """Java3D spelling of :meth:`num_branch_graphs`."""
     def num_branch_graphs(self) -> int: ...
+    def pickAll(self, pick_shape: Any) -> Any:
+        """Java3D spelling of :meth:`pick_all`. Java3D ``pickAll(PickShape)``: SceneGraphPaths of every pickable Shape3D of this Locale whose world bounds meet ``pick_shape``, or None."""
+    def pickAllSorted(self, pick_shape: Any) -> Any:
+        """Java3D spelling of :meth:`pick_all_sorted`. Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None."""
+    def pickAny(self, pick_shape: Any) -> Any:
+        """Java3D spelling of :meth:`pick_any`. Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None."""
+    def pickClosest(self, pick_shape: Any) -> Any:
+        """Java3D spelling of :meth:`pick_closest`. Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None."""
+    def pick_all(self, pick_shape: Any) -> Any:
+        """Java3D ``pickAll(PickShape)``: SceneGraphPaths of every pickable Shape3D of this Locale whose world bounds meet ``pick_shape``, or None."""
+    def pick_all_sorted(self, pick_shape: Any) -> Any:
+        """Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None."""
+    def pick_any(self, pick_shape: Any) -> Any:
+        """Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None."""
+    def pick_closest(self, pick_shape: Any) -> Any:
+        """Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None."""
     def removeBranchGraph(self, branch_group: BranchGroup) -> None:
         """Java3D spelling of :meth:`remove_branch_graph`. Detach a branch graph; it always needs ALLOW_DETACH (even when not live, as in Java3D)."""
     def remove_branch_graph(self, branch_group: BranchGroup) -> None:
@@ -3446,6 +3529,92 @@ class OrderedGroup(Group):
         """Java3D spelling of :meth:`set_child_index_order`."""
     def set_child_index_order(self, child_index_order: Any) -> None: ...
 
+class OrientedShape3D(Shape3D):
+    """Java3D ``OrientedShape3D``: a Shape3D whose +Z axis is turned towards each view's eye."""
+    ALLOW_AXIS_READ: int
+    ALLOW_AXIS_WRITE: int
+    ALLOW_MODE_READ: int
+    ALLOW_MODE_WRITE: int
+    ALLOW_POINT_READ: int
+    ALLOW_POINT_WRITE: int
+    ALLOW_SCALE_READ: int
+    ALLOW_SCALE_WRITE: int
+    ROTATE_ABOUT_AXIS: int
+    ROTATE_ABOUT_POINT: int
+    ROTATE_NONE: int
+    def __init__(self, geometry: Geometry | None = ..., appearance: Any = ..., mode: int | None = ..., axis_or_point: Any = ..., constant_scale_enable: bool | None = ..., scale: float | None = ..., *, axis: Any = ..., point: Any = ...) -> None: ...
+    @property
+    def alignment_axis(self) -> Vector3f:
+        """The alignment axis as given (not normalized); fills ``axis`` when given and returns it. Property over :meth:`get_alignment_axis` / :meth:`set_alignment_axis` (Java3D ``getAlignmentAxis()`` / ``setAlignmentAxis()``)."""
+    @alignment_axis.setter
+    def alignment_axis(self, value: Any) -> None: ...
+    @property
+    def alignment_mode(self) -> int:
+        """ROTATE_ABOUT_AXIS, ROTATE_ABOUT_POINT or ROTATE_NONE (ALLOW_MODE_READ). Property over :meth:`get_alignment_mode` / :meth:`set_alignment_mode` (Java3D ``getAlignmentMode()`` / ``setAlignmentMode()``)."""
+    @alignment_mode.setter
+    def alignment_mode(self, value: int) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> OrientedShape3D:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new OrientedShape3D with this one's geometry, appearance, orientation."""
+    def clone_node(self, force_duplicate: bool = ...) -> OrientedShape3D:
+        """Java3D ``cloneNode``: a new OrientedShape3D with this one's geometry, appearance, orientation."""
+    @property
+    def constant_scale_enable(self) -> bool:
+        """The constant scale enable flag (ALLOW_SCALE_READ). Property over :meth:`get_constant_scale_enable` / :meth:`set_constant_scale_enable` (Java3D ``getConstantScaleEnable()`` / ``setConstantScaleEnable()``)."""
+    @constant_scale_enable.setter
+    def constant_scale_enable(self, value: bool) -> None: ...
+    def getAlignmentAxis(self, axis: Any = ...) -> Vector3f:
+        """Java3D spelling of :meth:`get_alignment_axis`. The alignment axis as given (not normalized); fills ``axis`` when given and returns it."""
+    def getAlignmentMode(self) -> int:
+        """Java3D spelling of :meth:`get_alignment_mode`. ROTATE_ABOUT_AXIS, ROTATE_ABOUT_POINT or ROTATE_NONE (ALLOW_MODE_READ)."""
+    def getConstantScaleEnable(self) -> bool:
+        """Java3D spelling of :meth:`get_constant_scale_enable`. The constant scale enable flag (ALLOW_SCALE_READ)."""
+    def getRotationPoint(self, point: Any = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_rotation_point`. The rotation point; fills ``point`` when given and returns it (ALLOW_POINT_READ)."""
+    def getScale(self) -> float:
+        """Java3D spelling of :meth:`get_scale`. The scale used when constant scale is enabled (ALLOW_SCALE_READ)."""
+    def get_alignment_axis(self, axis: Any = ...) -> Vector3f:
+        """The alignment axis as given (not normalized); fills ``axis`` when given and returns it."""
+    def get_alignment_mode(self) -> int:
+        """ROTATE_ABOUT_AXIS, ROTATE_ABOUT_POINT or ROTATE_NONE (ALLOW_MODE_READ)."""
+    def get_constant_scale_enable(self) -> bool:
+        """The constant scale enable flag (ALLOW_SCALE_READ)."""
+    def get_rotation_point(self, point: Any = ...) -> Point3f:
+        """The rotation point; fills ``point`` when given and returns it (ALLOW_POINT_READ)."""
+    def get_scale(self) -> float:
+        """The scale used when constant scale is enabled (ALLOW_SCALE_READ)."""
+    def render_orientation(self) -> tuple[Any, ...]:
+        """Java3D ``OrientedShape3DRetained`` state, for the renderer (no capability check)."""
+    @property
+    def rotation_point(self) -> Point3f:
+        """The rotation point; fills ``point`` when given and returns it (ALLOW_POINT_READ). Property over :meth:`get_rotation_point` / :meth:`set_rotation_point` (Java3D ``getRotationPoint()`` / ``setRotationPoint()``)."""
+    @rotation_point.setter
+    def rotation_point(self, value: Any) -> None: ...
+    @property
+    def scale(self) -> float:
+        """The scale used when constant scale is enabled (ALLOW_SCALE_READ). Property over :meth:`get_scale` / :meth:`set_scale` (Java3D ``getScale()`` / ``setScale()``)."""
+    @scale.setter
+    def scale(self, value: float) -> None: ...
+    def setAlignmentAxis(self, *axis: Any) -> None:
+        """Java3D spelling of :meth:`set_alignment_axis`. The axis of ROTATE_ABOUT_AXIS: ``(Vector3f)`` or ``(x, y, z)``, stored as Java floats."""
+    def setAlignmentMode(self, mode: int) -> None:
+        """Java3D spelling of :meth:`set_alignment_mode`. ROTATE_ABOUT_AXIS, ROTATE_ABOUT_POINT or ROTATE_NONE (ALLOW_MODE_WRITE when live or compiled)."""
+    def setConstantScaleEnable(self, constant_scale_enable: bool) -> None:
+        """Java3D spelling of :meth:`set_constant_scale_enable`. Draw the shape at a constant size on the screen (module doc; ALLOW_SCALE_WRITE)."""
+    def setRotationPoint(self, *point: Any) -> None:
+        """Java3D spelling of :meth:`set_rotation_point`. The point ROTATE_ABOUT_POINT turns about: ``(Point3f)`` or ``(x, y, z)``, as Java floats."""
+    def setScale(self, scale: float) -> None:
+        """Java3D spelling of :meth:`set_scale`. The size factor used when constant scale is enabled (module doc; ALLOW_SCALE_WRITE)."""
+    def set_alignment_axis(self, *axis: Any) -> None:
+        """The axis of ROTATE_ABOUT_AXIS: ``(Vector3f)`` or ``(x, y, z)``, stored as Java floats."""
+    def set_alignment_mode(self, mode: int) -> None:
+        """ROTATE_ABOUT_AXIS, ROTATE_ABOUT_POINT or ROTATE_NONE (ALLOW_MODE_WRITE when live or compiled)."""
+    def set_constant_scale_enable(self, constant_scale_enable: bool) -> None:
+        """Draw the shape at a constant size on the screen (module doc; ALLOW_SCALE_WRITE)."""
+    def set_rotation_point(self, *point: Any) -> None:
+        """The point ROTATE_ABOUT_POINT turns about: ``(Point3f)`` or ``(x, y, z)``, as Java floats."""
+    def set_scale(self, scale: float) -> None:
+        """The size factor used when constant scale is enabled (module doc; ALLOW_SCALE_WRITE)."""
+
 class PBRMaterial(NodeComponent):
     """A glTF 2.0 metallic-roughness material; a scenegraph extension, **not a Java3D class**."""
     ALLOW_COMPONENT_READ: int
@@ -3826,6 +3995,345 @@ class PhysicalEnvironment(_JavaNames):
     def set_sensor(self, index: int, sensor: Any) -> None: ...
     def set_sensor_count(self, count: int) -> None:
         """Resize the sensor list, keeping the first sensors."""
+
+class PickBounds(PickShape):
+    """Java3D ``PickBounds``: ``()``, ``(bounds)``; the Bounds object is kept by reference, as in Java."""
+    def __init__(self, bounds: Bounds | None = ...) -> None: ...
+    def get(self) -> Bounds | None:
+        """Java ``get()``: the Bounds object itself."""
+    def set(self, bounds: Bounds | None) -> None:
+        """Java ``set(Bounds)``."""
+
+class PickCanvas(PickTool):
+    """Java3D ``PickCanvas(Canvas3D, BranchGroup)`` / ``PickCanvas(Canvas3D, Locale)``."""
+    def __init__(self, canvas: Canvas3D, root: Any) -> None: ...
+    def getCanvas(self) -> Canvas3D:
+        """Java3D spelling of :meth:`get_canvas`. Java ``getCanvas()``."""
+    def getPixelLocationInImagePlate(self, x: float, y: float) -> Point3d:
+        """Java3D spelling of :meth:`get_pixel_location_in_image_plate`. Java3D ``Canvas3D.getPixelLocationInImagePlate(x, y, pos)`` for this canvas (z = 0)."""
+    def getTolerance(self) -> float:
+        """Java3D spelling of :meth:`get_tolerance`. Java ``getTolerance()`` (2.0 by default)."""
+    def get_canvas(self) -> Canvas3D:
+        """Java ``getCanvas()``."""
+    def get_pixel_location_in_image_plate(self, x: float, y: float) -> Point3d:
+        """Java3D ``Canvas3D.getPixelLocationInImagePlate(x, y, pos)`` for this canvas (z = 0)."""
+    def get_tolerance(self) -> float:
+        """Java ``getTolerance()`` (2.0 by default)."""
+    def setShapeLocation(self, x_or_event: Any, y: int | None = ...) -> None:
+        """Java3D spelling of :meth:`set_shape_location`. Java ``setShapeLocation(MouseEvent)`` / ``setShapeLocation(int x, int y)``."""
+    def setTolerance(self, tolerance: float) -> None:
+        """Java3D spelling of :meth:`set_tolerance`. Java ``setTolerance(float)``: pixels (IllegalArgumentException when negative); redoes the last location."""
+    def set_shape_location(self, x_or_event: Any, y: int | None = ...) -> None:
+        """Java ``setShapeLocation(MouseEvent)`` / ``setShapeLocation(int x, int y)``."""
+    def set_tolerance(self, tolerance: float) -> None:
+        """Java ``setTolerance(float)``: pixels (IllegalArgumentException when negative); redoes the last location."""
+
+class PickCone(_Axis):
+    """Java3D ``PickCone`` (abstract): a cone from its origin; radius ``distance * tan(spreadAngle)``."""
+    def getSpreadAngle(self) -> float:
+        """Java3D spelling of :meth:`get_spread_angle`. Java ``getSpreadAngle()`` (radians; PI/64 by default)."""
+    def get_spread_angle(self) -> float:
+        """Java ``getSpreadAngle()`` (radians; PI/64 by default)."""
+
+class PickConeRay(PickCone):
+    """Java3D ``PickConeRay``: ``()``, ``(origin, direction, spreadAngle)``; spread angle PI/64 by default."""
+    def __init__(self, origin: Any = ..., direction: Any = ..., spread_angle: float = ...) -> None: ...
+    def set(self, origin: Any, direction: Any, spread_angle: float) -> None:
+        """Java ``set(Point3d origin, Vector3d direction, double spreadAngle)``."""
+
+class PickConeSegment(PickCone):
+    """Java3D ``PickConeSegment``: ``()``, ``(origin, end, spreadAngle)``."""
+    def __init__(self, origin: Any = ..., end: Any = ..., spread_angle: float = ...) -> None: ...
+    def set(self, origin: Any, end: Any, spread_angle: float) -> None:
+        """Java ``set(Point3d origin, Point3d end, double spreadAngle)``."""
+
+class PickCylinder(_Axis):
+    """Java3D ``PickCylinder`` (abstract): a cylinder of constant radius around a ray or a segment."""
+    def getRadius(self) -> float:
+        """Java3D spelling of :meth:`get_radius`. Java ``getRadius()``."""
+    def get_radius(self) -> float:
+        """Java ``getRadius()``."""
+
+class PickCylinderRay(PickCylinder):
+    """Java3D ``PickCylinderRay``: ``()``, ``(origin, direction, radius)``; origin, direction 0 and radius 0 by default."""
+    def __init__(self, origin: Any = ..., direction: Any = ..., radius: float = ...) -> None: ...
+    def set(self, origin: Any, direction: Any, radius: float) -> None:
+        """Java ``set(Point3d origin, Vector3d direction, double radius)``."""
+
+class PickCylinderSegment(PickCylinder):
+    """Java3D ``PickCylinderSegment``: ``()``, ``(start, end, radius)``."""
+    def __init__(self, start: Any = ..., end: Any = ..., radius: float = ...) -> None: ...
+    def set(self, start: Any, end: Any, radius: float) -> None:
+        """Java ``set(Point3d start, Point3d end, double radius)``."""
+
+class PickIntersection(_JavaNames):
+    """One intersection of a :class:`PickResult` (made by picking, not by users)."""
+    def __init__(self, result: Any, geometry_index: int, data: dict[Any, Any], hit: Any) -> None: ...
+    @property
+    def distance(self) -> float:
+        """Read-only: get_distance()."""
+    def geometryIsIndexed(self) -> bool:
+        """Java3D spelling of :meth:`geometry_is_indexed`. Java ``geometryIsIndexed()``."""
+    def geometry_is_indexed(self) -> bool:
+        """Java ``geometryIsIndexed()``."""
+    def getClosestVertexCoordinates(self) -> Point3d:
+        """Java3D spelling of :meth:`get_closest_vertex_coordinates`. Java ``getClosestVertexCoordinates()`` (local coordinates)."""
+    def getClosestVertexCoordinatesVW(self) -> Point3d:
+        """Java3D spelling of :meth:`get_closest_vertex_coordinates_vw`. Java ``getClosestVertexCoordinatesVW()``."""
+    def getClosestVertexIndex(self) -> int:
+        """Java3D spelling of :meth:`get_closest_vertex_index`. Java ``getClosestVertexIndex()``: which corner (0..k-1) of the primitive is closest to the point."""
+    def getDistance(self) -> float:
+        """Java3D spelling of :meth:`get_distance`. Java ``getDistance()``: from the pick shape's start, in virtual-world units."""
+    def getGeometryArray(self) -> Any:
+        """Java3D spelling of :meth:`get_geometry_array`. Java ``getGeometryArray()``."""
+    def getGeometryArrayIndex(self) -> int:
+        """Java3D spelling of :meth:`get_geometry_array_index`. Java ``getGeometryArrayIndex()``: which of the shape's geometries (its index in PickResult)."""
+    def getInterpWeights(self) -> Any:
+        """Java3D spelling of :meth:`get_interp_weights`. The corners' interpolation weights at the point (Java's package-private ``getInterpWeights``)."""
+    def getPointColor(self) -> Any:
+        """Java3D spelling of :meth:`get_point_color`. Java ``getPointColor()``: the weighted sum of the corners' colours (Color4f), or None."""
+    def getPointCoordinates(self) -> Point3d:
+        """Java3D spelling of :meth:`get_point_coordinates`. Java ``getPointCoordinates()``: the intersection point in the geometry's local coordinates."""
+    def getPointCoordinatesVW(self) -> Point3d:
+        """Java3D spelling of :meth:`get_point_coordinates_vw`. Java ``getPointCoordinatesVW()``: the intersection point in virtual-world coordinates."""
+    def getPointNormal(self) -> Any:
+        """Java3D spelling of :meth:`get_point_normal`. Java ``getPointNormal()``: the weighted sum of the corners' normals, or None without normals."""
+    def getPointTextureCoordinate(self, index: int) -> Any:
+        """Java3D spelling of :meth:`get_point_texture_coordinate`. Java ``getPointTextureCoordinate(int set)``: the weighted sum of the corners' texture coordinates."""
+    def getPrimitiveColors(self) -> Any:
+        """Java3D spelling of :meth:`get_primitive_colors`. Java ``getPrimitiveColors()``: the corners' colours as Color4f (alpha 1 for 3-component colours)."""
+    def getPrimitiveCoordinateIndices(self) -> Any:
+        """Java3D spelling of :meth:`get_primitive_coordinate_indices`. Java ``getPrimitiveCoordinateIndices()``: the corners' coordinate indices."""
+    def getPrimitiveCoordinates(self) -> Any:
+        """Java3D spelling of :meth:`get_primitive_coordinates`. Java ``getPrimitiveCoordinates()``: the corners in local coordinates."""
+    def getPrimitiveCoordinatesVW(self) -> Any:
+        """Java3D spelling of :meth:`get_primitive_coordinates_vw`. Java ``getPrimitiveCoordinatesVW()``: the corners in virtual-world coordinates."""
+    def getPrimitiveNormals(self) -> Any:
+        """Java3D spelling of :meth:`get_primitive_normals`. Java ``getPrimitiveNormals()``: the corners' normals, or None without normals."""
+    def getPrimitiveTexCoords(self, index: int) -> Any:
+        """Java3D spelling of :meth:`get_primitive_tex_coords`. Java ``getPrimitiveTexCoords(int set)``: the corners' texture coordinates (TexCoord3f), or None."""
+    def getPrimitiveVertexIndices(self) -> Any:
+        """Java3D spelling of :meth:`get_primitive_vertex_indices`. Java ``getPrimitiveVertexIndices()``: the corners' vertex indices (index-array positions when indexed)."""
+    def get_closest_vertex_coordinates(self) -> Point3d:
+        """Java ``getClosestVertexCoordinates()`` (local coordinates)."""
+    def get_closest_vertex_coordinates_vw(self) -> Point3d:
+        """Java ``getClosestVertexCoordinatesVW()``."""
+    def get_closest_vertex_index(self) -> int:
+        """Java ``getClosestVertexIndex()``: which corner (0..k-1) of the primitive is closest to the point."""
+    def get_distance(self) -> float:
+        """Java ``getDistance()``: from the pick shape's start, in virtual-world units."""
+    def get_geometry_array(self) -> Any:
+        """Java ``getGeometryArray()``."""
+    def get_geometry_array_index(self) -> int:
+        """Java ``getGeometryArrayIndex()``: which of the shape's geometries (its index in PickResult)."""
+    def get_interp_weights(self) -> Any:
+        """The corners' interpolation weights at the point (Java's package-private ``getInterpWeights``)."""
+    def get_point_color(self) -> Any:
+        """Java ``getPointColor()``: the weighted sum of the corners' colours (Color4f), or None."""
+    def get_point_coordinates(self) -> Point3d:
+        """Java ``getPointCoordinates()``: the intersection point in the geometry's local coordinates."""
+    def get_point_coordinates_vw(self) -> Point3d:
+        """Java ``getPointCoordinatesVW()``: the intersection point in virtual-world coordinates."""
+    def get_point_normal(self) -> Any:
+        """Java ``getPointNormal()``: the weighted sum of the corners' normals, or None without normals."""
+    def get_point_texture_coordinate(self, index: int) -> Any:
+        """Java ``getPointTextureCoordinate(int set)``: the weighted sum of the corners' texture coordinates."""
+    def get_primitive_colors(self) -> Any:
+        """Java ``getPrimitiveColors()``: the corners' colours as Color4f (alpha 1 for 3-component colours)."""
+    def get_primitive_coordinate_indices(self) -> Any:
+        """Java ``getPrimitiveCoordinateIndices()``: the corners' coordinate indices."""
+    def get_primitive_coordinates(self) -> Any:
+        """Java ``getPrimitiveCoordinates()``: the corners in local coordinates."""
+    def get_primitive_coordinates_vw(self) -> Any:
+        """Java ``getPrimitiveCoordinatesVW()``: the corners in virtual-world coordinates."""
+    def get_primitive_normals(self) -> Any:
+        """Java ``getPrimitiveNormals()``: the corners' normals, or None without normals."""
+    def get_primitive_tex_coords(self, index: int) -> Any:
+        """Java ``getPrimitiveTexCoords(int set)``: the corners' texture coordinates (TexCoord3f), or None."""
+    def get_primitive_vertex_indices(self) -> Any:
+        """Java ``getPrimitiveVertexIndices()``: the corners' vertex indices (index-array positions when indexed)."""
+    def toString(self) -> str:
+        """Java3D spelling of :meth:`to_string`."""
+    def to_string(self) -> str: ...
+
+class PickPoint(PickShape):
+    """Java3D ``PickPoint`` (deprecated in Java3D 1.4): ``()``, ``(location)``."""
+    def __init__(self, location: Any = ...) -> None: ...
+    def get(self, location: Any = ...) -> Any:
+        """Java ``get(Point3d location)``."""
+    def set(self, location: Any) -> None:
+        """Java ``set(Point3d location)``."""
+
+class PickRay(PickShape):
+    """Java3D ``PickRay``: ``()``, ``(origin, direction)``; an infinite ray (origin and direction start at 0)."""
+    def __init__(self, origin: Any = ..., direction: Any = ...) -> None: ...
+    def get(self, origin: Any = ..., direction: Any = ...) -> Any:
+        """Java ``get(Point3d origin, Vector3d direction)``: fills the given tuples; returns ``(origin, direction)``."""
+    def set(self, origin: Any, direction: Any) -> None:
+        """Java ``set(Point3d origin, Vector3d direction)``."""
+
+class PickResult(_JavaNames):
+    """Java3D ``PickResult``: ``(SceneGraphPath, PickShape)`` or ``(Node, Transform3D localToVworld, PickShape)``."""
+    BRANCH_GROUP: int
+    GROUP: int
+    LINK: int
+    MORPH: int
+    PRIMITIVE: int
+    SHAPE3D: int
+    SWITCH: int
+    TRANSFORM_GROUP: int
+    def __init__(self, *args: Any) -> None: ...
+    def getClosestIntersection(self, point: Any) -> Any:
+        """Java3D spelling of :meth:`get_closest_intersection`. Java ``getClosestIntersection(Point3d)``: the intersection whose VW point is closest to ``point``."""
+    def getFirstPickEnable(self) -> bool:
+        """Java3D spelling of :meth:`get_first_pick_enable`. Java ``getFirstPickEnable()``."""
+    def getGeometryArray(self) -> Any:
+        """Java3D spelling of :meth:`get_geometry_array`. Java ``getGeometryArray()``: the first GeometryArray, or None."""
+    def getGeometryArrays(self) -> list[Any]:
+        """Java3D spelling of :meth:`get_geometry_arrays`. Java ``getGeometryArrays()``."""
+    def getIntersection(self, index: int) -> PickIntersection:
+        """Java3D spelling of :meth:`get_intersection`. Java ``getIntersection(int)``."""
+    def getLocalToVworld(self) -> Transform3D:
+        """Java3D spelling of :meth:`get_local_to_vworld`. Java ``getLocalToVworld()``."""
+    def getNode(self, flags: int) -> Any:
+        """Java3D spelling of :meth:`get_node`. Java ``getNode(int flags)``: the picked Shape3D if SHAPE3D is asked, else the lowest node of the path of a kind in ``flags`` (PRIMITIVE, LINK, SWITCH, TRANSFORM_GROUP, BRANCH_GROUP, GROUP), or None."""
+    def getObject(self) -> Any:
+        """Java3D spelling of :meth:`get_object`. Java ``getObject()``: the picked node (the path's terminal node)."""
+    def getPickShape(self) -> PickShape:
+        """Java3D spelling of :meth:`get_pick_shape`. Java ``getPickShape()``."""
+    def getSceneGraphPath(self) -> Any:
+        """Java3D spelling of :meth:`get_scene_graph_path`. Java ``getSceneGraphPath()`` (None for a result made from a node)."""
+    def get_closest_intersection(self, point: Any) -> Any:
+        """Java ``getClosestIntersection(Point3d)``: the intersection whose VW point is closest to ``point``."""
+    def get_first_pick_enable(self) -> bool:
+        """Java ``getFirstPickEnable()``."""
+    def get_geometry_array(self) -> Any:
+        """Java ``getGeometryArray()``: the first GeometryArray, or None."""
+    def get_geometry_arrays(self) -> list[Any]:
+        """Java ``getGeometryArrays()``."""
+    def get_intersection(self, index: int) -> PickIntersection:
+        """Java ``getIntersection(int)``."""
+    def get_local_to_vworld(self) -> Transform3D:
+        """Java ``getLocalToVworld()``."""
+    def get_node(self, flags: int) -> Any:
+        """Java ``getNode(int flags)``: the picked Shape3D if SHAPE3D is asked, else the lowest node of the path of a kind in ``flags`` (PRIMITIVE, LINK, SWITCH, TRANSFORM_GROUP, BRANCH_GROUP, GROUP), or None."""
+    def get_object(self) -> Any:
+        """Java ``getObject()``: the picked node (the path's terminal node)."""
+    def get_pick_shape(self) -> PickShape:
+        """Java ``getPickShape()``."""
+    def get_scene_graph_path(self) -> Any:
+        """Java ``getSceneGraphPath()`` (None for a result made from a node)."""
+    def numGeometryArrays(self) -> int:
+        """Java3D spelling of :meth:`num_geometry_arrays`. Java ``numGeometryArrays()``."""
+    def numIntersections(self) -> int:
+        """Java3D spelling of :meth:`num_intersections`. Java ``numIntersections()``: how many primitives the pick shape meets (computed once)."""
+    def num_geometry_arrays(self) -> int:
+        """Java ``numGeometryArrays()``."""
+    def num_intersections(self) -> int:
+        """Java ``numIntersections()``: how many primitives the pick shape meets (computed once)."""
+    def setFirstIntersectOnly(self, flag: bool) -> None:
+        """Java3D spelling of :meth:`set_first_intersect_only`. Java ``setFirstIntersectOnly``: stop at the first primitive met (default false)."""
+    def set_first_intersect_only(self, flag: bool) -> None:
+        """Java ``setFirstIntersectOnly``: stop at the first primitive met (default false)."""
+
+class PickSegment(PickShape):
+    """Java3D ``PickSegment``: ``()``, ``(start, end)``; a line segment."""
+    def __init__(self, start: Any = ..., end: Any = ...) -> None: ...
+    def get(self, start: Any = ..., end: Any = ...) -> Any:
+        """Java ``get(Point3d start, Point3d end)``: returns ``(start, end)``."""
+    def set(self, start: Any, end: Any) -> None:
+        """Java ``set(Point3d start, Point3d end)``."""
+
+class PickShape(_JavaNames):
+    """Java3D ``PickShape`` (abstract): a region of the virtual world tested against bounds and geometry."""
+    def __init__(self) -> None: ...
+
+class PickTool(_JavaNames):
+    """Java3D ``PickTool(BranchGroup)`` / ``PickTool(Locale)``."""
+    BOUNDS: int
+    GEOMETRY: int
+    GEOMETRY_INTERSECT_INFO: int
+    INTERSECT_COORD: int
+    INTERSECT_FULL: int
+    INTERSECT_TEST: int
+    def __init__(self, root: Any) -> None: ...
+    def getBranchGroup(self) -> Any:
+        """Java3D spelling of :meth:`get_branch_group`. Java ``getBranchGroup()``: the root BranchGroup, or None for a Locale tool."""
+    def getLocale(self) -> Any:
+        """Java3D spelling of :meth:`get_locale`. Java ``getLocale()``: the root Locale, or None for a BranchGroup tool."""
+    def getMode(self) -> int:
+        """Java3D spelling of :meth:`get_mode`."""
+    def getPickShape(self) -> Any:
+        """Java3D spelling of :meth:`get_pick_shape`. Java ``getPickShape()``."""
+    def getStartPosition(self) -> Any:
+        """Java3D spelling of :meth:`get_start_position`. Java ``getStartPosition()``."""
+    def get_branch_group(self) -> Any:
+        """Java ``getBranchGroup()``: the root BranchGroup, or None for a Locale tool."""
+    def get_locale(self) -> Any:
+        """Java ``getLocale()``: the root Locale, or None for a BranchGroup tool."""
+    def get_mode(self) -> int: ...
+    def get_pick_shape(self) -> Any:
+        """Java ``getPickShape()``."""
+    def get_start_position(self) -> Any:
+        """Java ``getStartPosition()``."""
+    def pickAll(self) -> Any:
+        """Java3D spelling of :meth:`pick_all`. Java ``pickAll()``: every PickResult, or None."""
+    def pickAllSorted(self) -> Any:
+        """Java3D spelling of :meth:`pick_all_sorted`. Java ``pickAllSorted()``: every PickResult, closest first, or None."""
+    def pickAny(self) -> Any:
+        """Java3D spelling of :meth:`pick_any`. Java ``pickAny()``: one PickResult, or None."""
+    def pickClosest(self) -> Any:
+        """Java3D spelling of :meth:`pick_closest`. Java ``pickClosest()``: the closest PickResult, or None."""
+    def pick_all(self) -> Any:
+        """Java ``pickAll()``: every PickResult, or None."""
+    def pick_all_sorted(self) -> Any:
+        """Java ``pickAllSorted()``: every PickResult, closest first, or None."""
+    def pick_any(self) -> Any:
+        """Java ``pickAny()``: one PickResult, or None."""
+    def pick_closest(self) -> Any:
+        """Java ``pickClosest()``: the closest PickResult, or None."""
+    @staticmethod
+    def setCapabilities(node: Any, level: int) -> None:
+        """Java ``setCapabilities(Node, level)``: the bits a Shape3D and its geometry need for picking at INTERSECT_TEST, INTERSECT_COORD or INTERSECT_FULL (IllegalArgumentException: "Improper level" / "Improper node type")."""
+    def setMode(self, mode: int) -> None:
+        """Java3D spelling of :meth:`set_mode`. Java ``setMode``: BOUNDS, GEOMETRY or GEOMETRY_INTERSECT_INFO (IllegalArgumentException otherwise)."""
+    def setShape(self, pick_shape: PickShape | None, start_pt: Any = ...) -> None:
+        """Java3D spelling of :meth:`set_shape`. Java ``setShape(PickShape, Point3d startPt)``."""
+    def setShapeBounds(self, bounds: Any, start_pt: Any) -> None:
+        """Java3D spelling of :meth:`set_shape_bounds`. Java ``setShapeBounds(Bounds, Point3d startPt)``: a PickBounds."""
+    def setShapeConeRay(self, start: Any, direction: Any, angle: float) -> None:
+        """Java3D spelling of :meth:`set_shape_cone_ray`. Java ``setShapeConeRay(start, dir, angle)``."""
+    def setShapeConeSegment(self, start: Any, end: Any, angle: float) -> None:
+        """Java3D spelling of :meth:`set_shape_cone_segment`. Java ``setShapeConeSegment(start, end, angle)``."""
+    def setShapeCylinderRay(self, start: Any, direction: Any, radius: float) -> None:
+        """Java3D spelling of :meth:`set_shape_cylinder_ray`. Java ``setShapeCylinderRay(start, dir, radius)``."""
+    def setShapeCylinderSegment(self, start: Any, end: Any, radius: float) -> None:
+        """Java3D spelling of :meth:`set_shape_cylinder_segment`. Java ``setShapeCylinderSegment(start, end, radius)``."""
+    def setShapeRay(self, start: Any, direction: Any) -> None:
+        """Java3D spelling of :meth:`set_shape_ray`. Java ``setShapeRay(Point3d start, Vector3d dir)``."""
+    def setShapeSegment(self, start: Any, end: Any) -> None:
+        """Java3D spelling of :meth:`set_shape_segment`. Java ``setShapeSegment(Point3d start, Point3d end)``."""
+    @staticmethod
+    def set_capabilities(node: Any, level: int) -> None:
+        """Java ``setCapabilities(Node, level)``: the bits a Shape3D and its geometry need for picking at INTERSECT_TEST, INTERSECT_COORD or INTERSECT_FULL (IllegalArgumentException: "Improper level" / "Improper node type")."""
+    def set_mode(self, mode: int) -> None:
+        """Java ``setMode``: BOUNDS, GEOMETRY or GEOMETRY_INTERSECT_INFO (IllegalArgumentException otherwise)."""
+    def set_shape(self, pick_shape: PickShape | None, start_pt: Any = ...) -> None:
+        """Java ``setShape(PickShape, Point3d startPt)``."""
+    def set_shape_bounds(self, bounds: Any, start_pt: Any) -> None:
+        """Java ``setShapeBounds(Bounds, Point3d startPt)``: a PickBounds."""
+    def set_shape_cone_ray(self, start: Any, direction: Any, angle: float) -> None:
+        """Java ``setShapeConeRay(start, dir, angle)``."""
+    def set_shape_cone_segment(self, start: Any, end: Any, angle: float) -> None:
+        """Java ``setShapeConeSegment(start, end, angle)``."""
+    def set_shape_cylinder_ray(self, start: Any, direction: Any, radius: float) -> None:
+        """Java ``setShapeCylinderRay(start, dir, radius)``."""
+    def set_shape_cylinder_segment(self, start: Any, end: Any, radius: float) -> None:
+        """Java ``setShapeCylinderSegment(start, end, radius)``."""
+    def set_shape_ray(self, start: Any, direction: Any) -> None:
+        """Java ``setShapeRay(Point3d start, Vector3d dir)``."""
+    def set_shape_segment(self, start: Any, end: Any) -> None:
+        """Java ``setShapeSegment(Point3d start, Point3d end)``."""
 
 class Point2d(_PointOps, Tuple2d):
     """javax.vecmath ``Point2d``: a 2D point (double)."""
@@ -7001,6 +7509,21 @@ class WakeupOr(_Combination):
 class WakeupOrOfAnds(_Combination):
     """Java3D ``WakeupOrOfAnds(WakeupAnd[])``: wakes when any WakeupAnd holds."""
 
+class _Axis(PickShape):
+    """Origin, direction and (for the segment forms) end, shared by the cylinders and the cones."""
+    def getDirection(self, direction: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_direction`. Java ``getDirection(Vector3d)`` (for the segment forms: end - start)."""
+    def getEnd(self, end: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_end`. Java ``getEnd(Point3d)`` (segment forms)."""
+    def getOrigin(self, origin: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_origin`. Java ``getOrigin(Point3d)``."""
+    def get_direction(self, direction: Any = ...) -> Any:
+        """Java ``getDirection(Vector3d)`` (for the segment forms: end - start)."""
+    def get_end(self, end: Any = ...) -> Any:
+        """Java ``getEnd(Point3d)`` (segment forms)."""
+    def get_origin(self, origin: Any = ...) -> Any:
+        """Java ``getOrigin(Point3d)``."""
+
 class _AxisAngleBase(_Values):
     """Shared implementation of AxisAngle4f / AxisAngle4d (fields x, y, z, angle)."""
     def __init__(self, *args: Any) -> None: ...
@@ -7757,6 +8280,9 @@ def to_floats(value: Any, n: int, what: str, *, finite: bool = ...) -> tuple[Any
 
 def snapshot(node_or_universe: Any, size: Any = ..., *, depth: bool = ...) -> Any:
     """Render a node, a branch graph or a universe once, off-screen, and return the image."""
+
+def show(scene: Any, size: Any = ..., title: str = ..., seconds: float | None = ..., orbit: bool = ...) -> Any:
+    """Show ``scene`` in a window and return when the window is closed (or after ``seconds``)."""
 
 def load(path: Any, flags: int = ...) -> SceneBase:
     """Load a model file (glTF/GLB, OBJ, PLY, STL, OFF) into a :class:`~scenegraph.loaders.SceneBase`."""

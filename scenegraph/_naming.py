@@ -50,6 +50,10 @@ _CAMEL_EXCEPTIONS = {
     "get_minimum_lod": "getMinimumLOD",
     "set_maximum_lod": "setMaximumLOD",
     "get_maximum_lod": "getMaximumLOD",
+    # picking: "VW" (virtual world)
+    "get_point_coordinates_vw": "getPointCoordinatesVW",
+    "get_primitive_coordinates_vw": "getPrimitiveCoordinatesVW",
+    "get_closest_vertex_coordinates_vw": "getClosestVertexCoordinatesVW",
 }
 _SNAKE_EXCEPTIONS = {v: k for k, v in _CAMEL_EXCEPTIONS.items()}
 

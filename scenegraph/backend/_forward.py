@@ -74,6 +74,7 @@ from pyrender.constants import GLTF, BufFlags, ProgramFlags, RenderFlags  # noqa
 from ._instances import instance_rows  # noqa: E402
 from ._merge import merge_key, merged_draw  # noqa: E402
 from ._lighting import LightSet, fog_uniforms, normal_matrices, pack_lights  # noqa: E402
+from ._oriented import oriented_world  # noqa: E402
 
 __all__ = ["FrameInfo", "Programs", "draw_frame", "reset_gl_state", "SHADER_DIR"]
 
@@ -130,7 +131,8 @@ class FrameInfo:
     fog may have changed, and ``cache``: a dict kept by the scene between frames, where the draw loop
     keeps its work (groups, order, instance rows) for the same generation and view (None: no cache);
     ``partition``: a number that changes whenever more than world matrices may have changed (the
-    merged meshes of static draws are kept while it stays the same).
+    merged meshes of static draws are kept while it stays the same);
+    ``camera``: the frame's CameraData (OrientedShape3D draws are turned towards its eye), or None.
     """
 
     __slots__ = (
@@ -143,6 +145,7 @@ class FrameInfo:
         "generation",
         "cache",
         "partition",
+        "camera",
     )
 
     def __init__(
@@ -156,8 +159,10 @@ class FrameInfo:
         generation=None,
         cache=None,
         partition=None,
+        camera=None,
     ) -> None:
         self.draws = draws
+        self.camera = camera
         self.generation = generation
         self.cache = cache
         self.partition = partition
@@ -452,16 +457,26 @@ def _frame_plan(renderer, scene, frame, info) -> tuple[list, list]:
     """The opaque draws' groups (merged static meshes first, then the instance groups), the
     transparent draws in drawing order, and ``frame.rows``: the frame cache's when nothing changed
     since the frame that made them (same generation and view)."""
-    key = None if info.cache is None or info.generation is None else (
-        info.generation, frame.V.tobytes(), info.sort_transparent)
+    camera = info.camera
+    key = None if info.cache is None or info.generation is None else (  # P too: culling, constant scale
+        info.generation, frame.V.tobytes(), frame.P.tobytes(), info.sort_transparent,
+        None if camera is None else camera.physical_width)
     if key is not None and info.cache.get("key") == key:
-        groups, transparent, frame.rows = info.cache["plan"]
+        groups, transparent, frame.rows, frame.worlds = info.cache["plan"]
         return groups, transparent
     groups, transparent, draws, spheres = _partition(renderer, scene, info)
     if draws:  # one concatenate of the (4, 4) float64 worlds (np.array of a list of arrays costs twice that)
         worlds = np.concatenate([draw.item.world for draw in draws], dtype=np.float64).reshape(-1, 4, 4)
     else:
         worlds = np.empty((0, 4, 4))
+    if camera is not None:  # OrientedShape3D: world @ its orientation for this camera (Java3D, per view)
+        vworld_to_clip = None
+        for i, draw in enumerate(draws):
+            orient = draw.item.orient
+            if orient is not None:
+                if vworld_to_clip is None:
+                    vworld_to_clip = frame.P @ frame.V
+                worlds[i] = oriented_world(orient, draw.item.world, camera, vworld_to_clip)
     outside = _outside(frame, spheres, worlds)
     if outside is not None:
         groups, transparent = _without(groups, transparent, outside.tolist())
@@ -474,8 +489,9 @@ def _frame_plan(renderer, scene, frame, info) -> tuple[list, list]:
         transparent = [transparent[i] for i in order]
         worlds[first:] = worlds[first:][order]
     frame.prepare(worlds)
+    frame.worlds = worlds  # the drawn worlds, in drawing order (pyrender's PBR draws take theirs)
     if key is not None:
-        info.cache["key"], info.cache["plan"] = key, (groups, transparent, frame.rows)
+        info.cache["key"], info.cache["plan"] = key, (groups, transparent, frame.rows, worlds)
     return groups, transparent
 
 
@@ -598,7 +614,7 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
     prim = draw.node.mesh.primitives[0]
     renderer.sg_draw_calls += 1
     if style.pbr:
-        _draw_pbr(renderer, scene, draw, style, flags, frozen)
+        _draw_pbr(renderer, scene, draw, style, flags, frozen, frame.worlds[k])
         state.forget()
         return
     app = style.appearance
@@ -767,7 +783,7 @@ def _set_offset(offset) -> None:
         GL.glPolygonOffset(factor, units)
 
 
-def _draw_pbr(renderer, scene, draw: Draw, style, flags, frozen=False) -> None:
+def _draw_pbr(renderer, scene, draw: Draw, style, flags, frozen=False, pose=None) -> None:
     """pyrender's own PBR draw of one primitive (glTF materials), lit by the mirrored pyrender lights.
 
     pyrender sets blending (alphaMode BLEND), culling (doubleSided) and the polygon mode; the depth
@@ -775,7 +791,8 @@ def _draw_pbr(renderer, scene, draw: Draw, style, flags, frozen=False) -> None:
     transparent ones.  alphaMode MASK uses the same program with a discard of the fragments whose
     alpha is below the cutoff (:class:`_MaskPrograms`; pyrender's shader has no alpha cutoff).
     """
-    prim, pose = draw.node.mesh.primitives[0], draw.item.world
+    prim = draw.node.mesh.primitives[0]
+    pose = draw.item.world if pose is None else pose  # the frame's drawn world (an OrientedShape3D's turned)
     pbr = style.appearance.pbr_material
     flags = flags & ~RenderFlags.FLAT
     GL.glEnable(GL.GL_DEPTH_TEST)

@@ -510,6 +510,7 @@ class SceneState:
             sort_transparent=camera.transparency_sort == 1,
             freeze_transparent=bool(camera.depth_freeze_transparent),
             generation=self._generation, cache=self._frame_cache, partition=self._partition,
+            camera=camera,  # OrientedShape3D draws are turned towards its eye
         )
 
     def _mirror_lights(self, environment) -> None:
@@ -541,12 +542,17 @@ class SceneState:
     # -- camera -----------------------------------------------------------------------------------------
     def set_camera(self, camera: CameraData) -> None:
         """Point the scene's one camera Node at ``camera`` and set the clear colour."""
-        if camera.projection == "parallel":
+        matrix = getattr(camera, "matrix", None)
+        if matrix is not None:
+            key = ("matrix", np.asarray(matrix, np.float64).tobytes(), camera.znear, camera.zfar)
+        elif camera.projection == "parallel":
             key = ("parallel", camera.xmag, camera.ymag, camera.znear, camera.zfar)
         else:
             key = ("perspective", camera.yfov, camera.aspect, camera.znear, camera.zfar)
         if key != self._camera_key:
-            if key[0] == "parallel":
+            if key[0] == "matrix":
+                cam = _MatrixCamera(matrix, camera.znear, camera.zfar)
+            elif key[0] == "parallel":
                 cam = pyrender.OrthographicCamera(camera.xmag, camera.ymag, camera.znear, camera.zfar)
             else:
                 cam = pyrender.PerspectiveCamera(camera.yfov, camera.znear, camera.zfar, camera.aspect)
@@ -558,6 +564,17 @@ class SceneState:
             self._camera_key = key
         self.scene.set_pose(self._camera_node, np.array(camera.pose, np.float64))
         self.scene.bg_color = (*(float(c) for c in camera.background), 1.0)  # ints would read as bytes
+
+
+class _MatrixCamera(pyrender.camera.Camera):
+    """A pyrender camera with a given projection matrix (an off-axis frustum: CameraData.matrix)."""
+
+    def __init__(self, matrix, znear: float, zfar: float) -> None:
+        super().__init__(znear=znear, zfar=zfar)
+        self._matrix = np.array(matrix, dtype=np.float64)
+
+    def get_projection_matrix(self, width=None, height=None) -> np.ndarray:
+        return self._matrix.copy()
 
 
 def _light_pose(light) -> np.ndarray:

@@ -48,6 +48,12 @@ from ..nodes.group import BranchGroup
 from ..nodes.universe import Locale, VirtualUniverse
 from ..testing.animate import render_animation
 from ..testing.snapshot import offscreen_canvas, snapshot
+from ..bounds.sphere import BoundingSphere
+from ..math.vecmath import Point3d
+from ..utils.behaviors.vp import OrbitBehavior
+from ..utils.viewer import show
+from ..view.canvas import Canvas3D
+from ..utils.universe import SimpleUniverse
 from .tree import format_tree
 
 #: The exit status when stdout is closed before the output is written (128 + SIGPIPE, as a shell reports).
@@ -173,6 +179,61 @@ def _cmd_convert(args) -> int:
     return 0
 
 
+def _cmd_view(args) -> int:
+    """Open a window on a model file (framed, with orbit controls) or an example's scene."""
+    try:
+        example = load_example(args.example)
+        if isinstance(example, _Model):
+            return _view_model(example, args)
+        frames = show(_build(example, args.size), size=args.size, title=f"scenegraph {args.example}",
+                      seconds=args.seconds)
+    except SystemExit as exc:
+        if not isinstance(exc.code, str):
+            raise
+        print(f"scenegraph view: {exc.code.removeprefix('scenegraph: ')}", file=sys.stderr)
+        return 2
+    except (TypeError, IllegalStateException) as exc:  # no display, a scene that cannot be shown
+        print(f"scenegraph view: {exc}", file=sys.stderr)
+        return 2
+    print(f"window closed after {frames} frames")
+    return 0
+
+
+def _view_model(example, args) -> int:
+    scene = load(example.path)
+    canvas = Canvas3D(SimpleUniverse.get_preferred_configuration())
+    canvas.set_size(*args.size)
+    universe = model_universe(scene, canvas)
+    try:
+        group = scene.get_scene_group()
+        orbit = OrbitBehavior(canvas)
+        orbit.set_scheduling_bounds(BoundingSphere(Point3d(0.0, 0.0, 0.0), 1.0e9))
+        bounds = group.get_bounds() if group is not None else None
+        if bounds is not None and not bounds.is_empty():
+            center = Point3d()
+            BoundingSphere(bounds).get_center(center)
+            orbit.set_rotation_center(center)  # orbit the model, not the origin
+        universe.get_viewing_platform().set_view_platform_behavior(orbit)
+        window = canvas.open_window(f"scenegraph {args.example}")
+        if args.screenshot:
+            deadline = 30.0
+            while window.frames < 2 and deadline > 0 and window.is_open:
+                window.wait_closed(0.05)
+                deadline -= 0.05
+            out = Path(args.screenshot)
+            out.parent.mkdir(parents=True, exist_ok=True)
+            from PIL import Image
+
+            Image.fromarray(window.read_pixels()).save(out)
+            print(f"wrote {out.resolve()} (the window's frame, {args.size[0]}x{args.size[1]})")
+        window.wait_closed(args.seconds)
+        frames = window.frames
+    finally:
+        universe.cleanup()
+    print(f"window closed after {frames} frames")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="scenegraph", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -195,6 +256,12 @@ def main(argv: list[str] | None = None) -> int:
     tree.add_argument("--out", help="also write the tree to this file")
     tree.add_argument("--no-bounds", action="store_true", help="leave out each node's bounds")
     tree.set_defaults(func=_cmd_tree)
+    view = sub.add_parser("view", help="open a window on a model file (orbit controls) or an example's scene")
+    view.add_argument("example", help="a model (.gltf .glb .obj .ply .stl .off) or a .py file defining build_scene()")
+    view.add_argument("--size", type=_size, default=(640, 480), help="WIDTHxHEIGHT of the window (default 640x480)")
+    view.add_argument("--seconds", type=float, default=None, help="close the window after this many seconds")
+    view.add_argument("--screenshot", help="write the window's first frame to this PNG (model files)")
+    view.set_defaults(func=_cmd_view)
     conv = sub.add_parser("convert", help="write a model file or an example's scene as GLB")
     conv.add_argument("example", help="a model (.gltf .glb .obj .ply .stl .off) or a .py file defining build_scene()")
     conv.add_argument("out", help="the .glb to write")

@@ -39,3 +39,8 @@ __all__ += [
 from ..components.texture import TexCoordGeneration, Texture, Texture2D, TextureAttributes, TextureUnitState  # noqa: E402
 
 __all__ += ["Texture", "Texture2D", "TextureAttributes", "TexCoordGeneration", "TextureUnitState"]
+from .pick_shapes import *  # noqa: E402,F401,F403  (PickShape and its family)
+from .pick_shapes import __all__ as _pick_shapes_all  # noqa: E402
+from . import _picking  # noqa: E402,F401  (gives BranchGroup and Locale their pick methods)
+
+__all__ += list(_pick_shapes_all)

@@ -390,6 +390,10 @@ class Group(Node):
         return self._children
 
 
+#: Filled by scenegraph.nodes._picking (above this module): {"pick": pick(root, java_name, pick_shape)}.
+_PICKING: dict = {}
+
+
 class BranchGroup(Group):
     """Java3D ``BranchGroup``: the root of a subgraph that can be compiled, attached and detached."""
 
@@ -423,6 +427,24 @@ class BranchGroup(Group):
         """
         self._check_detach("detach")
         self._unlink()
+
+    # -- picking (implemented in scenegraph.nodes._picking) ---------------------------------------
+    def pick_all(self, pick_shape):
+        """Java3D ``pickAll(PickShape)``: SceneGraphPaths of every pickable Shape3D whose world bounds meet
+        ``pick_shape``, or None.  IllegalStateException if this BranchGroup is not live."""
+        return _PICKING["pick"](self, "pickAll", pick_shape)
+
+    def pick_all_sorted(self, pick_shape):
+        """Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None."""
+        return _PICKING["pick"](self, "pickAllSorted", pick_shape)
+
+    def pick_closest(self, pick_shape):
+        """Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None."""
+        return _PICKING["pick"](self, "pickClosest", pick_shape)
+
+    def pick_any(self, pick_shape):
+        """Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None."""
+        return _PICKING["pick"](self, "pickAny", pick_shape)
 
     def _check_detach(self, what: str) -> None:
         if self._live_count or self._compiled:

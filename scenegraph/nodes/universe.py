@@ -17,7 +17,7 @@ from .._naming import JavaNames, python_only
 from ..behaviors.clock import Clock, ManualClock
 from ..behaviors.scheduler import BehaviorScheduler
 from ..exceptions import IllegalStateException, MultipleParentException
-from .group import BranchGroup, check_can_go_live, make_live, make_not_live
+from .group import _PICKING, BranchGroup, check_can_go_live, make_live, make_not_live
 from ..core.scene_graph_object import Enumeration, describe, notify
 
 __all__ = ["VirtualUniverse", "Locale"]
@@ -187,6 +187,23 @@ class Locale(JavaNames):
         check_can_go_live(new)
         self._remove(old)
         self._insert(new, index)
+
+    def pick_all(self, pick_shape):
+        """Java3D ``pickAll(PickShape)``: SceneGraphPaths of every pickable Shape3D of this Locale whose world
+        bounds meet ``pick_shape``, or None."""
+        return _PICKING["pick"](self, "pickAll", pick_shape)
+
+    def pick_all_sorted(self, pick_shape):
+        """Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None."""
+        return _PICKING["pick"](self, "pickAllSorted", pick_shape)
+
+    def pick_closest(self, pick_shape):
+        """Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None."""
+        return _PICKING["pick"](self, "pickClosest", pick_shape)
+
+    def pick_any(self, pick_shape):
+        """Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None."""
+        return _PICKING["pick"](self, "pickAny", pick_shape)
 
     def get_all_branch_graphs(self) -> Enumeration:
         return Enumeration(self._branches)

@@ -17,6 +17,7 @@ import numpy as np
 
 __all__ = [
     "ResolvedAppearance", "MaterialData", "PBRMaterialData", "TextureData", "TexGenData", "TextureUnitData", "DrawItem",
+    "OrientData",
     "FrameDiff", "CameraData", "LightData", "FogData", "BackgroundData", "Environment",
 ]
 
@@ -214,6 +215,23 @@ class ResolvedAppearance:
     texture: TextureUnitData | None = None
 
 
+@dataclass(frozen=True)
+class OrientData:
+    """An OrientedShape3D's orientation, for the backend to turn the shape towards each camera.
+
+    ``mode`` ROTATE_ABOUT_AXIS=0 / ROTATE_ABOUT_POINT=1 / ROTATE_NONE=2; ``axis`` the alignment axis
+    normalized (double); ``point`` the rotation point; ``constant_scale`` and ``scale`` (Java3D's
+    constant-scale factor).  The shape's local-to-vworld is its DrawItem's ``world``; the backend
+    draws it with ``world @ orientation`` (:mod:`scenegraph.backend._oriented`).
+    """
+
+    mode: int = 0
+    axis: tuple = (0.0, 1.0, 0.0)
+    point: tuple = (0.0, 0.0, 1.0)
+    constant_scale: bool = False
+    scale: float = 1.0
+
+
 @dataclass
 class DrawItem:
     """One drawn instance of a Shape3D (a shape reached through two Links is drawn twice).
@@ -233,6 +251,8 @@ class DrawItem:
     ``static``: the instance is in a compiled branch graph and nothing on its path can move, hide
     or re-report it (see :func:`scenegraph.render.extract.mergeable`): a backend may draw it
     merged with other static instances of the same appearance.
+    ``orient``: an :class:`OrientData` for an OrientedShape3D that is turned or scaled per view (the
+    backend multiplies its per-camera orientation into ``world`` each frame), else None.
     """
 
     key: tuple
@@ -244,6 +264,7 @@ class DrawItem:
     lights: tuple = ()
     fog: object = None
     static: bool = False
+    orient: OrientData | None = None  # OrientedShape3D: turned towards each camera by the backend
 
 
 @dataclass
@@ -293,7 +314,11 @@ class CameraData:
     ``depth_freeze_transparent`` its depthBufferFreezeTransparent flag.
     ``activation`` is the ViewPlatform's activation sphere in world
     coordinates ``(x, y, z, radius)`` (Background selection), or None: then
-    the eye position with Java3D's default radius 62 is used.
+    the eye position with Java3D's default radius 62 is used.  ``matrix``, when not None, is the
+    projection of an off-axis frustum (a stereo eye, an eye not over the window centre): camera
+    coordinates to OpenGL clip coordinates; the backend uses it instead of ``yfov``/``aspect`` or
+    ``xmag``/``ymag``.  ``physical_width`` is the canvas width in metres (Canvas3D
+    ``getPhysicalWidth``: OrientedShape3D constant scale), or None: the pixel width at 90 dpi.
     """
 
     projection: str
@@ -311,6 +336,8 @@ class CameraData:
     transparency_sort: int = 0
     depth_freeze_transparent: bool = True
     activation: tuple | None = None
+    matrix: np.ndarray | None = None  # an off-axis projection (camera coordinates to clip), or None
+    physical_width: float | None = None  # the canvas width in metres (OrientedShape3D constant scale)
 
 
 @dataclass(frozen=True)

@@ -92,14 +92,15 @@ from ..components.texture import TexCoordGeneration, Texture, TextureAttributes
 from ..core.scene_graph_object import NodeComponent, add_observer, remove_observer
 from ..nodes.group import Group
 from ..nodes.leaf import Link, Shape3D
+from ..nodes.oriented_shape3d import OrientedShape3D
 from ..nodes.switch import Switch
 from ..nodes.transform_group import TransformGroup
 from ..nodes.universe import Locale
 from ._environment import ENV_LEAVES, EnvState, active_background, assign, snapshot
 from ._pose_plan import PosePlan
 from .data import (
-    BackgroundData, DrawItem, FrameDiff, MaterialData, PBRMaterialData, ResolvedAppearance, TexGenData,
-    TextureData, TextureUnitData,
+    BackgroundData, DrawItem, FrameDiff, MaterialData, OrientData, PBRMaterialData, ResolvedAppearance,
+    TexGenData, TextureData, TextureUnitData,
 )
 
 __all__ = ["SceneExtractor", "SceneCompiler", "resolve_appearance", "active_background"]
@@ -379,6 +380,17 @@ _SHAPE_WRITES = (1 << 13) | (1 << 15)  # Shape3D ALLOW_GEOMETRY_WRITE, ALLOW_APP
 _TRANSFORM_WRITE = 1 << 18  # TransformGroup ALLOW_TRANSFORM_WRITE
 
 
+def orient_data(shape) -> OrientData | None:
+    """The OrientData of an OrientedShape3D the backend turns or scales per view; None for any other
+    shape, and for ROTATE_NONE without constant scale (drawn as a plain Shape3D)."""
+    if not isinstance(shape, OrientedShape3D):
+        return None
+    mode, axis, point, constant_scale, scale = shape.render_orientation()
+    if mode == OrientedShape3D.ROTATE_NONE and not constant_scale:
+        return None
+    return OrientData(mode, axis, point, constant_scale, scale)
+
+
 def mergeable(shape, path: tuple) -> bool:
     """Whether a renderer may draw this instance of ``shape`` merged with others: what Java3D's
     ``compile()`` is allowed to do.
@@ -392,6 +404,8 @@ def mergeable(shape, path: tuple) -> bool:
     every Primitive sets) still see every shape, and those flags do not keep shapes apart.
     """
     if path or not shape._compiled or shape._caps & (_REPORTING | _SHAPE_WRITES):
+        return False
+    if isinstance(shape, OrientedShape3D):  # Java3D's DONT_MERGE: its world differs per view and frame
         return False
     node = shape._parent_node()
     while node is not None:
@@ -568,7 +582,7 @@ class SceneExtractor:
         item = self.items.get(key)
         if item is None:
             item = DrawItem(key, shape, world, visible, [], resolve_appearance(shape.render_parts()[1]),
-                            static=mergeable(shape, path))
+                            static=mergeable(shape, path), orient=orient_data(shape))
             self._restyle(item)
             self.items[key] = item
             diff.added.append(item)
@@ -592,8 +606,10 @@ class SceneExtractor:
         geometries = [g for g in all_geometries if g is not None]
         appearance = resolve_appearance(source)
         revisions = [(id(g), g.revision) for g in geometries]
-        changed = revisions != self._revisions.get(item.key) or appearance != item.appearance
-        item.geometries, item.appearance = geometries, appearance
+        orient = orient_data(item.shape)  # an OrientedShape3D's new mode, axis, point or scale
+        changed = (revisions != self._revisions.get(item.key) or appearance != item.appearance
+                   or orient != item.orient)
+        item.geometries, item.appearance, item.orient = geometries, appearance, orient
         self._revisions[item.key] = revisions
         for uid in self._item_uses.pop(item.key, ()):
             users = self._users.get(uid)

@@ -362,6 +362,8 @@ class SimpleUniverse(VirtualUniverse):
             c = view.get_canvas3d(i)
             if c.is_off_screen():
                 c.set_off_screen_buffer(None)
+            else:
+                c.close_window()
         view.remove_all_canvas3ds()
         self._viewer.set_viewing_platform(None)
         self.remove_all_locales()

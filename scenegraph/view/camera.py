@@ -67,9 +67,10 @@ def _effective_mono_policy(view: View, canvas) -> int:
     return view._monoscopic_view_policy if policy == View.CYCLOPEAN_EYE_VIEW else policy
 
 
-def _eye_in_plate(view, canvas, body, env, screen, center, window_width, coe_center) -> np.ndarray:
-    """``CanvasViewCache.cacheEyePosition`` for a monoscopic, non-tracked canvas."""
-    mono = _effective_mono_policy(view, canvas)
+def _eye_in_plate(view, canvas, body, env, screen, center, window_width, coe_center, eye=None) -> np.ndarray:
+    """``CanvasViewCache.cacheEyePosition`` for a non-tracked canvas: the eye of its monoscopic policy, or
+    ``eye`` (View.LEFT_EYE_VIEW / RIGHT_EYE_VIEW: one image of a stereo pair)."""
+    mono = _effective_mono_policy(view, canvas) if eye is None else eye
     eye_dx = {View.CYCLOPEAN_EYE_VIEW: 0.0, View.LEFT_EYE_VIEW: body._left_eye_position[0]}
     eye_dx[View.RIGHT_EYE_VIEW] = body._right_eye_position[0]
     policy = view._window_eyepoint_policy
@@ -146,8 +147,9 @@ def _clip_plane(
     return scale * -distance
 
 
-def _view_geometry(view: View, canvas, clip_back_distance: float | None = None) -> _Geometry:
-    """Everything ``CanvasViewCache.doComputeDerivedData`` computes for a mono, non-HMD, non-tracked view."""
+def _view_geometry(view: View, canvas, clip_back_distance: float | None = None, eye=None) -> _Geometry:
+    """Everything ``CanvasViewCache.doComputeDerivedData`` computes for a non-HMD, non-tracked view, for
+    the canvas's monoscopic eye or for ``eye`` (LEFT_EYE_VIEW / RIGHT_EYE_VIEW)."""
     vp = view._view_platform
     if vp is None:
         raise IllegalStateException("the View has no ViewPlatform: call view.attachViewPlatform(vp)")
@@ -184,7 +186,7 @@ def _view_geometry(view: View, canvas, clip_back_distance: float | None = None) 
     if view._coexistence_centering_enable and coe_policy == View.NOMINAL_SCREEN:
         moves = view._window_movement_policy == View.VIRTUAL_WORLD
         coe_center = np.array([psw / 2.0, psh / 2.0, 0.0]) if moves else center
-    g.eye = _eye_in_plate(view, canvas, body, env, screen, center, ww, coe_center)
+    g.eye = _eye_in_plate(view, canvas, body, env, screen, center, ww, coe_center, eye)
     eye_offset = (
         g.eye[2]
         if view._window_eyepoint_policy == View.RELATIVE_TO_FIELD_OF_VIEW
@@ -214,11 +216,18 @@ def _view_geometry(view: View, canvas, clip_back_distance: float | None = None) 
     return g
 
 
-def compute_camera(view: View, canvas, *, clip_back_distance: float | None = None) -> CameraData:
+def compute_camera(view: View, canvas, *, clip_back_distance: float | None = None, eye=None) -> CameraData:
     """Java3D's effective camera for ``canvas`` seen through ``view`` (``CanvasViewCache``).
 
     ``clip_back_distance`` is an active Clip node's back distance in
     virtual-world units (it replaces the View's back clip, as VIRTUAL_EYE).
+    ``eye`` (View.LEFT_EYE_VIEW or RIGHT_EYE_VIEW) gives that eye's camera, an image of a stereo pair;
+    None, the canvas's monoscopic view policy.
+
+    An eye that is not over the window centre (a stereo eye, the LEFT/RIGHT_EYE_VIEW monoscopic policies,
+    RELATIVE_TO_SCREEN or RELATIVE_TO_COEXISTENCE eyepoints) sees an off-axis frustum: the camera then
+    carries Java3D's projection as ``matrix`` (OpenGL's clip-z convention, in the camera's units), which
+    the backend uses instead of ``yfov``/``aspect``.
 
     The camera frame is Java3D's eye coordinates: ``pose`` is the rigid part
     of ``vpcToVworld · vpcToEc⁻¹`` (for the default policies: the
@@ -234,22 +243,15 @@ def compute_camera(view: View, canvas, *, clip_back_distance: float | None = Non
     IllegalStateException
         If the View has no ViewPlatform.
     NotImplementedError
-        For HMD_VIEW, compatibility mode, or an off-axis frustum (the eye
-        not over the window centre: RELATIVE_TO_SCREEN or
-        RELATIVE_TO_COEXISTENCE eyepoints, LEFT/RIGHT_EYE_VIEW), which
-        CameraData cannot express; Canvas3D.get_vworld_projection() still
-        gives Java3D's matrix for them.
+        For HMD_VIEW or compatibility mode.
     """
-    g = _view_geometry(view, canvas, clip_back_distance)
+    g = _view_geometry(view, canvas, clip_back_distance, eye)
     if view._compatibility_mode_enable:
         raise NotImplementedError("View compatibility mode: the camera is given by matrices, not CameraData")
     lx, hx, ly, hy = g.window
     ex, ey, ez = (float(v) for v in g.eye)
     width, height = hx - lx, hy - ly
-    if abs((lx + hx) / 2.0 - ex) > 1e-9 * width or abs((ly + hy) / 2.0 - ey) > 1e-9 * height:
-        raise NotImplementedError(
-            "the eye is not over the window centre (off-axis frustum); use Canvas3D.get_vworld_projection()"
-        )
+    off_axis = abs((lx + hx) / 2.0 - ex) > 1e-9 * width or abs((ly + hy) / 2.0 - ey) > 1e-9 * height
     if g.perspective and not ez > 0.0:
         raise IllegalStateException(f"the eye is not in front of the image plate (eye z = {ez})")
     _check_clip_planes(view, g.perspective, ez - g.front, ez - g.back, clip_back_distance)
@@ -257,6 +259,10 @@ def compute_camera(view: View, canvas, *, clip_back_distance: float | None = Non
     scale = abs(np.linalg.det(ec_to_vworld[:3, :3])) ** (1.0 / 3.0)
     pose = ec_to_vworld.copy()
     pose[:3, :3] /= scale
+    matrix = None
+    if off_axis:  # Java3D's ecToCc, from the camera's (world-unit) coordinates, clip z as OpenGL has it
+        matrix = np.diag([1.0, 1.0, -1.0, 1.0]) @ g.ec_to_cc @ np.diag([1.0 / scale, 1.0 / scale, 1.0 / scale, 1.0])
+        matrix = matrix / -matrix[3, 2] if g.perspective else matrix  # w = -z, as OpenGL's
     return CameraData(
         projection="perspective" if g.perspective else "parallel",
         yfov=2.0 * math.atan(height / 2.0 / ez) if ez > 0.0 else 0.0,
@@ -273,6 +279,8 @@ def compute_camera(view: View, canvas, *, clip_back_distance: float | None = Non
         transparency_sort=view._transparency_sorting_policy,
         depth_freeze_transparent=bool(view._depth_buffer_freeze_transparent),
         activation=_activation_sphere(g.vpc_to_vworld, view._view_platform._activation_radius),
+        matrix=matrix,
+        physical_width=float(width),  # the window width in metres (Canvas3D.getPhysicalWidth)
     )
 
 

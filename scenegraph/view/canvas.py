@@ -23,8 +23,9 @@ Differences from Java3D
 * An off-screen canvas whose Screen3D was never sized renders as if on a
   1280x1024, 90 dpi screen instead of raising IllegalStateException; a
   missing buffer raises IllegalStateException (Java3D: NullPointerException).
-* An on-screen Canvas3D can be built (SimpleUniverse takes one) but cannot
-  draw until a window viewer is attached (the pyglet viewer, to come).
+* An on-screen Canvas3D draws in a pyglet window of its own (``open_window``; it opens when the
+  canvas goes live where there is a display), on the window's thread, through the off-screen path:
+  the frame is drawn off-screen and copied to the window.
 * No AWT: ``GraphicsConfiguration`` is a small value object (a screen size and
   a pixel format), and the on-screen size is set with ``set_size``.
 * The ``preRender``/``postRender``/``postSwap`` callbacks are called around
@@ -44,8 +45,10 @@ Differences from Java3D
 
 from __future__ import annotations
 
+import os
 import threading
 import time as _time
+import warnings
 from collections import namedtuple
 
 import numpy as np
@@ -57,7 +60,9 @@ from ..exceptions import (
     IllegalStateException,
     RestrictedAccessException,
 )
+from ..behaviors.awt import AWTEvent, KeyEvent, MouseEvent, MouseWheelEvent
 from ..behaviors.clock import ManualClock, RealTimeClock
+from ..core.scene_graph_object import add_observer
 from ..components.image_component import ImageComponent2D
 from ..math.transform3d import Transform3D
 from ..math.vecmath import Point3d
@@ -254,9 +259,13 @@ class Canvas3D(JavaNames):
         self._awt_size = Dimension(0, 0)
         self._running = True
         self._monoscopic_view_policy = View.CYCLOPEAN_EYE_VIEW
+        self._stereo_enable = False
         self._left_manual_eye_in_image_plate = (0.142, 0.135, 0.4572)
         self._right_manual_eye_in_image_plate = (0.208, 0.135, 0.4572)
-        self._window = None  # set by a window viewer (not written yet)
+        self._window = None  # the CanvasWindow of an on-screen canvas (scenegraph.backend.window), once opened
+        self._window_tried = False
+        if not self._off_screen:
+            add_observer(self._graph_attached, kinds=("attached",))
         self._compiler = None
         self._compiler_universe = None
         self._draw_lock = threading.RLock()  # one frame of this canvas at a time, whichever thread asks
@@ -464,12 +473,53 @@ class Canvas3D(JavaNames):
         return _fill(position, g.eye)
 
     def get_left_eye_in_image_plate(self, position=None) -> Point3d:
-        """The left eye in image-plate coordinates: the centre eye (canvases are monoscopic)."""
-        return self.get_center_eye_in_image_plate(position)
+        """The left eye in image-plate coordinates: with stereo enabled, the PhysicalBody's left eye as the
+        View's eyepoint policy places it; otherwise the centre eye (the canvas is monoscopic)."""
+        return self._stereo_eye(View.LEFT_EYE_VIEW, position)
 
     def get_right_eye_in_image_plate(self, position=None) -> Point3d:
-        """The right eye in image-plate coordinates: the centre eye (canvases are monoscopic)."""
-        return self.get_center_eye_in_image_plate(position)
+        """The right eye in image-plate coordinates (see :meth:`get_left_eye_in_image_plate`)."""
+        return self._stereo_eye(View.RIGHT_EYE_VIEW, position)
+
+    def _stereo_eye(self, eye: int, position):
+        view = self._view
+        if not self._stereo_enable or view is None or view._view_platform is None:
+            return self.get_center_eye_in_image_plate(position)
+        return _fill(position, _view_geometry(view, self, eye=eye).eye)
+
+    # -- stereo (off-screen: a Python extra) ---------------------------------------------------------
+    def get_stereo_available(self) -> bool:
+        """Whether this canvas can draw stereo: an off-screen canvas can (:meth:`render_stereo`); an
+        on-screen one cannot (its window is monoscopic)."""
+        return self._off_screen
+
+    def set_stereo_enable(self, flag: bool) -> None:
+        """Java3D ``setStereoEnable``: draw a left and a right eye image (see :meth:`render_stereo`)."""
+        self._stereo_enable = bool(flag)
+
+    def get_stereo_enable(self) -> bool:
+        return self._stereo_enable
+
+    def render_stereo(self, time: float | None = None):
+        """Draw the left and the right eye images of one frame: ``(left, right)``, each ``(H, W, 3) uint8``.
+
+        The eyes are the PhysicalBody's (``setLeftEyePosition`` / ``setRightEyePosition``, 33 mm either
+        side of the centre by default), placed by the View's window eyepoint policy as Java3D places them;
+        each image is that eye's off-axis frustum through the same window, so a point on the image plate
+        is at the same pixel in both.  The behaviors run once, before the left image (``time`` as for
+        :meth:`render`); the off-screen buffer holds the left image.  IllegalStateException unless the
+        canvas is off-screen with stereo enabled (``setStereoEnable(true)``) and live.
+        """
+        if not self._off_screen or not self._stereo_enable:
+            raise IllegalStateException(
+                "Canvas3D.renderStereo: needs an off-screen canvas with setStereoEnable(true) "
+                f"(off-screen: {self._off_screen}, stereo enabled: {self._stereo_enable})"
+            )
+        left = self.render(time=time)
+        universe = self._active_universe()
+        with self._draw_lock:
+            right = self._draw_frame(universe, False, eye=View.RIGHT_EYE_VIEW, behaviors=False)[0]
+        return left, right
 
     def get_image_plate_to_vworld(self, t: Transform3D | None = None) -> Transform3D:
         """Image-plate to virtual-world transform (identity when the canvas has no View)."""
@@ -497,6 +547,88 @@ class Canvas3D(JavaNames):
         g = self._geometry()
         matrix = np.eye(4) if g is None else _inverse(g.ec_to_cc @ g.vpc_to_ec @ g.vworld_to_vpc)
         return _copy_into(left, matrix), _copy_into(right, matrix)
+
+    # -- the window of an on-screen canvas -------------------------------------------------------------
+    def open_window(self, title: str = "scenegraph"):
+        """Open this on-screen canvas's window now (a Python extra; Java3D shows a canvas with its AWT
+        frame).  The window draws continuously on its own thread until closed: every frame runs the
+        universe's behaviors and draws through the off-screen path, so it shows what a snapshot shows;
+        its mouse and keyboard input is posted to the universe as AWT events whose source is this
+        canvas; resizing it resizes the canvas (the View's window policies apply).  IllegalStateException
+        for an off-screen canvas or where no window can be opened (no display)."""
+        if self._off_screen:
+            raise IllegalStateException("Canvas3D.openWindow: an off-screen canvas has no window")
+        window = self._window
+        if window is not None and window.is_open:
+            return window
+        from ..backend.window import CanvasWindow  # lazy: pyglet is imported only for a window
+
+        width, height = self._pixel_size()
+        if not width or not height:  # never sized: the 256 x 256 of the frame Java3D's Viewer makes
+            width, height = 256, 256
+            self.set_size(width, height)
+        window = CanvasWindow((width, height), title, self._window_frame, self._window_event,
+                              resized=self.set_size, closed=self._window_closed)
+        self._window = window
+        try:
+            window.start()
+        except BaseException:
+            self._window = None
+            raise
+        return window
+
+    def close_window(self) -> None:
+        """Close this canvas's window, if one is open (``SimpleUniverse.cleanup`` does it)."""
+        window = self._window
+        if window is not None:
+            window.close()
+        self._window = None
+
+    def get_window(self):
+        """The open window (``scenegraph.backend.window.CanvasWindow``), or None."""
+        window = self._window
+        return window if window is not None and window.is_open else None
+
+    def _graph_attached(self, kind, obj, other) -> None:
+        """Open the window the first time this canvas's View becomes live (Java3D's canvas is on the screen
+        as soon as its frame is); where there is no display, say so once and draw nothing."""
+        if self._window is not None or self._window_tried or os.environ.get("SCENEGRAPH_NO_WINDOWS"):
+            return
+        if self._view is None or self._active_universe() is None:
+            return
+        self._window_tried = True
+        from ..backend.window import display_problem  # lazy: the backend loads pyrender and OpenGL
+
+        problem = display_problem()
+        if problem is not None:
+            _warn_once(f"an on-screen Canvas3D is live but is not shown: {problem}")
+            return
+        try:
+            self.open_window()
+        except IllegalStateException as exc:
+            _warn_once(f"an on-screen Canvas3D is live but is not shown: {exc}")
+
+    def _window_frame(self):
+        universe = self._active_universe()
+        if universe is None:
+            return None
+        return self._draw(universe, False)[0]
+
+    def _window_event(self, kind: int, fields: dict) -> None:
+        universe = self._active_universe()
+        if universe is None:
+            return
+        when = int(_time.time() * 1000)
+        if kind in (AWTEvent.KEY_PRESSED, AWTEvent.KEY_RELEASED, AWTEvent.KEY_TYPED):
+            event = KeyEvent(self, kind, when, **fields)
+        elif kind == AWTEvent.MOUSE_WHEEL:
+            event = MouseWheelEvent(self, kind, when, **fields)
+        else:
+            event = MouseEvent(self, kind, when, **fields)
+        universe.post_awt_event(event)
+
+    def _window_closed(self) -> None:
+        pass  # (the window object stays, closed: get_window() is None, open_window() opens a new one)
 
     # -- drawing -------------------------------------------------------------------------------------
     def _active_universe(self):
@@ -527,24 +659,31 @@ class Canvas3D(JavaNames):
         with self._draw_lock:
             return self._draw_frame(universe, depth)
 
-    def _draw_frame(self, universe, depth: bool):
+    def _draw_frame(self, universe, depth: bool, eye=None, behaviors: bool = True):
+        """One frame: the behaviors (unless ``behaviors`` is false: the second image of a stereo pair),
+        then the draw, with the camera of ``eye`` (None: the canvas's monoscopic policy; the left eye
+        with stereo enabled)."""
         from ..backend import get_offscreen_renderer  # lazy: the backend loads pyrender and OpenGL
 
         self._view._check_view()
         self._check_buffer_size()
-        _pace(self._view, universe)
-        hook = getattr(universe, "_before_frame", None)
-        if hook is not None:
-            hook()
+        if behaviors:
+            _pace(self._view, universe)
+            hook = getattr(universe, "_before_frame", None)
+            if hook is not None:
+                hook()
         if self._compiler is None or self._compiler_universe is not universe:
             self._compiler, self._compiler_universe = SceneExtractor(universe), universe
-        camera = compute_camera(self._view, self)  # the renderer syncs the compiler (its one consumer)
+        if eye is None and self._stereo_enable and self._off_screen:
+            eye = View.LEFT_EYE_VIEW
+        camera = compute_camera(self._view, self, eye=eye)  # the renderer syncs the compiler (its one consumer)
         self.pre_render()
         rgb, depth_frame = get_offscreen_renderer().render(self._compiler, camera, depth=depth)
-        self.render_field(Canvas3D.FIELD_ALL)
+        self.render_field(Canvas3D.FIELD_ALL if eye is None else
+                          (Canvas3D.FIELD_LEFT if eye == View.LEFT_EYE_VIEW else Canvas3D.FIELD_RIGHT))
         self.post_render()
         self._last_depth = depth_frame
-        if self._buffer is not None:
+        if self._buffer is not None and eye != View.RIGHT_EYE_VIEW:
             self._buffer._set_pixels(rgb)
         self.post_swap()
         return rgb, depth_frame
@@ -564,10 +703,11 @@ class Canvas3D(JavaNames):
             buffer, or is not in a View whose ViewPlatform is live; or if
             ``time`` is given and the universe's clock is not a ManualClock.
         """
-        if not self._off_screen and self._window is None:
+        if not self._off_screen and self.get_window() is None:
             raise IllegalStateException(
-                "an on-screen Canvas3D needs a window to draw in, and the window viewer (pyglet) is not "
-                "available yet; render headless with Canvas3D(config, True) and setOffScreenBuffer(...)"
+                "an on-screen Canvas3D draws only in its window (open_window(); it opens when the canvas "
+                "goes live where there is a display); render headless with Canvas3D(config, True) and "
+                "setOffScreenBuffer(...)"
             )
         if self._off_screen and self._buffer is None:
             raise IllegalStateException(
@@ -629,3 +769,13 @@ def _fill(target, values) -> Point3d:
         return Point3d(*values)
     target.set(Point3d(*values))
     return target
+
+
+_WARNED: set = set()
+
+
+def _warn_once(message: str) -> None:
+    """One warning per message per process (an on-screen canvas that cannot be shown)."""
+    if message not in _WARNED:
+        _WARNED.add(message)
+        warnings.warn(message, RuntimeWarning, stacklevel=3)

@@ -138,7 +138,7 @@ def test_default_universe_has_an_on_screen_canvas():
     assert canvas.getGraphicsConfiguration() is SimpleUniverse.getPreferredConfiguration()
     cam = compute_camera(u.getViewer().getView(), canvas)  # a 0x0 AWT canvas counts as 1x1, as in Java3D
     assert (cam.width, cam.height) == (1, 1) and cam.yfov == pytest.approx(math.pi / 4)
-    with pytest.raises(IllegalStateException, match="pyglet"):
+    with pytest.raises(IllegalStateException, match="draws only in its window"):
         canvas.render()
     canvas.setSize(320, 240)
     cam = compute_camera(u.getViewer().getView(), canvas)

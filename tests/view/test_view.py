@@ -315,8 +315,15 @@ def test_unsupported_view_models_say_so():
         compute_camera(view, canvas)
     view.setViewPolicy(View.SCREEN_VIEW)
     view.setWindowEyepointPolicy(View.RELATIVE_TO_SCREEN)  # manual eyes, not over the window centre
-    with pytest.raises(NotImplementedError, match="off-axis"):
-        compute_camera(view, canvas)
+    cam = compute_camera(view, canvas)  # an off-axis frustum: Java3D's projection as a matrix
+    assert cam.matrix is not None
+    projection, _ = canvas.getVworldProjection(Transform3D(), Transform3D())
+    java = np.array(projection._m)
+    for point in ([0.1, 0.2, -0.5, 1.0], [-0.3, 0.05, 0.4, 1.0], [0.0, 0.0, -3.0, 1.0]):
+        ours = cam.matrix @ np.linalg.inv(cam.pose) @ point
+        theirs = java @ point
+        np.testing.assert_allclose(ours[:2] / ours[3], theirs[:2] / theirs[3], rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(ours[2] / ours[3], -theirs[2] / theirs[3], rtol=1e-9, atol=1e-12)  # GL's z
     view.setCompatibilityModeEnable(True)
     with pytest.raises(NotImplementedError):
         compute_camera(view, canvas)
@@ -455,7 +462,7 @@ def test_render_offscreen_buffer_errors_and_no_op():
     assert off.getOffScreenBuffer().getImage() is None
     with pytest.raises(IllegalStateException, match="ViewPlatform is live"):
         off.render()
-    with pytest.raises(IllegalStateException, match="pyglet"):
+    with pytest.raises(IllegalStateException, match="draws only in its window"):
         Canvas3D(default_configuration()).render()
     with pytest.raises(IllegalStateException):
         Canvas3D(default_configuration()).renderOffScreenBuffer()

@@ -14,8 +14,9 @@ __all__ = [
 ]
 from .mouse import MouseBehavior, MouseBehaviorCallback, MouseRotate, MouseTranslate, MouseWheelZoom, MouseZoom  # noqa: E402
 from .vp import OrbitBehavior, ViewPlatformAWTBehavior, ViewPlatformBehavior  # noqa: E402
+from .keyboard import KeyNavigator, KeyNavigatorBehavior  # noqa: E402
 
 __all__ += [
     "MouseBehavior", "MouseBehaviorCallback", "MouseRotate", "MouseTranslate", "MouseWheelZoom", "MouseZoom",
-    "OrbitBehavior", "ViewPlatformAWTBehavior", "ViewPlatformBehavior",
+    "OrbitBehavior", "ViewPlatformAWTBehavior", "ViewPlatformBehavior", "KeyNavigator", "KeyNavigatorBehavior",
 ]
