@@ -136,6 +136,11 @@ from .utils.picking import PickCanvas, PickIntersection, PickResult, PickTool  #
 
 __all__ += ["PickTool", "PickCanvas", "PickResult", "PickIntersection"]
 
+from .nodes.pick_info import PickInfo  # noqa: E402,F811  (Java3D 1.4 picking; listed by nodes.__all__)
+
+if "PickInfo" not in __all__:
+    __all__ += ["PickInfo"]
+
 from .nodes.oriented_shape3d import OrientedShape3D  # noqa: E402
 
 __all__ += ["OrientedShape3D"]

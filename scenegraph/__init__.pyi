@@ -7,7 +7,7 @@ import builtins
 import enum
 from typing import Any
 
-__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'KeyNavigator', 'KeyNavigatorBehavior']
+__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'PickInfo', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'KeyNavigator', 'KeyNavigatorBehavior']
 
 __version__: str
 
@@ -863,22 +863,22 @@ class BranchGroup(Group):
         """Freeze the branch: from now on every node of it obeys its capability bits."""
     def detach(self) -> None:
         """Remove this branch from its parent Group or Locale."""
-    def pickAll(self, pick_shape: Any) -> Any:
+    def pickAll(self, *args: Any) -> Any:
         """Java3D spelling of :meth:`pick_all`. Java3D ``pickAll(PickShape)``: SceneGraphPaths of every pickable Shape3D whose world bounds meet ``pick_shape``, or None. IllegalStateException if this BranchGroup is not live."""
-    def pickAllSorted(self, pick_shape: Any) -> Any:
-        """Java3D spelling of :meth:`pick_all_sorted`. Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None."""
-    def pickAny(self, pick_shape: Any) -> Any:
-        """Java3D spelling of :meth:`pick_any`. Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None."""
-    def pickClosest(self, pick_shape: Any) -> Any:
-        """Java3D spelling of :meth:`pick_closest`. Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None."""
-    def pick_all(self, pick_shape: Any) -> Any:
+    def pickAllSorted(self, *args: Any) -> Any:
+        """Java3D spelling of :meth:`pick_all_sorted`. Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None; also ``(mode, flags, pickShape)``: PickInfos, closest first."""
+    def pickAny(self, *args: Any) -> Any:
+        """Java3D spelling of :meth:`pick_any`. Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None; also ``(mode, flags, pickShape)``: its PickInfo."""
+    def pickClosest(self, *args: Any) -> Any:
+        """Java3D spelling of :meth:`pick_closest`. Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None; also ``(mode, flags, pickShape)``: its PickInfo."""
+    def pick_all(self, *args: Any) -> Any:
         """Java3D ``pickAll(PickShape)``: SceneGraphPaths of every pickable Shape3D whose world bounds meet ``pick_shape``, or None. IllegalStateException if this BranchGroup is not live."""
-    def pick_all_sorted(self, pick_shape: Any) -> Any:
-        """Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None."""
-    def pick_any(self, pick_shape: Any) -> Any:
-        """Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None."""
-    def pick_closest(self, pick_shape: Any) -> Any:
-        """Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None."""
+    def pick_all_sorted(self, *args: Any) -> Any:
+        """Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None; also ``(mode, flags, pickShape)``: PickInfos, closest first."""
+    def pick_any(self, *args: Any) -> Any:
+        """Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None; also ``(mode, flags, pickShape)``: its PickInfo."""
+    def pick_closest(self, *args: Any) -> Any:
+        """Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None; also ``(mode, flags, pickShape)``: its PickInfo."""
 
 class Canvas3D(_JavaNames):
     """Java3D ``Canvas3D``: a drawing surface for one View, on-screen or off-screen."""
@@ -2651,22 +2651,22 @@ class Locale(_JavaNames):
     def numBranchGraphs(self) -> int:
         """Java3D spelling of :meth:`num_branch_graphs`."""
     def num_branch_graphs(self) -> int: ...
-    def pickAll(self, pick_shape: Any) -> Any:
+    def pickAll(self, *args: Any) -> Any:
         """Java3D spelling of :meth:`pick_all`. Java3D ``pickAll(PickShape)``: SceneGraphPaths of every pickable Shape3D of this Locale whose world bounds meet ``pick_shape``, or None."""
-    def pickAllSorted(self, pick_shape: Any) -> Any:
-        """Java3D spelling of :meth:`pick_all_sorted`. Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None."""
-    def pickAny(self, pick_shape: Any) -> Any:
-        """Java3D spelling of :meth:`pick_any`. Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None."""
-    def pickClosest(self, pick_shape: Any) -> Any:
-        """Java3D spelling of :meth:`pick_closest`. Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None."""
-    def pick_all(self, pick_shape: Any) -> Any:
+    def pickAllSorted(self, *args: Any) -> Any:
+        """Java3D spelling of :meth:`pick_all_sorted`. Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None; also ``(mode, flags, pickShape)``: PickInfos, closest first."""
+    def pickAny(self, *args: Any) -> Any:
+        """Java3D spelling of :meth:`pick_any`. Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None; also ``(mode, flags, pickShape)``: its PickInfo."""
+    def pickClosest(self, *args: Any) -> Any:
+        """Java3D spelling of :meth:`pick_closest`. Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None; also ``(mode, flags, pickShape)``: its PickInfo."""
+    def pick_all(self, *args: Any) -> Any:
         """Java3D ``pickAll(PickShape)``: SceneGraphPaths of every pickable Shape3D of this Locale whose world bounds meet ``pick_shape``, or None."""
-    def pick_all_sorted(self, pick_shape: Any) -> Any:
-        """Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None."""
-    def pick_any(self, pick_shape: Any) -> Any:
-        """Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None."""
-    def pick_closest(self, pick_shape: Any) -> Any:
-        """Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None."""
+    def pick_all_sorted(self, *args: Any) -> Any:
+        """Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None; also ``(mode, flags, pickShape)``: PickInfos, closest first."""
+    def pick_any(self, *args: Any) -> Any:
+        """Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None; also ``(mode, flags, pickShape)``: its PickInfo."""
+    def pick_closest(self, *args: Any) -> Any:
+        """Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None; also ``(mode, flags, pickShape)``: its PickInfo."""
     def removeBranchGraph(self, branch_group: BranchGroup) -> None:
         """Java3D spelling of :meth:`remove_branch_graph`. Detach a branch graph; it always needs ALLOW_DETACH (even when not live, as in Java3D)."""
     def remove_branch_graph(self, branch_group: BranchGroup) -> None:
@@ -4065,6 +4065,48 @@ class PickCylinderSegment(PickCylinder):
     def __init__(self, start: Any = ..., end: Any = ..., radius: float = ...) -> None: ...
     def set(self, start: Any, end: Any, radius: float) -> None:
         """Java ``set(Point3d start, Point3d end, double radius)``."""
+
+class PickInfo(_JavaNames):
+    """Java3D ``PickInfo``: what a ``pickAll / pickAllSorted / pickClosest / pickAny(mode, flags, shape)`` computed for one picked Shape3D. Made by the picks only; each getter returns None unless ``flags`` asked for it."""
+    ALL_GEOM_INFO: int
+    CLOSEST_DISTANCE: int
+    CLOSEST_GEOM_INFO: int
+    CLOSEST_INTERSECTION_POINT: int
+    IntersectionInfo: Any
+    LOCAL_TO_VWORLD: int
+    NODE: int
+    PICK_BOUNDS: int
+    PICK_GEOMETRY: int
+    SCENEGRAPHPATH: int
+    def __init__(self) -> None: ...
+    def getClosestDistance(self) -> float | None:
+        """Java3D spelling of :meth:`get_closest_distance`. The distance from the pick shape's start to the closest intersection, or None when not computed (filled by CLOSEST_DISTANCE, and always by the sorted forms with PICK_GEOMETRY)."""
+    def getClosestIntersectionPoint(self) -> Point3d | None:
+        """Java3D spelling of :meth:`get_closest_intersection_point`. The closest intersection point (local coordinates), or None without CLOSEST_INTERSECTION_POINT."""
+    def getIntersectionInfos(self) -> list[Any] | None:
+        """Java3D spelling of :meth:`get_intersection_infos`. One IntersectionInfo (CLOSEST_GEOM_INFO) or all of them, closest first (ALL_GEOM_INFO), else None."""
+    def getLocalToVWorld(self) -> Transform3D | None:
+        """Java3D spelling of :meth:`get_local_to_v_world`. Java3D's spelling ``getLocalToVWorld``: :meth:`get_local_to_vworld`."""
+    def getLocalToVworld(self) -> Transform3D | None:
+        """Java3D spelling of :meth:`get_local_to_vworld`. A copy of the picked node's local-to-vworld transform, or None without LOCAL_TO_VWORLD."""
+    def getNode(self) -> Any:
+        """Java3D spelling of :meth:`get_node`. The picked Shape3D, or None without NODE."""
+    def getSceneGraphPath(self) -> Any:
+        """Java3D spelling of :meth:`get_scene_graph_path`. The SceneGraphPath of the picked node, or None without SCENEGRAPHPATH."""
+    def get_closest_distance(self) -> float | None:
+        """The distance from the pick shape's start to the closest intersection, or None when not computed (filled by CLOSEST_DISTANCE, and always by the sorted forms with PICK_GEOMETRY)."""
+    def get_closest_intersection_point(self) -> Point3d | None:
+        """The closest intersection point (local coordinates), or None without CLOSEST_INTERSECTION_POINT."""
+    def get_intersection_infos(self) -> list[Any] | None:
+        """One IntersectionInfo (CLOSEST_GEOM_INFO) or all of them, closest first (ALL_GEOM_INFO), else None."""
+    def get_local_to_v_world(self) -> Transform3D | None:
+        """Java3D's spelling ``getLocalToVWorld``: :meth:`get_local_to_vworld`."""
+    def get_local_to_vworld(self) -> Transform3D | None:
+        """A copy of the picked node's local-to-vworld transform, or None without LOCAL_TO_VWORLD."""
+    def get_node(self) -> Any:
+        """The picked Shape3D, or None without NODE."""
+    def get_scene_graph_path(self) -> Any:
+        """The SceneGraphPath of the picked node, or None without SCENEGRAPHPATH."""
 
 class PickIntersection(_JavaNames):
     """One intersection of a :class:`PickResult` (made by picking, not by users)."""

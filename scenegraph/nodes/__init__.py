@@ -44,3 +44,7 @@ from .pick_shapes import __all__ as _pick_shapes_all  # noqa: E402
 from . import _picking  # noqa: E402,F401  (gives BranchGroup and Locale their pick methods)
 
 __all__ += list(_pick_shapes_all)
+
+from .pick_info import PickInfo  # noqa: E402  (Java3D 1.4 pickAll(mode, flags, shape) and the others)
+
+__all__ += ["PickInfo"]

@@ -28,7 +28,10 @@ from .pick_shapes import PickShape
 from .scene_graph_path import SceneGraphPath
 from .universe import Locale
 
-__all__ = ["pick", "pick_targets", "sort_by_distance", "quicksort_by_distance"]
+__all__ = [
+    "pick", "pick_targets", "bounds_hits", "bounds_distances", "check_live", "sort_by_distance",
+    "quicksort_by_distance",
+]
 
 _KINDS = ("pickAll", "pickAllSorted", "pickClosest", "pickAny")
 
@@ -37,13 +40,19 @@ def _reporting(node) -> bool:
     return bool(node._caps >> Node.ENABLE_PICK_REPORTING & 1)
 
 
-def _root_context(root, what: str):
-    """(locale, nodes reported above and at the root, matrix above the root, roots to walk)."""
+def check_live(root, what: str) -> None:
+    """IllegalStateException unless ``root`` is a live BranchGroup or a Locale still in its universe."""
     if isinstance(root, Locale):
         root._check_usable(f"Locale.{what}")
-        return root, [], None, list(root._branches)
-    if not root._live_count:
+    elif not root._live_count:
         raise IllegalStateException(f"{describe(root)}.{what}: picking needs a live BranchGroup")
+
+
+def _root_context(root, what: str):
+    """(locale, nodes reported above and at the root, matrix above the root, roots to walk)."""
+    check_live(root, what)
+    if isinstance(root, Locale):
+        return root, [], None, list(root._branches)
     above, node = [], root
     while node is not None:
         if not node._pickable:
@@ -93,7 +102,7 @@ def _world_bounds(shape, matrix):
     return bounds
 
 
-def _path(locale, shape, nodes, matrix) -> SceneGraphPath:
+def path_of(locale, shape, nodes, matrix) -> SceneGraphPath:
     path = SceneGraphPath(locale, nodes, shape) if nodes else SceneGraphPath(locale, shape)
     path.set_transform(Transform3D(matrix))
     return path
@@ -150,11 +159,8 @@ def _check_shape(root, pick_shape, what):
         raise TypeError(f"{owner}.{what} takes a PickShape, got {type(pick_shape).__name__}")
 
 
-def pick(root, what: str, pick_shape):
-    """``root.<what>(pick_shape)`` for a BranchGroup or a Locale; ``what`` is one of Java's four names."""
-    assert what in _KINDS
-    _check_shape(root, pick_shape, what)
-    hits = []
+def bounds_hits(root, what: str, pick_shape):
+    """Yield ``(locale, shape, path nodes, matrix, world bounds)`` for each target whose bounds meet the shape."""
     targets = pick_targets(root, what)
     keep = maybe_hit(targets, pick_shape)
     for (locale, shape, nodes, matrix), maybe in zip(targets, keep):
@@ -164,21 +170,45 @@ def pick(root, what: str, pick_shape):
         if bounds is None or bounds._empty:
             continue
         if pick_shape._meets(bounds):
-            hits.append((locale, shape, nodes, matrix, bounds))
-            if what == "pickAny":
-                return _path(locale, shape, nodes, matrix)
+            yield locale, shape, nodes, matrix, bounds
+
+
+def bounds_distances(hits: list, pick_shape) -> list:
+    """Java ``PickInfo.sortGeomAtoms``' keys: each hit's ``intersect(Bounds, Point4d)`` distance; Java reuses
+    one Point4d, so a shape that sets no distance keeps the last one (0 before any)."""
+    distances, w = [], 0.0
+    for hit in hits:
+        _, dist = pick_shape._intersect(hit[4])
+        w = w if dist is None else dist
+        distances.append(w)
+    return distances
+
+
+def pick(root, what: str, *args):
+    """``root.<what>(pick_shape)`` for a BranchGroup or a Locale; ``what`` is one of Java's four names.
+
+    ``root.<what>(mode, flags, pick_shape)`` (Java3D 1.4's PickInfo forms) goes to :mod:`.pick_info`.
+    """
+    assert what in _KINDS
+    if len(args) == 3:
+        return _group._PICKING["pick_info"](root, what, *args)
+    if len(args) != 1:
+        owner = "Locale" if isinstance(root, Locale) else describe(root)
+        raise TypeError(f"{owner}.{what} takes (pickShape) or (mode, flags, pickShape), got {len(args)} arguments")
+    pick_shape = args[0]
+    _check_shape(root, pick_shape, what)
+    hits = []
+    for hit in bounds_hits(root, what, pick_shape):
+        if what == "pickAny":
+            return path_of(*hit[:4])
+        hits.append(hit)
     if not hits:
         return None
     if what in ("pickAllSorted", "pickClosest"):
-        distances, w = [], 0.0
-        for hit in hits:  # Java reuses one Point4d: a shape that sets no distance keeps the last one
-            _, dist = pick_shape._intersect(hit[4])
-            w = w if dist is None else dist
-            distances.append(w)
-        hits = sort_by_distance(hits, distances)
+        hits = sort_by_distance(hits, bounds_distances(hits, pick_shape))
         if what == "pickClosest":
-            return _path(*hits[0][:4])
-    return [_path(*hit[:4]) for hit in hits]
+            return path_of(*hits[0][:4])
+    return [path_of(*hit[:4]) for hit in hits]
 
 
 # The BranchGroup / Locale methods (group.py and universe.py sit below this module) call this.

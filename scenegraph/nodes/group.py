@@ -429,22 +429,27 @@ class BranchGroup(Group):
         self._unlink()
 
     # -- picking (implemented in scenegraph.nodes._picking) ---------------------------------------
-    def pick_all(self, pick_shape):
+    def pick_all(self, *args):
         """Java3D ``pickAll(PickShape)``: SceneGraphPaths of every pickable Shape3D whose world bounds meet
-        ``pick_shape``, or None.  IllegalStateException if this BranchGroup is not live."""
-        return _PICKING["pick"](self, "pickAll", pick_shape)
+        ``pick_shape``, or None.  IllegalStateException if this BranchGroup is not live.
 
-    def pick_all_sorted(self, pick_shape):
-        """Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None."""
-        return _PICKING["pick"](self, "pickAllSorted", pick_shape)
+        ``pickAll(mode, flags, pickShape)`` (Java3D 1.4): a list of :class:`PickInfo`, or None."""
+        return _PICKING["pick"](self, "pickAll", *args)
 
-    def pick_closest(self, pick_shape):
-        """Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None."""
-        return _PICKING["pick"](self, "pickClosest", pick_shape)
+    def pick_all_sorted(self, *args):
+        """Java3D ``pickAllSorted(PickShape)``: as :meth:`pick_all`, closest first, or None; also
+        ``(mode, flags, pickShape)``: PickInfos, closest first."""
+        return _PICKING["pick"](self, "pickAllSorted", *args)
 
-    def pick_any(self, pick_shape):
-        """Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None."""
-        return _PICKING["pick"](self, "pickAny", pick_shape)
+    def pick_closest(self, *args):
+        """Java3D ``pickClosest(PickShape)``: the SceneGraphPath of the closest hit, or None; also
+        ``(mode, flags, pickShape)``: its PickInfo."""
+        return _PICKING["pick"](self, "pickClosest", *args)
+
+    def pick_any(self, *args):
+        """Java3D ``pickAny(PickShape)``: the SceneGraphPath of one hit, or None; also
+        ``(mode, flags, pickShape)``: its PickInfo."""
+        return _PICKING["pick"](self, "pickAny", *args)
 
     def _check_detach(self, what: str) -> None:
         if self._live_count or self._compiled:

@@ -270,3 +270,38 @@ def test_two_views_on_screen_each_in_its_own_window(display):
     finally:
         universe.cleanup()
         second.close_window()
+
+
+def test_the_up_key_in_the_window_moves_a_key_navigator_forward(display):
+    from pyglet.window import key
+
+    from scenegraph import KeyNavigatorBehavior, ManualClock
+
+    universe, canvas = on_screen_universe()
+    clock = ManualClock()
+    universe.set_clock(clock)
+    target = universe.getViewingPlatform().getViewPlatformTransform()
+    navigator = KeyNavigatorBehavior(target)
+    navigator.setSchedulingBounds(BoundingSphere(Point3d(0, 0, 0), 1.0e6))
+    holder = BranchGroup()
+    holder.addChild(navigator)
+    universe.addBranchGraph(holder)
+    window = canvas.getWindow()
+
+    def position():
+        t = Transform3D()
+        target.getTransform(t)
+        return np.array(t._m)
+
+    start = position()
+    try:
+        assert until(lambda: window.frames >= 2)
+        window.call(lambda w: w.dispatch_event("on_key_press", key.UP, 0))
+        for ms in range(10, 200, 10):  # the clock moves on while the window draws its frames
+            clock.set_time(ms)
+            window.call(lambda w: None)
+        moved = position()
+        assert moved[2, 3] < start[2, 3] - 1e-3  # forward: -z, as Java3D's Up key
+        assert np.allclose(moved[:3, :3], np.eye(3)) and abs(moved[0, 3]) < 1e-12
+    finally:
+        universe.cleanup()
