@@ -3127,41 +3127,20 @@ class MouseEvent(InputEvent):
         """Java3D spelling of :meth:`is_popup_trigger`."""
     def is_popup_trigger(self) -> bool: ...
 
-class MouseRotate(MouseBehavior):
+class MouseRotate(_XYFactors):
     """Java3D ``MouseRotate``: a left drag turns the group about its own origin (dy about x, dx about y, ``x_factor = y_factor = 0.03`` rad per pixel), its translation kept."""
     def __init__(self, *args: Any) -> None: ...
     def doProcess(self, evt: MouseEvent) -> None:
         """Java3D spelling of :meth:`do_process`."""
     def do_process(self, evt: MouseEvent) -> None: ...
-    def getXFactor(self) -> float:
-        """Java3D spelling of :meth:`get_x_factor`."""
-    def getYFactor(self) -> float:
-        """Java3D spelling of :meth:`get_y_factor`."""
-    def get_x_factor(self) -> float: ...
-    def get_y_factor(self) -> float: ...
     def initialize(self) -> None: ...
-    def setFactor(self, factor: float, y_factor: float | None = ...) -> None:
-        """Java3D spelling of :meth:`set_factor`. ``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
-    def set_factor(self, factor: float, y_factor: float | None = ...) -> None:
-        """``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
 
-class MouseTranslate(MouseBehavior):
+class MouseTranslate(_XYFactors):
     """Java3D ``MouseTranslate``: a right drag (Meta down, Alt not) moves the group by ``(dx * x_factor, -dy * y_factor, 0)``, 0.02 units per pixel; a jump of 50 pixels or more is only remembered."""
     def __init__(self, *args: Any) -> None: ...
     def doProcess(self, evt: MouseEvent) -> None:
         """Java3D spelling of :meth:`do_process`."""
     def do_process(self, evt: MouseEvent) -> None: ...
-    def getXFactor(self) -> float:
-        """Java3D spelling of :meth:`get_x_factor`."""
-    def getYFactor(self) -> float:
-        """Java3D spelling of :meth:`get_y_factor`."""
-    def get_x_factor(self) -> float: ...
-    def get_y_factor(self) -> float: ...
-    def initialize(self) -> None: ...
-    def setFactor(self, factor: float, y_factor: float | None = ...) -> None:
-        """Java3D spelling of :meth:`set_factor`. ``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
-    def set_factor(self, factor: float, y_factor: float | None = ...) -> None:
-        """``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
 
 class MouseWheelEvent(MouseEvent):
     """``java.awt.event.MouseWheelEvent(source, id, when, modifiers, x, y, clickCount, popupTrigger, scrollType, scrollAmount, wheelRotation)``: ``getUnitsToScroll()`` is ``scrollAmount * wheelRotation`` (negative: away from the user)."""
@@ -8314,6 +8293,21 @@ class _ViewPlatformRegion(WakeupCriterion):
     def get_bounds(self) -> Bounds: ...
     def get_triggering_view_platform(self) -> Any:
         """The ViewPlatform whose entry (exit) triggered this criterion (only inside processStimulus)."""
+
+class _XYFactors(MouseBehavior):
+    """The x and y movement multipliers MouseRotate and MouseTranslate share (``_FACTOR`` each to start), negated by INVERT_INPUT when the behavior initializes, as Java3D's do."""
+    def __init__(self, *args: Any) -> None: ...
+    def getXFactor(self) -> float:
+        """Java3D spelling of :meth:`get_x_factor`."""
+    def getYFactor(self) -> float:
+        """Java3D spelling of :meth:`get_y_factor`."""
+    def get_x_factor(self) -> float: ...
+    def get_y_factor(self) -> float: ...
+    def initialize(self) -> None: ...
+    def setFactor(self, factor: float, y_factor: float | None = ...) -> None:
+        """Java3D spelling of :meth:`set_factor`. ``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
+    def set_factor(self, factor: float, y_factor: float | None = ...) -> None:
+        """``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
 
 vecmath: Any  # the module scenegraph.math.vecmath; its public names are typed here
 

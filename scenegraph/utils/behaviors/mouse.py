@@ -208,18 +208,18 @@ class MouseBehavior(Behavior):
             self.curr_xform.mul(change, self.curr_xform)
 
 
-class MouseRotate(MouseBehavior):
-    """Java3D ``MouseRotate``: a left drag turns the group about its own origin (dy about x, dx about y,
-    ``x_factor = y_factor = 0.03`` rad per pixel), its translation kept."""
+class _XYFactors(MouseBehavior):
+    """The x and y movement multipliers MouseRotate and MouseTranslate share (``_FACTOR`` each to start),
+    negated by INVERT_INPUT when the behavior initializes, as Java3D's do."""
+
+    _FACTOR = 0.0
 
     def __init__(self, *args) -> None:
         super().__init__(*args)
-        self.x_angle = self.y_angle = 0.0
-        self.x_factor = self.y_factor = 0.03
+        self.x_factor = self.y_factor = self._FACTOR
 
     def initialize(self) -> None:
         super().initialize()
-        self.x_angle = self.y_angle = 0.0
         if self.flags & self.INVERT_INPUT:
             self.invert = True
             self.x_factor *= -1
@@ -235,6 +235,21 @@ class MouseRotate(MouseBehavior):
         """``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
         self.x_factor = float(factor)
         self.y_factor = float(factor if y_factor is None else y_factor)
+
+
+class MouseRotate(_XYFactors):
+    """Java3D ``MouseRotate``: a left drag turns the group about its own origin (dy about x, dx about y,
+    ``x_factor = y_factor = 0.03`` rad per pixel), its translation kept."""
+
+    _FACTOR = 0.03
+
+    def __init__(self, *args) -> None:
+        super().__init__(*args)
+        self.x_angle = self.y_angle = 0.0
+
+    def initialize(self) -> None:
+        super().initialize()
+        self.x_angle = self.y_angle = 0.0
 
     def do_process(self, evt: MouseEvent) -> None:
         self.process_mouse_event(evt)
@@ -262,33 +277,16 @@ class MouseRotate(MouseBehavior):
         self.curr_xform.set_translation(Vector3d(mat.m03, mat.m13, mat.m23))
 
 
-class MouseTranslate(MouseBehavior):
+class MouseTranslate(_XYFactors):
     """Java3D ``MouseTranslate``: a right drag (Meta down, Alt not) moves the group by
     ``(dx * x_factor, -dy * y_factor, 0)``, 0.02 units per pixel; a jump of 50 pixels or more is only
     remembered."""
 
+    _FACTOR = 0.02
+
     def __init__(self, *args) -> None:
         super().__init__(*args)
-        self.x_factor = self.y_factor = 0.02
         self.translation = Vector3d()
-
-    def initialize(self) -> None:
-        super().initialize()
-        if self.flags & self.INVERT_INPUT:
-            self.invert = True
-            self.x_factor *= -1
-            self.y_factor *= -1
-
-    def get_x_factor(self) -> float:
-        return self.x_factor
-
-    def get_y_factor(self) -> float:
-        return self.y_factor
-
-    def set_factor(self, factor: float, y_factor: float | None = None) -> None:
-        """``setFactor(factor)`` (both) or ``setFactor(xFactor, yFactor)``."""
-        self.x_factor = float(factor)
-        self.y_factor = float(factor if y_factor is None else y_factor)
 
     def do_process(self, evt: MouseEvent) -> None:
         self.process_mouse_event(evt)
