@@ -145,6 +145,15 @@ from .nodes.oriented_shape3d import OrientedShape3D  # noqa: E402
 
 __all__ += ["OrientedShape3D"]
 
+from .utils.geometry import Font, Text2D  # noqa: E402
+from .utils.universe import PlatformGeometry, ViewerAvatar  # noqa: E402
+from .utils.audio import AudioDevice, SilentAudioDevice  # noqa: E402
+from .components.j3d_buffer import J3DBuffer  # noqa: E402
+from .exceptions import SoundException  # noqa: E402
+
+__all__ += ["Font", "Text2D", "PlatformGeometry", "ViewerAvatar", "AudioDevice", "SilentAudioDevice", "J3DBuffer"]
+__all__ += [name for name in ("SoundException",) if name not in __all__]
+
 from .utils.behaviors.keyboard import KeyNavigator, KeyNavigatorBehavior  # noqa: E402
 
 __all__ += ["KeyNavigator", "KeyNavigatorBehavior"]

@@ -7,7 +7,7 @@ import builtins
 import enum
 from typing import Any
 
-__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'PickInfo', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'KeyNavigator', 'KeyNavigatorBehavior']
+__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SoundException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'PickInfo', 'Sound', 'BackgroundSound', 'PointSound', 'ConeSound', 'MediaContainer', 'DecalGroup', 'AlternateAppearance', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'Font', 'Text2D', 'PlatformGeometry', 'ViewerAvatar', 'AudioDevice', 'SilentAudioDevice', 'J3DBuffer', 'KeyNavigator', 'KeyNavigatorBehavior']
 
 __version__: str
 
@@ -217,6 +217,33 @@ class Alpha(NodeComponent):
     def value(self, time: Any = ...) -> Any:
         """Java3D ``value()`` / ``value(long atTime)``: the alpha value (a numpy float32) at ``time`` ms."""
 
+class AlternateAppearance(_RegionScopedLeaf):
+    """Java3D ``AlternateAppearance()`` / ``AlternateAppearance(appearance)`` (module doc)."""
+    ALLOW_APPEARANCE_READ: int
+    ALLOW_APPEARANCE_WRITE: int
+    ALLOW_INFLUENCING_BOUNDS_READ: int
+    ALLOW_INFLUENCING_BOUNDS_WRITE: int
+    ALLOW_SCOPE_READ: int
+    ALLOW_SCOPE_WRITE: int
+    def __init__(self, appearance: Appearance | None = ...) -> None: ...
+    @property
+    def appearance(self) -> Appearance | None:
+        """Property over :meth:`get_appearance` / :meth:`set_appearance` (Java3D ``getAppearance()`` / ``setAppearance()``)."""
+    @appearance.setter
+    def appearance(self, value: Appearance | None) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> AlternateAppearance:
+        """Java3D spelling of :meth:`clone_node`."""
+    def clone_node(self, force_duplicate: bool = ...) -> AlternateAppearance: ...
+    def getAppearance(self) -> Appearance | None:
+        """Java3D spelling of :meth:`get_appearance`."""
+    def get_appearance(self) -> Appearance | None: ...
+    def render_data(self) -> dict[Any, Any]:
+        """:meth:`RegionScopedLeaf.render_data` plus ``appearance`` (an Appearance or None)."""
+    def setAppearance(self, appearance: Appearance | None) -> None:
+        """Java3D spelling of :meth:`set_appearance`. The appearance the reached shapes are drawn with (ALLOW_APPEARANCE_WRITE when live)."""
+    def set_appearance(self, appearance: Appearance | None) -> None:
+        """The appearance the reached shapes are drawn with (ALLOW_APPEARANCE_WRITE when live)."""
+
 class AmbientLight(Light):
     """Java3D ``AmbientLight``: light from no direction, ``AmbientLight([light_on,] [color])``."""
     def cloneNode(self, force_duplicate: bool = ...) -> AmbientLight:
@@ -414,6 +441,13 @@ class Appearance(NodeComponent):
     @transparency_attributes.setter
     def transparency_attributes(self, value: Any) -> None: ...
 
+class AudioDevice(_JavaNames):
+    """Java3D ``AudioDevice`` (an interface there): the playback type constants and the methods."""
+    HEADPHONES: int
+    MONO_SPEAKER: int
+    STEREO_SPEAKERS: int
+    def __init__(self) -> None: ...
+
 class AxisAngle4d(_AxisAngleBase):
     """javax.vecmath ``AxisAngle4d``: rotation of ``angle`` radians about (x, y, z)."""
 
@@ -527,6 +561,14 @@ class Background(Leaf):
         """Java3D spelling of :meth:`update_node_references`. Java3D ``updateNodeReferences``: the application bounding leaf becomes its copy (cloneTree)."""
     def update_node_references(self, reference_table: Any) -> None:
         """Java3D ``updateNodeReferences``: the application bounding leaf becomes its copy (cloneTree)."""
+
+class BackgroundSound(Sound):
+    """Java3D ``BackgroundSound``: a sound with no position (heard the same everywhere); plays nothing."""
+    def __init__(self, *args: Any) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> BackgroundSound:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new BackgroundSound with this one's state (the MediaContainer by the cloneTree rules)."""
+    def clone_node(self, force_duplicate: bool = ...) -> BackgroundSound:
+        """Java3D ``cloneNode``: a new BackgroundSound with this one's state (the MediaContainer by the cloneTree rules)."""
 
 class BadTransformException(ValueError):
     """A transform that is not allowed where it is used (a non-affine TransformGroup transform)."""
@@ -1205,6 +1247,59 @@ class Cone(_RoundPrimitive):
     CAP: int
     def __init__(self, *args: Any, **kwargs: Any) -> None: ...
 
+class ConeSound(PointSound):
+    """Java3D ``ConeSound``: a PointSound with a direction, back distance gains and angular attenuation."""
+    ALLOW_ANGULAR_ATTENUATION_READ: int
+    ALLOW_ANGULAR_ATTENUATION_WRITE: int
+    ALLOW_DIRECTION_READ: int
+    ALLOW_DIRECTION_WRITE: int
+    def __init__(self, *args: Any) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> ConeSound:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new ConeSound with this one's state."""
+    def clone_node(self, force_duplicate: bool = ...) -> ConeSound:
+        """Java3D ``cloneNode``: a new ConeSound with this one's state."""
+    @property
+    def direction(self) -> Vector3f:
+        """Java3D ``getDirection(Vector3f)``: fills ``direction`` when given; returns the direction. Property over :meth:`get_direction` / :meth:`set_direction` (Java3D ``getDirection()`` / ``setDirection()``)."""
+    @direction.setter
+    def direction(self, value: Any) -> None: ...
+    def getAngularAttenuation(self, *targets: Any) -> list[Any]:
+        """Java3D spelling of :meth:`get_angular_attenuation`. Java3D ``getAngularAttenuation(Point3f[])`` / ``(float[] angle, float[] gain, float[] cutoff)``; returns the (angle, gain, cutoff) triples as a list of Point3f."""
+    def getAngularAttenuationLength(self) -> int:
+        """Java3D spelling of :meth:`get_angular_attenuation_length`. Java3D ``getAngularAttenuationLength`` (2 by default)."""
+    def getBackDistanceGain(self, *targets: Any) -> list[Any]:
+        """Java3D spelling of :meth:`get_back_distance_gain`. Java3D ``getBackDistanceGain(Point2f[])`` / ``(float[], float[])``; returns a list of Point2f."""
+    def getBackDistanceGainLength(self) -> int:
+        """Java3D spelling of :meth:`get_back_distance_gain_length`. Java3D ``getBackDistanceGainLength``."""
+    def getDirection(self, direction: Any = ...) -> Vector3f:
+        """Java3D spelling of :meth:`get_direction`. Java3D ``getDirection(Vector3f)``: fills ``direction`` when given; returns the direction."""
+    def get_angular_attenuation(self, *targets: Any) -> list[Any]:
+        """Java3D ``getAngularAttenuation(Point3f[])`` / ``(float[] angle, float[] gain, float[] cutoff)``; returns the (angle, gain, cutoff) triples as a list of Point3f."""
+    def get_angular_attenuation_length(self) -> int:
+        """Java3D ``getAngularAttenuationLength`` (2 by default)."""
+    def get_back_distance_gain(self, *targets: Any) -> list[Any]:
+        """Java3D ``getBackDistanceGain(Point2f[])`` / ``(float[], float[])``; returns a list of Point2f."""
+    def get_back_distance_gain_length(self) -> int:
+        """Java3D ``getBackDistanceGainLength``."""
+    def get_direction(self, direction: Any = ...) -> Vector3f:
+        """Java3D ``getDirection(Vector3f)``: fills ``direction`` when given; returns the direction."""
+    def setAngularAttenuation(self, *attenuation: Any) -> None:
+        """Java3D spelling of :meth:`set_angular_attenuation`. Java3D ``setAngularAttenuation``: ``(Point2f[])`` (cutoff NO_FILTER), ``(Point3f[])`` or ``(float[] angle, float[] gain, float[] cutoff)``; None or empty removes the attenuation."""
+    def setBackDistanceGain(self, *attenuation: Any) -> None:
+        """Java3D spelling of :meth:`set_back_distance_gain`. Java3D ``setBackDistanceGain(Point2f[])`` / ``(float[] distance, float[] gain)`` (None clears)."""
+    def setDirection(self, *direction: Any) -> None:
+        """Java3D spelling of :meth:`set_direction`. Java3D ``setDirection(Vector3f)`` / ``setDirection(x, y, z)``: local coordinates."""
+    def setDistanceGain(self, *attenuation: Any) -> None:
+        """Java3D spelling of :meth:`set_distance_gain`. Java3D ``setDistanceGain``: ``(Point2f[])``, ``(distance, gain)``, and ConeSound's ``(Point2f[] front, Point2f[] back)`` / ``(frontDistance, frontGain, backDistance, backGain)``."""
+    def set_angular_attenuation(self, *attenuation: Any) -> None:
+        """Java3D ``setAngularAttenuation``: ``(Point2f[])`` (cutoff NO_FILTER), ``(Point3f[])`` or ``(float[] angle, float[] gain, float[] cutoff)``; None or empty removes the attenuation."""
+    def set_back_distance_gain(self, *attenuation: Any) -> None:
+        """Java3D ``setBackDistanceGain(Point2f[])`` / ``(float[] distance, float[] gain)`` (None clears)."""
+    def set_direction(self, *direction: Any) -> None:
+        """Java3D ``setDirection(Vector3f)`` / ``setDirection(x, y, z)``: local coordinates."""
+    def set_distance_gain(self, *attenuation: Any) -> None:
+        """Java3D ``setDistanceGain``: ``(Point2f[])``, ``(distance, gain)``, and ConeSound's ``(Point2f[] front, Point2f[] back)`` / ``(frontDistance, frontGain, backDistance, backGain)``."""
+
 class CubicSplineCurve(_SegmentChain):
     """Java3D ``CubicSplineCurve(keys)`` or ``CubicSplineCurve(segments)``."""
 
@@ -1253,6 +1348,13 @@ class Cylinder(_RoundPrimitive):
 
 class DanglingReferenceException(RuntimeError):
     """cloneTree found a reference to a node outside the cloned subgraph."""
+
+class DecalGroup(OrderedGroup):
+    """Java3D ``DecalGroup``: children drawn in order, child 0 the base, the later ones decals on it."""
+    def cloneNode(self, force_duplicate: bool = ...) -> DecalGroup:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new DecalGroup with this one's childIndexOrder."""
+    def clone_node(self, force_duplicate: bool = ...) -> DecalGroup:
+        """Java3D ``cloneNode``: a new DecalGroup with this one's childIndexOrder."""
 
 class DirectionalLight(Light):
     """Java3D ``DirectionalLight``: parallel light travelling along ``direction`` (default (0, 0, -1))."""
@@ -1363,6 +1465,49 @@ class Fog(_ScopedLeaf):
     ALLOW_SCOPE_WRITE: int
     def __init__(self, *color: Any) -> None: ...
 
+class Font(_JavaNames):
+    """``java.awt.Font`` (the part Java3D programs use): a font name, a style and a size in points."""
+    BOLD: int
+    ITALIC: int
+    PLAIN: int
+    def __eq__(self, other: Any) -> bool: ...
+    def __init__(self, name: str | None, style: int, size: int) -> None: ...
+    def getName(self) -> str:
+        """Java3D spelling of :meth:`get_name`. The font name given (Java ``getName()``)."""
+    def getSize(self) -> int:
+        """Java3D spelling of :meth:`get_size`. The size in points (Java ``getSize()``)."""
+    def getStyle(self) -> int:
+        """Java3D spelling of :meth:`get_style`. The style, PLAIN, BOLD, ITALIC or BOLD | ITALIC (Java ``getStyle()``)."""
+    def get_font_file(self) -> Any:
+        """The bundled font file that draws this font (not Java: see :func:`font_file`)."""
+    def get_name(self) -> str:
+        """The font name given (Java ``getName()``)."""
+    def get_size(self) -> int:
+        """The size in points (Java ``getSize()``)."""
+    def get_style(self) -> int:
+        """The style, PLAIN, BOLD, ITALIC or BOLD | ITALIC (Java ``getStyle()``)."""
+    def isBold(self) -> bool:
+        """Java3D spelling of :meth:`is_bold`. True if BOLD (Java ``isBold()``)."""
+    def isItalic(self) -> bool:
+        """Java3D spelling of :meth:`is_italic`. True if ITALIC (Java ``isItalic()``)."""
+    def isPlain(self) -> bool:
+        """Java3D spelling of :meth:`is_plain`. True if neither BOLD nor ITALIC (Java ``isPlain()``)."""
+    def is_bold(self) -> bool:
+        """True if BOLD (Java ``isBold()``)."""
+    def is_italic(self) -> bool:
+        """True if ITALIC (Java ``isItalic()``)."""
+    def is_plain(self) -> bool:
+        """True if neither BOLD nor ITALIC (Java ``isPlain()``)."""
+    @property
+    def name(self) -> str:
+        """Read-only: the font name."""
+    @property
+    def size(self) -> int:
+        """Read-only: the size in points."""
+    @property
+    def style(self) -> int:
+        """Read-only: the style bits."""
+
 class Geometry(NodeComponent):
     """Java3D ``Geometry`` (abstract): GeometryArray and friends derive from it."""
     ALLOW_INTERSECT: int
@@ -1412,12 +1557,28 @@ class GeometryArray(Geometry):
     def coordinates(self, value: Any) -> None: ...
     def getColor(self, index: int, out: Any = ...) -> Any:
         """Java3D spelling of :meth:`get_color`."""
+    def getColorRef3b(self) -> Any:
+        """Java3D spelling of :meth:`get_color_ref3b`."""
+    def getColorRef3f(self) -> Any:
+        """Java3D spelling of :meth:`get_color_ref3f`."""
+    def getColorRef4b(self) -> Any:
+        """Java3D spelling of :meth:`get_color_ref4b`."""
+    def getColorRef4f(self) -> Any:
+        """Java3D spelling of :meth:`get_color_ref4f`."""
+    def getColorRefBuffer(self) -> Any:
+        """Java3D spelling of :meth:`get_color_ref_buffer`."""
     def getColorRefByte(self) -> Any:
         """Java3D spelling of :meth:`get_color_ref_byte`."""
     def getColorRefFloat(self) -> Any:
         """Java3D spelling of :meth:`get_color_ref_float`."""
     def getColors(self, index: int, out: Any = ...) -> Any:
         """Java3D spelling of :meth:`get_colors`."""
+    def getCoordRef3d(self) -> Any:
+        """Java3D spelling of :meth:`get_coord_ref3d`."""
+    def getCoordRef3f(self) -> Any:
+        """Java3D spelling of :meth:`get_coord_ref3f`."""
+    def getCoordRefBuffer(self) -> Any:
+        """Java3D spelling of :meth:`get_coord_ref_buffer`."""
     def getCoordRefDouble(self) -> Any:
         """Java3D spelling of :meth:`get_coord_ref_double`."""
     def getCoordRefFloat(self) -> Any:
@@ -1436,12 +1597,26 @@ class GeometryArray(Geometry):
         """Java3D spelling of :meth:`get_initial_tex_coord_index`."""
     def getInitialVertexIndex(self) -> int:
         """Java3D spelling of :meth:`get_initial_vertex_index`."""
+    def getInterleavedVertexBuffer(self) -> Any:
+        """Java3D spelling of :meth:`get_interleaved_vertex_buffer`."""
+    def getInterleavedVertices(self) -> Any:
+        """Java3D spelling of :meth:`get_interleaved_vertices`."""
     def getNormal(self, index: int, out: Any = ...) -> Any:
         """Java3D spelling of :meth:`get_normal`."""
+    def getNormalRef3f(self) -> Any:
+        """Java3D spelling of :meth:`get_normal_ref3f`."""
+    def getNormalRefBuffer(self) -> Any:
+        """Java3D spelling of :meth:`get_normal_ref_buffer`."""
     def getNormalRefFloat(self) -> Any:
         """Java3D spelling of :meth:`get_normal_ref_float`."""
     def getNormals(self, index: int, out: Any = ...) -> Any:
         """Java3D spelling of :meth:`get_normals`."""
+    def getTexCoordRef2f(self, tex_coord_set: int) -> Any:
+        """Java3D spelling of :meth:`get_tex_coord_ref2f`."""
+    def getTexCoordRef3f(self, tex_coord_set: int) -> Any:
+        """Java3D spelling of :meth:`get_tex_coord_ref3f`."""
+    def getTexCoordRefBuffer(self, tex_coord_set: int) -> Any:
+        """Java3D spelling of :meth:`get_tex_coord_ref_buffer`."""
     def getTexCoordRefFloat(self, tex_coord_set: int) -> Any:
         """Java3D spelling of :meth:`get_tex_coord_ref_float`."""
     def getTexCoordSetCount(self) -> int:
@@ -1463,9 +1638,17 @@ class GeometryArray(Geometry):
     def getVertexFormat(self) -> int:
         """Java3D spelling of :meth:`get_vertex_format`. The vertex format mask (ALLOW_FORMAT_READ)."""
     def get_color(self, index: int, out: Any = ...) -> Any: ...
+    def get_color_ref3b(self) -> Any: ...
+    def get_color_ref3f(self) -> Any: ...
+    def get_color_ref4b(self) -> Any: ...
+    def get_color_ref4f(self) -> Any: ...
+    def get_color_ref_buffer(self) -> Any: ...
     def get_color_ref_byte(self) -> Any: ...
     def get_color_ref_float(self) -> Any: ...
     def get_colors(self, index: int, out: Any = ...) -> Any: ...
+    def get_coord_ref3d(self) -> Any: ...
+    def get_coord_ref3f(self) -> Any: ...
+    def get_coord_ref_buffer(self) -> Any: ...
     def get_coord_ref_double(self) -> Any: ...
     def get_coord_ref_float(self) -> Any: ...
     def get_coordinate(self, index: int, out: Any = ...) -> Any:
@@ -1477,9 +1660,16 @@ class GeometryArray(Geometry):
     def get_initial_normal_index(self) -> int: ...
     def get_initial_tex_coord_index(self, tex_coord_set: int) -> int: ...
     def get_initial_vertex_index(self) -> int: ...
+    def get_interleaved_vertex_buffer(self) -> Any: ...
+    def get_interleaved_vertices(self) -> Any: ...
     def get_normal(self, index: int, out: Any = ...) -> Any: ...
+    def get_normal_ref3f(self) -> Any: ...
+    def get_normal_ref_buffer(self) -> Any: ...
     def get_normal_ref_float(self) -> Any: ...
     def get_normals(self, index: int, out: Any = ...) -> Any: ...
+    def get_tex_coord_ref2f(self, tex_coord_set: int) -> Any: ...
+    def get_tex_coord_ref3f(self, tex_coord_set: int) -> Any: ...
+    def get_tex_coord_ref_buffer(self, tex_coord_set: int) -> Any: ...
     def get_tex_coord_ref_float(self, tex_coord_set: int) -> Any: ...
     def get_tex_coord_set_count(self) -> int: ...
     def get_tex_coord_set_map(self, out: Any = ...) -> list[Any]:
@@ -1510,12 +1700,28 @@ class GeometryArray(Geometry):
         """Java3D ``GeometryArrayRetained`` state, for the renderer."""
     def setColor(self, index: int, *color: Any) -> None:
         """Java3D spelling of :meth:`set_color`. Set one color: Color3f (COLOR_3) / Color4f (COLOR_4), 3|4 floats or a sequence."""
+    def setColorRef3b(self, colors: Any) -> None:
+        """Java3D spelling of :meth:`set_color_ref3b`. Reference an array of byte colours (a COLOR_3 format): Java's Color3b[]; here any sequence of (r, g, b) values 0..255 (the package has no Color3b class)."""
+    def setColorRef3f(self, colors: Any) -> None:
+        """Java3D spelling of :meth:`set_color_ref3f`. Reference an array of Color3f (a COLOR_3 format)."""
+    def setColorRef4b(self, colors: Any) -> None:
+        """Java3D spelling of :meth:`set_color_ref4b`. Reference an array of (r, g, b, a) byte colours 0..255 (a COLOR_4 format; Java's Color4b[])."""
+    def setColorRef4f(self, colors: Any) -> None:
+        """Java3D spelling of :meth:`set_color_ref4f`. Reference an array of Color4f (a COLOR_4 format)."""
+    def setColorRefBuffer(self, colors: J3DBuffer | None) -> None:
+        """Java3D spelling of :meth:`set_color_ref_buffer`. Reference a J3DBuffer of 3n or 4n floats, or of bytes (uint8/int8: 0..255)."""
     def setColorRefByte(self, colors: Any) -> None:
         """Java3D spelling of :meth:`set_color_ref_byte`. Reference 3n or 4n unsigned bytes (bytes, bytearray, or an int8/uint8 array)."""
     def setColorRefFloat(self, colors: Any) -> None:
         """Java3D spelling of :meth:`set_color_ref_float`. Reference 3n or 4n floats (no copy for a float32 ndarray)."""
     def setColors(self, index: int, colors: Any, start: int = ..., length: int | None = ...) -> None:
         """Java3D spelling of :meth:`set_colors`."""
+    def setCoordRef3d(self, coords: Any) -> None:
+        """Java3D spelling of :meth:`set_coord_ref3d`. Reference an array of Point3d (None clears it)."""
+    def setCoordRef3f(self, coords: Any) -> None:
+        """Java3D spelling of :meth:`set_coord_ref3f`. Reference an array of Point3f (None clears it)."""
+    def setCoordRefBuffer(self, coords: J3DBuffer | None) -> None:
+        """Java3D spelling of :meth:`set_coord_ref_buffer`. Reference a J3DBuffer of 3n floats or doubles (USE_NIO_BUFFER)."""
     def setCoordRefDouble(self, coords: Any) -> None:
         """Java3D spelling of :meth:`set_coord_ref_double`. Reference 3n doubles (no copy for a float64 ndarray)."""
     def setCoordRefFloat(self, coords: Any) -> None:
@@ -1534,12 +1740,26 @@ class GeometryArray(Geometry):
         """Java3D spelling of :meth:`set_initial_tex_coord_index`."""
     def setInitialVertexIndex(self, initial_vertex_index: int) -> None:
         """Java3D spelling of :meth:`set_initial_vertex_index`. First vertex used (ALLOW_COUNT_WRITE); not in BY_REFERENCE (non-interleaved) mode."""
+    def setInterleavedVertexBuffer(self, vertex_data: J3DBuffer | None) -> None:
+        """Java3D spelling of :meth:`set_interleaved_vertex_buffer`. The interleaved records in a J3DBuffer of floats (BY_REFERENCE | INTERLEAVED | USE_NIO_BUFFER)."""
+    def setInterleavedVertices(self, vertex_data: Any) -> None:
+        """Java3D spelling of :meth:`set_interleaved_vertices`. Reference the interleaved array (BY_REFERENCE | INTERLEAVED): per vertex, the texture coordinates of every set, the colour, the normal, then the coordinate, as floats."""
     def setNormal(self, index: int, *normal: Any) -> None:
         """Java3D spelling of :meth:`set_normal`. Set one normal: Vector3f, 3 floats, or a sequence."""
+    def setNormalRef3f(self, normals: Any) -> None:
+        """Java3D spelling of :meth:`set_normal_ref3f`. Reference an array of Vector3f."""
+    def setNormalRefBuffer(self, normals: J3DBuffer | None) -> None:
+        """Java3D spelling of :meth:`set_normal_ref_buffer`."""
     def setNormalRefFloat(self, normals: Any) -> None:
         """Java3D spelling of :meth:`set_normal_ref_float`."""
     def setNormals(self, index: int, normals: Any, start: int = ..., length: int | None = ...) -> None:
         """Java3D spelling of :meth:`set_normals`."""
+    def setTexCoordRef2f(self, tex_coord_set: int, tex_coords: Any) -> None:
+        """Java3D spelling of :meth:`set_tex_coord_ref2f`. Reference an array of TexCoord2f for set ``tex_coord_set`` (a TEXTURE_COORDINATE_2 format)."""
+    def setTexCoordRef3f(self, tex_coord_set: int, tex_coords: Any) -> None:
+        """Java3D spelling of :meth:`set_tex_coord_ref3f`. Reference an array of TexCoord3f for set ``tex_coord_set`` (a TEXTURE_COORDINATE_3 format)."""
+    def setTexCoordRefBuffer(self, tex_coord_set: int, tex_coords: J3DBuffer | None) -> None:
+        """Java3D spelling of :meth:`set_tex_coord_ref_buffer`."""
     def setTexCoordRefFloat(self, tex_coord_set: int, tex_coords: Any) -> None:
         """Java3D spelling of :meth:`set_tex_coord_ref_float`."""
     def setTextureCoordinate(self, *args: Any) -> None:
@@ -1550,11 +1770,27 @@ class GeometryArray(Geometry):
         """Java3D spelling of :meth:`set_valid_vertex_count`. Set the valid vertex count (ALLOW_COUNT_WRITE); each initial index + count must fit."""
     def set_color(self, index: int, *color: Any) -> None:
         """Set one color: Color3f (COLOR_3) / Color4f (COLOR_4), 3|4 floats or a sequence."""
+    def set_color_ref3b(self, colors: Any) -> None:
+        """Reference an array of byte colours (a COLOR_3 format): Java's Color3b[]; here any sequence of (r, g, b) values 0..255 (the package has no Color3b class)."""
+    def set_color_ref3f(self, colors: Any) -> None:
+        """Reference an array of Color3f (a COLOR_3 format)."""
+    def set_color_ref4b(self, colors: Any) -> None:
+        """Reference an array of (r, g, b, a) byte colours 0..255 (a COLOR_4 format; Java's Color4b[])."""
+    def set_color_ref4f(self, colors: Any) -> None:
+        """Reference an array of Color4f (a COLOR_4 format)."""
+    def set_color_ref_buffer(self, colors: J3DBuffer | None) -> None:
+        """Reference a J3DBuffer of 3n or 4n floats, or of bytes (uint8/int8: 0..255)."""
     def set_color_ref_byte(self, colors: Any) -> None:
         """Reference 3n or 4n unsigned bytes (bytes, bytearray, or an int8/uint8 array)."""
     def set_color_ref_float(self, colors: Any) -> None:
         """Reference 3n or 4n floats (no copy for a float32 ndarray)."""
     def set_colors(self, index: int, colors: Any, start: int = ..., length: int | None = ...) -> None: ...
+    def set_coord_ref3d(self, coords: Any) -> None:
+        """Reference an array of Point3d (None clears it)."""
+    def set_coord_ref3f(self, coords: Any) -> None:
+        """Reference an array of Point3f (None clears it)."""
+    def set_coord_ref_buffer(self, coords: J3DBuffer | None) -> None:
+        """Reference a J3DBuffer of 3n floats or doubles (USE_NIO_BUFFER)."""
     def set_coord_ref_double(self, coords: Any) -> None:
         """Reference 3n doubles (no copy for a float64 ndarray)."""
     def set_coord_ref_float(self, coords: Any) -> None:
@@ -1570,10 +1806,22 @@ class GeometryArray(Geometry):
     def set_initial_tex_coord_index(self, tex_coord_set: int, initial_tex_coord_index: int) -> None: ...
     def set_initial_vertex_index(self, initial_vertex_index: int) -> None:
         """First vertex used (ALLOW_COUNT_WRITE); not in BY_REFERENCE (non-interleaved) mode."""
+    def set_interleaved_vertex_buffer(self, vertex_data: J3DBuffer | None) -> None:
+        """The interleaved records in a J3DBuffer of floats (BY_REFERENCE | INTERLEAVED | USE_NIO_BUFFER)."""
+    def set_interleaved_vertices(self, vertex_data: Any) -> None:
+        """Reference the interleaved array (BY_REFERENCE | INTERLEAVED): per vertex, the texture coordinates of every set, the colour, the normal, then the coordinate, as floats."""
     def set_normal(self, index: int, *normal: Any) -> None:
         """Set one normal: Vector3f, 3 floats, or a sequence."""
+    def set_normal_ref3f(self, normals: Any) -> None:
+        """Reference an array of Vector3f."""
+    def set_normal_ref_buffer(self, normals: J3DBuffer | None) -> None: ...
     def set_normal_ref_float(self, normals: Any) -> None: ...
     def set_normals(self, index: int, normals: Any, start: int = ..., length: int | None = ...) -> None: ...
+    def set_tex_coord_ref2f(self, tex_coord_set: int, tex_coords: Any) -> None:
+        """Reference an array of TexCoord2f for set ``tex_coord_set`` (a TEXTURE_COORDINATE_2 format)."""
+    def set_tex_coord_ref3f(self, tex_coord_set: int, tex_coords: Any) -> None:
+        """Reference an array of TexCoord3f for set ``tex_coord_set`` (a TEXTURE_COORDINATE_3 format)."""
+    def set_tex_coord_ref_buffer(self, tex_coord_set: int, tex_coords: J3DBuffer | None) -> None: ...
     def set_tex_coord_ref_float(self, tex_coord_set: int, tex_coords: Any) -> None: ...
     def set_texture_coordinate(self, *args: Any) -> None:
         """``(texCoordSet, index, texCoord)``, or Java's deprecated ``(index, texCoord)`` for set 0."""
@@ -2143,6 +2391,17 @@ class Interpolator(Behavior):
         """Java3D spelling of :meth:`update_node_references`. Java3D ``updateNodeReferences``: the target becomes its copy made by the cloneTree."""
     def update_node_references(self, reference_table: Any) -> None:
         """Java3D ``updateNodeReferences``: the target becomes its copy made by the cloneTree."""
+
+class J3DBuffer(_JavaNames):
+    """Java3D ``J3DBuffer(buffer)`` (``J3DBuffer()``: no buffer); ``getBuffer`` returns what was given."""
+    def __init__(self, buffer: Any = ...) -> None: ...
+    def getBuffer(self) -> Any:
+        """Java3D spelling of :meth:`get_buffer`."""
+    def get_buffer(self) -> Any: ...
+    def setBuffer(self, buffer: Any) -> None:
+        """Java3D spelling of :meth:`set_buffer`. Wrap ``buffer`` (None: none); a TypeError names what numpy cannot read as numbers."""
+    def set_buffer(self, buffer: Any) -> None:
+        """Wrap ``buffer`` (None: none); a TypeError names what numpy cannot read as numbers."""
 
 class KBCubicSplineCurve(_SegmentChain):
     """Java3D ``KBCubicSplineCurve(keys)`` or ``KBCubicSplineCurve(segments)``."""
@@ -3056,6 +3315,74 @@ class Matrix4f(_Matrix4):
     @m33.setter
     def m33(self, value: Any) -> None: ...
 
+class MediaContainer(NodeComponent):
+    """Java3D ``MediaContainer``: a reference to sound data, and whether the application caches it."""
+    ALLOW_CACHE_READ: int
+    ALLOW_CACHE_WRITE: int
+    ALLOW_URL_READ: int
+    ALLOW_URL_WRITE: int
+    def __init__(self, source: Any = ...) -> None: ...
+    @property
+    def cache_enable(self) -> bool:
+        """Java3D ``getCacheEnable``. Property over :meth:`get_cache_enable` / :meth:`set_cache_enable` (Java3D ``getCacheEnable()`` / ``setCacheEnable()``)."""
+    @cache_enable.setter
+    def cache_enable(self, value: bool) -> None: ...
+    def getCacheEnable(self) -> bool:
+        """Java3D spelling of :meth:`get_cache_enable`. Java3D ``getCacheEnable``."""
+    def getInputStream(self) -> Any:
+        """Java3D spelling of :meth:`get_input_stream`. Java3D ``getInputStream``."""
+    def getURL(self) -> str | None:
+        """Java3D spelling of :meth:`get_url`. Java3D ``getURL`` (deprecated there): the URL string, as ``getURLString``."""
+    def getURLObject(self) -> Any:
+        """Java3D spelling of :meth:`get_url_object`. Java3D ``getURLObject``."""
+    def getURLString(self) -> str | None:
+        """Java3D spelling of :meth:`get_url_string`. Java3D ``getURLString``."""
+    def get_cache_enable(self) -> bool:
+        """Java3D ``getCacheEnable``."""
+    def get_input_stream(self) -> Any:
+        """Java3D ``getInputStream``."""
+    def get_url(self) -> str | None:
+        """Java3D ``getURL`` (deprecated there): the URL string, as ``getURLString``."""
+    def get_url_object(self) -> Any:
+        """Java3D ``getURLObject``."""
+    def get_url_string(self) -> str | None:
+        """Java3D ``getURLString``."""
+    @property
+    def input_stream(self) -> Any:
+        """Java3D ``getInputStream``. Property over :meth:`get_input_stream` / :meth:`set_input_stream` (Java3D ``getInputStream()`` / ``setInputStream()``)."""
+    @input_stream.setter
+    def input_stream(self, value: Any) -> None: ...
+    def setCacheEnable(self, flag: bool) -> None:
+        """Java3D spelling of :meth:`set_cache_enable`. Java3D ``setCacheEnable``: whether the application keeps the data cached (True by default)."""
+    def setInputStream(self, stream: Any) -> None:
+        """Java3D spelling of :meth:`set_input_stream`. Java3D ``setInputStream``: a stream holding the sound data (None clears it)."""
+    def setURL(self, url: Any) -> None:
+        """Java3D spelling of :meth:`set_url`. Java3D ``setURL(String)`` / ``setURL(URL)`` (deprecated there): a string or a URL object."""
+    def setURLObject(self, url: Any) -> None:
+        """Java3D spelling of :meth:`set_url_object`. Java3D ``setURLObject``: the sound data's URL as an object (None clears it)."""
+    def setURLString(self, path: str | None) -> None:
+        """Java3D spelling of :meth:`set_url_string`. Java3D ``setURLString``: the sound data's URL as a string (None clears it)."""
+    def set_cache_enable(self, flag: bool) -> None:
+        """Java3D ``setCacheEnable``: whether the application keeps the data cached (True by default)."""
+    def set_input_stream(self, stream: Any) -> None:
+        """Java3D ``setInputStream``: a stream holding the sound data (None clears it)."""
+    def set_url(self, url: Any) -> None:
+        """Java3D ``setURL(String)`` / ``setURL(URL)`` (deprecated there): a string or a URL object."""
+    def set_url_object(self, url: Any) -> None:
+        """Java3D ``setURLObject``: the sound data's URL as an object (None clears it)."""
+    def set_url_string(self, path: str | None) -> None:
+        """Java3D ``setURLString``: the sound data's URL as a string (None clears it)."""
+    @property
+    def url_object(self) -> Any:
+        """Java3D ``getURLObject``. Property over :meth:`get_url_object` / :meth:`set_url_object` (Java3D ``getURLObject()`` / ``setURLObject()``)."""
+    @url_object.setter
+    def url_object(self, value: Any) -> None: ...
+    @property
+    def url_string(self) -> str | None:
+        """Java3D ``getURLString``. Property over :meth:`get_url_string` / :meth:`set_url_string` (Java3D ``getURLString()`` / ``setURLString()``)."""
+    @url_string.setter
+    def url_string(self, value: str | None) -> None: ...
+
 class MeshFileLoader(LoaderBase):
     """Loads ``.ply``, ``.stl`` and ``.off`` files (module doc)."""
     def load(self, path: Any) -> SceneBase: ...
@@ -3504,6 +3831,8 @@ class OrderedGroup(Group):
     def removeAllChildren(self) -> None:
         """Java3D spelling of :meth:`remove_all_children`."""
     def remove_all_children(self) -> None: ...
+    def render_child_index_order(self) -> list[Any]:
+        """Java3D ``OrderedGroupRetained.childIndexOrder``, for the renderer: ``(index, child)`` of the non-null children in drawing order (no capability is checked: the renderer's read)."""
     def setChildIndexOrder(self, child_index_order: Any) -> None:
         """Java3D spelling of :meth:`set_child_index_order`."""
     def set_child_index_order(self, child_index_order: Any) -> None: ...
@@ -4356,6 +4685,14 @@ class PickTool(_JavaNames):
     def set_shape_segment(self, start: Any, end: Any) -> None:
         """Java ``setShapeSegment(Point3d start, Point3d end)``."""
 
+class PlatformGeometry(BranchGroup):
+    """Java3D ``PlatformGeometry``: geometry that moves with a ViewingPlatform (a dashboard, a cockpit)."""
+    def __init__(self) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> PlatformGeometry:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new PlatformGeometry."""
+    def clone_node(self, force_duplicate: bool = ...) -> PlatformGeometry:
+        """Java3D ``cloneNode``: a new PlatformGeometry."""
+
 class Point2d(_PointOps, Tuple2d):
     """javax.vecmath ``Point2d``: a 2D point (double)."""
 
@@ -4451,6 +4788,43 @@ class PointLight(Light):
         """Java3D ``setAttenuation``: ``(Point3f)`` or ``(constant, linear, quadratic)``."""
     def set_position(self, *position: Any) -> None:
         """Java3D ``setPosition``: ``(Point3f)`` or ``(x, y, z)``, in the light's local coordinates."""
+
+class PointSound(Sound):
+    """Java3D ``PointSound``: a sound at a point, with distance attenuation; plays nothing."""
+    ALLOW_DISTANCE_GAIN_READ: int
+    ALLOW_DISTANCE_GAIN_WRITE: int
+    ALLOW_POSITION_READ: int
+    ALLOW_POSITION_WRITE: int
+    def __init__(self, *args: Any) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> PointSound:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new PointSound with this one's state."""
+    def clone_node(self, force_duplicate: bool = ...) -> PointSound:
+        """Java3D ``cloneNode``: a new PointSound with this one's state."""
+    def getDistanceGain(self, *targets: Any) -> list[Any]:
+        """Java3D spelling of :meth:`get_distance_gain`. Java3D ``getDistanceGain(Point2f[])`` / ``(float[] distance, float[] gain)``: fills the arrays given (as far as they reach); returns the pairs as a list of Point2f."""
+    def getDistanceGainLength(self) -> int:
+        """Java3D spelling of :meth:`get_distance_gain_length`. Java3D ``getDistanceGainLength``: the number of (distance, gain) pairs."""
+    def getPosition(self, position: Any = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_position`. Java3D ``getPosition(Point3f)``: fills ``position`` when given; returns the position."""
+    def get_distance_gain(self, *targets: Any) -> list[Any]:
+        """Java3D ``getDistanceGain(Point2f[])`` / ``(float[] distance, float[] gain)``: fills the arrays given (as far as they reach); returns the pairs as a list of Point2f."""
+    def get_distance_gain_length(self) -> int:
+        """Java3D ``getDistanceGainLength``: the number of (distance, gain) pairs."""
+    def get_position(self, position: Any = ...) -> Point3f:
+        """Java3D ``getPosition(Point3f)``: fills ``position`` when given; returns the position."""
+    @property
+    def position(self) -> Point3f:
+        """Java3D ``getPosition(Point3f)``: fills ``position`` when given; returns the position. Property over :meth:`get_position` / :meth:`set_position` (Java3D ``getPosition()`` / ``setPosition()``)."""
+    @position.setter
+    def position(self, value: Any) -> None: ...
+    def setDistanceGain(self, *attenuation: Any) -> None:
+        """Java3D spelling of :meth:`set_distance_gain`. Java3D ``setDistanceGain(Point2f[])`` / ``setDistanceGain(float[] distance, float[] gain)``."""
+    def setPosition(self, *position: Any) -> None:
+        """Java3D spelling of :meth:`set_position`. Java3D ``setPosition(Point3f)`` / ``setPosition(x, y, z)``: in the sound's local coordinates."""
+    def set_distance_gain(self, *attenuation: Any) -> None:
+        """Java3D ``setDistanceGain(Point2f[])`` / ``setDistanceGain(float[] distance, float[] gain)``."""
+    def set_position(self, *position: Any) -> None:
+        """Java3D ``setPosition(Point3f)`` / ``setPosition(x, y, z)``: in the sound's local coordinates."""
 
 class PolygonAttributes(NodeComponent):
     """Java3D ``PolygonAttributes``: rasterization mode, face culling, offset, normal flip."""
@@ -5475,9 +5849,46 @@ class SharedGroup(Group):
     def links(self) -> tuple[Any, ...]:
         """Read-only: get_links()."""
 
+class SilentAudioDevice(AudioDevice):
+    """An AudioDevice that plays nothing; constructing it with a PhysicalEnvironment installs it there."""
+    def __init__(self, physical_environment: Any = ...) -> None: ...
+    def close(self) -> bool:
+        """Java3D ``close``: True."""
+    def getAngleOffsetToSpeaker(self) -> float:
+        """Java3D spelling of :meth:`get_angle_offset_to_speaker`."""
+    def getAudioPlaybackType(self) -> int:
+        """Java3D spelling of :meth:`get_audio_playback_type`."""
+    def getCenterEarToSpeaker(self) -> float:
+        """Java3D spelling of :meth:`get_center_ear_to_speaker`."""
+    def getChannelsAvailable(self) -> int:
+        """Java3D spelling of :meth:`get_channels_available`."""
+    def getChannelsUsedForSound(self, node: Any) -> int:
+        """Java3D spelling of :meth:`get_channels_used_for_sound`."""
+    def getTotalChannels(self) -> int:
+        """Java3D spelling of :meth:`get_total_channels`. Java3D ``getTotalChannels``: 0 (this device plays nothing)."""
+    def get_angle_offset_to_speaker(self) -> float: ...
+    def get_audio_playback_type(self) -> int: ...
+    def get_center_ear_to_speaker(self) -> float: ...
+    def get_channels_available(self) -> int: ...
+    def get_channels_used_for_sound(self, node: Any) -> int: ...
+    def get_total_channels(self) -> int:
+        """Java3D ``getTotalChannels``: 0 (this device plays nothing)."""
+    def initialize(self) -> bool:
+        """Java3D ``initialize``: nothing to open; True."""
+    def setAngleOffsetToSpeaker(self, angle: float) -> None:
+        """Java3D spelling of :meth:`set_angle_offset_to_speaker`."""
+    def setAudioPlaybackType(self, type_: int) -> None:
+        """Java3D spelling of :meth:`set_audio_playback_type`. Java3D ``setAudioPlaybackType``: HEADPHONES, MONO_SPEAKER or STEREO_SPEAKERS."""
+    def setCenterEarToSpeaker(self, distance: float) -> None:
+        """Java3D spelling of :meth:`set_center_ear_to_speaker`."""
+    def set_angle_offset_to_speaker(self, angle: float) -> None: ...
+    def set_audio_playback_type(self, type_: int) -> None:
+        """Java3D ``setAudioPlaybackType``: HEADPHONES, MONO_SPEAKER or STEREO_SPEAKERS."""
+    def set_center_ear_to_speaker(self, distance: float) -> None: ...
+
 class SimpleUniverse(VirtualUniverse):
     """Java3D ``SimpleUniverse``: a VirtualUniverse with one Locale, a ViewingPlatform and a Viewer."""
-    def __init__(self, *args: Any, canvas: Canvas3D | None = ..., num_transforms: int | None = ..., viewing_platform: ViewingPlatform | None = ..., viewer: Viewer | None = ...) -> None: ...
+    def __init__(self, *args: Any, canvas: Canvas3D | None = ..., num_transforms: int | None = ..., viewing_platform: ViewingPlatform | None = ..., viewer: Viewer | None = ..., origin: Any = ..., user_config: Any = ..., locale_factory: Any = ...) -> None: ...
     def addBranchGraph(self, bg: BranchGroup) -> None:
         """Java3D spelling of :meth:`add_branch_graph`. Attach a branch graph to the universe's Locale (it becomes live)."""
     def add_branch_graph(self, bg: BranchGroup) -> None:
@@ -5514,6 +5925,189 @@ class SimpleUniverse(VirtualUniverse):
 
 class SingularMatrixException(ArithmeticError):
     """A matrix that cannot be inverted (``javax.vecmath.SingularMatrixException``)."""
+
+class Sound(Leaf):
+    """Java3D ``Sound`` (abstract): sound data, gain, loop count, flags, scheduling region and priority."""
+    ALLOW_CHANNELS_USED_READ: int
+    ALLOW_CONT_PLAY_READ: int
+    ALLOW_CONT_PLAY_WRITE: int
+    ALLOW_DURATION_READ: int
+    ALLOW_ENABLE_READ: int
+    ALLOW_ENABLE_WRITE: int
+    ALLOW_INITIAL_GAIN_READ: int
+    ALLOW_INITIAL_GAIN_WRITE: int
+    ALLOW_IS_PLAYING_READ: int
+    ALLOW_IS_READY_READ: int
+    ALLOW_LOOP_READ: int
+    ALLOW_LOOP_WRITE: int
+    ALLOW_MUTE_READ: int
+    ALLOW_MUTE_WRITE: int
+    ALLOW_PAUSE_READ: int
+    ALLOW_PAUSE_WRITE: int
+    ALLOW_PRIORITY_READ: int
+    ALLOW_PRIORITY_WRITE: int
+    ALLOW_RATE_SCALE_FACTOR_READ: int
+    ALLOW_RATE_SCALE_FACTOR_WRITE: int
+    ALLOW_RELEASE_READ: int
+    ALLOW_RELEASE_WRITE: int
+    ALLOW_SCHEDULING_BOUNDS_READ: int
+    ALLOW_SCHEDULING_BOUNDS_WRITE: int
+    ALLOW_SOUND_DATA_READ: int
+    ALLOW_SOUND_DATA_WRITE: int
+    DURATION_UNKNOWN: int
+    INFINITE_LOOPS: int
+    NO_FILTER: float
+    def __init__(self, *args: Any) -> None: ...
+    @property
+    def enable(self) -> bool:
+        """Java3D ``getEnable``. Property over :meth:`get_enable` / :meth:`set_enable` (Java3D ``getEnable()`` / ``setEnable()``)."""
+    @enable.setter
+    def enable(self, value: bool) -> None: ...
+    def getContinuousEnable(self) -> Any:
+        """Java3D spelling of :meth:`get_continuous_enable`. Java3D ``getContinuousEnable()``: whether the sound goes on silently while inactive."""
+    def getDuration(self) -> int:
+        """Java3D spelling of :meth:`get_duration`. Java3D ``getDuration``: always ``DURATION_UNKNOWN`` (no audio device reads the data)."""
+    def getEnable(self) -> bool:
+        """Java3D spelling of :meth:`get_enable`. Java3D ``getEnable``."""
+    def getInitialGain(self) -> Any:
+        """Java3D spelling of :meth:`get_initial_gain`. Java3D ``getInitialGain()``: the initial gain."""
+    def getLoop(self) -> Any:
+        """Java3D spelling of :meth:`get_loop`. Java3D ``getLoop()``: the loop count (INFINITE_LOOPS = -1: forever)."""
+    def getMute(self) -> Any:
+        """Java3D spelling of :meth:`get_mute`. Java3D ``getMute()``: the mute state."""
+    def getNumberOfChannelsUsed(self, view: Any = ...) -> int:
+        """Java3D spelling of :meth:`get_number_of_channels_used`. Java3D ``getNumberOfChannelsUsed()`` / ``(View)``: always 0."""
+    def getPause(self) -> Any:
+        """Java3D spelling of :meth:`get_pause`. Java3D ``getPause()``: the pause state."""
+    def getPriority(self) -> Any:
+        """Java3D spelling of :meth:`get_priority`. Java3D ``getPriority()``: the playback priority."""
+    def getRateScaleFactor(self) -> Any:
+        """Java3D spelling of :meth:`get_rate_scale_factor`. Java3D ``getRateScaleFactor()``: the playback rate scale factor."""
+    def getReleaseEnable(self) -> Any:
+        """Java3D spelling of :meth:`get_release_enable`. Java3D ``getReleaseEnable()``: whether a disabled sound plays its release to the end."""
+    def getSchedulingBoundingLeaf(self) -> Any:
+        """Java3D spelling of :meth:`get_scheduling_bounding_leaf`. Java3D ``getSchedulingBoundingLeaf``: the BoundingLeaf used as the scheduling region, or None."""
+    def getSchedulingBounds(self) -> Any:
+        """Java3D spelling of :meth:`get_scheduling_bounds`. Java3D ``getSchedulingBounds``: a copy of the scheduling region, or None."""
+    def getSoundData(self) -> MediaContainer | None:
+        """Java3D spelling of :meth:`get_sound_data`. Java3D ``getSoundData``."""
+    def get_continuous_enable(self) -> Any:
+        """Java3D ``getContinuousEnable()``: whether the sound goes on silently while inactive."""
+    def get_duration(self) -> int:
+        """Java3D ``getDuration``: always ``DURATION_UNKNOWN`` (no audio device reads the data)."""
+    def get_enable(self) -> bool:
+        """Java3D ``getEnable``."""
+    def get_initial_gain(self) -> Any:
+        """Java3D ``getInitialGain()``: the initial gain."""
+    def get_loop(self) -> Any:
+        """Java3D ``getLoop()``: the loop count (INFINITE_LOOPS = -1: forever)."""
+    def get_mute(self) -> Any:
+        """Java3D ``getMute()``: the mute state."""
+    def get_number_of_channels_used(self, view: Any = ...) -> int:
+        """Java3D ``getNumberOfChannelsUsed()`` / ``(View)``: always 0."""
+    def get_pause(self) -> Any:
+        """Java3D ``getPause()``: the pause state."""
+    def get_priority(self) -> Any:
+        """Java3D ``getPriority()``: the playback priority."""
+    def get_rate_scale_factor(self) -> Any:
+        """Java3D ``getRateScaleFactor()``: the playback rate scale factor."""
+    def get_release_enable(self) -> Any:
+        """Java3D ``getReleaseEnable()``: whether a disabled sound plays its release to the end."""
+    def get_scheduling_bounding_leaf(self) -> Any:
+        """Java3D ``getSchedulingBoundingLeaf``: the BoundingLeaf used as the scheduling region, or None."""
+    def get_scheduling_bounds(self) -> Any:
+        """Java3D ``getSchedulingBounds``: a copy of the scheduling region, or None."""
+    def get_sound_data(self) -> MediaContainer | None:
+        """Java3D ``getSoundData``."""
+    @property
+    def initial_gain(self) -> Any:
+        """Java3D ``getInitialGain()``: the initial gain. Property over :meth:`get_initial_gain` / :meth:`set_initial_gain` (Java3D ``getInitialGain()`` / ``setInitialGain()``)."""
+    @initial_gain.setter
+    def initial_gain(self, value: Any) -> None: ...
+    def isPlaying(self, view: Any = ...) -> bool:
+        """Java3D spelling of :meth:`is_playing`. Java3D ``isPlaying()`` / ``isPlaying(View)``: always False (nothing plays)."""
+    def isPlayingSilently(self, view: Any = ...) -> bool:
+        """Java3D spelling of :meth:`is_playing_silently`. Java3D ``isPlayingSilently()`` / ``isPlayingSilently(View)``: always False."""
+    def isReady(self, view: Any = ...) -> bool:
+        """Java3D spelling of :meth:`is_ready`. Java3D ``isReady()`` / ``isReady(View)``: always False (no sound is ever prepared)."""
+    def is_playing(self, view: Any = ...) -> bool:
+        """Java3D ``isPlaying()`` / ``isPlaying(View)``: always False (nothing plays)."""
+    def is_playing_silently(self, view: Any = ...) -> bool:
+        """Java3D ``isPlayingSilently()`` / ``isPlayingSilently(View)``: always False."""
+    def is_ready(self, view: Any = ...) -> bool:
+        """Java3D ``isReady()`` / ``isReady(View)``: always False (no sound is ever prepared)."""
+    @property
+    def loop(self) -> Any:
+        """Java3D ``getLoop()``: the loop count (INFINITE_LOOPS = -1: forever). Property over :meth:`get_loop` / :meth:`set_loop` (Java3D ``getLoop()`` / ``setLoop()``)."""
+    @loop.setter
+    def loop(self, value: Any) -> None: ...
+    @property
+    def priority(self) -> Any:
+        """Java3D ``getPriority()``: the playback priority. Property over :meth:`get_priority` / :meth:`set_priority` (Java3D ``getPriority()`` / ``setPriority()``)."""
+    @priority.setter
+    def priority(self, value: Any) -> None: ...
+    def render_sound(self) -> dict[Any, Any]:
+        """The sound state (no renderer reads it: sound plays nothing), without capability checks."""
+    def setContinuousEnable(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_continuous_enable`. Java3D ``setContinuousEnable()``: set whether the sound goes on silently while inactive."""
+    def setEnable(self, state: bool) -> None:
+        """Java3D spelling of :meth:`set_enable`. Java3D ``setEnable``: start (True) or stop (False) the sound. Enabling warns once: it plays nothing."""
+    def setInitialGain(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_initial_gain`. Java3D ``setInitialGain()``: set the initial gain."""
+    def setLoop(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_loop`. Java3D ``setLoop()``: set the loop count (INFINITE_LOOPS = -1: forever)."""
+    def setMute(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_mute`. Java3D ``setMute()``: set the mute state."""
+    def setPause(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_pause`. Java3D ``setPause()``: set the pause state."""
+    def setPriority(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_priority`. Java3D ``setPriority()``: set the playback priority."""
+    def setRateScaleFactor(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_rate_scale_factor`. Java3D ``setRateScaleFactor()``: set the playback rate scale factor."""
+    def setReleaseEnable(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_release_enable`. Java3D ``setReleaseEnable()``: set whether a disabled sound plays its release to the end."""
+    def setSchedulingBoundingLeaf(self, leaf: Any) -> Any:
+        """Java3D spelling of :meth:`set_scheduling_bounding_leaf`. Java3D ``setSchedulingBoundingLeaf``: a BoundingLeaf whose region overrides the scheduling region (None to clear)."""
+    def setSchedulingBounds(self, region: Any) -> Any:
+        """Java3D spelling of :meth:`set_scheduling_bounds`. Java3D ``setSchedulingBounds``: set the scheduling region (a copy is kept; None = no region, no effect)."""
+    def setSoundData(self, sound_data: MediaContainer | None) -> None:
+        """Java3D spelling of :meth:`set_sound_data`. Java3D ``setSoundData``: the MediaContainer holding the sound (None clears it)."""
+    def set_continuous_enable(self, value: Any) -> Any:
+        """Java3D ``setContinuousEnable()``: set whether the sound goes on silently while inactive."""
+    def set_enable(self, state: bool) -> None:
+        """Java3D ``setEnable``: start (True) or stop (False) the sound. Enabling warns once: it plays nothing."""
+    def set_initial_gain(self, value: Any) -> Any:
+        """Java3D ``setInitialGain()``: set the initial gain."""
+    def set_loop(self, value: Any) -> Any:
+        """Java3D ``setLoop()``: set the loop count (INFINITE_LOOPS = -1: forever)."""
+    def set_mute(self, value: Any) -> Any:
+        """Java3D ``setMute()``: set the mute state."""
+    def set_pause(self, value: Any) -> Any:
+        """Java3D ``setPause()``: set the pause state."""
+    def set_priority(self, value: Any) -> Any:
+        """Java3D ``setPriority()``: set the playback priority."""
+    def set_rate_scale_factor(self, value: Any) -> Any:
+        """Java3D ``setRateScaleFactor()``: set the playback rate scale factor."""
+    def set_release_enable(self, value: Any) -> Any:
+        """Java3D ``setReleaseEnable()``: set whether a disabled sound plays its release to the end."""
+    def set_scheduling_bounding_leaf(self, leaf: Any) -> Any:
+        """Java3D ``setSchedulingBoundingLeaf``: a BoundingLeaf whose region overrides the scheduling region (None to clear)."""
+    def set_scheduling_bounds(self, region: Any) -> Any:
+        """Java3D ``setSchedulingBounds``: set the scheduling region (a copy is kept; None = no region, no effect)."""
+    def set_sound_data(self, sound_data: MediaContainer | None) -> None:
+        """Java3D ``setSoundData``: the MediaContainer holding the sound (None clears it)."""
+    @property
+    def sound_data(self) -> MediaContainer | None:
+        """Java3D ``getSoundData``. Property over :meth:`get_sound_data` / :meth:`set_sound_data` (Java3D ``getSoundData()`` / ``setSoundData()``)."""
+    @sound_data.setter
+    def sound_data(self, value: MediaContainer | None) -> None: ...
+    def updateNodeReferences(self, reference_table: Any) -> None:
+        """Java3D spelling of :meth:`update_node_references`. Java3D ``updateNodeReferences``: the scheduling bounding leaf becomes its copy."""
+    def update_node_references(self, reference_table: Any) -> None:
+        """Java3D ``updateNodeReferences``: the scheduling bounding leaf becomes its copy."""
+
+class SoundException(RuntimeError):
+    """Java3D ``SoundException``: sound data that cannot be used (a MediaContainer's bad URL)."""
 
 class Sphere(Primitive):
     """Java3D ``Sphere``: a sphere centred at the origin, one Shape3D (``BODY``)."""
@@ -5850,6 +6444,68 @@ class TexCoordGeneration(NodeComponent):
         """Java3D ``setPlaneS(Vector4f)``: the S plane equation (OBJECT_LINEAR, EYE_LINEAR)."""
     def set_plane_t(self, plane_t: Any) -> None:
         """Java3D ``setPlaneT(Vector4f)``. Needs ``ALLOW_PLANE_WRITE`` when live or compiled."""
+
+class Text2D(Shape3D):
+    """Java3D ``Text2D``: a Shape3D showing ``text`` on a textured rectangle in the plane z = 0."""
+    def __init__(self, text: str, color: Any, font_name: str | None, font_size: int, font_style: int) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> Text2D:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode`` (issue 655): a Text2D with this one's text, colour, font and scale factor."""
+    def clone_node(self, force_duplicate: bool = ...) -> Text2D:
+        """Java3D ``cloneNode`` (issue 655): a Text2D with this one's text, colour, font and scale factor."""
+    @property
+    def color(self) -> Color3f:
+        """Read-only: a copy of the text colour."""
+    @property
+    def font_name(self) -> str | None:
+        """Read-only: the font name."""
+    @property
+    def font_size(self) -> int:
+        """Read-only: the font size in points."""
+    @property
+    def font_style(self) -> int:
+        """Read-only: the font style."""
+    def getColor(self) -> Color3f:
+        """Java3D spelling of :meth:`get_color`. A copy of the text colour (Java ``getColor()``, since Java3D 1.2.1)."""
+    def getFontName(self) -> str | None:
+        """Java3D spelling of :meth:`get_font_name`. The font name given (Java ``getFontName()``)."""
+    def getFontSize(self) -> int:
+        """Java3D spelling of :meth:`get_font_size`. The font size in points (Java ``getFontSize()``)."""
+    def getFontStyle(self) -> int:
+        """Java3D spelling of :meth:`get_font_style`. The font style (Java ``getFontStyle()``)."""
+    def getRectangleScaleFactor(self) -> float:
+        """Java3D spelling of :meth:`get_rectangle_scale_factor`. The scale factor from texture pixels to virtual-world units (default 1/256 = 0.00390625)."""
+    def getString(self) -> str:
+        """Java3D spelling of :meth:`get_string`. The text string (Java ``getString()``, since Java3D 1.2.1)."""
+    def get_color(self) -> Color3f:
+        """A copy of the text colour (Java ``getColor()``, since Java3D 1.2.1)."""
+    def get_font_name(self) -> str | None:
+        """The font name given (Java ``getFontName()``)."""
+    def get_font_size(self) -> int:
+        """The font size in points (Java ``getFontSize()``)."""
+    def get_font_style(self) -> int:
+        """The font style (Java ``getFontStyle()``)."""
+    def get_rectangle_scale_factor(self) -> float:
+        """The scale factor from texture pixels to virtual-world units (default 1/256 = 0.00390625)."""
+    def get_string(self) -> str:
+        """The text string (Java ``getString()``, since Java3D 1.2.1)."""
+    @property
+    def rectangle_scale_factor(self) -> float:
+        """The scale factor from texture pixels to virtual-world units (default 1/256 = 0.00390625). Property over :meth:`get_rectangle_scale_factor` / :meth:`set_rectangle_scale_factor` (Java3D ``getRectangleScaleFactor()`` / ``setRectangleScaleFactor()``)."""
+    @rectangle_scale_factor.setter
+    def rectangle_scale_factor(self, value: float) -> None: ...
+    def setRectangleScaleFactor(self, new_scale_factor: float) -> None:
+        """Java3D spelling of :meth:`set_rectangle_scale_factor`. Java3D ``setRectangleScaleFactor``: virtual-world units per texture pixel; rebuilds the shape."""
+    def setString(self, text: str) -> None:
+        """Java3D spelling of :meth:`set_string`. Java3D ``setString``: draw ``text`` instead, with the same colour and font."""
+    def set_rectangle_scale_factor(self, new_scale_factor: float) -> None:
+        """Java3D ``setRectangleScaleFactor``: virtual-world units per texture pixel; rebuilds the shape."""
+    def set_string(self, text: str) -> None:
+        """Java3D ``setString``: draw ``text`` instead, with the same colour and font."""
+    @property
+    def string(self) -> str:
+        """The text string (Java ``getString()``, since Java3D 1.2.1). Property over :meth:`get_string` / :meth:`set_string` (Java3D ``getString()`` / ``setString()``)."""
+    @string.setter
+    def string(self, value: str) -> None: ...
 
 class Texture(NodeComponent):
     """Java3D ``Texture`` (abstract): images, filters, boundary and mipmap state of a texture."""
@@ -7310,6 +7966,12 @@ class ViewPlatformBehavior(Behavior):
 class Viewer(_JavaNames):
     """Java3D ``Viewer``: a View with its PhysicalBody, PhysicalEnvironment and Canvas3D(s)."""
     def __init__(self, canvas: Any = ..., physical_body: PhysicalBody | None = ..., physical_environment: PhysicalEnvironment | None = ..., set_visible: bool = ...) -> None: ...
+    def createAudioDevice(self) -> Any:
+        """Java3D spelling of :meth:`create_audio_device`. Java3D ``createAudioDevice``: an AudioDevice that plays nothing, set on the PhysicalEnvironment."""
+    def create_audio_device(self) -> Any:
+        """Java3D ``createAudioDevice``: an AudioDevice that plays nothing, set on the PhysicalEnvironment."""
+    def getAvatar(self) -> ViewerAvatar | None:
+        """Java3D spelling of :meth:`get_avatar`. Java3D ``getAvatar``."""
     def getCanvas3D(self, canvas_num: int = ...) -> Canvas3D | None:
         """Java3D spelling of :meth:`get_canvas3d`. The Canvas3D at ``canvas_num`` (0 by default), or None when out of range."""
     def getCanvas3Ds(self) -> list[Any]:
@@ -7324,6 +7986,8 @@ class Viewer(_JavaNames):
         """Java3D spelling of :meth:`get_view`."""
     def getViewingPlatform(self) -> ViewingPlatform | None:
         """Java3D spelling of :meth:`get_viewing_platform`."""
+    def get_avatar(self) -> ViewerAvatar | None:
+        """Java3D ``getAvatar``."""
     def get_canvas3d(self, canvas_num: int = ...) -> Canvas3D | None:
         """The Canvas3D at ``canvas_num`` (0 by default), or None when out of range."""
     def get_canvas3ds(self) -> list[Any]: ...
@@ -7332,14 +7996,26 @@ class Viewer(_JavaNames):
     def get_universe(self) -> Any: ...
     def get_view(self) -> View: ...
     def get_viewing_platform(self) -> ViewingPlatform | None: ...
+    def setAvatar(self, avatar: ViewerAvatar | None) -> None:
+        """Java3D spelling of :meth:`set_avatar`. Java3D ``setAvatar``: the geometry of this viewer's body, put under its ViewingPlatform's avatar root (it moves with the view platform transform); None removes it."""
     def setViewingPlatform(self, platform: ViewingPlatform | None) -> None:
         """Java3D spelling of :meth:`set_viewing_platform`. Look through ``platform``'s ViewPlatform (None detaches)."""
     def setVisible(self, visible: bool) -> None:
         """Java3D spelling of :meth:`set_visible`. No frames are created here: nothing to show or hide."""
+    def set_avatar(self, avatar: ViewerAvatar | None) -> None:
+        """Java3D ``setAvatar``: the geometry of this viewer's body, put under its ViewingPlatform's avatar root (it moves with the view platform transform); None removes it."""
     def set_viewing_platform(self, platform: ViewingPlatform | None) -> None:
         """Look through ``platform``'s ViewPlatform (None detaches)."""
     def set_visible(self, visible: bool) -> None:
         """No frames are created here: nothing to show or hide."""
+
+class ViewerAvatar(BranchGroup):
+    """Java3D ``ViewerAvatar``: the geometry that represents a Viewer (its body) in the world."""
+    def __init__(self) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> ViewerAvatar:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new ViewerAvatar."""
+    def clone_node(self, force_duplicate: bool = ...) -> ViewerAvatar:
+        """Java3D ``cloneNode``: a new ViewerAvatar."""
 
 class ViewingPlatform(BranchGroup):
     """Java3D ``ViewingPlatform``: the view branch, BranchGroup -> MultiTransformGroup -> ViewPlatform."""
@@ -7371,7 +8047,7 @@ class ViewingPlatform(BranchGroup):
     def setNominalViewingTransform(self) -> None:
         """Java3D spelling of :meth:`set_nominal_viewing_transform`. Move the ViewPlatform to z = 1/tan(fov/2), so x in [-1, 1] at z = 0 fills the window width."""
     def setPlatformGeometry(self, pg: BranchGroup | None) -> None:
-        """Java3D spelling of :meth:`set_platform_geometry`. Geometry that moves with the platform (a BranchGroup, Java3D's PlatformGeometry); None removes it."""
+        """Java3D spelling of :meth:`set_platform_geometry`. Java3D ``setPlatformGeometry``: geometry that moves with the platform; None removes it."""
     def setUniverse(self, universe: Any) -> None:
         """Java3D spelling of :meth:`set_universe`."""
     def setViewPlatform(self, vp: ViewPlatform) -> None:
@@ -7381,7 +8057,7 @@ class ViewingPlatform(BranchGroup):
     def set_nominal_viewing_transform(self) -> None:
         """Move the ViewPlatform to z = 1/tan(fov/2), so x in [-1, 1] at z = 0 fills the window width."""
     def set_platform_geometry(self, pg: BranchGroup | None) -> None:
-        """Geometry that moves with the platform (a BranchGroup, Java3D's PlatformGeometry); None removes it."""
+        """Java3D ``setPlatformGeometry``: geometry that moves with the platform; None removes it."""
     def set_universe(self, universe: Any) -> None: ...
     def set_view_platform(self, vp: ViewPlatform) -> None:
         """Replace the ViewPlatform under the bottom TransformGroup; every Viewer follows it."""
@@ -7981,6 +8657,78 @@ class _QuatBase(_JavaNames):
     def normalize(self, q1: Any = ...) -> None:
         """Normalize (this, or set to normalized q1); a zero quaternion stays zero."""
 
+class _RegionScopedLeaf(Leaf):
+    """What Light, Fog and AlternateAppearance share: an influencing region and a scope list."""
+    def __init__(self) -> None: ...
+    def addScope(self, scope: Group) -> None:
+        """Java3D spelling of :meth:`add_scope`. Java3D ``addScope``: append a scope Group."""
+    def add_scope(self, scope: Group) -> None:
+        """Java3D ``addScope``: append a scope Group."""
+    def getAllScopes(self) -> Enumeration:
+        """Java3D spelling of :meth:`get_all_scopes`. Java3D ``getAllScopes``: an Enumeration of the scope Groups."""
+    def getInfluencingBoundingLeaf(self) -> Any:
+        """Java3D spelling of :meth:`get_influencing_bounding_leaf`. Java3D ``getInfluencingBoundingLeaf``: the BoundingLeaf used as the influencing region, or None."""
+    def getInfluencingBounds(self) -> Any:
+        """Java3D spelling of :meth:`get_influencing_bounds`. Java3D ``getInfluencingBounds``: a copy of the influencing region, or None."""
+    def getScope(self, index: int) -> Group:
+        """Java3D spelling of :meth:`get_scope`. Java3D ``getScope``: the scope Group at ``index``."""
+    def get_all_scopes(self) -> Enumeration:
+        """Java3D ``getAllScopes``: an Enumeration of the scope Groups."""
+    def get_influencing_bounding_leaf(self) -> Any:
+        """Java3D ``getInfluencingBoundingLeaf``: the BoundingLeaf used as the influencing region, or None."""
+    def get_influencing_bounds(self) -> Any:
+        """Java3D ``getInfluencingBounds``: a copy of the influencing region, or None."""
+    def get_scope(self, index: int) -> Group:
+        """Java3D ``getScope``: the scope Group at ``index``."""
+    def indexOfScope(self, scope: Group) -> int:
+        """Java3D spelling of :meth:`index_of_scope`. Java3D ``indexOfScope``: the index of ``scope``, or -1."""
+    def index_of_scope(self, scope: Group) -> int:
+        """Java3D ``indexOfScope``: the index of ``scope``, or -1."""
+    @property
+    def influencing_bounding_leaf(self) -> Any:
+        """Java3D ``getInfluencingBoundingLeaf``: the BoundingLeaf used as the influencing region, or None. Property over :meth:`get_influencing_bounding_leaf` / :meth:`set_influencing_bounding_leaf` (Java3D ``getInfluencingBoundingLeaf()`` / ``setInfluencingBoundingLeaf()``)."""
+    @influencing_bounding_leaf.setter
+    def influencing_bounding_leaf(self, value: Any) -> None: ...
+    @property
+    def influencing_bounds(self) -> Any:
+        """Java3D ``getInfluencingBounds``: a copy of the influencing region, or None. Property over :meth:`get_influencing_bounds` / :meth:`set_influencing_bounds` (Java3D ``getInfluencingBounds()`` / ``setInfluencingBounds()``)."""
+    @influencing_bounds.setter
+    def influencing_bounds(self, value: Any) -> None: ...
+    def insertScope(self, scope: Group, index: int) -> None:
+        """Java3D spelling of :meth:`insert_scope`. Java3D ``insertScope``: insert a scope Group at ``index``."""
+    def insert_scope(self, scope: Group, index: int) -> None:
+        """Java3D ``insertScope``: insert a scope Group at ``index``."""
+    def numScopes(self) -> int:
+        """Java3D spelling of :meth:`num_scopes`. Java3D ``numScopes``: 0 means universe scope."""
+    def num_scopes(self) -> int:
+        """Java3D ``numScopes``: 0 means universe scope."""
+    def removeAllScopes(self) -> None:
+        """Java3D spelling of :meth:`remove_all_scopes`. Java3D ``removeAllScopes``: back to universe scope."""
+    def removeScope(self, index_or_scope: Any) -> None:
+        """Java3D spelling of :meth:`remove_scope`. Java3D ``removeScope(int)`` / ``removeScope(Group)`` (a Group not in the list is ignored)."""
+    def remove_all_scopes(self) -> None:
+        """Java3D ``removeAllScopes``: back to universe scope."""
+    def remove_scope(self, index_or_scope: Any) -> None:
+        """Java3D ``removeScope(int)`` / ``removeScope(Group)`` (a Group not in the list is ignored)."""
+    def render_data(self) -> dict[Any, Any]:
+        """Java3D ``LightRetained`` / ``FogRetained`` / ``AlternateAppearanceRetained`` state, for the renderer, read without capability checks."""
+    def setInfluencingBoundingLeaf(self, leaf: Any) -> Any:
+        """Java3D spelling of :meth:`set_influencing_bounding_leaf`. Java3D ``setInfluencingBoundingLeaf``: a BoundingLeaf whose region overrides the influencing region (None to clear)."""
+    def setInfluencingBounds(self, region: Any) -> Any:
+        """Java3D spelling of :meth:`set_influencing_bounds`. Java3D ``setInfluencingBounds``: set the influencing region (a copy is kept; None = no region, no effect)."""
+    def setScope(self, scope: Group, index: int) -> None:
+        """Java3D spelling of :meth:`set_scope`. Java3D ``setScope``: replace the scope Group at ``index``."""
+    def set_influencing_bounding_leaf(self, leaf: Any) -> Any:
+        """Java3D ``setInfluencingBoundingLeaf``: a BoundingLeaf whose region overrides the influencing region (None to clear)."""
+    def set_influencing_bounds(self, region: Any) -> Any:
+        """Java3D ``setInfluencingBounds``: set the influencing region (a copy is kept; None = no region, no effect)."""
+    def set_scope(self, scope: Group, index: int) -> None:
+        """Java3D ``setScope``: replace the scope Group at ``index``."""
+    def updateNodeReferences(self, reference_table: Any) -> None:
+        """Java3D spelling of :meth:`update_node_references`. Java3D ``updateNodeReferences``: the bounding leaf and scope Groups become their copies."""
+    def update_node_references(self, reference_table: Any) -> None:
+        """Java3D ``updateNodeReferences``: the bounding leaf and scope Groups become their copies."""
+
 class _RotPos(PathInterpolator):
     """The quaternions and positions shared by the two classes."""
     def getPosition(self, index: int, position: Point3f | None = ...) -> Point3f:
@@ -8040,90 +8788,23 @@ class _RoundPrimitive(Primitive):
     def ydivisions(self) -> int:
         """Read-only: get_ydivisions()."""
 
-class _ScopedLeaf(Leaf):
-    """What Light and Fog share: a colour, an influencing region, and a scope list."""
-    def __init__(self) -> None: ...
-    def addScope(self, scope: Group) -> None:
-        """Java3D spelling of :meth:`add_scope`. Java3D ``addScope``: append a scope Group."""
-    def add_scope(self, scope: Group) -> None:
-        """Java3D ``addScope``: append a scope Group."""
+class _ScopedLeaf(_RegionScopedLeaf):
+    """What Light and Fog share: a colour, besides the region and scopes of :class:`RegionScopedLeaf`."""
     @property
     def color(self) -> Color3f:
         """Java3D ``getColor(Color3f)``: fills ``color`` when given; returns the colour. Property over :meth:`get_color` / :meth:`set_color` (Java3D ``getColor()`` / ``setColor()``)."""
     @color.setter
     def color(self, value: Any) -> None: ...
-    def getAllScopes(self) -> Enumeration:
-        """Java3D spelling of :meth:`get_all_scopes`. Java3D ``getAllScopes``: an Enumeration of the scope Groups."""
     def getColor(self, color: Any = ...) -> Color3f:
         """Java3D spelling of :meth:`get_color`. Java3D ``getColor(Color3f)``: fills ``color`` when given; returns the colour."""
-    def getInfluencingBoundingLeaf(self) -> Any:
-        """Java3D spelling of :meth:`get_influencing_bounding_leaf`. Java3D ``getInfluencingBoundingLeaf``: the BoundingLeaf used as the influencing region, or None."""
-    def getInfluencingBounds(self) -> Any:
-        """Java3D spelling of :meth:`get_influencing_bounds`. Java3D ``getInfluencingBounds``: a copy of the influencing region, or None."""
-    def getScope(self, index: int) -> Group:
-        """Java3D spelling of :meth:`get_scope`. Java3D ``getScope``: the scope Group at ``index``."""
-    def get_all_scopes(self) -> Enumeration:
-        """Java3D ``getAllScopes``: an Enumeration of the scope Groups."""
     def get_color(self, color: Any = ...) -> Color3f:
         """Java3D ``getColor(Color3f)``: fills ``color`` when given; returns the colour."""
-    def get_influencing_bounding_leaf(self) -> Any:
-        """Java3D ``getInfluencingBoundingLeaf``: the BoundingLeaf used as the influencing region, or None."""
-    def get_influencing_bounds(self) -> Any:
-        """Java3D ``getInfluencingBounds``: a copy of the influencing region, or None."""
-    def get_scope(self, index: int) -> Group:
-        """Java3D ``getScope``: the scope Group at ``index``."""
-    def indexOfScope(self, scope: Group) -> int:
-        """Java3D spelling of :meth:`index_of_scope`. Java3D ``indexOfScope``: the index of ``scope``, or -1."""
-    def index_of_scope(self, scope: Group) -> int:
-        """Java3D ``indexOfScope``: the index of ``scope``, or -1."""
-    @property
-    def influencing_bounding_leaf(self) -> Any:
-        """Java3D ``getInfluencingBoundingLeaf``: the BoundingLeaf used as the influencing region, or None. Property over :meth:`get_influencing_bounding_leaf` / :meth:`set_influencing_bounding_leaf` (Java3D ``getInfluencingBoundingLeaf()`` / ``setInfluencingBoundingLeaf()``)."""
-    @influencing_bounding_leaf.setter
-    def influencing_bounding_leaf(self, value: Any) -> None: ...
-    @property
-    def influencing_bounds(self) -> Any:
-        """Java3D ``getInfluencingBounds``: a copy of the influencing region, or None. Property over :meth:`get_influencing_bounds` / :meth:`set_influencing_bounds` (Java3D ``getInfluencingBounds()`` / ``setInfluencingBounds()``)."""
-    @influencing_bounds.setter
-    def influencing_bounds(self, value: Any) -> None: ...
-    def insertScope(self, scope: Group, index: int) -> None:
-        """Java3D spelling of :meth:`insert_scope`. Java3D ``insertScope``: insert a scope Group at ``index``."""
-    def insert_scope(self, scope: Group, index: int) -> None:
-        """Java3D ``insertScope``: insert a scope Group at ``index``."""
-    def numScopes(self) -> int:
-        """Java3D spelling of :meth:`num_scopes`. Java3D ``numScopes``: 0 means universe scope."""
-    def num_scopes(self) -> int:
-        """Java3D ``numScopes``: 0 means universe scope."""
-    def removeAllScopes(self) -> None:
-        """Java3D spelling of :meth:`remove_all_scopes`. Java3D ``removeAllScopes``: back to universe scope."""
-    def removeScope(self, index_or_scope: Any) -> None:
-        """Java3D spelling of :meth:`remove_scope`. Java3D ``removeScope(int)`` / ``removeScope(Group)`` (a Group not in the list is ignored)."""
-    def remove_all_scopes(self) -> None:
-        """Java3D ``removeAllScopes``: back to universe scope."""
-    def remove_scope(self, index_or_scope: Any) -> None:
-        """Java3D ``removeScope(int)`` / ``removeScope(Group)`` (a Group not in the list is ignored)."""
     def render_data(self) -> dict[Any, Any]:
-        """Java3D ``LightRetained`` / ``FogRetained`` state, for the renderer, read without capability checks."""
+        """:meth:`RegionScopedLeaf.render_data` plus ``color`` (r, g, b)."""
     def setColor(self, *color: Any) -> None:
         """Java3D spelling of :meth:`set_color`. Java3D ``setColor``: ``(Color3f)`` or ``(r, g, b)``."""
-    def setInfluencingBoundingLeaf(self, leaf: Any) -> Any:
-        """Java3D spelling of :meth:`set_influencing_bounding_leaf`. Java3D ``setInfluencingBoundingLeaf``: a BoundingLeaf whose region overrides the influencing region (None to clear)."""
-    def setInfluencingBounds(self, region: Any) -> Any:
-        """Java3D spelling of :meth:`set_influencing_bounds`. Java3D ``setInfluencingBounds``: set the influencing region (a copy is kept; None = no region, no effect)."""
-    def setScope(self, scope: Group, index: int) -> None:
-        """Java3D spelling of :meth:`set_scope`. Java3D ``setScope``: replace the scope Group at ``index``."""
     def set_color(self, *color: Any) -> None:
         """Java3D ``setColor``: ``(Color3f)`` or ``(r, g, b)``."""
-    def set_influencing_bounding_leaf(self, leaf: Any) -> Any:
-        """Java3D ``setInfluencingBoundingLeaf``: a BoundingLeaf whose region overrides the influencing region (None to clear)."""
-    def set_influencing_bounds(self, region: Any) -> Any:
-        """Java3D ``setInfluencingBounds``: set the influencing region (a copy is kept; None = no region, no effect)."""
-    def set_scope(self, scope: Group, index: int) -> None:
-        """Java3D ``setScope``: replace the scope Group at ``index``."""
-    def updateNodeReferences(self, reference_table: Any) -> None:
-        """Java3D spelling of :meth:`update_node_references`. Java3D ``updateNodeReferences``: the bounding leaf and scope Groups become their copies."""
-    def update_node_references(self, reference_table: Any) -> None:
-        """Java3D ``updateNodeReferences``: the bounding leaf and scope Groups become their copies."""
 
 class _SegmentChain(_JavaNames):
     """The chain of segments shared by CubicSplineCurve and KBCubicSplineCurve (``_KEY``, ``_SEGMENT``)."""

@@ -54,6 +54,13 @@ _CAMEL_EXCEPTIONS = {
     "get_point_coordinates_vw": "getPointCoordinatesVW",
     "get_primitive_coordinates_vw": "getPrimitiveCoordinatesVW",
     "get_closest_vertex_coordinates_vw": "getClosestVertexCoordinatesVW",
+    # MediaContainer: "URL"
+    "set_url": "setURL",
+    "get_url": "getURL",
+    "set_url_string": "setURLString",
+    "get_url_string": "getURLString",
+    "set_url_object": "setURLObject",
+    "get_url_object": "getURLObject",
 }
 _SNAKE_EXCEPTIONS = {v: k for k, v in _CAMEL_EXCEPTIONS.items()}
 

@@ -20,6 +20,7 @@ DanglingReferenceException      RuntimeException                RuntimeError
 IllegalArgumentException        java.lang                       ValueError
 IllegalStateException           java.lang                       RuntimeError
 IllegalRenderingStateException  IllegalStateException           RuntimeError
+SoundException                  RuntimeException                RuntimeError
 ==============================  ==============================  ==========================
 """
 
@@ -38,6 +39,7 @@ __all__ = [
     "IllegalArgumentException",
     "IllegalStateException",
     "IllegalRenderingStateException",
+    "SoundException",
 ]
 
 
@@ -87,3 +89,7 @@ class IllegalStateException(RuntimeError):
 
 class IllegalRenderingStateException(IllegalStateException):
     """A resource or graphics device error while rendering (Java3D's meaning); the frame was not drawn."""
+
+
+class SoundException(RuntimeError):
+    """Java3D ``SoundException``: sound data that cannot be used (a MediaContainer's bad URL)."""

@@ -5,7 +5,9 @@ Imported lazily, after :func:`choose_platform` (see :mod:`._renderer`).
 One frame (:func:`draw_frame`), as Java3D's renderer orders it
     1. clear to the active Background's colour (or the camera's), then draw
        its image, if any (:mod:`._background`);
-    2. the opaque primitives, in scene order;
+    2. the opaque primitives, in scene order, then those under OrderedGroups (transparent ones
+       included) in the groups' order, each one draw, DecalGroup stages with the stencil buffer
+       (:func:`_ordered`; Java3D ``RenderBin.renderOrdered``);
     3. the transparent ones (TransparencyAttributes FASTEST/NICEST/BLENDED):
        with depth writes off when the View's ``depthBufferFreezeTransparent``
        is set (its default), in scene order (TRANSPARENCY_SORT_NONE) or back
@@ -113,10 +115,11 @@ class Draw:
     primitive's ``style`` (:class:`._meshes.PrimitiveStyle`) and the ``item`` (DrawItem) it draws:
     the world matrix (``item.world``, the only copy), the lights and the fog acting on it."""
 
-    __slots__ = ("node", "style", "item")
+    __slots__ = ("node", "style", "item", "stencil")
 
     def __init__(self, node, style, item) -> None:
         self.node, self.style, self.item = node, style, item
+        self.stencil = None  # a DecalGroup stage, set by _ordered (None: no stencil test)
 
 
 class FrameInfo:
@@ -419,6 +422,7 @@ def draw_frame(renderer, scene, info, flags):
         state.values.pop("texture", None)
         renderer.sg_programs.forget_units()
     GL.glDepthMask(GL.GL_TRUE)
+    GL.glDisable(GL.GL_STENCIL_TEST)
     GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
     GL.glDisable(GL.GL_POLYGON_OFFSET_LINE)
     GL.glDisable(GL.GL_POLYGON_OFFSET_POINT)
@@ -446,6 +450,7 @@ def reset_gl_state(renderer) -> None:
     GL.glDepthFunc(GL.GL_LESS)
     GL.glDisable(GL.GL_BLEND)
     GL.glDisable(GL.GL_CULL_FACE)
+    GL.glDisable(GL.GL_STENCIL_TEST)
     for cap in (GL.GL_POLYGON_OFFSET_FILL, GL.GL_POLYGON_OFFSET_LINE, GL.GL_POLYGON_OFFSET_POINT):
         GL.glDisable(cap)
     GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
@@ -574,11 +579,58 @@ def _with_spheres(groups, transparent) -> tuple:
 
 
 def _split(draws) -> tuple[list, list]:
-    """``(instance groups of the opaque draws, the transparent draws)``, in scene order."""
-    opaque, transparent = [], []
+    """``(instance groups of the opaque draws, then the ordered draws one per group, the transparent
+    draws)``, in scene order: Java3D's ``renderOpaque``, ``renderOrdered``, ``renderTransparent``."""
+    opaque, ordered, transparent = [], [], []
     for draw in draws:
-        (transparent if _is_transparent(draw.style.appearance) else opaque).append(draw)
-    return _instance_groups(opaque), transparent
+        draw.stencil = None
+        if draw.item.order:
+            ordered.append(draw)
+        else:
+            (transparent if _is_transparent(draw.style.appearance) else opaque).append(draw)
+    return _instance_groups(opaque) + [[draw] for draw in _ordered(ordered)], transparent
+
+
+def _ordered(draws) -> list:
+    """The draws under OrderedGroups in Java3D's drawing order (``RenderBin.renderOrderedBin``), each
+    with its DecalGroup stage in ``draw.stencil``.
+
+    Top-level groups come in scene order; a group's children by position in its drawing order; in a
+    child, the draws directly in it (scene order) before its nested groups.  A DecalGroup's child index
+    0 starts the base stage (``("base", n)``: stencil cleared, then set to 1 where drawn; Java3D
+    ``decal1stChildSetup``), index 1 the decal stage (``("decal", n)``: depth test off, drawn where the
+    stencil is 1; ``decalNthChildSetup``); the group's end turns the stencil test off and the depth
+    test back on (``decalReset``), also for what follows in an enclosing decal child.
+    """
+    out: list = []
+    stage = [None, 0]  # the current stencil stage, and how many base stages began (each clears)
+
+    def emit(members: list, depth: int) -> None:
+        groups: dict = {}
+        for draw in members:
+            order = draw.item.order
+            if len(order) <= depth:
+                draw.stencil = stage[0]
+                out.append(draw)
+            else:
+                groups.setdefault(order[depth][0], []).append(draw)
+        for group in groups.values():
+            children: dict = {}
+            for draw in group:
+                children.setdefault(draw.item.order[depth][1:], []).append(draw)
+            decal = group[0].item.order[depth][3]
+            for (_position, index, _decal), child in sorted(children.items(), key=lambda kv: kv[0][0]):
+                if decal and index == 0:
+                    stage[1] += 1
+                    stage[0] = ("base", stage[1])
+                elif decal and index == 1:
+                    stage[0] = ("decal", stage[1] if stage[0] is not None else 0)
+                emit(child, depth + 1)
+            if decal:
+                stage[0] = None
+
+    emit(draws, 0)
+    return out
 
 
 def _instance_groups(draws) -> list[list[Draw]]:
@@ -643,7 +695,9 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
         if mode:
             GL.glUniform3f(loc("fog_color"), *color)
             GL.glUniform3f(loc("fog_params"), *params)
-    _gl_state(renderer, state, app, prim, style, frozen)
+    if state.values.get("stencil", None) != draw.stencil:
+        _set_stencil(state, draw.stencil)
+    _gl_state(renderer, state, app, prim, style, frozen, draw.stencil)
     instances = len(draws)
     renderer.sg_instances.draw_rows(prim, program.inst_loc, frame.rows, k, instances)
     if prim.indices is not None:
@@ -732,9 +786,34 @@ def _bind_texture(program, state, unit, texture) -> None:
         GL.glUniform3i(loc("combine_alpha_op"), *alpha_fn)
 
 
-def _gl_state(renderer, state, app, prim, style, frozen) -> None:
+def _set_stencil(state, stencil) -> None:
+    """A DecalGroup stage (see :func:`_ordered`): Java3D ``decal1stChildSetup`` / ``decalNthChildSetup`` /
+    ``decalReset`` (the depth test of the decal stage is :func:`_gl_state`'s)."""
+    values = state.values
+    if stencil is None:
+        GL.glDisable(GL.GL_STENCIL_TEST)
+    else:
+        GL.glEnable(GL.GL_STENCIL_TEST)
+        if stencil[0] == "base":
+            if values.get("stencil_cleared") != stencil[1]:
+                GL.glClearStencil(0)
+                GL.glClear(GL.GL_STENCIL_BUFFER_BIT)
+                values["stencil_cleared"] = stencil[1]
+            GL.glStencilFunc(GL.GL_ALWAYS, 1, 1)
+            GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_REPLACE)
+        else:
+            if stencil[1] == 0:  # index 1 before any index 0: Java3D's stencil test is not on
+                GL.glDisable(GL.GL_STENCIL_TEST)
+            GL.glStencilFunc(GL.GL_EQUAL, 1, 1)
+            GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_KEEP)
+    values["stencil"] = stencil
+
+
+def _gl_state(renderer, state, app, prim, style, frozen, stencil=None) -> None:
     points = prim.mode == GLTF.POINTS
-    wanted = (app.depth_test, app.depth_function, app.depth_write and not frozen,
+    # a DecalGroup's depth test is its own (Java3D's depthBufferEnableOverride): on for the base, off for decals
+    depth_test = app.depth_test if stencil is None else stencil[0] == "base"
+    wanted = (depth_test, app.depth_function, app.depth_write and not frozen,
               (app.src_blend, app.dst_blend) if _is_transparent(app) else None, app.cull,
               prim.mode == GLTF.TRIANGLES and app.polygon_mode == 1, (app.offset_factor, app.offset),
               style.point_size if points else style.line_width, points)

@@ -174,11 +174,19 @@ class SampledRenderer(pyrender.Renderer):
             self._delete_main_framebuffer()
         super()._configure_main_framebuffer()
         if self._fb_config != want:
+            w, h = self.viewport_width, self.viewport_height
             if self.samples != _STOCK_SAMPLES:
-                w, h = self.viewport_width, self.viewport_height
-                for rb, fmt in ((self._main_cb_ms, GL.GL_RGBA), (self._main_db_ms, GL.GL_DEPTH_COMPONENT24)):
-                    GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, rb)
-                    GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, self.samples, fmt, w, h)
+                GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, self._main_cb_ms)
+                GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, self.samples, GL.GL_RGBA, w, h)
+            # depth with a stencil (DecalGroup, Java3D's decal1stChildSetup): 24 depth bits as before
+            GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, self._main_db_ms)
+            GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, self.samples, GL.GL_DEPTH24_STENCIL8, w, h)
+            GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, self._main_db)
+            GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH24_STENCIL8, w, h)
+            for fb, rb in ((self._main_fb_ms, self._main_db_ms), (self._main_fb, self._main_db)):
+                GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, fb)
+                GL.glFramebufferRenderbuffer(GL.GL_DRAW_FRAMEBUFFER, GL.GL_DEPTH_STENCIL_ATTACHMENT,
+                                             GL.GL_RENDERBUFFER, rb)
             self._fb_config = want
 
     def _delete_main_framebuffer(self):

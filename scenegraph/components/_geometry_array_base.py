@@ -19,6 +19,7 @@ from .._validate import check_finite_rows
 from ..bounds._bounds import BoundingBox
 from ..core.scene_graph_object import describe
 from ..exceptions import IllegalArgumentException, IllegalStateException
+from .j3d_buffer import J3DBuffer
 from ._vertex_input import (
     BY_REFERENCE,
     BY_REFERENCE_INDICES,
@@ -38,8 +39,10 @@ from ._vertex_input import (
     _JAVA_INT_MAX,
     _MISSING,
     _NOUN,
+    _BYTE_VARIANTS,
     _REF_NAME,
     _TEXTURE,
+    _VARIANT_NAME,
     _VARIANTS,
     _WITH_ALPHA,
     _chunk,
@@ -546,14 +549,21 @@ class GeometryArray(Geometry):
         return self._get("tex", tset, index, out, "getTextureCoordinates")
 
     # -- by-reference data -----------------------------------------------------
-    def _ref_mode(self, what: str) -> None:
+    def _ref_mode(self, what: str, buffer: bool = False, interleaved: bool = False) -> None:
+        """IllegalStateException unless the format allows this reference: BY_REFERENCE, with USE_NIO_BUFFER
+        for the ``*RefBuffer`` forms (``buffer``) and without it for the arrays, and INTERLEAVED for the
+        interleaved array (``interleaved``) and not for the others."""
         if not self._fmt & BY_REFERENCE:
             raise self._fail(IllegalStateException, what, "must be in BY_REFERENCE mode to use this method")
-        if self._fmt & USE_NIO_BUFFER:
+        if buffer and not self._fmt & USE_NIO_BUFFER:
+            raise self._fail(IllegalStateException, what, "must be in USE_NIO_BUFFER mode to use this method")
+        if not buffer and self._fmt & USE_NIO_BUFFER:
             raise self._fail(
                 IllegalStateException, what, "must not be in USE_NIO_BUFFER mode to use this method"
             )
-        if self._fmt & INTERLEAVED:
+        if interleaved and not self._fmt & INTERLEAVED:
+            raise self._fail(IllegalStateException, what, "must be in INTERLEAVED mode to use this method")
+        if not interleaved and self._fmt & INTERLEAVED:
             raise self._fail(
                 IllegalStateException, what, "cannot access individual array references in INTERLEAVED mode"
             )
@@ -564,7 +574,7 @@ class GeometryArray(Geometry):
 
     def _set_ref(self, kind: str, tset: int, variant: str, data, what: str) -> None:
         self._check_cap(self.ALLOW_REF_DATA_WRITE, what)
-        self._ref_mode(what)
+        self._ref_mode(what, buffer=variant == "buffer")
         if kind == "tex":
             self._check_present(kind, tset, what)
         elif kind != "coord" and not self._has(kind):
@@ -573,6 +583,7 @@ class GeometryArray(Geometry):
         if data is not None:
             if any(self._refs.get((kind, tset, v)) is not None for v in _VARIANTS[kind] if v != variant):
                 raise self._fail(IllegalArgumentException, what, "array reference is already non-null")
+            self._check_ref_form(kind, variant, data, what)
             flat = _ref_flat(data, variant)
             need = self._width(kind) * self._ref_need(kind, tset)
             if flat.size < need:
@@ -581,17 +592,38 @@ class GeometryArray(Geometry):
                     what,
                     f"{_NOUN[kind]} array length {flat.size} is too small: {need} values needed",
                 )
-            if variant != "byte":
+            if variant not in _BYTE_VARIANTS and not (variant == "buffer" and data._is_bytes()):
                 rows = _chunk(flat, self._width(kind))
                 label = f"{describe(self)}: {what}"
                 check_finite_rows(rows, label, f"{_NOUN[kind]} array element", float32=True)
         self._refs[(kind, tset, variant)] = data
         self._data_changed()
 
+    def _check_ref_form(self, kind: str, variant: str, data, what: str) -> None:
+        """The tuple arrays must match the format's width (Color3f with COLOR_3, TexCoord2f with
+        TEXTURE_COORDINATE_2, ...: IllegalArgumentException otherwise); a buffer must be a J3DBuffer."""
+        if variant == "buffer":
+            if not isinstance(data, J3DBuffer) or data.get_buffer() is None:
+                raise self._fail(TypeError, what, f"takes a J3DBuffer wrapping an array, got {data!r}")
+            if data._is_bytes() and kind != "color":
+                raise self._fail(IllegalArgumentException, what, f"a {_NOUN[kind]} buffer must hold floats")
+            return
+        if variant[0].isdigit() and int(variant[0]) != self._width(kind):
+            raise self._fail(
+                IllegalArgumentException, what,
+                f"{variant[0]}-component elements, but the vertex format has {self._width(kind)} per "
+                f"{_NOUN[kind]}",
+            )
+        if variant[0].isdigit():
+            try:
+                _ref_flat(data, variant)
+            except (TypeError, ValueError) as exc:
+                raise self._fail(TypeError, what, f"takes an array of vecmath tuples: {exc}") from exc
+
     def _get_ref(self, kind: str, tset: int, variant: str, what: str):
         if self.is_live_or_compiled() and not self.get_capability(self._J3D_1_2_ALLOW_REF_DATA_READ):
             self._check_cap(self.ALLOW_REF_DATA_READ, what)
-        self._ref_mode(what)
+        self._ref_mode(what, buffer=variant == "buffer")
         if kind == "tex":
             self._check_present(kind, tset, what)
         return self._refs.get((kind, tset, variant))
@@ -644,6 +676,162 @@ class GeometryArray(Geometry):
     def get_tex_coord_ref_float(self, tex_coord_set: int):
         return self._get_ref("tex", tex_coord_set, "float", "getTexCoordRefFloat")
 
+    # the arrays of vecmath tuples (Point3f[] ...), read each time the geometry is drawn
+    def set_coord_ref3f(self, coords) -> None:
+        """Reference an array of Point3f (None clears it)."""
+        self._set_ref("coord", 0, "3f", coords, "setCoordRef3f")
+
+    def get_coord_ref3f(self):
+        return self._get_ref("coord", 0, "3f", "getCoordRef3f")
+
+    def set_coord_ref3d(self, coords) -> None:
+        """Reference an array of Point3d (None clears it)."""
+        self._set_ref("coord", 0, "3d", coords, "setCoordRef3d")
+
+    def get_coord_ref3d(self):
+        return self._get_ref("coord", 0, "3d", "getCoordRef3d")
+
+    def set_color_ref3f(self, colors) -> None:
+        """Reference an array of Color3f (a COLOR_3 format)."""
+        self._set_ref("color", 0, "3f", colors, "setColorRef3f")
+
+    def get_color_ref3f(self):
+        return self._get_ref("color", 0, "3f", "getColorRef3f")
+
+    def set_color_ref4f(self, colors) -> None:
+        """Reference an array of Color4f (a COLOR_4 format)."""
+        self._set_ref("color", 0, "4f", colors, "setColorRef4f")
+
+    def get_color_ref4f(self):
+        return self._get_ref("color", 0, "4f", "getColorRef4f")
+
+    def set_color_ref3b(self, colors) -> None:
+        """Reference an array of byte colours (a COLOR_3 format): Java's Color3b[]; here any sequence of
+        (r, g, b) values 0..255 (the package has no Color3b class)."""
+        self._set_ref("color", 0, "3b", colors, "setColorRef3b")
+
+    def get_color_ref3b(self):
+        return self._get_ref("color", 0, "3b", "getColorRef3b")
+
+    def set_color_ref4b(self, colors) -> None:
+        """Reference an array of (r, g, b, a) byte colours 0..255 (a COLOR_4 format; Java's Color4b[])."""
+        self._set_ref("color", 0, "4b", colors, "setColorRef4b")
+
+    def get_color_ref4b(self):
+        return self._get_ref("color", 0, "4b", "getColorRef4b")
+
+    def set_normal_ref3f(self, normals) -> None:
+        """Reference an array of Vector3f."""
+        self._set_ref("normal", 0, "3f", normals, "setNormalRef3f")
+
+    def get_normal_ref3f(self):
+        return self._get_ref("normal", 0, "3f", "getNormalRef3f")
+
+    def set_tex_coord_ref2f(self, tex_coord_set: int, tex_coords) -> None:
+        """Reference an array of TexCoord2f for set ``tex_coord_set`` (a TEXTURE_COORDINATE_2 format)."""
+        self._set_ref("tex", tex_coord_set, "2f", tex_coords, "setTexCoordRef2f")
+
+    def get_tex_coord_ref2f(self, tex_coord_set: int):
+        return self._get_ref("tex", tex_coord_set, "2f", "getTexCoordRef2f")
+
+    def set_tex_coord_ref3f(self, tex_coord_set: int, tex_coords) -> None:
+        """Reference an array of TexCoord3f for set ``tex_coord_set`` (a TEXTURE_COORDINATE_3 format)."""
+        self._set_ref("tex", tex_coord_set, "3f", tex_coords, "setTexCoordRef3f")
+
+    def get_tex_coord_ref3f(self, tex_coord_set: int):
+        return self._get_ref("tex", tex_coord_set, "3f", "getTexCoordRef3f")
+
+    # NIO buffers (USE_NIO_BUFFER): a J3DBuffer wrapping a numpy array or a buffer
+    def set_coord_ref_buffer(self, coords: J3DBuffer | None) -> None:
+        """Reference a J3DBuffer of 3n floats or doubles (USE_NIO_BUFFER)."""
+        self._set_ref("coord", 0, "buffer", coords, "setCoordRefBuffer")
+
+    def get_coord_ref_buffer(self):
+        return self._get_ref("coord", 0, "buffer", "getCoordRefBuffer")
+
+    def set_color_ref_buffer(self, colors: J3DBuffer | None) -> None:
+        """Reference a J3DBuffer of 3n or 4n floats, or of bytes (uint8/int8: 0..255)."""
+        self._set_ref("color", 0, "buffer", colors, "setColorRefBuffer")
+
+    def get_color_ref_buffer(self):
+        return self._get_ref("color", 0, "buffer", "getColorRefBuffer")
+
+    def set_normal_ref_buffer(self, normals: J3DBuffer | None) -> None:
+        self._set_ref("normal", 0, "buffer", normals, "setNormalRefBuffer")
+
+    def get_normal_ref_buffer(self):
+        return self._get_ref("normal", 0, "buffer", "getNormalRefBuffer")
+
+    def set_tex_coord_ref_buffer(self, tex_coord_set: int, tex_coords: J3DBuffer | None) -> None:
+        self._set_ref("tex", tex_coord_set, "buffer", tex_coords, "setTexCoordRefBuffer")
+
+    def get_tex_coord_ref_buffer(self, tex_coord_set: int):
+        return self._get_ref("tex", tex_coord_set, "buffer", "getTexCoordRefBuffer")
+
+    # INTERLEAVED: one array of per-vertex records
+    def _stride(self) -> int:
+        """Floats per vertex in the interleaved array: every texture coordinate set, the colour, the normal,
+        the coordinate, in that order (Java3D's interleaved layout)."""
+        return (self._tcs * self._tw if self._has("tex") else 0) + (self._cw if self._has("color") else 0) + (
+            3 if self._has("normal") else 0) + 3
+
+    def _offset(self, kind: str, tset: int) -> int:
+        tex = self._tcs * self._tw if self._has("tex") else 0
+        color = self._cw if self._has("color") else 0
+        normal = 3 if self._has("normal") else 0
+        return {"tex": tset * self._tw, "color": tex, "normal": tex + color, "coord": tex + color + normal}[kind]
+
+    def _set_interleaved(self, data, variant: str, what: str) -> None:
+        self._check_cap(self.ALLOW_REF_DATA_WRITE, what)
+        self._ref_mode(what, buffer=variant == "buffer", interleaved=True)
+        if data is not None:
+            if variant == "buffer" and (not isinstance(data, J3DBuffer) or data.get_buffer() is None):
+                raise self._fail(TypeError, what, f"takes a J3DBuffer wrapping an array, got {data!r}")
+            if variant == "buffer" and data._is_bytes():
+                raise self._fail(IllegalArgumentException, what, "the interleaved buffer must hold floats")
+            flat = _ref_flat(data, "float" if variant == "float" else "buffer")
+            need = self._stride() * (self._iv + self._valid)
+            if flat.size < need:
+                raise self._fail(
+                    IndexError, what,
+                    f"interleaved array length {flat.size} is too small: {need} values needed "
+                    f"({self._stride()} per vertex, initialVertexIndex {self._iv} + validVertexCount {self._valid})",
+                )
+            check_finite_rows(_chunk(flat, self._stride()), f"{describe(self)}: {what}", "interleaved array element",
+                              float32=True)
+        self._refs[("interleaved", 0, variant)] = data
+        self._data_changed()
+
+    def set_interleaved_vertices(self, vertex_data) -> None:
+        """Reference the interleaved array (BY_REFERENCE | INTERLEAVED): per vertex, the texture
+        coordinates of every set, the colour, the normal, then the coordinate, as floats."""
+        self._set_interleaved(vertex_data, "float", "setInterleavedVertices")
+
+    def get_interleaved_vertices(self):
+        if self.is_live_or_compiled() and not self.get_capability(self._J3D_1_2_ALLOW_REF_DATA_READ):
+            self._check_cap(self.ALLOW_REF_DATA_READ, "getInterleavedVertices")
+        self._ref_mode("getInterleavedVertices", interleaved=True)
+        return self._refs.get(("interleaved", 0, "float"))
+
+    def set_interleaved_vertex_buffer(self, vertex_data: J3DBuffer | None) -> None:
+        """The interleaved records in a J3DBuffer of floats (BY_REFERENCE | INTERLEAVED | USE_NIO_BUFFER)."""
+        self._set_interleaved(vertex_data, "buffer", "setInterleavedVertexBuffer")
+
+    def get_interleaved_vertex_buffer(self):
+        if self.is_live_or_compiled() and not self.get_capability(self._J3D_1_2_ALLOW_REF_DATA_READ):
+            self._check_cap(self.ALLOW_REF_DATA_READ, "getInterleavedVertexBuffer")
+        self._ref_mode("getInterleavedVertexBuffer", buffer=True, interleaved=True)
+        return self._refs.get(("interleaved", 0, "buffer"))
+
+    def _interleaved_rows(self, kind: str, tset: int):
+        """The ``kind`` columns of the interleaved records, ``(m, width)`` (a view), or None."""
+        data = self._refs.get(("interleaved", 0, "buffer" if self._fmt & USE_NIO_BUFFER else "float"))
+        if data is None:
+            return None
+        records = _chunk(_ref_flat(data, "buffer" if self._fmt & USE_NIO_BUFFER else "float"), self._stride())
+        start = self._offset(kind, tset)
+        return records[:, start : start + self._width(kind)]
+
     def update_data(self, updater) -> None:
         """Run ``updater.update_data(self)`` / ``updater.updateData(self)`` / ``updater(self)``, then notify.
 
@@ -687,15 +875,23 @@ class GeometryArray(Geometry):
         for kind, tset in self._components():
             for variant in _VARIANTS[kind]:
                 data = self._refs.get((kind, tset, variant))
-                if data is None or variant == "byte":
+                if data is None or variant in _BYTE_VARIANTS or (variant == "buffer" and data._is_bytes()):
                     continue
-                setter = f"set{_REF_NAME[kind]}Ref{variant.title()}" + (f"({tset})" if kind == "tex" else "")
+                setter = f"set{_REF_NAME[kind]}Ref{_VARIANT_NAME[variant]}" + (f"({tset})" if kind == "tex" else "")
                 rows = _chunk(_ref_flat(data, variant), self._width(kind))
                 label = f"{describe(self)}: {what}: the array of {setter}"
                 check_finite_rows(rows, label, f"{_NOUN[kind]} array element", float32=True)
+        for variant, setter in (("float", "setInterleavedVertices"), ("buffer", "setInterleavedVertexBuffer")):
+            data = self._refs.get(("interleaved", 0, variant))
+            if data is not None:
+                rows = _chunk(_ref_flat(data, variant), self._stride())
+                label = f"{describe(self)}: {what}: the array of {setter}"
+                check_finite_rows(rows, label, "interleaved array element", float32=True)
 
     # -- renderer interface ----------------------------------------------------
     def _source_rows(self, kind: str, tset: int):
+        if self._fmt & INTERLEAVED:
+            return self._interleaved_rows(kind, tset)
         if self._fmt & BY_REFERENCE:
             return self._ref_rows(kind, tset)
         return self._data[(kind, tset)]

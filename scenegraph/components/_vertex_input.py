@@ -24,12 +24,16 @@ USE_NIO_BUFFER, VERTEX_ATTRIBUTES, BY_REFERENCE_INDICES = 0x800, 0x1000, 0x2000
 _CAPS = {"coord": (0, 1), "color": (2, 3), "normal": (4, 5), "tex": (6, 7)}  # (read, write)
 _NOUN = {"coord": "coordinate", "color": "color", "normal": "normal", "tex": "texture coordinate"}
 _MISSING = {"color": "has no colors", "normal": "has no normals", "tex": "has no texture coordinates"}
-_VARIANTS = {
-    "coord": ("float", "double"),
-    "color": ("float", "byte"),
-    "normal": ("float",),
-    "tex": ("float",),
+_VARIANTS = {  # the by-reference forms of each kind: flat arrays, arrays of vecmath tuples, a J3DBuffer
+    "coord": ("float", "double", "3f", "3d", "buffer"),
+    "color": ("float", "byte", "3f", "4f", "3b", "4b", "buffer"),
+    "normal": ("float", "3f", "buffer"),
+    "tex": ("float", "2f", "3f", "4f", "buffer"),
 }
+#: Java's setter suffix of each variant (``setCoordRef3f``, ``setColorRefByte``, ``setNormalRefBuffer``).
+_VARIANT_NAME = {"float": "Float", "double": "Double", "byte": "Byte", "buffer": "Buffer",
+                 "3f": "3f", "3d": "3d", "4f": "4f", "2f": "2f", "3b": "3b", "4b": "4b"}
+_BYTE_VARIANTS = frozenset({"byte", "3b", "4b"})
 _REF_NAME = {"coord": "Coord", "color": "Color", "normal": "Normal", "tex": "TexCoord"}
 _JAVA_INT_MAX = 2**31 - 1
 _TUPLE_RE = re.compile(r"^(?:Point|Vector|Color|TexCoord|Tuple)([234])([fdb])$")
@@ -146,7 +150,20 @@ def _with_set(args, n: int, what: str) -> tuple:
 
 
 def _ref_flat(data, variant: str) -> np.ndarray:
-    """A referenced array as flat floats: no copy for float32 (float) / float64 (double) ndarrays."""
+    """A referenced array as flat floats: no copy for float32 (float) / float64 (double) ndarrays.
+
+    Arrays of vecmath tuples (``3f``: Point3f/Color3f/Vector3f ..., ``3d``, ``2f``, ``4f``, ``3b``/``4b``:
+    Color3b/Color4b) are read value by value each time (the tuples are the caller's, as in Java3D);
+    a J3DBuffer (``buffer``) is read as bytes when it holds uint8/int8, else as floats."""
+    if variant == "buffer":
+        return _ref_flat(data._flat(), "byte" if data._is_bytes() else "float")
+    if variant in ("3f", "3d", "2f", "4f", "3b", "4b"):
+        width = int(variant[0])
+        values = [list(getattr(t, "_v", t))[:width] for t in data]
+        if variant[1] == "b":
+            a = np.array(values, dtype=np.int64).reshape(-1) & 0xFF
+            return a.astype(np.float32) / np.float32(255.0)
+        return np.array(values, dtype=np.float64 if variant == "3d" else np.float32).reshape(-1)
     if variant == "byte":
         a = np.frombuffer(bytes(data), np.uint8) if isinstance(data, (bytes, bytearray)) else np.asarray(data)
         return (a.reshape(-1).astype(np.int64) & 0xFF).astype(np.float32) / np.float32(255.0)

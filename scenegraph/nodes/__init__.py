@@ -6,6 +6,7 @@ from .group import BranchGroup, Group, SharedGroup
 from .transform_group import TransformGroup
 from .transform_group_array import TransformGroupArray
 from .switch import BitSet, OrderedGroup, Switch
+from .decal_group import DecalGroup
 from ..components.geometry import Geometry
 from .leaf import Link, Shape3D, ViewPlatform
 from ..components.appearance import (
@@ -48,3 +49,13 @@ __all__ += list(_pick_shapes_all)
 from .pick_info import PickInfo  # noqa: E402  (Java3D 1.4 pickAll(mode, flags, shape) and the others)
 
 __all__ += ["PickInfo"]
+
+from .sound import BackgroundSound, Sound  # noqa: E402  (play nothing: sound is out of scope)
+from .point_sound import ConeSound, PointSound  # noqa: E402
+from ..components.media_container import MediaContainer  # noqa: E402
+
+__all__ += ["Sound", "BackgroundSound", "PointSound", "ConeSound", "MediaContainer"]
+
+from .alternate_appearance import AlternateAppearance  # noqa: E402
+
+__all__ += ["DecalGroup", "AlternateAppearance"]

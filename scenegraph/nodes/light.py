@@ -62,28 +62,15 @@ def fill3(target, values, new):
     return target
 
 
-class ScopedLeaf(Leaf):
-    """What Light and Fog share: a colour, an influencing region, and a scope list.
+class RegionScopedLeaf(Leaf):
+    """What Light, Fog and AlternateAppearance share: an influencing region and a scope list.
 
-    ``setColor``/``getColor``, ``set/getInfluencingBounds``,
-    ``set/getInfluencingBoundingLeaf`` and the scope list (``setScope``,
-    ``addScope`` ... ``removeAllScopes``).  Subclasses define the
-    ``ALLOW_COLOR_*``, ``ALLOW_INFLUENCING_BOUNDS_*`` and ``ALLOW_SCOPE_*``
-    bits (their values differ between Light and Fog) and set ``_color``,
-    ``_region`` and ``_bounding_leaf``.  An empty scope list means universe
-    scope (only the influencing region limits the leaf).
+    ``set/getInfluencingBounds``, ``set/getInfluencingBoundingLeaf`` and the scope list (``setScope``,
+    ``addScope`` ... ``removeAllScopes``).  Subclasses define the ``ALLOW_INFLUENCING_BOUNDS_*`` and
+    ``ALLOW_SCOPE_*`` bits (their values differ from class to class) and set ``_region`` and
+    ``_bounding_leaf``.  An empty scope list means universe scope (only the influencing region limits
+    the leaf).
     """
-
-    def set_color(self, *color) -> None:
-        """Java3D ``setColor``: ``(Color3f)`` or ``(r, g, b)``."""
-        self._check_cap(self.ALLOW_COLOR_WRITE, "setColor")
-        self._color = vector_args(self, "setColor", color)
-        self._changed()
-
-    def get_color(self, color=None) -> Color3f:
-        """Java3D ``getColor(Color3f)``: fills ``color`` when given; returns the colour."""
-        self._check_cap(self.ALLOW_COLOR_READ, "getColor")
-        return fill3(color, self._color, Color3f)
 
     (
         set_influencing_bounds,
@@ -94,7 +81,6 @@ class ScopedLeaf(Leaf):
         "influencing", "ALLOW_INFLUENCING_BOUNDS_READ", "ALLOW_INFLUENCING_BOUNDS_WRITE", "influencing region"
     )
 
-    color = property(lambda self: self.get_color(), lambda self, v: self.set_color(v))
     influencing_bounds = property(
         lambda self: self.get_influencing_bounds(), lambda self, v: self.set_influencing_bounds(v)
     )
@@ -182,7 +168,6 @@ class ScopedLeaf(Leaf):
     # -- cloneTree ------------------------------------------------------------
     def _duplicate_attributes(self, original, force_duplicate) -> None:
         super()._duplicate_attributes(original, force_duplicate)
-        self._color = original._color
         self._region = original._region.clone() if original._region is not None else None
         # references to other nodes: moved to their copies by update_node_references
         self._bounding_leaf = original._bounding_leaf
@@ -205,14 +190,43 @@ class ScopedLeaf(Leaf):
     # -- the render contract (scenegraph.render.extract) ----------------------------------------
     @python_only
     def render_data(self) -> dict:
-        """Java3D ``LightRetained`` / ``FogRetained`` state, for the renderer, read without capability checks.
+        """Java3D ``LightRetained`` / ``FogRetained`` / ``AlternateAppearanceRetained`` state, for the
+        renderer, read without capability checks.
 
-        ``color`` (r, g, b); ``region`` (the influencing Bounds, local, or None) and
-        ``bounding_leaf`` (the BoundingLeaf overriding it, or None); ``scopes`` (the scope Groups;
-        empty: universal).  Subclasses add their own fields (Java3D ``LightRetained`` / ``FogRetained``).
+        ``region`` (the influencing Bounds, local, or None) and ``bounding_leaf`` (the BoundingLeaf
+        overriding it, or None); ``scopes`` (the scope Groups; empty: universal).  Subclasses add their
+        own fields.
         """
-        return {"color": self._color, "region": self._region, "bounding_leaf": self._bounding_leaf,
-                "scopes": self._scopes}
+        return {"region": self._region, "bounding_leaf": self._bounding_leaf, "scopes": self._scopes}
+
+
+class ScopedLeaf(RegionScopedLeaf):
+    """What Light and Fog share: a colour, besides the region and scopes of :class:`RegionScopedLeaf`.
+
+    ``setColor``/``getColor``; subclasses define the ``ALLOW_COLOR_*`` bits and set ``_color``.
+    """
+
+    def set_color(self, *color) -> None:
+        """Java3D ``setColor``: ``(Color3f)`` or ``(r, g, b)``."""
+        self._check_cap(self.ALLOW_COLOR_WRITE, "setColor")
+        self._color = vector_args(self, "setColor", color)
+        self._changed()
+
+    def get_color(self, color=None) -> Color3f:
+        """Java3D ``getColor(Color3f)``: fills ``color`` when given; returns the colour."""
+        self._check_cap(self.ALLOW_COLOR_READ, "getColor")
+        return fill3(color, self._color, Color3f)
+
+    color = property(lambda self: self.get_color(), lambda self, v: self.set_color(v))
+
+    def _duplicate_attributes(self, original, force_duplicate) -> None:
+        super()._duplicate_attributes(original, force_duplicate)
+        self._color = original._color
+
+    @python_only
+    def render_data(self) -> dict:
+        """:meth:`RegionScopedLeaf.render_data` plus ``color`` (r, g, b)."""
+        return {**super().render_data(), "color": self._color}
 
 
 class Light(ScopedLeaf):

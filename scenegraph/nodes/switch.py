@@ -280,3 +280,12 @@ class OrderedGroup(Group):
         kids = self._children
         order = self._order if self._order is not None else range(len(kids))
         return [kids[i] for i in order if kids[i] is not None]
+
+    # -- the render contract (scenegraph.render.extract) ----------------------------------------
+    @python_only
+    def render_child_index_order(self) -> list:
+        """Java3D ``OrderedGroupRetained.childIndexOrder``, for the renderer: ``(index, child)`` of the
+        non-null children in drawing order (no capability is checked: the renderer's read)."""
+        kids = self._children
+        order = self._order if self._order is not None else range(len(kids))
+        return [(i, kids[i]) for i in order if kids[i] is not None]

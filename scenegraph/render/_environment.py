@@ -19,7 +19,9 @@ picks the Background a camera sees.  The rules are Java3D's
 * a fog: the same without an enable flag; of several, the one whose region
   is closest to the shape's bounds (``closestIntersection``);
 * a background: its application region must intersect the ViewPlatform's
-  activation sphere; of several, the closest; none -> no background (black).
+  activation sphere; of several, the closest; none -> no background (black);
+* an AlternateAppearance: as a fog, for the shapes that allow it (``setAppearanceOverrideEnable``):
+  :func:`alternate_for` picks the one whose appearance replaces theirs.
 """
 
 from __future__ import annotations
@@ -29,16 +31,17 @@ import math
 import numpy as np
 
 from ..bounds._bounds import BoundingSphere
+from ..nodes.alternate_appearance import AlternateAppearance
 from ..nodes.background import Background
 from ..nodes.bounding_leaf import BoundingLeaf
 from ..nodes.fog import ExponentialFog, Fog
 from ..nodes.light import AmbientLight, DirectionalLight, Light, SpotLight
 from .data import BackgroundData, Environment, FogData, LightData
 
-__all__ = ["ENV_LEAVES", "EnvState", "snapshot", "assign", "active_background"]
+__all__ = ["ENV_LEAVES", "EnvState", "snapshot", "assign", "alternate_for", "active_background"]
 
 #: The leaf classes the compiler collects as environment (not drawn themselves).
-ENV_LEAVES = (Light, Fog, Background, BoundingLeaf)
+ENV_LEAVES = (Light, Fog, Background, BoundingLeaf, AlternateAppearance)
 
 #: Java3D's default ViewPlatform activation radius (used when a camera carries none).
 DEFAULT_ACTIVATION_RADIUS = 62.0
@@ -82,6 +85,7 @@ class EnvState:
         self.environment = Environment()
         self.lights: list = []  # (key, world region, scope ids)
         self.fogs: list = []
+        self.alternates: list = []  # (key, world region, scope ids, appearance)
         self.components: set = set()  # ids of node components whose change changes the environment
         self.scoped = False
 
@@ -91,7 +95,7 @@ class EnvState:
 
     def same_reach(self, other: "EnvState") -> bool:
         """True when the same lights and fogs reach the same regions and scopes (the sets stay valid)."""
-        return self.lights == other.lights and self.fogs == other.fogs
+        return self.lights == other.lights and self.fogs == other.fogs and self.alternates == other.alternates
 
 
 def _light_data(key, light, data: dict, world) -> LightData:
@@ -154,6 +158,12 @@ def snapshot(records: dict, revision: int) -> EnvState:
         if region is None:
             continue
         scopes = frozenset(id(g) for g in data["scopes"])
+        if isinstance(node, AlternateAppearance):
+            appearance = data["appearance"]
+            if appearance is not None:
+                state.components.add(id(appearance))
+            state.alternates.append((key, region, scopes, appearance))
+            continue
         state.scoped = state.scoped or bool(scopes)
         if isinstance(node, Light):
             env.lights[key] = _light_data(key, node, data, world)
@@ -183,6 +193,30 @@ def assign(bounds, state: EnvState, ancestors) -> tuple[tuple, object]:
         return lights, fogs[0][0] if fogs else None
     closest = bounds.closest_intersection([region for _key, region in fogs])
     return lights, next((key for key, region in fogs if region is closest), fogs[0][0])
+
+
+def alternate_for(bounds, state: EnvState, ancestors):
+    """``(key, appearance)`` of the AlternateAppearance replacing the appearance of a shape (that allows
+    it) with world ``bounds``, or None: Java3D's rule (module doc), the closest region winning."""
+    if not state.alternates or bounds is None or bounds.is_empty():
+        return None
+    above = None
+    reaching = []
+    for key, region, scopes, appearance in state.alternates:
+        if not bounds.intersect(region):
+            continue
+        if scopes:
+            above = ancestors() if above is None else above
+            if scopes.isdisjoint(above):
+                continue
+        reaching.append((key, region, appearance))
+    if not reaching:
+        return None
+    if len(reaching) > 1:
+        closest = bounds.closest_intersection([region for _key, region, _app in reaching])
+        reaching = [r for r in reaching if r[1] is closest] or reaching
+    key, _region, appearance = reaching[0]
+    return key, appearance
 
 
 def active_background(environment: Environment | None, camera) -> BackgroundData | None:

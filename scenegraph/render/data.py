@@ -253,6 +253,14 @@ class DrawItem:
     merged with other static instances of the same appearance.
     ``orient``: an :class:`OrientData` for an OrientedShape3D that is turned or scaled per view (the
     backend multiplies its per-camera orientation into ``world`` each frame), else None.
+    ``order``: one ``(group, position, index, decal)`` per OrderedGroup above the instance, outermost
+    first: ``group`` identifies the OrderedGroup instance (Link ids on its path, then its id),
+    ``position`` is where the child holding the instance comes in the group's drawing order,
+    ``index`` that child's index and ``decal`` whether the group is a DecalGroup.  Empty: not under an
+    ordered group.  A backend draws ordered instances after the other opaque ones and before the
+    transparent ones, group by group in scene order, each group's children by ``position`` (the
+    instances directly in a child before its nested ordered groups), transparent ones included and
+    never sorted or merged (Java3D ``RenderBin.renderOrdered``).
     """
 
     key: tuple
@@ -265,6 +273,7 @@ class DrawItem:
     fog: object = None
     static: bool = False
     orient: OrientData | None = None  # OrientedShape3D: turned towards each camera by the backend
+    order: tuple = ()  # (group, position, index, decal) per OrderedGroup above, outermost first
 
 
 @dataclass

@@ -40,6 +40,7 @@ The render contract
     Node                     ``render_bounds()``       the local Bounds (user or computed) or None
     Group                    ``render_children()``     the child list (entries may be None)
     Switch                   ``render_selected()``     the children drawn now (whichChild / childMask)
+    OrderedGroup             ``render_child_index_order()`` ``(index, child)`` in drawing order
     TransformGroup           ``render_matrix()``       the local transform, (4, 4) float64
     Link                     ``render_shared()``       the SharedGroup or None
     Shape3D                  ``render_parts()``        ``(geometries, appearance)``
@@ -93,10 +94,11 @@ from ..core.scene_graph_object import NodeComponent, add_observer, remove_observ
 from ..nodes.group import Group
 from ..nodes.leaf import Link, Shape3D
 from ..nodes.oriented_shape3d import OrientedShape3D
-from ..nodes.switch import Switch
+from ..nodes.decal_group import DecalGroup
+from ..nodes.switch import OrderedGroup, Switch
 from ..nodes.transform_group import TransformGroup
 from ..nodes.universe import Locale
-from ._environment import ENV_LEAVES, EnvState, active_background, assign, snapshot
+from ._environment import ENV_LEAVES, EnvState, active_background, alternate_for, assign, snapshot
 from ._pose_plan import PosePlan
 from .data import (
     BackgroundData, DrawItem, FrameDiff, MaterialData, OrientData, PBRMaterialData, ResolvedAppearance,
@@ -410,7 +412,7 @@ def mergeable(shape, path: tuple) -> bool:
     node = shape._parent_node()
     while node is not None:
         caps = node._caps
-        if caps & _REPORTING or isinstance(node, Switch):
+        if caps & _REPORTING or isinstance(node, (Switch, OrderedGroup)):  # ordered: drawn in its order
             return False
         if isinstance(node, TransformGroup) and caps & _TRANSFORM_WRITE:
             return False
@@ -457,6 +459,7 @@ class SceneExtractor:
         self._revisions: dict[tuple, list] = {}  # item key -> [(id(geometry), revision)] last resolved
         self._bounds: dict[tuple, tuple] = {}  # item key -> (world, stamp, world bounds): cached bounds
         self._plans: dict[int, PosePlan] = {}  # id(PoseStore) -> the plan for the groups it holds
+        self._alternates: dict[tuple, tuple] = {}  # item key -> (AlternateAppearance key, its appearance)
         self._pending_stores: dict[int, object] = {}  # stores that published moves since the last sync
         self._loose_of: dict[int, PosePlan] = {}  # id(TransformGroup) -> the loose plan serving it
         self._last_moves: set | None = None  # ids of the groups the last sync placed (_LOOSE_MIN or more)
@@ -511,10 +514,10 @@ class SceneExtractor:
                             or (kind == "relinked" and id(obj) in self._places)):
             self._drop_plans()  # the plans' subtrees are walked again from settled places
         if kind == "changed":
-            if isinstance(obj, (TransformGroup, Switch, Shape3D)) and id(obj) in self._places:
+            if isinstance(obj, (TransformGroup, Switch, Shape3D, OrderedGroup)) and id(obj) in self._places:
                 for key, plan in list(self._plans.items()):
                     if plan.covers(obj):
-                        if isinstance(obj, Switch):
+                        if isinstance(obj, (Switch, OrderedGroup)):
                             self._drop_plan(key)  # what is shown below changes: walk it again
                         else:
                             plan.touch()
@@ -557,36 +560,46 @@ class SceneExtractor:
     # -- walking --------------------------------------------------------------
     def _walk(self, root, path: tuple, world: np.ndarray, visible: bool, diff: FrameDiff) -> None:
         """(Re)visit ``root`` and everything below it at ``path``; record changes in ``diff``."""
-        stack = [(root, path, world, visible)]
+        stack = [(root, path, world, visible, self._order_above(root, path))]
         while stack:
-            node, path, world, visible = stack.pop()
+            node, path, world, visible, order = stack.pop()
             self._places.setdefault(id(node), {})[path] = (node, world, visible)
             if isinstance(node, Shape3D):
-                self._place_shape(node, path, world, visible, diff)
+                self._place_shape(node, path, world, visible, diff, order)
             elif isinstance(node, ENV_LEAVES):
                 self._place_env(node, path + (id(node),), world, visible)
             elif isinstance(node, Link):
                 shared = node.render_shared()
                 if shared is not None:
-                    stack.append((shared, path + (id(node),), world, visible))
+                    stack.append((shared, path + (id(node),), world, visible, order))
+            elif isinstance(node, OrderedGroup):
+                group, decal = path + (id(node),), isinstance(node, DecalGroup)
+                entries = list(enumerate(node.render_child_index_order()))
+                for position, (index, child) in reversed(entries):  # popped in drawing order
+                    stack.append((child, path, world, visible, (*order, (group, position, index, decal))))
             elif isinstance(node, Group):
                 child_world = world @ node.render_matrix() if isinstance(node, TransformGroup) else world
                 selected = node.render_selected() if isinstance(node, Switch) else None
                 for child in reversed(node.render_children()):  # popped in scene order
                     if child is not None:
                         shown = visible and (selected is None or any(child is s for s in selected))
-                        stack.append((child, path, child_world, shown))
+                        stack.append((child, path, child_world, shown, order))
 
-    def _place_shape(self, shape: Shape3D, path: tuple, world, visible: bool, diff: FrameDiff) -> None:
+    def _place_shape(self, shape: Shape3D, path: tuple, world, visible: bool, diff: FrameDiff,
+                     order: tuple | None = None) -> None:
         key = path + (id(shape),)
         item = self.items.get(key)
         if item is None:
             item = DrawItem(key, shape, world, visible, [], resolve_appearance(shape.render_parts()[1]),
-                            static=mergeable(shape, path), orient=orient_data(shape))
+                            static=mergeable(shape, path), orient=orient_data(shape),
+                            order=self._order_above(shape, path) if order is None else order)
             self._restyle(item)
             self.items[key] = item
             diff.added.append(item)
             return
+        if order is not None and item.order != order:  # a childIndexOrder changed: drawn elsewhere
+            item.order = order
+            diff.restyled.append(item)
         if not np.array_equal(item.world, world):
             item.world = world
             diff.moved.append(item)
@@ -604,6 +617,9 @@ class SceneExtractor:
         """Refresh an item's geometries and appearance; re-index what it uses. True if changed."""
         all_geometries, source = item.shape.render_parts()
         geometries = [g for g in all_geometries if g is not None]
+        alternate = self._alternates.get(item.key)
+        if alternate is not None:  # an AlternateAppearance reaches it (_refresh_alternates)
+            source = alternate[1]
         appearance = resolve_appearance(source)
         revisions = [(id(g), g.revision) for g in geometries]
         orient = orient_data(item.shape)  # an OrientedShape3D's new mode, axis, point or scale
@@ -622,6 +638,27 @@ class SceneExtractor:
             self._users.setdefault(uid, set()).add(item.key)
         self._item_uses[item.key] = uses
         return changed
+
+    def _order_above(self, node, path: tuple) -> tuple:
+        """The :attr:`DrawItem.order` entries of the OrderedGroups above ``node`` at ``path`` (outermost
+        first), following the Links on the path as :meth:`_ancestors` does."""
+        entries, links, child = [], list(path), node
+        while True:
+            parent = child.render_parent()
+            while parent is not None:
+                if isinstance(parent, OrderedGroup):
+                    group = (*links, id(parent))
+                    for position, (index, kid) in enumerate(parent.render_child_index_order()):
+                        if kid is child:
+                            entries.append((group, position, index, isinstance(parent, DecalGroup)))
+                            break
+                child, parent = parent, parent.render_parent()
+            if not links:
+                return tuple(reversed(entries))
+            places = self._places.get(links.pop())
+            if not places:
+                return tuple(reversed(entries))
+            child = next(iter(places.values()))[0]
 
     def _forget(self, root, path: tuple) -> None:
         """Drop ``root`` and everything below it at ``path`` (a subtree that left the graph)."""
@@ -841,7 +878,41 @@ class SceneExtractor:
             self._drop_plan(key)
 
     # -- lights, fogs, backgrounds ------------------------------------------------
+    def _refresh_alternates(self, diff: FrameDiff) -> None:
+        """Which AlternateAppearance (``_environment.alternate_for``) replaces the appearance of each item
+        whose shape allows it; the items whose choice changed are restyled.  Looks at the items only while
+        some AlternateAppearance is live or some item uses one (otherwise it costs nothing)."""
+        state = self._env_state
+        if not state.alternates and not self._alternates:
+            return
+        restyled = {id(i) for i in diff.restyled}
+        added = {id(i) for i in diff.added}
+        for key in [k for k in self._alternates if k not in self.items]:  # items gone
+            del self._alternates[key]
+        for key, item in list(self.items.items()):
+            allowed = item.shape._appearance_override
+            choice = None
+            if allowed and state.alternates:
+                choice = alternate_for(self._world_bounds(item), state, lambda item=item: self._ancestors(item))
+            old = self._alternates.get(key)
+            if (old is None) == (choice is None) and (old is None or (old[0] == choice[0] and old[1] is choice[1])):
+                continue
+            if choice is None:
+                del self._alternates[key]
+            else:
+                self._alternates[key] = choice
+            if self._restyle(item) and id(item) not in restyled and id(item) not in added:
+                restyled.add(id(item))
+                diff.restyled.append(item)
+
     def _refresh_environment(self, diff: FrameDiff) -> None:
+        """Rebuild the environment if it changed; re-check the lights and fog of the instances concerned."""
+        try:
+            self._refresh_lights_and_fog(diff)
+        finally:
+            self._refresh_alternates(diff)
+
+    def _refresh_lights_and_fog(self, diff: FrameDiff) -> None:
         """Rebuild the environment if it changed; re-check the lights and fog of the instances concerned."""
         touched, self._touched = self._touched, {}
         if self._env_dirty:

@@ -28,9 +28,43 @@ from ..nodes.universe import Locale, VirtualUniverse
 from ..math.vecmath import Vector3d
 from ..view.physical import PhysicalBody, PhysicalEnvironment
 from ..view.view import View
+from .audio import SilentAudioDevice
 from .behaviors.vp import ViewPlatformBehavior
 
-__all__ = ["MultiTransformGroup", "SimpleUniverse", "Viewer", "ViewingPlatform"]
+__all__ = ["MultiTransformGroup", "PlatformGeometry", "SimpleUniverse", "Viewer", "ViewerAvatar", "ViewingPlatform"]
+
+
+class PlatformGeometry(BranchGroup):
+    """Java3D ``PlatformGeometry``: geometry that moves with a ViewingPlatform (a dashboard, a cockpit).
+
+    A BranchGroup with ALLOW_DETACH; ``ViewingPlatform.setPlatformGeometry(pg)`` puts it under the
+    platform's bottom TransformGroup (the view platform transform), beside the ViewPlatform, so it is
+    drawn fixed relative to the view.
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.set_capability(BranchGroup.ALLOW_DETACH)
+
+    def clone_node(self, force_duplicate: bool = False) -> "PlatformGeometry":
+        """Java3D ``cloneNode``: a new PlatformGeometry."""
+        return self._clone_as(PlatformGeometry, force_duplicate)
+
+
+class ViewerAvatar(BranchGroup):
+    """Java3D ``ViewerAvatar``: the geometry that represents a Viewer (its body) in the world.
+
+    A BranchGroup with ALLOW_DETACH; ``Viewer.setAvatar(avatar)`` puts it under the avatar root of the
+    Viewer's ViewingPlatform (a BranchGroup under the view platform transform), so it moves with the view.
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.set_capability(BranchGroup.ALLOW_DETACH)
+
+    def clone_node(self, force_duplicate: bool = False) -> "ViewerAvatar":
+        """Java3D ``cloneNode``: a new ViewerAvatar."""
+        return self._clone_as(ViewerAvatar, force_duplicate)
 
 
 class MultiTransformGroup(JavaNames):
@@ -77,6 +111,7 @@ class ViewingPlatform(BranchGroup):
     def __init__(self, num_transforms: int = 1) -> None:
         super().__init__()
         self._viewers: list = []
+        self._avatars: dict = {}  # id(viewer) -> the ViewerAvatar under the avatar root for that viewer
         self._universe = None
         self._platform_geometry = None
         self._behaviors: BranchGroup | None = None  # the BranchGroup holding the ViewPlatformBehavior
@@ -131,7 +166,13 @@ class ViewingPlatform(BranchGroup):
         self.get_view_platform_transform().set_transform(t3d)
 
     def set_platform_geometry(self, pg: BranchGroup | None) -> None:
-        """Geometry that moves with the platform (a BranchGroup, Java3D's PlatformGeometry); None removes it."""
+        """Java3D ``setPlatformGeometry``: geometry that moves with the platform; None removes it.
+
+        ``pg`` (a PlatformGeometry; any BranchGroup is accepted) becomes the one child of the platform
+        geometry root, a BranchGroup under the view platform transform.
+        """
+        if pg is not None and not isinstance(pg, BranchGroup):
+            raise TypeError(f"ViewingPlatform.setPlatformGeometry takes a PlatformGeometry or None, got {pg!r}")
         if pg is self._platform_geometry:
             return
         root = self._platform_geometry_root
@@ -204,6 +245,22 @@ class ViewingPlatform(BranchGroup):
     def _remove_viewer(self, viewer) -> None:
         if viewer in self._viewers:
             self._viewers.remove(viewer)
+        self._set_avatar(viewer, None)
+
+    def _set_avatar(self, viewer, avatar) -> None:
+        """Java3D ``ViewingPlatform.setAvatar(viewer, avatar)``: ``viewer``'s avatar under the avatar root."""
+        old = self._avatars.pop(id(viewer), None)
+        root = self._avatar_root
+        index = next((i for i in range(root.num_children()) if root.get_child(i) is old), -1)
+        if avatar is None:
+            if index >= 0:
+                root.remove_child(index)
+            return
+        if index >= 0:
+            root.set_child(avatar, index)
+        else:
+            root.add_child(avatar)
+        self._avatars[id(viewer)] = avatar
 
 
 class Viewer(JavaNames):
@@ -214,7 +271,8 @@ class Viewer(JavaNames):
     one on-screen ``Canvas3D(getPreferredConfiguration())`` (no frame is
     opened).  The View has front clip 0.1 and back clip 10.0.
 
-    Differences from Java3D: the body and environment belong to the Viewer
+    Differences from Java3D: when a Viewer leaves a ViewingPlatform its avatar is taken out of that
+    platform's avatar root (Java3D leaves it there); the body and environment belong to the Viewer
     (Java3D keeps them in static fields shared by all Viewers); no JFrame or
     JPanel is created.
     """
@@ -245,6 +303,7 @@ class Viewer(JavaNames):
         self._view.set_physical_body(self._physical_body)
         self._view.set_physical_environment(self._physical_environment)
         self._viewing_platform: ViewingPlatform | None = None
+        self._avatar = None
 
     def get_view(self) -> View:
         return self._view
@@ -257,11 +316,40 @@ class Viewer(JavaNames):
         if platform is not None:
             self._view.attach_view_platform(platform.get_view_platform())
             platform._add_viewer(self)
+            if self._avatar is not None:
+                platform._set_avatar(self, self._avatar)
         else:
             self._view.attach_view_platform(None)
 
     def get_viewing_platform(self) -> ViewingPlatform | None:
         return self._viewing_platform
+
+    def set_avatar(self, avatar: ViewerAvatar | None) -> None:
+        """Java3D ``setAvatar``: the geometry of this viewer's body, put under its ViewingPlatform's avatar
+        root (it moves with the view platform transform); None removes it."""
+        if avatar is not None and not isinstance(avatar, ViewerAvatar):
+            raise TypeError(f"Viewer.setAvatar takes a ViewerAvatar or None, got {avatar!r}")
+        if avatar is self._avatar:
+            return
+        self._avatar = avatar
+        if self._viewing_platform is not None:
+            self._viewing_platform._set_avatar(self, avatar)
+
+    def get_avatar(self) -> ViewerAvatar | None:
+        """Java3D ``getAvatar``."""
+        return self._avatar
+
+    def create_audio_device(self):
+        """Java3D ``createAudioDevice``: an AudioDevice that plays nothing, set on the PhysicalEnvironment.
+
+        Java3D loads the class named by the ``j3d.audiodevice`` property (and returns null, printing
+        "audio is disabled", when there is none); here it is always a
+        :class:`~scenegraph.utils.audio.SilentAudioDevice`, initialized, installed with
+        ``getPhysicalEnvironment().setAudioDevice(device)``.  Warns once per process that sound plays nothing.
+        """
+        device = SilentAudioDevice(self._physical_environment)
+        device.initialize()
+        return device
 
     def get_physical_body(self) -> PhysicalBody:
         return self._physical_body
@@ -288,8 +376,13 @@ class SimpleUniverse(VirtualUniverse):
 
     ``SimpleUniverse()``, ``SimpleUniverse(num_transforms)``,
     ``SimpleUniverse(canvas)``, ``SimpleUniverse(canvas, num_transforms)``,
-    ``SimpleUniverse(viewing_platform, viewer)``.  The ViewingPlatform is
-    attached live to the Locale at once, as in Java3D.
+    ``SimpleUniverse(canvas, num_transforms, locale_factory)``,
+    ``SimpleUniverse(origin, num_transforms, canvas, user_config[, locale_factory])``,
+    ``SimpleUniverse(viewing_platform, viewer[, locale_factory])``.  The ViewingPlatform is
+    attached live to the Locale at once, as in Java3D.  ``origin`` is a HiResCoord (an object with
+    ``x``, ``y``, ``z`` int[8] arrays, or such a triple) given to the Locale; ``locale_factory`` is any
+    object with ``createLocale(universe[, origin])``; ``user_config`` is accepted and ignored, as
+    Java3D 1.6 does (only its type is checked).
 
     Without a canvas the Viewer makes an on-screen Canvas3D, as Java3D does,
     so a ported program builds unchanged; that canvas cannot draw without a
@@ -306,10 +399,25 @@ class SimpleUniverse(VirtualUniverse):
         num_transforms: int | None = None,
         viewing_platform: ViewingPlatform | None = None,
         viewer: Viewer | None = None,
+        origin=None,
+        user_config=None,
+        locale_factory=None,
     ) -> None:
         super().__init__()
-        if len(args) == 2 and isinstance(args[0], ViewingPlatform):
-            viewing_platform, viewer = args
+        if args and isinstance(args[0], ViewingPlatform):
+            if len(args) not in (2, 3):
+                raise TypeError("SimpleUniverse(viewingPlatform, viewer[, localeFactory]) takes 2 or 3 arguments")
+            viewing_platform, viewer = args[:2]
+            locale_factory = args[2] if len(args) == 3 else locale_factory
+        elif len(args) in (4, 5):  # (HiResCoord origin, int numTransforms, Canvas3D canvas, URL userConfig[, factory])
+            origin, num_transforms, canvas, user_config = args[:4]
+            locale_factory = args[4] if len(args) == 5 else locale_factory
+            num_transforms = _count(num_transforms)
+            _check_canvas(canvas)
+        elif len(args) == 3:  # (Canvas3D canvas, int numTransforms, LocaleFactory factory)
+            canvas, num_transforms, locale_factory = args
+            num_transforms = _count(num_transforms)
+            _check_canvas(canvas)
         elif len(args) <= 2:
             for arg in args:
                 if isinstance(arg, numbers.Integral) and not isinstance(arg, bool):
@@ -320,10 +428,12 @@ class SimpleUniverse(VirtualUniverse):
                     raise TypeError(f"SimpleUniverse: unexpected argument {arg!r}")
         else:
             raise TypeError(
-                "SimpleUniverse takes (), (canvas), (numTransforms), (canvas, numTransforms) "
-                "or (viewingPlatform, viewer)"
+                "SimpleUniverse takes (), (canvas), (numTransforms), (canvas, numTransforms), "
+                "(canvas, numTransforms, localeFactory), (origin, numTransforms, canvas, userConfig"
+                "[, localeFactory]) or (viewingPlatform, viewer[, localeFactory])"
             )
-        self._locale = Locale(self)
+        _check_user_config(user_config)
+        self._locale = _create_locale(self, origin, locale_factory)
         if viewing_platform is None:
             viewing_platform = ViewingPlatform(1 if num_transforms is None else num_transforms)
             viewer = Viewer(canvas)
@@ -371,3 +481,54 @@ class SimpleUniverse(VirtualUniverse):
     locale = property(lambda self: self.get_locale(), doc="Read-only: get_locale().")
     viewer = property(lambda self: self.get_viewer(), doc="Read-only: get_viewer().")
     viewing_platform = property(lambda self: self.get_viewing_platform(), doc="Read-only.")
+
+
+def _count(value) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"SimpleUniverse: numTransforms must be an int, got {value!r}")
+    return int(value)
+
+
+def _check_canvas(canvas) -> None:
+    if canvas is not None and not isinstance(canvas, Canvas3D):
+        raise TypeError(f"SimpleUniverse: canvas must be a Canvas3D or None, got {canvas!r}")
+
+
+def _check_user_config(config) -> None:
+    """Java3D 1.6 ignores ``userConfig`` (its use is commented out in SimpleUniverse): so does this.
+
+    Only the type is checked (None, a str, an ``os.PathLike`` or a ``urllib.parse`` result), so a
+    misplaced argument is still reported.  ConfiguredUniverse, which reads such files, is not ported.
+    """
+    import os
+    import urllib.parse
+
+    if config is None or isinstance(config, (str, os.PathLike, urllib.parse.ParseResult, urllib.parse.SplitResult)):
+        return
+    raise TypeError(f"SimpleUniverse: userConfig must be a URL (str, path or urllib.parse result) or None, "
+                    f"got {config!r}")
+
+
+def _hi_res(origin) -> tuple:
+    """A Java3D HiResCoord: an object with ``x``, ``y``, ``z`` int[8] arrays, or a (x, y, z) tuple."""
+    if all(hasattr(origin, c) for c in "xyz"):
+        return origin.x, origin.y, origin.z
+    try:
+        x, y, z = origin
+        return x, y, z
+    except (TypeError, ValueError):
+        raise TypeError(f"SimpleUniverse: origin must be a HiResCoord (x, y, z int[8] arrays) or None, "
+                        f"got {origin!r}") from None
+
+
+def _create_locale(universe, origin, factory) -> Locale:
+    """Java3D ``SimpleUniverse.createLocale``: through the LocaleFactory when given, at ``origin`` when given."""
+    if factory is None:
+        return Locale(universe) if origin is None else Locale(universe, *_hi_res(origin))
+    create = getattr(factory, "create_locale", None) or getattr(factory, "createLocale", None)
+    if create is None:
+        raise TypeError(f"SimpleUniverse: localeFactory must have createLocale(universe[, origin]), got {factory!r}")
+    locale = create(universe) if origin is None else create(universe, origin)
+    if not isinstance(locale, Locale):
+        raise TypeError(f"SimpleUniverse: localeFactory.createLocale returned {locale!r}, not a Locale")
+    return locale
