@@ -152,7 +152,7 @@ from .components.j3d_buffer import J3DBuffer  # noqa: E402
 from .exceptions import SoundException  # noqa: E402
 
 __all__ += ["Font", "Text2D", "PlatformGeometry", "ViewerAvatar", "AudioDevice", "SilentAudioDevice", "J3DBuffer"]
-__all__ += [name for name in ("SoundException",) if name not in __all__]
+__all__ += [name for name in ("SoundException", "Clip", "AlternateAppearance", "DecalGroup") if name not in __all__]
 
 from .utils.behaviors.keyboard import KeyNavigator, KeyNavigatorBehavior  # noqa: E402
 

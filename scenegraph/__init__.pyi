@@ -7,7 +7,7 @@ import builtins
 import enum
 from typing import Any
 
-__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SoundException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'PickInfo', 'Sound', 'BackgroundSound', 'PointSound', 'ConeSound', 'MediaContainer', 'DecalGroup', 'AlternateAppearance', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'Font', 'Text2D', 'PlatformGeometry', 'ViewerAvatar', 'AudioDevice', 'SilentAudioDevice', 'J3DBuffer', 'KeyNavigator', 'KeyNavigatorBehavior']
+__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SoundException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'PickInfo', 'Sound', 'BackgroundSound', 'PointSound', 'ConeSound', 'MediaContainer', 'DecalGroup', 'AlternateAppearance', 'Clip', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'Font', 'Text2D', 'PlatformGeometry', 'ViewerAvatar', 'AudioDevice', 'SilentAudioDevice', 'J3DBuffer', 'KeyNavigator', 'KeyNavigatorBehavior']
 
 __version__: str
 
@@ -540,7 +540,7 @@ class Background(Leaf):
     def setColor(self, *color: Any) -> None:
         """Java3D spelling of :meth:`set_color`. Java3D ``setColor``: ``(Color3f)`` or ``(r, g, b)``; fills the window first."""
     def setGeometry(self, branch: Any) -> None:
-        """Java3D spelling of :meth:`set_geometry`. Java3D ``setGeometry``: a BranchGroup of background geometry (stored; not drawn here)."""
+        """Java3D spelling of :meth:`set_geometry`. Java3D ``setGeometry``: a BranchGroup of background geometry, drawn at infinity (None: none)."""
     def setImage(self, image: Any) -> None:
         """Java3D spelling of :meth:`set_image`. Java3D ``setImage``: an ImageComponent2D drawn over the colour (None for none)."""
     def setImageScaleMode(self, mode: int) -> None:
@@ -552,7 +552,7 @@ class Background(Leaf):
     def set_color(self, *color: Any) -> None:
         """Java3D ``setColor``: ``(Color3f)`` or ``(r, g, b)``; fills the window first."""
     def set_geometry(self, branch: Any) -> None:
-        """Java3D ``setGeometry``: a BranchGroup of background geometry (stored; not drawn here)."""
+        """Java3D ``setGeometry``: a BranchGroup of background geometry, drawn at infinity (None: none)."""
     def set_image(self, image: Any) -> None:
         """Java3D ``setImage``: an ImageComponent2D drawn over the colour (None for none)."""
     def set_image_scale_mode(self, mode: int) -> None:
@@ -1100,6 +1100,63 @@ class Canvas3D(_JavaNames):
 
 class CapabilityNotSetException(RestrictedAccessException):
     """A guarded read or write on a live or compiled object whose capability bit is not set."""
+
+class Clip(Leaf):
+    """Java3D ``Clip()`` / ``Clip(backDistance)``: back distance (default 100) and application region."""
+    ALLOW_APPLICATION_BOUNDS_READ: int
+    ALLOW_APPLICATION_BOUNDS_WRITE: int
+    ALLOW_BACK_DISTANCE_READ: int
+    ALLOW_BACK_DISTANCE_WRITE: int
+    def __init__(self, back_distance: float = ...) -> None: ...
+    @property
+    def application_bounding_leaf(self) -> Any:
+        """Java3D ``getApplicationBoundingLeaf``: the BoundingLeaf used as the application region, or None. Property over :meth:`get_application_bounding_leaf` / :meth:`set_application_bounding_leaf` (Java3D ``getApplicationBoundingLeaf()`` / ``setApplicationBoundingLeaf()``)."""
+    @application_bounding_leaf.setter
+    def application_bounding_leaf(self, value: Any) -> None: ...
+    @property
+    def application_bounds(self) -> Any:
+        """Java3D ``getApplicationBounds``: a copy of the application region, or None. Property over :meth:`get_application_bounds` / :meth:`set_application_bounds` (Java3D ``getApplicationBounds()`` / ``setApplicationBounds()``)."""
+    @application_bounds.setter
+    def application_bounds(self, value: Any) -> None: ...
+    @property
+    def back_distance(self) -> float:
+        """Java3D ``getBackDistance``. Property over :meth:`get_back_distance` / :meth:`set_back_distance` (Java3D ``getBackDistance()`` / ``setBackDistance()``)."""
+    @back_distance.setter
+    def back_distance(self, value: float) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> Clip:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new Clip with this one's back distance and application region."""
+    def clone_node(self, force_duplicate: bool = ...) -> Clip:
+        """Java3D ``cloneNode``: a new Clip with this one's back distance and application region."""
+    def getApplicationBoundingLeaf(self) -> Any:
+        """Java3D spelling of :meth:`get_application_bounding_leaf`. Java3D ``getApplicationBoundingLeaf``: the BoundingLeaf used as the application region, or None."""
+    def getApplicationBounds(self) -> Any:
+        """Java3D spelling of :meth:`get_application_bounds`. Java3D ``getApplicationBounds``: a copy of the application region, or None."""
+    def getBackDistance(self) -> float:
+        """Java3D spelling of :meth:`get_back_distance`. Java3D ``getBackDistance``."""
+    def get_application_bounding_leaf(self) -> Any:
+        """Java3D ``getApplicationBoundingLeaf``: the BoundingLeaf used as the application region, or None."""
+    def get_application_bounds(self) -> Any:
+        """Java3D ``getApplicationBounds``: a copy of the application region, or None."""
+    def get_back_distance(self) -> float:
+        """Java3D ``getBackDistance``."""
+    def render_data(self) -> dict[Any, Any]:
+        """Java3D ``ClipRetained`` state, for the renderer: ``back_distance`` (local), ``region`` (the application Bounds, local, or None) and ``bounding_leaf`` (the application BoundingLeaf or None)."""
+    def setApplicationBoundingLeaf(self, leaf: Any) -> Any:
+        """Java3D spelling of :meth:`set_application_bounding_leaf`. Java3D ``setApplicationBoundingLeaf``: a BoundingLeaf whose region overrides the application region (None to clear)."""
+    def setApplicationBounds(self, region: Any) -> Any:
+        """Java3D spelling of :meth:`set_application_bounds`. Java3D ``setApplicationBounds``: set the application region (a copy is kept; None = no region, no effect)."""
+    def setBackDistance(self, back_distance: float) -> None:
+        """Java3D spelling of :meth:`set_back_distance`. Java3D ``setBackDistance``: the back clip distance, in this node's local coordinates."""
+    def set_application_bounding_leaf(self, leaf: Any) -> Any:
+        """Java3D ``setApplicationBoundingLeaf``: a BoundingLeaf whose region overrides the application region (None to clear)."""
+    def set_application_bounds(self, region: Any) -> Any:
+        """Java3D ``setApplicationBounds``: set the application region (a copy is kept; None = no region, no effect)."""
+    def set_back_distance(self, back_distance: float) -> None:
+        """Java3D ``setBackDistance``: the back clip distance, in this node's local coordinates."""
+    def updateNodeReferences(self, reference_table: Any) -> None:
+        """Java3D spelling of :meth:`update_node_references`. Java3D ``updateNodeReferences``: the application bounding leaf becomes its copy (cloneTree)."""
+    def update_node_references(self, reference_table: Any) -> None:
+        """Java3D ``updateNodeReferences``: the application bounding leaf becomes its copy (cloneTree)."""
 
 class Clock(_JavaNames, Any):
     """What behaviors and Alpha read: ``current_time_millis()``, ms since the clock's start."""

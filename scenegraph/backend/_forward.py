@@ -4,7 +4,8 @@ Imported lazily, after :func:`choose_platform` (see :mod:`._renderer`).
 
 One frame (:func:`draw_frame`), as Java3D's renderer orders it
     1. clear to the active Background's colour (or the camera's), then draw
-       its image, if any (:mod:`._background`);
+       its image, if any (:mod:`._background`), then its geometry at infinity
+       (:func:`_draw_background`: the view's rotation only, near/far 0.05/1.5, depth writes off);
     2. the opaque primitives, in scene order, then those under OrderedGroups (transparent ones
        included) in the groups' order, each one draw, DecalGroup stages with the stencil buffer
        (:func:`_ordered`; Java3D ``RenderBin.renderOrdered``);
@@ -49,11 +50,14 @@ Differences from Java3D
       plus "off"), not Java3D's own stipple patterns.
     * Transparent shapes under TRANSPARENCY_SORT_NONE (and opaque ones) are
       drawn in scene order; Java3D's order is its render bins'.
-    * Textures: unit 0 only (texture unit states beyond the first are not
-      drawn); no texture colour table (Mesa has no GL_SGI_texture_color_table,
+    * Multitexturing (``PrimitiveStyle.units``): unit ``i`` on GL texture unit ``i``,
+      applied in unit order in the fragment shader (:func:`_bind_units`), up to
+      :data:`TEXTURE_UNITS` or GL_MAX_TEXTURE_IMAGE_UNITS, whichever is fewer; a
+      shape whose last enabled unit is past that is drawn untextured, as Java3D's
+      ``TextureBin`` does.  No texture colour table (Mesa has no GL_SGI_texture_color_table,
       so Java3D ignores it there too); see :mod:`._textures` for GL_CLAMP
       and boundary texels.
-    * Not drawn yet: Background geometry, line patterns, line and
+    * Not drawn yet: line patterns, line and
       point antialiasing, raster ops, stencil.
     * glTF PBR primitives are lit by every enabled light (pyrender's shader:
       no influencing bounds or scopes, at most 4 lights per kind).
@@ -78,7 +82,7 @@ from ._merge import merge_key, merged_draw  # noqa: E402
 from ._lighting import LightSet, fog_uniforms, normal_matrices, pack_lights  # noqa: E402
 from ._oriented import oriented_world  # noqa: E402
 
-__all__ = ["FrameInfo", "Programs", "draw_frame", "reset_gl_state", "SHADER_DIR"]
+__all__ = ["FrameInfo", "Programs", "draw_frame", "reset_gl_state", "SHADER_DIR", "TEXTURE_UNITS"]
 
 SHADER_DIR = os.path.join(os.path.dirname(__file__), "shaders")
 
@@ -103,6 +107,9 @@ _BLEND_FUNCS = (
     GL.GL_ONE_MINUS_SRC_COLOR,
 )
 _CULL = {1: GL.GL_BACK, 2: GL.GL_FRONT}
+#: The most texture units a multitextured shape draws (the compile-time cap on GL_MAX_TEXTURE_IMAGE_UNITS;
+#: 8 is Mesa's fixed-function GL_MAX_TEXTURE_UNITS, what Java3D's pipeline sees there).
+TEXTURE_UNITS = 8
 _CLAMP = 2  # Texture.CLAMP
 _COMBINE = 6  # TextureAttributes.COMBINE
 _EMPTY_LIGHTS = LightSet()
@@ -135,7 +142,9 @@ class FrameInfo:
     keeps its work (groups, order, instance rows) for the same generation and view (None: no cache);
     ``partition``: a number that changes whenever more than world matrices may have changed (the
     merged meshes of static draws are kept while it stays the same);
-    ``camera``: the frame's CameraData (OrientedShape3D draws are turned towards its eye), or None.
+    ``camera``: the frame's CameraData (OrientedShape3D draws are turned towards its eye), or None;
+    ``background_draws``: the Draw records of the active Background's geometry and ``background_env``
+    that BackgroundData (its ``lights`` / ``fogs``), set by :meth:`._scene_state.SceneState.prepare`.
     """
 
     __slots__ = (
@@ -149,6 +158,8 @@ class FrameInfo:
         "cache",
         "partition",
         "camera",
+        "background_draws",
+        "background_env",
     )
 
     def __init__(
@@ -174,6 +185,8 @@ class FrameInfo:
         self.background_image = background_image
         self.sort_transparent = sort_transparent
         self.freeze_transparent = freeze_transparent
+        self.background_draws = []  # the active Background's geometry (Draw records), drawn at infinity
+        self.background_env = None  # its BackgroundData (the branch's lights and fogs)
 
 
 def _is_transparent(appearance) -> bool:
@@ -195,6 +208,7 @@ class _Program:
         self.fog = _UNSET  # the fog uniforms last uploaded (this frame)
         self.renormalize = None  # the normalize_normals value last uploaded (this frame)
         self.sampler_set = False
+        self.units = None  # the multitexture key part (Programs.units_key), None: not multitextured
 
     def forget_frame(self) -> None:
         """Forget what was uploaded from the frame's data (so no scene data is held on after it)."""
@@ -264,6 +278,7 @@ class Programs:
         self._cache = pyrender.shader_program.ShaderProgramCache(shader_dir=SHADER_DIR)
         self._programs: dict = {}
         self._masked: _MaskPrograms | None = None
+        self._unit_limit: int | None = None
 
     def masked(self, pyrender_cache) -> _MaskPrograms:
         """The cache of pyrender's PBR programs with alphaMode MASK (see :func:`_draw_pbr`)."""
@@ -280,11 +295,12 @@ class Programs:
         app = style.appearance
         lit = style.lit
         textured = style.texture is not None
+        units = self.units_key(style)
         kinds = lights.kinds if lit else None
         colored = prim.buf_flags & BufFlags.COLOR_0
         target = app.material.color_target if lit and colored and app.use_vertex_colors else None
         key = (prim.buf_flags, lit, app.flat, lit and app.two_sided, textured, kinds, fog_mode,
-               app.alpha_function != 0, app.screen_door > 0.0, target)
+               app.alpha_function != 0, app.screen_door > 0.0, target, units)
         program = self._programs.get(key)
         if program is None:
             defines = {"J3D_MAX_LIGHTS": max(1, len(kinds or ""))}
@@ -307,6 +323,8 @@ class Programs:
             defines["INST_M_LOC"] = loc
             defines["INST_N_LOC"] = loc + 4
             defines["INST_R_LOC"] = loc + 7
+            if units:
+                self._unit_defines(defines, units, loc + 8)
             if lit:
                 defines["J3D_LIT"] = 1
                 if kinds:
@@ -328,7 +346,41 @@ class Programs:
                 gl_program._add_to_context()
             program = self._programs[key] = _Program(gl_program)
             program.inst_loc = loc
+            program.units = units
         return program
+
+    def unit_limit(self) -> int:
+        """How many texture units a multitextured shape may use: GL_MAX_TEXTURE_IMAGE_UNITS, at most
+        :data:`TEXTURE_UNITS` (queried once, in the current context)."""
+        if self._unit_limit is None:
+            self._unit_limit = min(TEXTURE_UNITS, int(GL.glGetIntegerv(GL.GL_MAX_TEXTURE_IMAGE_UNITS)))
+        return self._unit_limit
+
+    def units_key(self, style):
+        """The multitexture part of a program's key: per unit its texture coordinate column (-1: none)
+        or None (off); None when ``style`` is not multitextured, or when its last enabled unit is past
+        :meth:`unit_limit` (Java3D's ``TextureBin.updateAttributes`` then turns texturing off)."""
+        if not style.units or len(style.units) > self.unit_limit():
+            return None
+        return tuple(None if t is None else slot for t, slot in zip(style.units, style.unit_slots))
+
+    @staticmethod
+    def _unit_defines(defines: dict, units: tuple, coord_loc: int) -> None:
+        """The defines of a multitextured program (see ``shaders/j3d.vert``)."""
+        defines["J3D_UNITS"] = len(units)
+        on = [(i, slot) for i, slot in enumerate(units) if slot is not None]
+        defines["J3D_UNIT_SOURCES"] = " ".join(f"J3D_TC({i}, {k})" if k >= 0 else f"J3D_TC0({i})" for i, k in on)
+        defines["J3D_UNIT_ENVS"] = " ".join(f"J3D_ENV({i})" for i, _ in on)
+        columns = 1 + max(k for _, k in on)
+        if columns:
+            most = int(GL.glGetIntegerv(GL.GL_MAX_VERTEX_ATTRIBS))
+            if coord_loc + columns > most:
+                raise ValueError(
+                    f"multitexturing: {columns} distinct texture coordinate sets need vertex attributes "
+                    f"{coord_loc}..{coord_loc + columns - 1}, beyond GL_MAX_VERTEX_ATTRIBS ({most})"
+                )
+            defines["J3D_UNIT_COORD_LOC"] = coord_loc
+            defines["J3D_UNIT_COORDS"] = columns
 
     def forget_units(self) -> None:
         """Drop what the programs remember of the frame's data (end of frame: no scene data held on)."""
@@ -407,6 +459,8 @@ def draw_frame(renderer, scene, info, flags):
     frame = _Frame(scene, renderer, info)
     state = renderer.sg_state
     state.forget()
+    if info.background_draws:  # Background geometry: at infinity, after the colour and image
+        _draw_background(renderer, scene, frame, state, info, flags)
     groups, transparent = _frame_plan(renderer, scene, frame, info)
     renderer.sg_instances.release_gone()
     start = 0
@@ -417,6 +471,7 @@ def draw_frame(renderer, scene, info, flags):
         _draw(renderer, scene, frame, state, (draw,), k, info.freeze_transparent, flags)
     GL.glBindVertexArray(0)
     GL.glUseProgram(0)
+    _unbind_units(state)
     if "texture" in state.values:
         GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
         state.values.pop("texture", None)
@@ -428,6 +483,48 @@ def draw_frame(renderer, scene, info, flags):
     GL.glDisable(GL.GL_POLYGON_OFFSET_POINT)
     GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
     GL.glFlush()
+
+
+#: Java3D's near and far planes for background geometry (``CanvasViewCache``: eye z - 0.05, - 1.5).
+_INF_NEAR, _INF_FAR = 0.05, 1.5
+
+
+class _LightsAndFogs:
+    """What ``_Frame.lights`` / ``_Frame.fog`` read: a background branch's ``lights`` and ``fogs``."""
+
+    def __init__(self, background) -> None:
+        self.lights, self.fogs = background.lights, background.fogs
+
+
+def _background_frame(frame, info) -> "_Frame":
+    """The frame of the background geometry: the view's rotation only (Java3D ``infVworldToVpc``) and
+    the scene's projection with near/far at 0.05 / 1.5 (the unit sphere inside)."""
+    bg = object.__new__(_Frame)
+    V = np.eye(4)
+    V[:3, :3] = frame.V[:3, :3]
+    P = np.array(frame.P, np.float64)
+    n, f = _INF_NEAR, _INF_FAR
+    if P[3, 2] != 0.0:  # perspective (w = -z)
+        P[2, 2], P[2, 3] = (f + n) / (n - f), 2.0 * f * n / (n - f)
+    else:  # parallel
+        P[2, 2], P[2, 3] = -2.0 / (f - n), -(f + n) / (f - n)
+    bg.V, bg.P = V, P
+    bg.V32, bg.P32 = np.ascontiguousarray(V, np.float32), np.ascontiguousarray(P, np.float32)
+    bg.env = _LightsAndFogs(info.background_env)
+    bg.light_sets, bg.token = {}, object()
+    return bg
+
+
+def _draw_background(renderer, scene, frame, state, info, flags) -> None:
+    """Draw the background geometry one shape at a time in scene order, depth writes off (Java3D
+    ``RenderBin.renderBackground``); the scene is drawn after it over the cleared depth buffer."""
+    bg = _background_frame(frame, info)
+    draws = info.background_draws
+    bg.prepare(np.stack([draw.item.world for draw in draws]))
+    for k, draw in enumerate(draws):
+        _draw(renderer, scene, bg, state, (draw,), k, True, flags)
+    renderer.sg_programs.forget_units()  # the programs' per-frame memory is the scene's again
+    state.forget()
 
 
 def reset_gl_state(renderer) -> None:
@@ -689,6 +786,8 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
         _bind_lights(program, item.lights, lights)
     if style.texture is not None:
         _bind_texture(program, state, app.texture, style.texture)
+    elif program.units:
+        _bind_units(program, state, app.texture_units, style.units)
     if program.fog != fog:
         program.fog = fog
         mode, color, params = fog
@@ -699,6 +798,8 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
         _set_stencil(state, draw.stencil)
     _gl_state(renderer, state, app, prim, style, frozen, draw.stencil)
     instances = len(draws)
+    if program.units and style.unit_coords is not None:
+        renderer.sg_instances.bind_coords(prim, style.unit_coords, program.inst_loc + 8)
     renderer.sg_instances.draw_rows(prim, program.inst_loc, frame.rows, k, instances)
     if prim.indices is not None:
         GL.glDrawElementsInstanced(prim.mode, prim.indices.size, GL.GL_UNSIGNED_INT, None, instances)
@@ -784,6 +885,70 @@ def _bind_texture(program, state, unit, texture) -> None:
         GL.glUniform3i(loc("combine_rgb_op"), *rgb_fn)
         GL.glUniform3i(loc("combine_alpha_src"), *alpha_src)
         GL.glUniform3i(loc("combine_alpha_op"), *alpha_fn)
+
+
+def _bind_units(program, state, units, textures) -> None:
+    """Bind each enabled unit's GLTexture of ``textures`` to its texture unit (unit ``i`` to GL texture
+    unit ``i``; the active unit is 0 again after) and send the per-unit uniforms of ``units`` (the
+    TextureUnitData of ``ResolvedAppearance.texture_units``) unless the program holds them."""
+    loc = program.loc
+    values = state.values
+    if not program.sampler_set:
+        for i, texture in enumerate(textures):
+            if texture is not None:
+                GL.glUniform1i(loc(f"unit_tex[{i}]"), i)
+        program.sampler_set = True
+    switched = "texture" not in values
+    for i, texture in enumerate(textures):
+        name = "texture" if i == 0 else f"texture{i}"
+        if texture is not None and values.get(name) != texture._texid:
+            GL.glActiveTexture(GL.GL_TEXTURE0 + i)
+            GL.glBindTexture(GL.GL_TEXTURE_2D, texture._texid)
+            values[name] = texture._texid
+            values["units_bound"] = max(values.get("units_bound", 0), i + 1)
+            switched = True
+    if switched:
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        values.setdefault("texture", None)  # unit 0 is the active one (see _bind_texture)
+    if program.unit == units:
+        return
+    program.unit = units
+    for i, unit in enumerate(units):
+        if unit is None or textures[i] is None:
+            continue
+        data = unit.texture
+        GL.glUniform1i(loc(f"unit_mode[{i}]"), unit.mode)
+        GL.glUniform1i(loc(f"unit_format[{i}]"), data.format)
+        GL.glUniform4f(loc(f"unit_blend_color[{i}]"), *unit.blend_color)
+        GL.glUniform2i(loc(f"unit_clamp[{i}]"), int(data.wrap_s == _CLAMP), int(data.wrap_t == _CLAMP))
+        transform = _IDENTITY16 if unit.transform is None else np.array(unit.transform, np.float32).reshape(4, 4)
+        GL.glUniformMatrix4fv(loc(f"unit_transform[{i}]"), 1, GL.GL_TRUE, transform)
+        gen = unit.texgen
+        GL.glUniform1i(loc(f"unit_texgen_mode[{i}]"), -1 if gen is None else gen.mode)
+        if gen is not None:
+            GL.glUniform1i(loc(f"unit_texgen_count[{i}]"), gen.count)
+            GL.glUniformMatrix4fv(loc(f"unit_texgen_planes[{i}]"), 1, GL.GL_TRUE, np.array(gen.planes, np.float32))
+        if unit.mode == _COMBINE:
+            rgb_mode, alpha_mode, rgb_src, alpha_src, rgb_fn, alpha_fn, rgb_scale, alpha_scale = (
+                unit.combine or _NO_COMBINE
+            )
+            GL.glUniform4i(loc(f"unit_combine_mode[{i}]"), rgb_mode, alpha_mode, rgb_scale, alpha_scale)
+            GL.glUniform3i(loc(f"unit_combine_rgb_src[{i}]"), *rgb_src)
+            GL.glUniform3i(loc(f"unit_combine_rgb_op[{i}]"), *rgb_fn)
+            GL.glUniform3i(loc(f"unit_combine_alpha_src[{i}]"), *alpha_src)
+            GL.glUniform3i(loc(f"unit_combine_alpha_op[{i}]"), *alpha_fn)
+
+
+def _unbind_units(state) -> None:
+    """Unbind the textures :func:`_bind_units` left on texture units above 0 (end of frame)."""
+    values = state.values
+    bound = values.pop("units_bound", 0)
+    for i in range(1, bound):
+        if values.pop(f"texture{i}", None) is not None:
+            GL.glActiveTexture(GL.GL_TEXTURE0 + i)
+            GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+    if bound > 1:
+        GL.glActiveTexture(GL.GL_TEXTURE0)
 
 
 def _set_stencil(state, stencil) -> None:

@@ -10,7 +10,9 @@ single shape is the same draw with one instance.
 :class:`InstanceBuffers` owns those buffers: it points the primitive's vertex array object (made by
 pyrender, :meth:`pyrender.Primitive._add_to_context`) at its buffer for the instance attributes (again
 after pyrender uploads the primitive anew), uploads rows only when the buffer does not hold them, and
-deletes the buffers of primitives that left the context.  The vertex array is left bound after a draw
+deletes the buffers of primitives that left the context.  A multitextured primitive's texture
+coordinate sets (``PrimitiveStyle.unit_coords``, :mod:`._meshes`) are a second buffer of the same
+primitive, attached the same way as per-vertex vec4 attributes (:meth:`InstanceBuffers.bind_coords`).  The vertex array is left bound after a draw
 (the frame unbinds it once, at its end).  Imported lazily, after the platform was
 chosen (see :mod:`._renderer`).
 
@@ -61,6 +63,26 @@ class InstanceBuffers:
 
     def __init__(self) -> None:
         self._buffers: dict = {}  # pyrender Primitive -> _Buffer
+        self._coords: dict = {}  # pyrender Primitive -> _Buffer of its texture coordinate sets
+
+    def bind_coords(self, prim, coords: np.ndarray, loc: int) -> None:
+        """Bind ``prim``'s vertex array with its texture coordinate sets ``coords`` ((n, 4k) float32) as
+        the vec4 attributes ``loc`` .. ``loc + k - 1``, uploaded once per upload of the primitive."""
+        entry = self._coords.get(prim)
+        if entry is None:
+            entry = self._coords[prim] = _Buffer(int(GL.glGenBuffers(1)))
+        GL.glBindVertexArray(prim._vaid)
+        if entry.upload is prim._buffers:
+            return
+        data = np.ascontiguousarray(coords, np.float32)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, entry.name)
+        _raw_buffer_data(GL.GL_ARRAY_BUFFER, data.nbytes, ctypes.c_void_p(data.ctypes.data), GL.GL_STATIC_DRAW)
+        stride = data.shape[1] * 4
+        for k in range(data.shape[1] // 4):
+            GL.glEnableVertexAttribArray(loc + k)
+            GL.glVertexAttribPointer(loc + k, 4, GL.GL_FLOAT, GL.GL_FALSE, stride, ctypes.c_void_p(16 * k))
+            GL.glVertexAttribDivisor(loc + k, 0)
+        entry.upload = prim._buffers
 
     def draw_rows(self, prim, inst_loc: int, rows: np.ndarray, start: int, count: int) -> None:
         """Bind ``prim``'s vertex array with its instance attributes (at ``inst_loc`` ..
@@ -105,16 +127,19 @@ class InstanceBuffers:
 
     def release_gone(self) -> None:
         """Delete the buffers of primitives that are no longer uploaded (their vertex array is gone)."""
-        gone = [prim for prim in self._buffers if prim._vaid is None]
-        if gone:
-            GL.glDeleteBuffers(len(gone), [self._buffers.pop(prim).name for prim in gone])
+        for buffers in (self._buffers, self._coords):
+            gone = [prim for prim in buffers if prim._vaid is None]
+            if gone:
+                GL.glDeleteBuffers(len(gone), [buffers.pop(prim).name for prim in gone])
 
     def forget(self) -> None:
         """Forget every buffer without deleting it (its context is gone, or was reset: see sg_recover)."""
         self._buffers.clear()
+        self._coords.clear()
 
     def clear(self) -> None:
         """Delete every buffer (the context is current)."""
-        if self._buffers:
-            GL.glDeleteBuffers(len(self._buffers), [entry.name for entry in self._buffers.values()])
-        self._buffers.clear()
+        for buffers in (self._buffers, self._coords):
+            if buffers:
+                GL.glDeleteBuffers(len(buffers), [entry.name for entry in buffers.values()])
+            buffers.clear()

@@ -39,6 +39,16 @@ Rules (Java3D's RenderMolecule and JoglPipeline, as pyrender can draw them)
       :class:`._textures.TextureCache`, shared by every mesh using it) is the
       material's ``baseColorTexture`` - pyrender uploads and frees it with the
       meshes - and ``PrimitiveStyle.texture``.
+    * **Multitextured** (``appearance.texture_units``: a TextureUnitState array
+      enabling a unit above 0): unit ``i`` reads the set ``texCoordSetMap[i]``
+      (none, so GL's current (0, 0, 0, 1), where ``i`` is past the map or the
+      entry is -1 or names no set; Java3D's ``JoglPipeline.executeTexture``).
+      Each distinct set read is uploaded once as ``(s, t, r, q)`` (missing
+      components 0, q 1) in the columns of ``PrimitiveStyle.unit_coords``
+      (vertex attributes after the instance attributes, :mod:`._instances`),
+      not as ``TEXCOORD_0`` / ``TEXCOORD_1``; ``PrimitiveStyle.units`` holds
+      each unit's GLTexture (None: off) and ``unit_slots`` its column (-1: none).
+      Every unit's texture is in the mesh's material, so pyrender uploads it.
 
 Each mesh has one primitive, described by a :class:`PrimitiveStyle` kept beside it (pyrender's
 Primitive gets no attributes of ours): :func:`build_mesh` returns both.
@@ -86,7 +96,9 @@ class PrimitiveStyle:
     unit 0, or None; ``base_color`` the unlit RGBA (float32); ``point_size`` / ``line_width``;
     ``center`` the bounds centre of a transparent primitive (back-to-front sorting), else None;
     ``sphere`` ``(cx, cy, cz, radius)`` around its vertices, in its own coordinates, where the view's
-    frustum may cull it (filled triangles), else None.
+    frustum may cull it (filled triangles), else None; a multitextured primitive's ``units`` (each
+    unit's GLTexture, None where off), ``unit_slots`` (each unit's column of ``unit_coords``, -1:
+    none) and ``unit_coords`` ((n, 4k) float32 texture coordinate sets, or None), else empty.
     """
 
     appearance: ResolvedAppearance
@@ -98,6 +110,9 @@ class PrimitiveStyle:
     line_width: float
     center: np.ndarray | None
     sphere: tuple | None = None
+    units: tuple = ()
+    unit_slots: tuple = ()
+    unit_coords: np.ndarray | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -155,6 +170,43 @@ def _texcoords(drawable: dict) -> tuple:
     if tc.shape[1] >= 4:
         rq[:, 1] = tc[:, 3]
     return st, rq
+
+
+def _unit_coords(drawable: dict, units: tuple, count: int) -> tuple:
+    """``(unit_slots, coords)`` of a multitextured primitive: each unit's column of ``coords`` ((n, 4k)
+    float32, the distinct texture coordinate sets its units read, or None) or -1 (none)."""
+    tmap = drawable["texcoord_map"]
+    sets = drawable["arrays"]["texcoords"] or []
+    columns: dict = {}
+    slots = []
+    for i, unit in enumerate(units):
+        index = tmap[i] if i < len(tmap) else -1
+        tc = np.asarray(sets[index], np.float32) if unit is not None and 0 <= index < len(sets) else None
+        if tc is None or tc.ndim != 2 or len(tc) != count:
+            slots.append(-1)
+            continue
+        if index not in columns:
+            full = np.zeros((count, 4), np.float32)
+            full[:, 3] = 1.0
+            full[:, : min(4, tc.shape[1])] = tc[:, :4]
+            columns[index] = (len(columns), full)
+        slots.append(columns[index][0])
+    if not columns:
+        return tuple(slots), None
+    coords = np.ascontiguousarray(np.hstack([full for _, full in sorted(columns.values(), key=lambda c: c[0])]))
+    return tuple(slots), coords
+
+
+class _UnitsMaterial(pyrender.MetallicRoughnessMaterial):
+    """The material of a multitextured primitive: its textures include every unit's (pyrender uploads
+    a material's textures with its mesh)."""
+
+    def __init__(self, unit_textures, **kw) -> None:
+        self.unit_textures = tuple(t for t in unit_textures if t is not None)
+        super().__init__(**kw)
+
+    def _compute_textures(self):
+        return super()._compute_textures() | set(self.unit_textures)
 
 
 def is_blended_pbr(appearance: ResolvedAppearance) -> bool:
@@ -225,9 +277,16 @@ def build_mesh(geometry, appearance: ResolvedAppearance, textures=None) -> Built
         texcoord_0, texcoord_1 = _texcoords(drawable)
         if texcoord_0 is not None and len(texcoord_0) != len(coords):
             texcoord_0 = texcoord_1 = None
-    upload_normals = normals is not None and (
-        lit or (unit is not None and unit.texgen is not None and unit.texgen.mode in _NORMAL_TEXGEN)
-    )
+    units = () if pbr else appearance.texture_units
+    unit_textures = unit_slots = ()
+    unit_coords = None
+    if units:
+        texture = texcoord_0 = texcoord_1 = None
+        unit_textures = tuple(None if u is None else textures.get(u.texture) if textures is not None
+                              else GLTexture(u.texture) for u in units)  # fmt: skip
+        unit_slots, unit_coords = _unit_coords(drawable, units, len(coords))
+    generating = [u for u in (units or (unit,)) if u is not None and u.texgen is not None]
+    upload_normals = normals is not None and (lit or any(u.texgen.mode in _NORMAL_TEXGEN for u in generating))
     if pbr:
         material = _pbr_material(appearance.pbr_material, textures, mode, appearance)
         if any(getattr(appearance.pbr_material, stem) is not None for stem, _ in _PBR_TEXTURES):
@@ -235,7 +294,8 @@ def build_mesh(geometry, appearance: ResolvedAppearance, textures=None) -> Built
             if texcoord_0 is not None and len(texcoord_0) != len(coords):
                 texcoord_0 = None
     else:
-        material = pyrender.MetallicRoughnessMaterial(
+        material = (_UnitsMaterial if units else pyrender.MetallicRoughnessMaterial)(
+            *((unit_textures,) if units else ()),
             baseColorFactor=(*base, alpha),
             metallicFactor=0.0,
             doubleSided=appearance.cull == _CULL_NONE,
@@ -261,5 +321,6 @@ def build_mesh(geometry, appearance: ResolvedAppearance, textures=None) -> Built
         appearance, lit and not pbr, pbr, texture, np.array([*base, alpha], np.float32),
         float(appearance.point_size), float(appearance.line_width), center,
         bounding_sphere(prim.positions) if mode == _TRIANGLES and appearance.polygon_mode == _POLYGON_FILL else None,
+        unit_textures, unit_slots, unit_coords,
     )
     return BuiltMesh(pyrender.Mesh([prim]), style)

@@ -336,6 +336,7 @@ class SceneState:
         self._camera_node = None
         self._camera_key = None
         self._drawn: dict = {}  # shown Draw records, in scene order
+        self._background = (None, [])  # (BackgroundData whose geometry is built, [(mesh key, Draw)])
         self._pbr_nodes = 0
         self._light_nodes: list = []
         self._mirrored = None
@@ -505,13 +506,37 @@ class SceneState:
             image = (background.image, background.image_revision, background.scale_mode)
         self.scene.bg_color = (*(float(c) for c in clear), 1.0)
         self._mirror_lights(environment if self._pbr_nodes else None)
-        return FrameInfo(
+        info = FrameInfo(
             list(self._drawn), environment, tuple(float(c) for c in clear), image,
             sort_transparent=camera.transparency_sort == 1,
             freeze_transparent=bool(camera.depth_freeze_transparent),
             generation=self._generation, cache=self._frame_cache, partition=self._partition,
             camera=camera,  # OrientedShape3D draws are turned towards its eye
         )
+        info.background_draws = self._background_draws(background)  # drawn at infinity first
+        info.background_env = background
+        return info
+
+    def _background_draws(self, background: BackgroundData | None) -> list:
+        """The Draw records of ``background``'s geometry (none: none), built once per BackgroundData: its
+        nodes are in the pyrender Scene (uploaded with it) but not among the scene's drawn parts."""
+        source, parts = self._background
+        if source is background:
+            return [draw for _key, draw in parts if draw is not None and _shown(draw.item)]
+        for key, draw in parts:
+            if draw is not None:
+                self.scene.remove_node(draw.node)
+            self.meshes.release(key)
+        parts = []
+        for item in (background.geometry if background is not None else ()):
+            for geometry in item.geometries:
+                key, built = self.meshes.acquire(geometry, item.appearance)
+                draw = None if built is None else Draw(pyrender.Node(mesh=built.mesh), built.style, item)
+                if draw is not None:
+                    self.scene.add_node(draw.node)
+                parts.append((key, draw))
+        self._background = (background, parts)
+        return [draw for _key, draw in parts if draw is not None and _shown(draw.item)]
 
     def _mirror_lights(self, environment) -> None:
         """pyrender light nodes for pyrender's PBR shader (all enabled lights: no bounds, no scope)."""

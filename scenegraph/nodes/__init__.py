@@ -59,3 +59,7 @@ __all__ += ["Sound", "BackgroundSound", "PointSound", "ConeSound", "MediaContain
 from .alternate_appearance import AlternateAppearance  # noqa: E402
 
 __all__ += ["DecalGroup", "AlternateAppearance"]
+
+from .clip import Clip  # noqa: E402
+
+__all__ += ["Clip"]

@@ -8,11 +8,22 @@ intersects the ViewPlatform's activation sphere, the one whose region is
 closest (``Bounds.closestIntersection``) wins.  None active -> black.  **A
 Background with no application region is never used** (Java3D's default).
 
-Drawn: the colour, then the image (if any) with its scale mode on top.
+Drawn: the colour, then the image (if any) with its scale mode on top, then the geometry branch
+(if any) at infinity: with the view's rotation only, a projection whose near/far planes lie at
+0.05 and 1.5 (Java3D ``CanvasViewCache`` infinite view), depth writes off, lit only by the lights
+of the branch and fogged by one fog of the branch (their regions are infinite; scopes count),
+before the scene (Java3D ``RenderBin.renderBackground``).
+
+The branch's nodes are checked when it is set: only Groups, Shape3D (not OrientedShape3D), Light
+and Fog nodes may be in it (IllegalSceneGraphException otherwise); it goes live with the Background.
 
 Differences from Java3D
 -----------------------
-* Background geometry (``setGeometry``) is stored and returned but not drawn.
+* Illegal nodes in the geometry branch are refused by ``setGeometry`` (and the constructor); Java3D
+  refuses them when the branch goes live.  Nodes added to the branch later are not checked: an
+  illegal leaf there is not drawn.
+* Parallel projection: the background geometry gets the scene's x/y projection (in world units),
+  Java3D's uses the window's physical extents.
 * A NaN or infinite colour component (as the float32 Java stores) raises
   IllegalArgumentException; Java3D stores it and clears to an undefined colour.
 """
@@ -24,11 +35,14 @@ import numbers
 from .._naming import python_only
 from ..components.image_component import ImageComponent2D
 from ..core.clone import get_node_component
-from ..exceptions import IllegalArgumentException, IllegalSharingException
+from ..exceptions import IllegalArgumentException, IllegalSceneGraphException, IllegalSharingException
 from ..math.vecmath import Color3f
 from .bounding_leaf import region_accessors
-from .group import BranchGroup
-from .light import fill3, vector_args
+from .fog import Fog
+from .group import BranchGroup, Group
+from .leaf import Shape3D
+from .light import Light, fill3, vector_args
+from .oriented_shape3d import OrientedShape3D
 from .node import Leaf
 from ..core.scene_graph_object import describe
 
@@ -89,6 +103,11 @@ class Background(Leaf):
             raise IllegalSharingException(
                 f"{describe(self)}: background geometry {describe(branch)} is already in a scene graph"
             )
+        if branch._live_count and branch is not self._geometry:
+            raise IllegalSharingException(
+                f"{describe(self)}: background geometry {describe(branch)} is already another Background's"
+            )
+        _check_branch(self, branch)
         return branch
 
     def set_color(self, *color) -> None:
@@ -139,9 +158,14 @@ class Background(Leaf):
         return self._image_scale_mode
 
     def set_geometry(self, branch) -> None:
-        """Java3D ``setGeometry``: a BranchGroup of background geometry (stored; not drawn here)."""
+        """Java3D ``setGeometry``: a BranchGroup of background geometry, drawn at infinity (None: none).
+
+        Raises IllegalSharingException when the branch has a parent, a Locale or another Background,
+        IllegalSceneGraphException when it holds a node Java3D refuses there (module doc).
+        """
         self._check_cap(Background.ALLOW_GEOMETRY_WRITE, "setGeometry")
-        self._geometry = self._valid_geometry(branch)
+        old, self._geometry = self._geometry, self._valid_geometry(branch)
+        self._swap_ref(old, self._geometry)  # the branch is live while the Background is
         self._changed()
 
     def get_geometry(self):
@@ -159,7 +183,7 @@ class Background(Leaf):
     )
 
     def _live_refs(self):
-        return (self._image,)
+        return (self._image, self._geometry)
 
     # -- cloneTree ------------------------------------------------------------
     def clone_node(self, force_duplicate: bool = False) -> "Background":
@@ -206,10 +230,27 @@ class Background(Leaf):
 
         What this Background contributes, read without capability checks: ``color``, ``image``
         (ImageComponent2D or None), ``scale_mode`` (``SCALE_*``), ``region`` (the application Bounds, local,
-        or None) and ``bounding_leaf`` (the application BoundingLeaf or None).
+        or None), ``bounding_leaf`` (the application BoundingLeaf or None) and ``geometry`` (the
+        background geometry BranchGroup or None).
         """
         return {"color": self._color, "image": self._image, "scale_mode": self._image_scale_mode,
-                "region": self._region, "bounding_leaf": self._bounding_leaf}
+                "region": self._region, "bounding_leaf": self._bounding_leaf, "geometry": self._geometry}
+
+
+def _check_branch(background, branch) -> None:
+    """IllegalSceneGraphException unless every node of ``branch`` may be in a background geometry branch
+    (Java3D: Groups but ViewSpecificGroup, Shape3D but OrientedShape3D, Morph, Light, Fog)."""
+    stack = [branch]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, Group) and type(node).__name__ != "ViewSpecificGroup":
+            stack.extend(c for c in node.render_children() if c is not None)
+        elif not (isinstance(node, (Light, Fog)) or
+                  (isinstance(node, Shape3D) and not isinstance(node, OrientedShape3D))):
+            raise IllegalSceneGraphException(
+                f"{describe(background)}: illegal node under Background geometry Branch: {describe(node)} "
+                "(only Groups, Shape3D, Light and Fog nodes may be there)"
+            )
 
 
 def _is_colour(value) -> bool:

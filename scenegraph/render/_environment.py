@@ -34,14 +34,16 @@ from ..bounds._bounds import BoundingSphere
 from ..nodes.alternate_appearance import AlternateAppearance
 from ..nodes.background import Background
 from ..nodes.bounding_leaf import BoundingLeaf
+from ..nodes.clip import Clip
 from ..nodes.fog import ExponentialFog, Fog
 from ..nodes.light import AmbientLight, DirectionalLight, Light, SpotLight
-from .data import BackgroundData, Environment, FogData, LightData
+from ._background_geometry import background_geometry
+from .data import BackgroundData, ClipData, Environment, FogData, LightData
 
-__all__ = ["ENV_LEAVES", "EnvState", "snapshot", "assign", "alternate_for", "active_background"]
+__all__ = ["ENV_LEAVES", "EnvState", "snapshot", "assign", "alternate_for", "active_background", "active_clip"]
 
 #: The leaf classes the compiler collects as environment (not drawn themselves).
-ENV_LEAVES = (Light, Fog, Background, BoundingLeaf, AlternateAppearance)
+ENV_LEAVES = (Light, Fog, Background, BoundingLeaf, AlternateAppearance, Clip)
 
 #: Java3D's default ViewPlatform activation radius (used when a camera carries none).
 DEFAULT_ACTIVATION_RADIUS = 62.0
@@ -87,6 +89,7 @@ class EnvState:
         self.fogs: list = []
         self.alternates: list = []  # (key, world region, scope ids, appearance)
         self.components: set = set()  # ids of node components whose change changes the environment
+        self.background_nodes: set = set()  # ids of the nodes of background geometry branches (likewise)
         self.scoped = False
 
     @property
@@ -133,8 +136,11 @@ def _fog_data(key, fog, data: dict, world) -> FogData:
     )
 
 
-def snapshot(records: dict, revision: int) -> EnvState:
-    """Build the environment from ``records``: {key: (node, world, shown)} of every environment leaf."""
+def snapshot(records: dict, revision: int, appearances=None) -> EnvState:
+    """Build the environment from ``records``: {key: (node, world, shown)} of every environment leaf.
+
+    ``appearances``: ``(resolve_appearance, components)`` of :mod:`.extract`, for Background geometry
+    (None: Background geometry is left out)."""
     state = EnvState()
     env = state.environment
     env.revision = revision
@@ -151,9 +157,16 @@ def snapshot(records: dict, revision: int) -> EnvState:
                 state.components.add(id(image))
             if region is not None:
                 revision = image.revision if image is not None else 0
+                geometry = _background_geometry(state, key, data.get("geometry"), appearances)
                 env.backgrounds.append(
-                    BackgroundData(key, tuple(data["color"]), region, image, revision, data["scale_mode"])
+                    BackgroundData(key, tuple(data["color"]), region, image, revision, data["scale_mode"],
+                                   *geometry)
                 )
+            continue
+        if isinstance(node, Clip):  # an active Clip replaces the View's back clip distance
+            if region is not None:
+                back = data["back_distance"] * distance_scale(world)
+                env.clips.append(ClipData(key, back, region))
             continue
         if region is None:
             continue
@@ -172,6 +185,17 @@ def snapshot(records: dict, revision: int) -> EnvState:
             env.fogs[key] = _fog_data(key, node, data, world)
             state.fogs.append((key, region, scopes))
     return state
+
+
+def _background_geometry(state: EnvState, key: tuple, branch, appearances) -> tuple:
+    """``(items, lights, fogs)`` of a Background's geometry branch (none: empty); its nodes and
+    components are recorded in ``state`` (their changes change the environment)."""
+    if branch is None or appearances is None:
+        return (), {}, {}
+    items, lights, fogs, ids = background_geometry(branch, key, _light_data, _fog_data, *appearances)
+    state.background_nodes.update(ids)
+    state.components.update(ids)
+    return items, lights, fogs
 
 
 def assign(bounds, state: EnvState, ancestors) -> tuple[tuple, object]:
@@ -223,12 +247,26 @@ def active_background(environment: Environment | None, camera) -> BackgroundData
     """The Background ``camera`` sees (Java3D ``getApplicationBackground``), or None (clear to black)."""
     if environment is None or not environment.backgrounds:
         return None
+    return _closest_active(environment.backgrounds, camera)
+
+
+def active_clip(environment: Environment | None, camera) -> ClipData | None:
+    """The Clip ``camera`` sees (chosen as the Background is: its application region meets the
+    activation sphere, the closest wins), or None (the View's back clip applies)."""
+    if environment is None or not environment.clips:
+        return None
+    return _closest_active(environment.clips, camera)
+
+
+def _closest_active(candidates: list, camera):
+    """Of ``candidates`` (with a world ``region``), the one whose region meets the camera's activation
+    sphere, the closest if several (``closestIntersection``), or None."""
     activation = getattr(camera, "activation", None)
     if activation is None:
         x, y, z = (float(c) for c in np.asarray(camera.pose)[:3, 3])
         activation = (x, y, z, DEFAULT_ACTIVATION_RADIUS)
     sphere = BoundingSphere((activation[0], activation[1], activation[2]), activation[3])
-    hits = [b for b in environment.backgrounds if b.region.intersect(sphere)]
+    hits = [b for b in candidates if b.region.intersect(sphere)]
     if len(hits) <= 1:
         return hits[0] if hits else None
     closest = sphere.closest_intersection([b.region for b in hits])

@@ -18,7 +18,7 @@ import numpy as np
 __all__ = [
     "ResolvedAppearance", "MaterialData", "PBRMaterialData", "TextureData", "TexGenData", "TextureUnitData", "DrawItem",
     "OrientData",
-    "FrameDiff", "CameraData", "LightData", "FogData", "BackgroundData", "Environment",
+    "FrameDiff", "CameraData", "LightData", "FogData", "BackgroundData", "ClipData", "Environment",
 ]
 
 
@@ -187,6 +187,13 @@ class ResolvedAppearance:
     ``texture`` is texture unit 0 (a :class:`TextureUnitData`) when the
     Appearance has an enabled, complete Texture (in its texture slot or in
     texture unit state 0), else None (drawn untextured).
+
+    ``texture_units`` is every texture unit of a TextureUnitState array that
+    enables a unit above 0 (multitexturing): unit ``i`` at index ``i``, a
+    :class:`TextureUnitData`, or None where the unit state is null or its
+    texture is null, disabled or incomplete (that unit passes the colour on
+    unchanged), up to the last enabled unit; else ``()`` (``texture`` alone
+    is drawn).  Where it is not empty, ``texture`` is its unit 0.
     """
 
     color: tuple[float, float, float] = (1.0, 1.0, 1.0)
@@ -213,6 +220,7 @@ class ResolvedAppearance:
     two_sided: bool = False
     pbr_material: PBRMaterialData | None = None
     texture: TextureUnitData | None = None
+    texture_units: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -396,6 +404,10 @@ class BackgroundData:
     ``image`` is the ImageComponent2D (or None), ``image_revision`` its
     revision, ``scale_mode`` a Background SCALE_* constant; ``region`` is the
     application region in world coordinates (a Bounds).
+    ``geometry``: the background geometry branch as :class:`DrawItem` records whose ``world`` is the
+    shape's matrix within the branch (Java3D's unit-sphere background space, drawn with the view's
+    rotation only), in scene order; their ``lights`` / ``fog`` keys refer to ``lights`` / ``fogs``
+    (the branch's own LightData / FogData, in background space).
     """
 
     key: tuple
@@ -404,6 +416,18 @@ class BackgroundData:
     image: object = None
     image_revision: int = 0
     scale_mode: int = 0
+    geometry: tuple = field(default=(), compare=False)  # background geometry (DrawItem records)
+    lights: dict = field(default_factory=dict, compare=False)
+    fogs: dict = field(default_factory=dict, compare=False)
+
+
+@dataclass(frozen=True)
+class ClipData:
+    """A Clip instance that could be active: its back distance in world units and world application region."""
+
+    key: tuple
+    back_distance: float
+    region: object
 
 
 @dataclass
@@ -413,10 +437,11 @@ class Environment:
     ``lights`` and ``fogs`` map keys (Link ids on the path, then the node's
     id) to :class:`LightData` / :class:`FogData` of the instances that can
     act (lights enabled and not switched off, with a region); ``backgrounds``
-    lists the candidate :class:`BackgroundData`; ``revision`` grows with every change.
+    lists the candidate :class:`BackgroundData`, ``clips`` the candidate :class:`ClipData`; ``revision`` grows with every change.
     """
 
     lights: dict = field(default_factory=dict)
     fogs: dict = field(default_factory=dict)
     backgrounds: list = field(default_factory=list)
+    clips: list = field(default_factory=list)  # candidate ClipData
     revision: int = 0

@@ -98,7 +98,7 @@ from ..nodes.decal_group import DecalGroup
 from ..nodes.switch import OrderedGroup, Switch
 from ..nodes.transform_group import TransformGroup
 from ..nodes.universe import Locale
-from ._environment import ENV_LEAVES, EnvState, active_background, alternate_for, assign, snapshot
+from ._environment import ENV_LEAVES, EnvState, active_background, active_clip, alternate_for, assign, snapshot
 from ._pose_plan import PosePlan
 from .data import (
     BackgroundData, DrawItem, FrameDiff, MaterialData, OrientData, PBRMaterialData, ResolvedAppearance,
@@ -142,6 +142,9 @@ def resolve_appearance(appearance: Appearance | None) -> ResolvedAppearance:
     texture = _texture_unit(slots)
     if texture is not None:
         kw["texture"] = texture
+    units = _texture_units(slots)
+    if units:
+        kw["texture_units"] = units
     return ResolvedAppearance(**kw)
 
 
@@ -317,7 +320,7 @@ def resolve_texture(appearance: Appearance | None) -> TextureUnitData | None:
 
     The unit is the Appearance's ``texture`` / ``texture_attributes`` /
     ``tex_coord_generation`` slots, or its texture unit state 0 when it has a
-    texture unit state array (units beyond 0 are not drawn).  None when there
+    texture unit state array (the other units: ``ResolvedAppearance.texture_units``).  None when there
     is no texture, or it is disabled or incomplete (``complete`` of its
     ``render_data()``: Java3D then disables texture mapping).  Without TextureAttributes the mode
     is REPLACE with an identity texture transform and a (0, 0, 0, 0) blend
@@ -330,14 +333,34 @@ def _texture_unit(slots: dict) -> TextureUnitData | None:
     """:func:`resolve_texture` from an Appearance's ``render_data()``."""
     units = slots["texture_unit_state"]
     if units is not None:
-        unit = units[0] if units else None
-        if unit is None:
-            return None
-        u = unit.render_data()
-        texture, attributes, texgen = u["texture"], u["texture_attributes"], u["tex_coord_generation"]
-    else:
-        texture = slots["texture"]
-        attributes, texgen = slots["texture_attributes"], slots["tex_coord_generation"]
+        return _unit_state_data(units[0] if units else None)
+    return _unit_data(slots["texture"], slots["texture_attributes"], slots["tex_coord_generation"])
+
+
+def _texture_units(slots: dict) -> tuple:
+    """``ResolvedAppearance.texture_units``: each unit of a TextureUnitState array (None: off), up to
+    the last enabled one, when one above unit 0 is enabled; else ``()``.
+
+    Java3D's ``TextureBin`` keeps the units one to one (a disabled unit is not skipped: unit ``i``
+    stays GL texture unit ``i``, and reads texture coordinate set ``texCoordSetMap[i]``).
+    """
+    units = slots["texture_unit_state"]
+    if not units or len(units) < 2:
+        return ()
+    data = [_unit_state_data(unit) for unit in units]
+    while data and data[-1] is None:
+        data.pop()
+    return tuple(data) if len(data) > 1 else ()
+
+
+def _unit_state_data(unit) -> TextureUnitData | None:
+    if unit is None:
+        return None
+    u = unit.render_data()
+    return _unit_data(u["texture"], u["texture_attributes"], u["tex_coord_generation"])
+
+
+def _unit_data(texture, attributes, texgen) -> TextureUnitData | None:
     t = texture.render_data() if texture is not None else None
     if t is None or not t["complete"]:
         return None
@@ -474,6 +497,11 @@ class SceneExtractor:
         """The Background ``camera`` (a CameraData) sees now, or None (``getApplicationBackground``)."""
         return active_background(self._env_state.environment, camera)
 
+    def clip_for(self, camera) -> float | None:
+        """The back distance (world units) of the Clip ``camera`` sees now, or None (the View's applies)."""
+        clip = active_clip(self._env_state.environment, camera)
+        return None if clip is None else clip.back_distance
+
     def close(self) -> None:
         """Stop watching the graph."""
         remove_observer(self._on_change)
@@ -487,6 +515,11 @@ class SceneExtractor:
     def _on_change(self, kind: str, obj, other) -> None:
         if not self._built:
             return
+        background_nodes = self._env_state.background_nodes
+        if background_nodes and (id(obj) in background_nodes or id(other) in background_nodes):
+            self._env_dirty = True  # a Background's geometry branch changed: rebuild its draw data
+            if kind == "changed" and not isinstance(obj, NodeComponent):
+                return
         if kind == "changed" and type(obj) is TransformGroup:  # a move: the hot case
             loose = self._loose_of.get(id(obj))
             if loose is not None:  # the plan reads every group's matrix when it computes
@@ -918,7 +951,8 @@ class SceneExtractor:
         if self._env_dirty:
             self._env_dirty = False
             self._env_revision += 1
-            old, self._env_state = self._env_state, snapshot(self._env_records, self._env_revision)
+            old, self._env_state = self._env_state, snapshot(self._env_records, self._env_revision,
+                                                      (resolve_appearance, _components))  # Background geometry
             diff.environment = True
             if self._env_state.same_reach(old):  # only colours/directions/... changed: same light sets
                 candidates = {id(i): i for i in (*diff.added, *diff.moved, *diff.restyled)}

@@ -678,7 +678,16 @@ class Canvas3D(JavaNames):
             eye = View.LEFT_EYE_VIEW
         camera = compute_camera(self._view, self, eye=eye)  # the renderer syncs the compiler (its one consumer)
         self.pre_render()
-        rgb, depth_frame = get_offscreen_renderer().render(self._compiler, camera, depth=depth)
+        renderer = get_offscreen_renderer()
+        clip_for, update = getattr(self._compiler, "clip_for", None), getattr(renderer, "update", None)
+        if clip_for is not None and update is not None:
+            update(self._compiler)  # sync now (the renderer applies the diff): the active Clip as of this frame
+            back = clip_for(camera)
+            if back is not None:  # an active Clip node replaces the View's back clip distance (VIRTUAL_EYE)
+                camera = compute_camera(self._view, self, eye=eye, clip_back_distance=back)
+            rgb, depth_frame = renderer.draw(self._compiler, camera, depth=depth)  # synced just above
+        else:
+            rgb, depth_frame = renderer.render(self._compiler, camera, depth=depth)
         self.render_field(Canvas3D.FIELD_ALL if eye is None else
                           (Canvas3D.FIELD_LEFT if eye == View.LEFT_EYE_VIEW else Canvas3D.FIELD_RIGHT))
         self.post_render()

@@ -603,7 +603,9 @@ def test_texture_unit_state_zero_is_drawn():
     ap.setColoringAttributes(ColoringAttributes(0.0, 1.0, 0.0, ColoringAttributes.SHADE_GOURAUD))
     ap.setTextureUnitState([None, TextureUnitState(make_texture(QUADRANTS), None, None)])
     image = render(Shape3D(quad(), ap))
-    assert (image[2:-2, 2:-2].reshape(-1, 3) == G).all()  # unit 0 empty: untextured
+    # unit 0 empty, unit 1 REPLACE with no coordinate set (texCoordSetMap {0} has no entry 1): GL's
+    # current (0, 0) samples the bottom-left texel everywhere (test_multitexture.py has the rest)
+    assert (image[2:-2, 2:-2].reshape(-1, 3) == B).all()
 
 
 # -- texture coordinate generation ---------------------------------------------------------------------------

@@ -14,6 +14,10 @@
 //   BLEND     C = Cf (1 - Ct) + Cc Ct (ALPHA: Cf), A = Af At (INTENSITY: Af (1 - At) + Ac At)
 //   COMBINE   GL_COMBINE with the TextureAttributes sources, operands, functions and scales (unit 0:
 //             PREVIOUS_TEXTURE_UNIT_STATE = the fragment colour).
+// Multitexturing (J3D_UNITS; see j3d.vert): the enabled units in order (J3D_UNIT_ENVS: J3D_ENV(i) each),
+// each one's environment as above on the colour the unit before it made (unit 0: the fragment colour; a
+// unit that is off passes it on), COMBINE's PREVIOUS_TEXTURE_UNIT_STATE that colour and OBJECT_COLOR the
+// fragment's primary colour (GL_PRIMARY_COLOR), CONSTANT_COLOR the unit's own blend colour.
 // Texture.CLAMP (GL_CLAMP, absent from the core profile) clamps the coordinate to [0, 1] before a
 // CLAMP_TO_BORDER (or, point-sampled, CLAMP_TO_EDGE) lookup, level of detail from the unclamped coordinate.
 
@@ -113,6 +117,100 @@ vec4 texture_environment(vec4 cf)
 }
 #endif
 
+#ifdef J3D_UNITS
+smooth in vec4 v_unit_tc[J3D_UNITS];
+uniform sampler2D unit_tex[J3D_UNITS];  // unit i on texture unit i
+uniform int unit_mode[J3D_UNITS];
+uniform int unit_format[J3D_UNITS];
+uniform vec4 unit_blend_color[J3D_UNITS];
+uniform ivec2 unit_clamp[J3D_UNITS];
+uniform ivec4 unit_combine_mode[J3D_UNITS];
+uniform ivec3 unit_combine_rgb_src[J3D_UNITS];
+uniform ivec3 unit_combine_rgb_op[J3D_UNITS];
+uniform ivec3 unit_combine_alpha_src[J3D_UNITS];
+uniform ivec3 unit_combine_alpha_op[J3D_UNITS];
+
+vec4 unit_texel(int i, sampler2D s, vec4 tc)
+{
+    vec4 t;
+    ivec2 cl = unit_clamp[i];
+    if (cl.x != 0 || cl.y != 0) {
+        vec2 st = tc.xy / tc.w;
+        vec2 c = vec2(cl.x != 0 ? clamp(st.x, 0.0, 1.0) : st.x, cl.y != 0 ? clamp(st.y, 0.0, 1.0) : st.y);
+        t = textureGrad(s, c, dFdx(st), dFdy(st));
+    } else {
+        t = textureProj(s, tc);
+    }
+    int f = unit_format[i];
+    if (f == 2 || f == 5) t.a = 1.0;
+    return t;
+}
+
+vec4 unit_source(int i, int src, vec4 cf, vec4 ct, vec4 primary)
+{
+    if (src == 1) return ct;
+    if (src == 2) return unit_blend_color[i];
+    if (src == 3) return cf;  // PREVIOUS_TEXTURE_UNIT_STATE
+    return primary;           // OBJECT_COLOR
+}
+
+vec3 unit_rgb_arg(int i, int k, vec4 cf, vec4 ct, vec4 primary)
+{
+    vec4 s = unit_source(i, unit_combine_rgb_src[i][k], cf, ct, primary);
+    int op = unit_combine_rgb_op[i][k];
+    if (op == 1) return 1.0 - s.rgb;
+    if (op == 2) return vec3(s.a);
+    if (op == 3) return vec3(1.0 - s.a);
+    return s.rgb;
+}
+
+float unit_alpha_arg(int i, int k, vec4 cf, vec4 ct, vec4 primary)
+{
+    float a = unit_source(i, unit_combine_alpha_src[i][k], cf, ct, primary).a;
+    return unit_combine_alpha_op[i][k] == 3 ? 1.0 - a : a;
+}
+
+vec4 unit_environment(int i, sampler2D s, vec4 tc, vec4 cf, vec4 primary)
+{
+    vec4 ct = unit_texel(i, s, tc);
+    int f = unit_format[i];
+    int mode = unit_mode[i];
+    bool alpha_texel = f == 1 || f == 3 || f == 4 || f == 6;
+    vec4 cc = unit_blend_color[i];
+    if (mode == 5) return vec4(f == 3 ? cf.rgb : ct.rgb, alpha_texel ? ct.a : cf.a);
+    if (mode == 2) return cf * ct;
+    if (mode == 3) return vec4(cf.rgb * (1.0 - ct.a) + ct.rgb * ct.a, cf.a);
+    if (mode == 4) {
+        vec3 c = f == 3 ? cf.rgb : cf.rgb * (1.0 - ct.rgb) + cc.rgb * ct.rgb;
+        float a = f == 1 ? cf.a * (1.0 - ct.a) + cc.a * ct.a : cf.a * ct.a;
+        return vec4(c, a);
+    }
+    vec3 r0 = unit_rgb_arg(i, 0, cf, ct, primary), r1 = unit_rgb_arg(i, 1, cf, ct, primary);
+    vec3 r2 = unit_rgb_arg(i, 2, cf, ct, primary);
+    float a0 = unit_alpha_arg(i, 0, cf, ct, primary), a1 = unit_alpha_arg(i, 1, cf, ct, primary);
+    float a2 = unit_alpha_arg(i, 2, cf, ct, primary);
+    ivec4 cm = unit_combine_mode[i];
+    int m = cm.x;
+    vec3 rgb = m == 0 ? r0 : m == 1 ? r0 * r1 : m == 2 ? r0 + r1 : m == 3 ? r0 + r1 - 0.5
+             : m == 4 ? r0 - r1 : m == 5 ? r0 * r2 + r1 * (1.0 - r2)
+             : vec3(4.0 * dot(r0 - 0.5, r1 - 0.5));
+    int n = cm.y;
+    float alpha = n == 1 ? a0 * a1 : n == 2 ? a0 + a1 : n == 3 ? a0 + a1 - 0.5 : n == 4 ? a0 - a1
+                : n == 5 ? a0 * a2 + a1 * (1.0 - a2) : a0;
+    if (m == 6 && n == 6) alpha = rgb.r;
+    return clamp(vec4(rgb * float(cm.z), alpha * float(cm.w)), 0.0, 1.0);
+}
+
+#define J3D_ENV(i) c = unit_environment(i, unit_tex[i], v_unit_tc[i], c, primary);
+
+vec4 unit_textures(vec4 primary)
+{
+    vec4 c = primary;
+    J3D_UNIT_ENVS
+    return c;
+}
+#endif
+
 uniform vec3 fog_color;
 uniform vec3 fog_params;            // front, back, density (world units)
 uniform int alpha_function;         // RenderingAttributes test: 0 ALWAYS ... 7 GREATER_OR_EQUAL
@@ -149,11 +247,17 @@ void main()
 #ifdef J3D_TEXTURE
     c = texture_environment(c);
 #endif
+#ifdef J3D_UNITS
+    c = unit_textures(c);
+#endif
     c = vec4(clamp(c.rgb + s, 0.0, 1.0), c.a);
 #else
     vec4 c = clamp(base_color * v_color, 0.0, 1.0);
 #ifdef J3D_TEXTURE
     c = texture_environment(c);
+#endif
+#ifdef J3D_UNITS
+    c = unit_textures(c);
 #endif
 #endif
 #ifdef J3D_SCREEN_DOOR

@@ -19,6 +19,12 @@
 // world position), SPHERE_MAP / NORMAL_MAP / REFLECTION_MAP from the eye-space position and normal),
 // then multiplied by the texture transform (GL_TEXTURE matrix).  Interpolated perspective-correctly as
 // a vec4; the fragment shader divides by q.
+// Multitexturing (J3D_UNITS, instead of J3D_TEXTURE: a TextureUnitState array with a unit above 0 on):
+// J3D_UNITS units (arrays of that size), each unit i made as unit 0 is above with its own texgen and
+// texture transform (uniform arrays unit_*), from the texture coordinate set its texCoordSetMap entry
+// names: J3D_UNIT_SOURCES lists the enabled units, J3D_TC(i, k) reading the vec4 attribute
+// unit_coord[k] (J3D_UNIT_COORDS of them from location J3D_UNIT_COORD_LOC), J3D_TC0(i) none (GL's
+// current (0, 0, 0, 1)).
 
 layout(location = 0) in vec3 position;
 #ifdef NORMAL_LOC
@@ -104,6 +110,59 @@ vec4 texture_coordinates(vec4 world, vec4 eye)
     }
     return tex_transform * tc;
 }
+#endif
+#ifdef J3D_UNITS
+#ifdef J3D_UNIT_COORD_LOC
+layout(location = J3D_UNIT_COORD_LOC) in vec4 unit_coord[J3D_UNIT_COORDS];
+#endif
+smooth out vec4 v_unit_tc[J3D_UNITS];   // per unit (s, t, r, q) after texgen and the texture transform
+uniform mat4 unit_transform[J3D_UNITS];
+uniform int unit_texgen_mode[J3D_UNITS];
+uniform int unit_texgen_count[J3D_UNITS];
+uniform mat4 unit_texgen_planes[J3D_UNITS];
+
+vec3 unit_eye_normal()
+{
+#ifdef NORMAL_LOC
+    vec3 n = normal_matrix * normal;
+#else
+    vec3 n = normal_matrix * vec3(0.0, 0.0, 1.0);  // GL's current normal
+#endif
+    return inst_renormalize != 0.0 ? normalize(n) : n;
+}
+
+vec4 unit_coordinates(int i, vec4 tc, vec4 world, vec4 eye)
+{
+    int mode = unit_texgen_mode[i];
+    if (mode >= 0) {
+        vec4 g;
+        int count = unit_texgen_count[i];
+        if (mode == 0) {
+            g = unit_texgen_planes[i] * vec4(position, 1.0);
+        } else if (mode == 1) {
+            g = unit_texgen_planes[i] * world;
+        } else {
+            vec3 n = unit_eye_normal();
+            vec3 u = normalize(eye.xyz / eye.w);
+            vec3 r = u - 2.0 * dot(n, u) * n;
+            if (mode == 2) {
+                float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
+                g = vec4(r.x / m + 0.5, r.y / m + 0.5, 0.0, 0.0);
+                count = 2;
+            } else {
+                g = vec4(mode == 3 ? n : r, 0.0);
+                count = min(count, 3);
+            }
+        }
+        tc.xy = g.xy;
+        if (count >= 3) tc.z = g.z;
+        if (count == 4) tc.w = g.w;
+    }
+    return unit_transform[i] * tc;
+}
+
+#define J3D_TC(i, k) v_unit_tc[i] = unit_coordinates(i, unit_coord[k], world, eye);
+#define J3D_TC0(i) v_unit_tc[i] = unit_coordinates(i, vec4(0.0, 0.0, 0.0, 1.0), world, eye);
 #endif
 #ifdef J3D_LIT
 J3D_INTERP out vec3 v_specular;     // lit: the separate specular colour
@@ -197,6 +256,9 @@ void main()
     v_eye_depth = abs(eye.z / eye.w);
 #ifdef J3D_TEXTURE
     v_texcoord = texture_coordinates(world, eye);
+#endif
+#ifdef J3D_UNITS
+    J3D_UNIT_SOURCES
 #endif
 #ifdef J3D_LIT
     vec3 emissive = mat_emissive;
