@@ -16,8 +16,8 @@ brief::
 Here the shape is a cube (six strips of four vertices, one colour a face), turned to show three faces,
 lit by a white DirectionalLight and a dim AmbientLight.  Differences from the original: the demo also
 draws two texture units and animates the data with ``updateData``; only the vertex data path is
-shown here (texture units above 0 are not drawn yet), and the canvas is off-screen, so ``main()``
-writes a PNG.
+shown here (``examples/multitexture.py`` shows two texture units), and the canvas is off-screen, so
+``main()`` writes a PNG.
 """
 
 import math
