@@ -154,6 +154,20 @@ from .exceptions import SoundException  # noqa: E402
 __all__ += ["Font", "Text2D", "PlatformGeometry", "ViewerAvatar", "AudioDevice", "SilentAudioDevice", "J3DBuffer"]
 __all__ += [name for name in ("SoundException", "Clip", "AlternateAppearance", "DecalGroup") if name not in __all__]
 
+from .components.text3d import Text3D  # noqa: E402
+from .components.font3d import Font3D  # noqa: E402
+from .components.font_extrusion import FontExtrusion  # noqa: E402
+from .components.appearance import (  # noqa: E402
+    GLSLShaderProgram, Shader, ShaderAppearance, ShaderAttribute, ShaderAttributeArray, ShaderAttributeBinding,
+    ShaderAttributeObject, ShaderAttributeSet, ShaderAttributeValue, ShaderProgram, SourceCodeShader,
+)
+
+__all__ += [
+    "Text3D", "Font3D", "FontExtrusion", "Shader", "SourceCodeShader", "ShaderProgram", "GLSLShaderProgram",
+    "ShaderAttribute", "ShaderAttributeObject", "ShaderAttributeValue", "ShaderAttributeArray",
+    "ShaderAttributeBinding", "ShaderAttributeSet", "ShaderAppearance",
+]
+
 from .utils.behaviors.keyboard import KeyNavigator, KeyNavigatorBehavior  # noqa: E402
 
 __all__ += ["KeyNavigator", "KeyNavigatorBehavior"]

@@ -7,7 +7,7 @@ import builtins
 import enum
 from typing import Any
 
-__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SoundException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'PickInfo', 'Sound', 'BackgroundSound', 'PointSound', 'ConeSound', 'MediaContainer', 'DecalGroup', 'AlternateAppearance', 'Clip', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'Font', 'Text2D', 'PlatformGeometry', 'ViewerAvatar', 'AudioDevice', 'SilentAudioDevice', 'J3DBuffer', 'KeyNavigator', 'KeyNavigatorBehavior']
+__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SoundException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'PickInfo', 'Sound', 'BackgroundSound', 'PointSound', 'ConeSound', 'MediaContainer', 'DecalGroup', 'AlternateAppearance', 'Clip', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'Font', 'Text2D', 'PlatformGeometry', 'ViewerAvatar', 'AudioDevice', 'SilentAudioDevice', 'J3DBuffer', 'Text3D', 'Font3D', 'FontExtrusion', 'Shader', 'SourceCodeShader', 'ShaderProgram', 'GLSLShaderProgram', 'ShaderAttribute', 'ShaderAttributeObject', 'ShaderAttributeValue', 'ShaderAttributeArray', 'ShaderAttributeBinding', 'ShaderAttributeSet', 'ShaderAppearance', 'KeyNavigator', 'KeyNavigatorBehavior']
 
 __version__: str
 
@@ -1564,6 +1564,73 @@ class Font(_JavaNames):
     @property
     def style(self) -> int:
         """Read-only: the style bits."""
+
+class Font3D(NodeComponent):
+    """Java3D ``Font3D(font, extrudePath)`` / ``Font3D(font, tessellationTolerance, extrudePath)``."""
+    def __init__(self, font: Any, *args: Any) -> None: ...
+    @property
+    def font(self) -> Any:
+        """Read-only: the 2D font."""
+    @property
+    def font_extrusion(self) -> FontExtrusion | None:
+        """Java ``getFontExtrusion(extrudePath)``: here the FontExtrusion is returned (see the module doc). Property over :meth:`get_font_extrusion` (Java3D ``getFontExtrusion()``)."""
+    def getBoundingBox(self, glyph_code: int, bounds: BoundingBox | None = ...) -> BoundingBox:
+        """Java3D spelling of :meth:`get_bounding_box`. Java ``getBoundingBox(glyphCode, bounds)``: the glyph's Java2D bounds (y down), z 0..length."""
+    def getFont(self) -> Any:
+        """Java3D spelling of :meth:`get_font`. Java ``getFont``: the 2D font."""
+    def getFontExtrusion(self, extrude_path: Any = ...) -> FontExtrusion | None:
+        """Java3D spelling of :meth:`get_font_extrusion`. Java ``getFontExtrusion(extrudePath)``: here the FontExtrusion is returned (see the module doc)."""
+    def getGlyphGeometry(self, c: str) -> Any:
+        """Java3D spelling of :meth:`get_glyph_geometry`. Java ``getGlyphGeometry(char)``: the glyph as a TriangleArray (COORDINATES | NORMALS)."""
+    def getTessellationTolerance(self) -> float:
+        """Java3D spelling of :meth:`get_tessellation_tolerance`. Java ``getTessellationTolerance``."""
+    def get_bounding_box(self, glyph_code: int, bounds: BoundingBox | None = ...) -> BoundingBox:
+        """Java ``getBoundingBox(glyphCode, bounds)``: the glyph's Java2D bounds (y down), z 0..length."""
+    def get_font(self) -> Any:
+        """Java ``getFont``: the 2D font."""
+    def get_font_extrusion(self, extrude_path: Any = ...) -> FontExtrusion | None:
+        """Java ``getFontExtrusion(extrudePath)``: here the FontExtrusion is returned (see the module doc)."""
+    def get_glyph_geometry(self, c: str) -> Any:
+        """Java ``getGlyphGeometry(char)``: the glyph as a TriangleArray (COORDINATES | NORMALS)."""
+    def get_tessellation_tolerance(self) -> float:
+        """Java ``getTessellationTolerance``."""
+    @property
+    def tessellation_tolerance(self) -> float:
+        """Java ``getTessellationTolerance``. Property over :meth:`get_tessellation_tolerance` (Java3D ``getTessellationTolerance()``)."""
+
+class FontExtrusion(_JavaNames):
+    """Java3D ``FontExtrusion([extrusionShape[, tessellationTolerance]])``."""
+    def __init__(self, extrusion_shape: Any = ..., tessellation_tolerance: float = ...) -> None: ...
+    @property
+    def extrusion_shape(self) -> Any:
+        """Java ``getExtrusionShape``: the polyline given (a list of (x, y) tuples), or None. Property over :meth:`get_extrusion_shape` / :meth:`set_extrusion_shape` (Java3D ``getExtrusionShape()`` / ``setExtrusionShape()``)."""
+    @extrusion_shape.setter
+    def extrusion_shape(self, value: Any) -> None: ...
+    def getExtrusionShape(self) -> Any:
+        """Java3D spelling of :meth:`get_extrusion_shape`. Java ``getExtrusionShape``: the polyline given (a list of (x, y) tuples), or None."""
+    def getTessellationTolerance(self) -> float:
+        """Java3D spelling of :meth:`get_tessellation_tolerance`. Java ``getTessellationTolerance``."""
+    def get_extrusion_shape(self) -> Any:
+        """Java ``getExtrusionShape``: the polyline given (a list of (x, y) tuples), or None."""
+    def get_tessellation_tolerance(self) -> float:
+        """Java ``getTessellationTolerance``."""
+    @property
+    def length(self) -> Any:
+        """Read-only: the extrusion's depth (Java's ``length``)."""
+    @property
+    def points(self) -> Any:
+        """Read-only: the shape as used, (n, 2) float64 starting at x = 0, or None for the straight bevel."""
+    def setExtrusionShape(self, extrusion_shape: Any) -> None:
+        """Java3D spelling of :meth:`set_extrusion_shape`. Java ``setExtrusionShape``: the edge contour (None: the straight bevel of length 0.2)."""
+    def set_extrusion_shape(self, extrusion_shape: Any) -> None:
+        """Java ``setExtrusionShape``: the edge contour (None: the straight bevel of length 0.2)."""
+    @property
+    def tessellation_tolerance(self) -> float:
+        """Java ``getTessellationTolerance``. Property over :meth:`get_tessellation_tolerance` (Java3D ``getTessellationTolerance()``)."""
+
+class GLSLShaderProgram(ShaderProgram):
+    """Java3D ``GLSLShaderProgram()``: a program of GLSL shaders (``Shader.SHADING_LANGUAGE_GLSL``)."""
+    def __init__(self) -> None: ...
 
 class Geometry(NodeComponent):
     """Java3D ``Geometry`` (abstract): GeometryArray and friends derive from it."""
@@ -5813,6 +5880,206 @@ class Screen3D(_JavaNames):
     def size(self) -> Any:
         """Read-only: get_size()."""
 
+class Shader(NodeComponent):
+    """Java3D ``Shader`` (abstract): one shader of a program, in a shading language, of a type."""
+    SHADER_TYPE_FRAGMENT: int
+    SHADER_TYPE_VERTEX: int
+    SHADING_LANGUAGE_CG: int
+    SHADING_LANGUAGE_GLSL: int
+    def __init__(self, shading_language: int, shader_type: int) -> None: ...
+    def getShaderType(self) -> int:
+        """Java3D spelling of :meth:`get_shader_type`. Java3D ``getShaderType()``: SHADER_TYPE_VERTEX or SHADER_TYPE_FRAGMENT."""
+    def getShadingLanguage(self) -> int:
+        """Java3D spelling of :meth:`get_shading_language`. Java3D ``getShadingLanguage()``: SHADING_LANGUAGE_GLSL or SHADING_LANGUAGE_CG."""
+    def get_shader_type(self) -> int:
+        """Java3D ``getShaderType()``: SHADER_TYPE_VERTEX or SHADER_TYPE_FRAGMENT."""
+    def get_shading_language(self) -> int:
+        """Java3D ``getShadingLanguage()``: SHADING_LANGUAGE_GLSL or SHADING_LANGUAGE_CG."""
+    @property
+    def shader_type(self) -> int:
+        """Java3D ``getShaderType()``: SHADER_TYPE_VERTEX or SHADER_TYPE_FRAGMENT. Property over :meth:`get_shader_type` (Java3D ``getShaderType()``)."""
+    @property
+    def shading_language(self) -> int:
+        """Java3D ``getShadingLanguage()``: SHADING_LANGUAGE_GLSL or SHADING_LANGUAGE_CG. Property over :meth:`get_shading_language` (Java3D ``getShadingLanguage()``)."""
+
+class ShaderAppearance(Appearance):
+    """Java3D ``ShaderAppearance()``: an Appearance with a ShaderProgram and a ShaderAttributeSet."""
+    ALLOW_SHADER_ATTRIBUTE_SET_READ: int
+    ALLOW_SHADER_ATTRIBUTE_SET_WRITE: int
+    ALLOW_SHADER_PROGRAM_READ: int
+    ALLOW_SHADER_PROGRAM_WRITE: int
+    def __init__(self, **components: Any) -> None: ...
+    def getShaderAttributeSet(self) -> Any:
+        """Java3D spelling of :meth:`get_shader_attribute_set`. Java3D ``getShaderAttributeSet()``: the ShaderAttributeSet, or None (defaults apply)."""
+    def getShaderProgram(self) -> Any:
+        """Java3D spelling of :meth:`get_shader_program`. Java3D ``getShaderProgram()``: the ShaderProgram, or None (defaults apply)."""
+    def get_shader_attribute_set(self) -> Any:
+        """Java3D ``getShaderAttributeSet()``: the ShaderAttributeSet, or None (defaults apply)."""
+    def get_shader_program(self) -> Any:
+        """Java3D ``getShaderProgram()``: the ShaderProgram, or None (defaults apply)."""
+    def render_data(self) -> dict[Any, Any]:
+        """Appearance's entries plus ``shader_program`` and ``shader_attribute_set`` (components or None)."""
+    def setShaderAttributeSet(self, component: Any) -> Any:
+        """Java3D spelling of :meth:`set_shader_attribute_set`. Java3D ``setShaderAttributeSet()``: set the ShaderAttributeSet; None means the defaults."""
+    def setShaderProgram(self, component: Any) -> Any:
+        """Java3D spelling of :meth:`set_shader_program`. Java3D ``setShaderProgram()``: set the ShaderProgram; None means the defaults."""
+    def set_shader_attribute_set(self, component: Any) -> Any:
+        """Java3D ``setShaderAttributeSet()``: set the ShaderAttributeSet; None means the defaults."""
+    def set_shader_program(self, component: Any) -> Any:
+        """Java3D ``setShaderProgram()``: set the ShaderProgram; None means the defaults."""
+    @property
+    def shader_attribute_set(self) -> Any:
+        """Java3D ``getShaderAttributeSet()``: the ShaderAttributeSet, or None (defaults apply). Property over :meth:`get_shader_attribute_set` / :meth:`set_shader_attribute_set` (Java3D ``getShaderAttributeSet()`` / ``setShaderAttributeSet()``)."""
+    @shader_attribute_set.setter
+    def shader_attribute_set(self, value: Any) -> None: ...
+    @property
+    def shader_program(self) -> Any:
+        """Java3D ``getShaderProgram()``: the ShaderProgram, or None (defaults apply). Property over :meth:`get_shader_program` / :meth:`set_shader_program` (Java3D ``getShaderProgram()`` / ``setShaderProgram()``)."""
+    @shader_program.setter
+    def shader_program(self, value: Any) -> None: ...
+
+class ShaderAttribute(NodeComponent):
+    """Java3D ``ShaderAttribute`` (abstract): a named uniform of a shader program."""
+    def __init__(self, attr_name: str) -> None: ...
+    @property
+    def attribute_name(self) -> str:
+        """Java3D ``getAttributeName()``: the uniform's name (no capability needed). Property over :meth:`get_attribute_name` (Java3D ``getAttributeName()``)."""
+    def getAttributeName(self) -> str:
+        """Java3D spelling of :meth:`get_attribute_name`. Java3D ``getAttributeName()``: the uniform's name (no capability needed)."""
+    def get_attribute_name(self) -> str:
+        """Java3D ``getAttributeName()``: the uniform's name (no capability needed)."""
+
+class ShaderAttributeArray(ShaderAttributeObject):
+    """Java3D ``ShaderAttributeArray(attrName, values)``: a uniform array set to a sequence of values, all of one class (see the module doc)."""
+    def __init__(self, attr_name: str, values: Any) -> None: ...
+    def getValue(self) -> list[Any]:
+        """Java3D spelling of :meth:`get_value`. Java3D ``getValue()``: a list of copies of the values (``ALLOW_VALUE_READ`` when live)."""
+    def get_value(self) -> list[Any]:
+        """Java3D ``getValue()``: a list of copies of the values (``ALLOW_VALUE_READ`` when live)."""
+    def length(self) -> int:
+        """Java3D ``length()``: the number of values (``ALLOW_VALUE_READ`` when live or compiled)."""
+    def render_data(self) -> dict[Any, Any]:
+        """``name``, ``kind`` (GLSL element type), ``count`` and ``values`` (all elements, flat)."""
+    def setValue(self, *args: Any) -> None:
+        """Java3D spelling of :meth:`set_value`. Java3D ``setValue(Object[])`` (all values; the length may change) / ``setValue(index, value)``."""
+    def set_value(self, *args: Any) -> None:
+        """Java3D ``setValue(Object[])`` (all values; the length may change) / ``setValue(index, value)``."""
+    @property
+    def value(self) -> list[Any]:
+        """Java3D ``getValue()``: a list of copies of the values (``ALLOW_VALUE_READ`` when live). Property over :meth:`get_value` / :meth:`set_value` (Java3D ``getValue()`` / ``setValue()``)."""
+    @value.setter
+    def value(self, value: Any) -> None: ...
+
+class ShaderAttributeBinding(ShaderAttribute):
+    """Java3D ``ShaderAttributeBinding(attrName, j3dAttrName)``: not supported, as in Java3D."""
+    def __init__(self, attr_name: str, j3d_attr_name: str) -> None: ...
+    def getJ3dAttributeName(self) -> str:
+        """Java3D spelling of :meth:`get_j3d_attribute_name`. Java3D ``getJ3DAttributeName()`` (unreachable: no instance can be made)."""
+    def get_j3d_attribute_name(self) -> str:
+        """Java3D ``getJ3DAttributeName()`` (unreachable: no instance can be made)."""
+
+class ShaderAttributeObject(ShaderAttribute):
+    """Java3D ``ShaderAttributeObject`` (abstract): an attribute with an explicit value."""
+    ALLOW_VALUE_READ: int
+    ALLOW_VALUE_WRITE: int
+    def getValueClass(self) -> Any:
+        """Java3D spelling of :meth:`get_value_class`. Java3D ``getValueClass()``: the base class of the value (int, float, Tuple3f, Matrix4f, ...)."""
+    def get_value_class(self) -> Any:
+        """Java3D ``getValueClass()``: the base class of the value (int, float, Tuple3f, Matrix4f, ...)."""
+    @property
+    def value_class(self) -> Any:
+        """Java3D ``getValueClass()``: the base class of the value (int, float, Tuple3f, Matrix4f, ...). Property over :meth:`get_value_class` (Java3D ``getValueClass()``)."""
+
+class ShaderAttributeSet(NodeComponent):
+    """Java3D ``ShaderAttributeSet()``: the uniform attributes of a ShaderAppearance, unique by name."""
+    ALLOW_ATTRIBUTES_READ: int
+    ALLOW_ATTRIBUTES_WRITE: int
+    def __contains__(self, name: Any) -> bool: ...
+    def __init__(self) -> None: ...
+    def __len__(self) -> int: ...
+    def clear(self) -> None:
+        """Java3D ``clear()``: remove every attribute."""
+    def get(self, attr_name: str) -> Any:
+        """Java3D ``get(String)``: the attribute named ``attr_name``, or None."""
+    def getAll(self) -> list[Any]:
+        """Java3D spelling of :meth:`get_all`. Java3D ``getAll()``: a list of the attributes (a shallow copy), in the order they were put."""
+    def get_all(self) -> list[Any]:
+        """Java3D ``getAll()``: a list of the attributes (a shallow copy), in the order they were put."""
+    def put(self, attr: ShaderAttribute) -> None:
+        """Java3D ``put(ShaderAttribute)``: add ``attr``, replacing the attribute of the same name."""
+    def remove(self, attr: Any) -> None:
+        """Java3D ``remove(String)`` (the attribute of that name) / ``remove(ShaderAttribute)`` (that very attribute only, not another of the same name); nothing happens if it is not in the set."""
+    def render_data(self) -> tuple[Any, ...]:
+        """The attributes' values as drawn: a tuple of their ``render_data()`` dicts, read without checks."""
+    def size(self) -> int:
+        """Java3D ``size()``: the number of attributes."""
+
+class ShaderAttributeValue(ShaderAttributeObject):
+    """Java3D ``ShaderAttributeValue(attrName, value)``: a uniform set to one value (see the module doc)."""
+    def __init__(self, attr_name: str, value: Any) -> None: ...
+    def getValue(self) -> Any:
+        """Java3D spelling of :meth:`get_value`. Java3D ``getValue()``: a copy of the value (needs ``ALLOW_VALUE_READ`` when live or compiled)."""
+    def get_value(self) -> Any:
+        """Java3D ``getValue()``: a copy of the value (needs ``ALLOW_VALUE_READ`` when live or compiled)."""
+    def render_data(self) -> dict[Any, Any]:
+        """``name``, ``kind`` (GLSL type), ``count`` (1) and ``values`` (flat, matrices row-major)."""
+    def setValue(self, value: Any) -> None:
+        """Java3D spelling of :meth:`set_value`. Java3D ``setValue(Object)``: a new value of the same class as the first."""
+    def set_value(self, value: Any) -> None:
+        """Java3D ``setValue(Object)``: a new value of the same class as the first."""
+    @property
+    def value(self) -> Any:
+        """Java3D ``getValue()``: a copy of the value (needs ``ALLOW_VALUE_READ`` when live or compiled). Property over :meth:`get_value` / :meth:`set_value` (Java3D ``getValue()`` / ``setValue()``)."""
+    @value.setter
+    def value(self, value: Any) -> None: ...
+
+class ShaderProgram(NodeComponent):
+    """Java3D ``ShaderProgram`` (abstract): the shaders of one program and its attribute names."""
+    ALLOW_NAMES_READ: int
+    ALLOW_SHADERS_READ: int
+    def __init__(self) -> None: ...
+    def getShaderAttrNames(self) -> Any:
+        """Java3D spelling of :meth:`get_shader_attr_names`. Java3D ``getShaderAttrNames()``: a list copy, or None (needs ``ALLOW_NAMES_READ`` when live)."""
+    def getShaders(self) -> Any:
+        """Java3D spelling of :meth:`get_shaders`. Java3D ``getShaders()``: a list copy of the shaders, or None."""
+    def getVertexAttrNames(self) -> Any:
+        """Java3D spelling of :meth:`get_vertex_attr_names`. Java3D ``getVertexAttrNames()``: a list copy, or None (needs ``ALLOW_NAMES_READ`` when live)."""
+    def get_shader_attr_names(self) -> Any:
+        """Java3D ``getShaderAttrNames()``: a list copy, or None (needs ``ALLOW_NAMES_READ`` when live)."""
+    def get_shaders(self) -> Any:
+        """Java3D ``getShaders()``: a list copy of the shaders, or None."""
+    def get_vertex_attr_names(self) -> Any:
+        """Java3D ``getVertexAttrNames()``: a list copy, or None (needs ``ALLOW_NAMES_READ`` when live)."""
+    def render_data(self) -> dict[Any, Any]:
+        """The program as drawn, read without capability checks: ``language``, ``shaders`` (a tuple of ``(shader_type, source, label)``), ``vertex_attr_names`` and ``shader_attr_names`` (tuples)."""
+    def setShaderAttrNames(self, names: Any) -> None:
+        """Java3D spelling of :meth:`set_shader_attr_names`. Java3D ``setShaderAttrNames(String[])``: the uniform names a ShaderAttributeSet may set; a copy is kept. Raises RestrictedAccessException if live or compiled, TypeError if an entry is not a str."""
+    def setShaders(self, shaders: Any) -> None:
+        """Java3D spelling of :meth:`set_shaders`. Java3D ``setShaders(Shader[])``: a shallow copy of ``shaders`` (None or empty: no shaders)."""
+    def setVertexAttrNames(self, names: Any) -> None:
+        """Java3D spelling of :meth:`set_vertex_attr_names`. Java3D ``setVertexAttrNames(String[])``: the shader names of the geometry's vertex attributes (entry ``i`` names GeometryArray vertex attribute ``i``); a copy is kept."""
+    def set_shader_attr_names(self, names: Any) -> None:
+        """Java3D ``setShaderAttrNames(String[])``: the uniform names a ShaderAttributeSet may set; a copy is kept. Raises RestrictedAccessException if live or compiled, TypeError if an entry is not a str."""
+    def set_shaders(self, shaders: Any) -> None:
+        """Java3D ``setShaders(Shader[])``: a shallow copy of ``shaders`` (None or empty: no shaders)."""
+    def set_vertex_attr_names(self, names: Any) -> None:
+        """Java3D ``setVertexAttrNames(String[])``: the shader names of the geometry's vertex attributes (entry ``i`` names GeometryArray vertex attribute ``i``); a copy is kept."""
+    @property
+    def shader_attr_names(self) -> Any:
+        """Java3D ``getShaderAttrNames()``: a list copy, or None (needs ``ALLOW_NAMES_READ`` when live). Property over :meth:`get_shader_attr_names` / :meth:`set_shader_attr_names` (Java3D ``getShaderAttrNames()`` / ``setShaderAttrNames()``)."""
+    @shader_attr_names.setter
+    def shader_attr_names(self, value: Any) -> None: ...
+    @property
+    def shaders(self) -> Any:
+        """Java3D ``getShaders()``: a list copy of the shaders, or None. Property over :meth:`get_shaders` / :meth:`set_shaders` (Java3D ``getShaders()`` / ``setShaders()``)."""
+    @shaders.setter
+    def shaders(self, value: Any) -> None: ...
+    @property
+    def vertex_attr_names(self) -> Any:
+        """Java3D ``getVertexAttrNames()``: a list copy, or None (needs ``ALLOW_NAMES_READ`` when live). Property over :meth:`get_vertex_attr_names` / :meth:`set_vertex_attr_names` (Java3D ``getVertexAttrNames()`` / ``setVertexAttrNames()``)."""
+    @vertex_attr_names.setter
+    def vertex_attr_names(self, value: Any) -> None: ...
+
 class Shape3D(Leaf):
     """Java3D ``Shape3D``: a list of geometries drawn with one Appearance."""
     ALLOW_APPEARANCE_OVERRIDE_READ: int
@@ -6165,6 +6432,17 @@ class Sound(Leaf):
 
 class SoundException(RuntimeError):
     """Java3D ``SoundException``: sound data that cannot be used (a MediaContainer's bad URL)."""
+
+class SourceCodeShader(Shader):
+    """Java3D ``SourceCodeShader(shadingLanguage, shaderType, shaderSource)``: a shader given as source text."""
+    def __init__(self, shading_language: int, shader_type: int, shader_source: str) -> None: ...
+    def getShaderSource(self) -> str:
+        """Java3D spelling of :meth:`get_shader_source`. Java3D ``getShaderSource()``: the source text."""
+    def get_shader_source(self) -> str:
+        """Java3D ``getShaderSource()``: the source text."""
+    @property
+    def shader_source(self) -> str:
+        """Java3D ``getShaderSource()``: the source text. Property over :meth:`get_shader_source` (Java3D ``getShaderSource()``)."""
 
 class Sphere(Primitive):
     """Java3D ``Sphere``: a sphere centred at the origin, one Shape3D (``BODY``)."""
@@ -6563,6 +6841,117 @@ class Text2D(Shape3D):
         """The text string (Java ``getString()``, since Java3D 1.2.1). Property over :meth:`get_string` / :meth:`set_string` (Java3D ``getString()`` / ``setString()``)."""
     @string.setter
     def string(self, value: str) -> None: ...
+
+class Text3D(Geometry):
+    """Java3D ``Text3D``: a string drawn with a Font3D's extruded glyphs (see the module docstring)."""
+    ALIGN_CENTER: int
+    ALIGN_FIRST: int
+    ALIGN_LAST: int
+    ALLOW_ALIGNMENT_READ: int
+    ALLOW_ALIGNMENT_WRITE: int
+    ALLOW_BOUNDING_BOX_READ: int
+    ALLOW_CHARACTER_SPACING_READ: int
+    ALLOW_CHARACTER_SPACING_WRITE: int
+    ALLOW_FONT3D_READ: int
+    ALLOW_FONT3D_WRITE: int
+    ALLOW_PATH_READ: int
+    ALLOW_PATH_WRITE: int
+    ALLOW_POSITION_READ: int
+    ALLOW_POSITION_WRITE: int
+    ALLOW_STRING_READ: int
+    ALLOW_STRING_WRITE: int
+    PATH_DOWN: int
+    PATH_LEFT: int
+    PATH_RIGHT: int
+    PATH_UP: int
+    def __init__(self, font3d: Font3D | None = ..., string: str | None = ..., position: Any = ..., alignment: int = ..., path: int = ...) -> None: ...
+    @property
+    def alignment(self) -> int:
+        """Java ``getAlignment``: ALIGN_CENTER, ALIGN_FIRST (the default) or ALIGN_LAST. Property over :meth:`get_alignment` / :meth:`set_alignment` (Java3D ``getAlignment()`` / ``setAlignment()``)."""
+    @alignment.setter
+    def alignment(self, value: int) -> None: ...
+    @property
+    def bounding_box(self) -> BoundingBox:
+        """Java ``getBoundingBox(BoundingBox)``: fills ``bounds`` when given; always returns the box. Property over :meth:`get_bounding_box` (Java3D ``getBoundingBox()``)."""
+    @property
+    def character_spacing(self) -> float:
+        """Java ``getCharacterSpacing`` (default 0). Property over :meth:`get_character_spacing` / :meth:`set_character_spacing` (Java3D ``getCharacterSpacing()`` / ``setCharacterSpacing()``)."""
+    @character_spacing.setter
+    def character_spacing(self, value: float) -> None: ...
+    @property
+    def font3d(self) -> Font3D | None:
+        """Java ``getFont3D``. Property over :meth:`get_font3d` / :meth:`set_font3d` (Java3D ``getFont3D()`` / ``setFont3D()``)."""
+    @font3d.setter
+    def font3d(self, value: Font3D | None) -> None: ...
+    def getAlignment(self) -> int:
+        """Java3D spelling of :meth:`get_alignment`. Java ``getAlignment``: ALIGN_CENTER, ALIGN_FIRST (the default) or ALIGN_LAST."""
+    def getBoundingBox(self, bounds: BoundingBox | None = ...) -> BoundingBox:
+        """Java3D spelling of :meth:`get_bounding_box`. Java ``getBoundingBox(BoundingBox)``: fills ``bounds`` when given; always returns the box."""
+    def getCharacterSpacing(self) -> float:
+        """Java3D spelling of :meth:`get_character_spacing`. Java ``getCharacterSpacing`` (default 0)."""
+    def getFont3D(self) -> Font3D | None:
+        """Java3D spelling of :meth:`get_font3d`. Java ``getFont3D``."""
+    def getPath(self) -> int:
+        """Java3D spelling of :meth:`get_path`. Java ``getPath``: PATH_LEFT, PATH_RIGHT (the default), PATH_UP or PATH_DOWN."""
+    def getPosition(self, position: Point3f | None = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_position`. Java ``getPosition(Point3f)``: fills ``position`` when given; always returns the position."""
+    def getString(self) -> str | None:
+        """Java3D spelling of :meth:`get_string`. Java ``getString``."""
+    def get_alignment(self) -> int:
+        """Java ``getAlignment``: ALIGN_CENTER, ALIGN_FIRST (the default) or ALIGN_LAST."""
+    def get_bounding_box(self, bounds: BoundingBox | None = ...) -> BoundingBox:
+        """Java ``getBoundingBox(BoundingBox)``: fills ``bounds`` when given; always returns the box."""
+    def get_character_spacing(self) -> float:
+        """Java ``getCharacterSpacing`` (default 0)."""
+    def get_font3d(self) -> Font3D | None:
+        """Java ``getFont3D``."""
+    def get_path(self) -> int:
+        """Java ``getPath``: PATH_LEFT, PATH_RIGHT (the default), PATH_UP or PATH_DOWN."""
+    def get_position(self, position: Point3f | None = ...) -> Point3f:
+        """Java ``getPosition(Point3f)``: fills ``position`` when given; always returns the position."""
+    def get_string(self) -> str | None:
+        """Java ``getString``."""
+    @property
+    def path(self) -> int:
+        """Java ``getPath``: PATH_LEFT, PATH_RIGHT (the default), PATH_UP or PATH_DOWN. Property over :meth:`get_path` / :meth:`set_path` (Java3D ``getPath()`` / ``setPath()``)."""
+    @path.setter
+    def path(self, value: int) -> None: ...
+    @property
+    def position(self) -> Point3f:
+        """Java ``getPosition(Point3f)``: fills ``position`` when given; always returns the position. Property over :meth:`get_position` / :meth:`set_position` (Java3D ``getPosition()`` / ``setPosition()``)."""
+    @position.setter
+    def position(self, value: Any) -> None: ...
+    def render_arrays(self) -> dict[Any, Any]:
+        """Java3D ``Text3DRetained`` state, for the renderer, in :meth:`GeometryArray.render_arrays`'s form."""
+    def setAlignment(self, alignment: int) -> None:
+        """Java3D spelling of :meth:`set_alignment`. Java ``setAlignment``."""
+    def setCharacterSpacing(self, character_spacing: float) -> None:
+        """Java3D spelling of :meth:`set_character_spacing`. Java ``setCharacterSpacing``: extra space between glyphs along x, in the glyph's units."""
+    def setFont3D(self, font3d: Font3D | None) -> None:
+        """Java3D spelling of :meth:`set_font3d`. Java ``setFont3D``: the glyphs are rebuilt from the new Font3D."""
+    def setPath(self, path: int) -> None:
+        """Java3D spelling of :meth:`set_path`. Java ``setPath``."""
+    def setPosition(self, position: Any) -> None:
+        """Java3D spelling of :meth:`set_position`. Java ``setPosition(Point3f)`` (a Point3f or 3 numbers)."""
+    def setString(self, string: str | None) -> None:
+        """Java3D spelling of :meth:`set_string`. Java ``setString`` (None: no characters)."""
+    def set_alignment(self, alignment: int) -> None:
+        """Java ``setAlignment``."""
+    def set_character_spacing(self, character_spacing: float) -> None:
+        """Java ``setCharacterSpacing``: extra space between glyphs along x, in the glyph's units."""
+    def set_font3d(self, font3d: Font3D | None) -> None:
+        """Java ``setFont3D``: the glyphs are rebuilt from the new Font3D."""
+    def set_path(self, path: int) -> None:
+        """Java ``setPath``."""
+    def set_position(self, position: Any) -> None:
+        """Java ``setPosition(Point3f)`` (a Point3f or 3 numbers)."""
+    def set_string(self, string: str | None) -> None:
+        """Java ``setString`` (None: no characters)."""
+    @property
+    def string(self) -> str | None:
+        """Java ``getString``. Property over :meth:`get_string` / :meth:`set_string` (Java3D ``getString()`` / ``setString()``)."""
+    @string.setter
+    def string(self, value: str | None) -> None: ...
 
 class Texture(NodeComponent):
     """Java3D ``Texture`` (abstract): images, filters, boundary and mipmap state of a texture."""

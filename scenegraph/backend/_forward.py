@@ -37,6 +37,8 @@ Per primitive
     texture-unit uniforms (mode, format, blend colour, boundary clamps,
     transform, texgen planes, COMBINE state) are re-sent only when the unit
     differs from the one last drawn by that program in this frame.
+    Primitives whose appearance is a ShaderAppearance with a program (``ResolvedAppearance.shader``)
+    are drawn by that program, one draw call per shape (:mod:`._user_shaders`).
     Primitives whose material is a glTF PBR material (``PrimitiveStyle.pbr``) are drawn by pyrender's
     own program and
     ``_bind_lighting`` with the lights :class:`._scene_state.SceneState`
@@ -81,6 +83,7 @@ from ._instances import instance_rows  # noqa: E402
 from ._merge import merge_key, merged_draw  # noqa: E402
 from ._lighting import LightSet, fog_uniforms, normal_matrices, pack_lights  # noqa: E402
 from ._oriented import oriented_world  # noqa: E402
+from ._user_shaders import UserPrograms, draw_user  # noqa: E402
 
 __all__ = ["FrameInfo", "Programs", "draw_frame", "reset_gl_state", "SHADER_DIR", "TEXTURE_UNITS"]
 
@@ -279,6 +282,7 @@ class Programs:
         self._programs: dict = {}
         self._masked: _MaskPrograms | None = None
         self._unit_limit: int | None = None
+        self.user = UserPrograms()  # ShaderAppearance programs (:mod:`._user_shaders`)
 
     def masked(self, pyrender_cache) -> _MaskPrograms:
         """The cache of pyrender's PBR programs with alphaMode MASK (see :func:`_draw_pbr`)."""
@@ -390,6 +394,7 @@ class Programs:
     def clear(self) -> None:
         self._cache.clear()
         self._programs.clear()
+        self.user.clear()
         if self._masked is not None:
             self._masked.clear()
 
@@ -767,6 +772,13 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
         state.forget()
         return
     app = style.appearance
+    if app.shader is not None:  # a ShaderAppearance's own program
+        if state.values.get("stencil", None) != draw.stencil:
+            _set_stencil(state, draw.stencil)
+        _gl_state(renderer, state, app, prim, style, frozen, draw.stencil)
+        textures = (style.texture,) if style.texture is not None else tuple(style.units)
+        draw_user(renderer.sg_programs.user, frame, state, draws, k, textures)
+        return
     lights = frame.lights(item.lights) if style.lit else None
     fog = fog_uniforms(frame.fog(item.fog))
     program = renderer.sg_programs.get(prim, style, lights, fog[0])

@@ -41,7 +41,7 @@ _IDENTITY = np.eye(4)
 def merge_key(draw, transparent: bool):
     """What a static draw is merged by (appearance, vertex layout, lights, fog), or None: not merged."""
     item, style = draw.item, draw.style
-    if not item.static or transparent or style.pbr or style.units:  # multitexture: its own coordinate buffer
+    if not item.static or transparent or style.pbr or style.units or style.appearance.shader is not None:  # multitexture: its own coordinate buffer
         return None
     prim = draw.node.mesh.primitives[0]
     if prim.mode != GLTF.TRIANGLES or prim.poses is not None:

@@ -17,7 +17,7 @@ import numpy as np
 
 __all__ = [
     "ResolvedAppearance", "MaterialData", "PBRMaterialData", "TextureData", "TexGenData", "TextureUnitData", "DrawItem",
-    "OrientData",
+    "OrientData", "ShaderProgramData",
     "FrameDiff", "CameraData", "LightData", "FogData", "BackgroundData", "ClipData", "Environment",
 ]
 
@@ -194,6 +194,9 @@ class ResolvedAppearance:
     texture is null, disabled or incomplete (that unit passes the colour on
     unchanged), up to the last enabled unit; else ``()`` (``texture`` alone
     is drawn).  Where it is not empty, ``texture`` is its unit 0.
+
+    ``shader`` is a :class:`ShaderProgramData` when the Appearance is a ShaderAppearance with a
+    GLSL program (the shape is then drawn with that program), else None.
     """
 
     color: tuple[float, float, float] = (1.0, 1.0, 1.0)
@@ -221,6 +224,24 @@ class ResolvedAppearance:
     pbr_material: PBRMaterialData | None = None
     texture: TextureUnitData | None = None
     texture_units: tuple = ()
+    shader: ShaderProgramData | None = None
+
+
+@dataclass(frozen=True)
+class ShaderProgramData:
+    """A ShaderAppearance's GLSL program, as the backend compiles and feeds it.
+
+    ``shaders``: ``(shader_type, source, label)`` per shader (SHADER_TYPE_VERTEX=1, FRAGMENT=2; the label
+    names the shader in error messages); ``vertex_attr_names``: the program's vertex attribute names;
+    ``uniforms``: ``(name, kind, count, values)`` per ShaderAttributeSet entry, in its order (``kind`` the
+    GLSL type: int, float, ivec2..4, vec2..4, mat3, mat4; ``values`` flat, matrices row-major, ``count``
+    elements of an array).  ``label`` names the program.
+    """
+
+    shaders: tuple = ()
+    vertex_attr_names: tuple = ()
+    uniforms: tuple = ()
+    label: str = "GLSLShaderProgram"
 
 
 @dataclass(frozen=True)

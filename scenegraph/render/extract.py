@@ -101,6 +101,7 @@ from ..nodes.universe import Locale
 from ._environment import ENV_LEAVES, EnvState, active_background, active_clip, alternate_for, assign, snapshot
 from ._pose_plan import PosePlan
 from .data import (
+    ShaderProgramData,
     BackgroundData, DrawItem, FrameDiff, MaterialData, OrientData, PBRMaterialData, ResolvedAppearance,
     TexGenData, TextureData, TextureUnitData,
 )
@@ -145,7 +146,20 @@ def resolve_appearance(appearance: Appearance | None) -> ResolvedAppearance:
     units = _texture_units(slots)
     if units:
         kw["texture_units"] = units
+    program = slots.get("shader_program")  # a ShaderAppearance
+    if program is not None:
+        kw["shader"] = _shader_data(program, slots["shader_attribute_set"])
     return ResolvedAppearance(**kw)
+
+
+def _shader_data(program, attributes) -> ShaderProgramData:
+    """A ShaderAppearance's program and attribute set as plain data (see :class:`ShaderProgramData`)."""
+    p = program.render_data()
+    uniforms = ()
+    if attributes is not None:
+        uniforms = tuple((u["name"], u["kind"], u["count"], u["values"]) for u in attributes.render_data())
+    label = program.get_name() or type(program).__name__
+    return ShaderProgramData(tuple(p["shaders"]), tuple(p["vertex_attr_names"]), uniforms, label)
 
 
 def _material(material, kw: dict) -> None:

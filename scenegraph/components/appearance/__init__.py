@@ -9,7 +9,8 @@ and a setter its WRITE bit (clear by default), else
 One module per Java3D class (:mod:`.material`, :mod:`.coloring_attributes`,
 :mod:`.transparency_attributes`, :mod:`.polygon_attributes`,
 :mod:`.line_attributes`, :mod:`.point_attributes`,
-:mod:`.rendering_attributes`, :mod:`.appearance`, and :mod:`.pbr_material`, a glTF
+:mod:`.rendering_attributes`, :mod:`.appearance`, :mod:`.shader`, :mod:`.shader_attribute`,
+:mod:`.shader_appearance`, and :mod:`.pbr_material`, a glTF
 metallic-roughness material that is scenegraph's own, not Java3D's); ``scenegraph.components.appearance``
 (and its old path ``scenegraph.nodes.appearance``) names them all, as before the split.
 
@@ -49,15 +50,36 @@ from .line_attributes import LineAttributes
 from .point_attributes import PointAttributes
 from .rendering_attributes import _ROPS, _STENCIL_OPS, _TEST_FUNCTION, _TESTS, RenderingAttributes, _triple
 from .appearance import Appearance, _slot
+from .shader import GLSLShaderProgram, Shader, ShaderProgram, SourceCodeShader
+from .shader_attribute import (
+    ShaderAttribute,
+    ShaderAttributeArray,
+    ShaderAttributeBinding,
+    ShaderAttributeObject,
+    ShaderAttributeSet,
+    ShaderAttributeValue,
+)
+from .shader_appearance import ShaderAppearance
 
 __all__ = [
     "Appearance",
     "ColoringAttributes",
+    "GLSLShaderProgram",
     "LineAttributes",
     "Material",
     "PBRMaterial",
     "PointAttributes",
     "PolygonAttributes",
     "RenderingAttributes",
+    "Shader",
+    "ShaderAppearance",
+    "ShaderAttribute",
+    "ShaderAttributeArray",
+    "ShaderAttributeBinding",
+    "ShaderAttributeObject",
+    "ShaderAttributeSet",
+    "ShaderAttributeValue",
+    "ShaderProgram",
+    "SourceCodeShader",
     "TransparencyAttributes",
 ]
