@@ -18,7 +18,7 @@ from scenegraph import Vector4f
 
 pytest.importorskip("scenegraph.backend")
 
-from tests.backend.test_texture_render import (  # noqa: E402
+from test_texture_render import (  # noqa: E402  (this folder is on sys.path under pytest's prepend mode)
     QUADRANTS, UNIT_ST, attributes, close, make_texture, quad, quadrant, render,
 )  # fmt: skip
 

@@ -11,7 +11,8 @@ from scenegraph import BoundingSphere, BranchGroup, Point3d
 from scenegraph.exceptions import CapabilityNotSetException
 from scenegraph.nodes import Clip
 
-from tests.render.test_background_geometry import GREEN, RED, N, frame, quad, colour_of
+from test_background_geometry import GREEN, RED, N, colour_of, frame, quad  # noqa: E402  (this folder is on sys.path)
+
 
 EYE = 1.0 / math.tan(math.pi / 8)  # the nominal eye z
 
