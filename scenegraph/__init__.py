@@ -14,6 +14,7 @@ from .exceptions import *  # noqa: F401,F403
 from .exceptions import __all__ as _exceptions_all
 from .nodes import *  # noqa: F401,F403
 from .nodes import __all__ as _nodes_all
+from .math.hi_res_coord import HiResCoord
 from .math.transform3d import Transform3D
 from .nodes.universe import Locale, VirtualUniverse
 from .nodes.scene_graph_path import SceneGraphPath
@@ -30,7 +31,7 @@ from .math.vecmath import __all__ as _vecmath_all
 __version__ = "0.1.0"
 
 __all__ = [
-    "Transform3D", "Bounds", "BoundingSphere", "BoundingBox", "BoundingPolytope",
+    "Transform3D", "HiResCoord", "Bounds", "BoundingSphere", "BoundingBox", "BoundingPolytope",
     "VirtualUniverse", "Locale", "SceneGraphPath", "vecmath",
     "View", "PhysicalBody", "PhysicalEnvironment", "Screen3D", "ImageComponent", "ImageComponent2D",
     "Canvas3D", "GraphicsConfiguration", "GraphicsConfigTemplate3D",

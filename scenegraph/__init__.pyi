@@ -7,7 +7,7 @@ import builtins
 import enum
 from typing import Any
 
-__all__ = ['Transform3D', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SoundException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'PickInfo', 'Sound', 'BackgroundSound', 'PointSound', 'ConeSound', 'MediaContainer', 'DecalGroup', 'AlternateAppearance', 'Clip', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'Font', 'Text2D', 'PlatformGeometry', 'ViewerAvatar', 'AudioDevice', 'SilentAudioDevice', 'J3DBuffer', 'Text3D', 'Font3D', 'FontExtrusion', 'Shader', 'SourceCodeShader', 'ShaderProgram', 'GLSLShaderProgram', 'ShaderAttribute', 'ShaderAttributeObject', 'ShaderAttributeValue', 'ShaderAttributeArray', 'ShaderAttributeBinding', 'ShaderAttributeSet', 'ShaderAppearance', 'KeyNavigator', 'KeyNavigatorBehavior']
+__all__ = ['Transform3D', 'HiResCoord', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SoundException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'PickInfo', 'Sound', 'BackgroundSound', 'PointSound', 'ConeSound', 'MediaContainer', 'DecalGroup', 'AlternateAppearance', 'Clip', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'Font', 'Text2D', 'PlatformGeometry', 'ViewerAvatar', 'AudioDevice', 'SilentAudioDevice', 'J3DBuffer', 'Text3D', 'Font3D', 'FontExtrusion', 'Shader', 'SourceCodeShader', 'ShaderProgram', 'GLSLShaderProgram', 'ShaderAttribute', 'ShaderAttributeObject', 'ShaderAttributeValue', 'ShaderAttributeArray', 'ShaderAttributeBinding', 'ShaderAttributeSet', 'ShaderAppearance', 'KeyNavigator', 'KeyNavigatorBehavior']
 
 __version__: str
 
@@ -2180,6 +2180,60 @@ class Group(Node):
         """Replace the child at ``index`` (live or compiled: the old child is checked as by removeChild)."""
     def set_collision_bounds(self, bounds: Any) -> None: ...
 
+class HiResCoord(_JavaNames):
+    """Java3D ``HiResCoord``: x, y and z as 256-bit fixed-point numbers (see the module doc)."""
+    def __eq__(self, other: Any) -> bool: ...
+    def __init__(self, *args: Any) -> None: ...
+    def add(self, h1: HiResCoord, h2: HiResCoord) -> None:
+        """this = h1 + h2."""
+    def difference(self, h1: HiResCoord, v: Vector3d) -> None:
+        """Sets ``v`` to this - h1 in metres, as doubles."""
+    def distance(self, h1: HiResCoord) -> float:
+        """The distance between h1 and this, in metres."""
+    def equals(self, other: Any) -> bool:
+        """True for a HiResCoord with the same 24 ints (Java3D ``equals(Object)``)."""
+    def getHiResCoord(self, *args: Any) -> None:
+        """Java3D spelling of :meth:`get_hi_res_coord`. ``getHiResCoord(X, Y, Z)`` fills three int[8] arrays; ``getHiResCoord(hc)`` sets ``hc``."""
+    def getHiResCoordX(self, x: Any) -> None:
+        """Java3D spelling of :meth:`get_hi_res_coord_x`."""
+    def getHiResCoordY(self, y: Any) -> None:
+        """Java3D spelling of :meth:`get_hi_res_coord_y`."""
+    def getHiResCoordZ(self, z: Any) -> None:
+        """Java3D spelling of :meth:`get_hi_res_coord_z`."""
+    def get_hi_res_coord(self, *args: Any) -> None:
+        """``getHiResCoord(X, Y, Z)`` fills three int[8] arrays; ``getHiResCoord(hc)`` sets ``hc``."""
+    def get_hi_res_coord_x(self, x: Any) -> None: ...
+    def get_hi_res_coord_y(self, y: Any) -> None: ...
+    def get_hi_res_coord_z(self, z: Any) -> None: ...
+    def negate(self, h1: HiResCoord | None = ...) -> None:
+        """``negate()`` negates this; ``negate(h1)`` sets this to -h1."""
+    def scale(self, scale: int, h1: HiResCoord | None = ...) -> None:
+        """``scale(s)`` scales this; ``scale(s, h1)`` sets this to s·h1 (Java3D's double arithmetic)."""
+    def setHiResCoord(self, *args: Any) -> None:
+        """Java3D spelling of :meth:`set_hi_res_coord`. ``setHiResCoord(X, Y, Z)`` or ``setHiResCoord(hires)``."""
+    def setHiResCoordX(self, x: Any) -> None:
+        """Java3D spelling of :meth:`set_hi_res_coord_x`."""
+    def setHiResCoordY(self, y: Any) -> None:
+        """Java3D spelling of :meth:`set_hi_res_coord_y`."""
+    def setHiResCoordZ(self, z: Any) -> None:
+        """Java3D spelling of :meth:`set_hi_res_coord_z`."""
+    def set_hi_res_coord(self, *args: Any) -> None:
+        """``setHiResCoord(X, Y, Z)`` or ``setHiResCoord(hires)``."""
+    def set_hi_res_coord_x(self, x: Any) -> None: ...
+    def set_hi_res_coord_y(self, y: Any) -> None: ...
+    def set_hi_res_coord_z(self, z: Any) -> None: ...
+    def sub(self, h1: HiResCoord, h2: HiResCoord) -> None:
+        """this = h1 - h2 (h2 negated, then added, as Java3D does)."""
+    @property
+    def x(self) -> Any:
+        """The x words (a tuple of 8 Java ints; Python extra)."""
+    @property
+    def y(self) -> Any:
+        """The y words (a tuple of 8 Java ints; Python extra)."""
+    @property
+    def z(self) -> Any:
+        """The z words (a tuple of 8 Java ints; Python extra)."""
+
 class IllegalArgumentException(ValueError):
     """Java's ``IllegalArgumentException``: a value out of its allowed range."""
 
@@ -3014,7 +3068,7 @@ class LoaderWarning(UserWarning):
 
 class Locale(_JavaNames):
     """Java3D ``Locale``: a high-resolution origin in a universe, holding live branch graphs."""
-    def __init__(self, universe: VirtualUniverse, x: Any = ..., y: Any = ..., z: Any = ...) -> None: ...
+    def __init__(self, universe: VirtualUniverse, *hi_res: Any) -> None: ...
     def addBranchGraph(self, branch_group: BranchGroup) -> None:
         """Java3D spelling of :meth:`add_branch_graph`. Attach a branch graph: it and everything below it become live."""
     def add_branch_graph(self, branch_group: BranchGroup) -> None:
@@ -3024,12 +3078,13 @@ class Locale(_JavaNames):
         """Read-only tuple of the branch graphs."""
     def getAllBranchGraphs(self) -> Enumeration:
         """Java3D spelling of :meth:`get_all_branch_graphs`."""
-    def getHiRes(self) -> Any:
-        """Java3D spelling of :meth:`get_hi_res`."""
+    def getHiRes(self, hi_res: HiResCoord | None = ...) -> HiResCoord:
+        """Java3D spelling of :meth:`get_hi_res`. ``getHiRes(hiRes)``: sets ``hi_res`` to this Locale's HiResCoord and returns it (with no argument, a new HiResCoord: a Python extra)."""
     def getVirtualUniverse(self) -> VirtualUniverse | None:
         """Java3D spelling of :meth:`get_virtual_universe`."""
     def get_all_branch_graphs(self) -> Enumeration: ...
-    def get_hi_res(self) -> Any: ...
+    def get_hi_res(self, hi_res: HiResCoord | None = ...) -> HiResCoord:
+        """``getHiRes(hiRes)``: sets ``hi_res`` to this Locale's HiResCoord and returns it (with no argument, a new HiResCoord: a Python extra)."""
     def get_virtual_universe(self) -> VirtualUniverse | None: ...
     def numBranchGraphs(self) -> int:
         """Java3D spelling of :meth:`num_branch_graphs`."""
@@ -3058,6 +3113,10 @@ class Locale(_JavaNames):
         """Java3D spelling of :meth:`replace_branch_graph`. Swap a branch graph for another, keeping its place."""
     def replace_branch_graph(self, old: BranchGroup, new: BranchGroup) -> None:
         """Swap a branch graph for another, keeping its place."""
+    def setHiRes(self, *hi_res: Any) -> None:
+        """Java3D spelling of :meth:`set_hi_res`. ``setHiRes(hiRes)`` or ``setHiRes(x, y, z)`` (int[8] arrays): move this Locale; its live branches are drawn at the new place from the next frame."""
+    def set_hi_res(self, *hi_res: Any) -> None:
+        """``setHiRes(hiRes)`` or ``setHiRes(x, y, z)`` (int[8] arrays): move this Locale; its live branches are drawn at the new place from the next frame."""
 
 class ManualClock(Clock):
     """A clock that moves only when told: tests and offscreen rendering."""

@@ -68,9 +68,9 @@ NOTES = {
     "ConeSound": ("partial", "plays nothing (see Sound)"),
     "MediaContainer": ("partial", "holds the reference only; remote URLs are never opened"),
     "AudioDevice": ("partial", "SilentAudioDevice only (Viewer.createAudioDevice): no audio"),
-    "Locale": ("partial", "the HiResCoord origin is kept, not used"),
+    "Locale": ("partial", "drawn at its HiResCoord relative to the universe's first Locale (Java3D: the "
+                          "view's); behavior scheduling regions ignore HiResCoord differences"),
     "ConfiguredUniverse": ("not planned", "configuration files of multi-screen set-ups are out of scope"),
-    "HiResCoord": ("not planned", "Locale and SimpleUniverse take its x, y, z int[8] arrays directly"),
     "Soundscape": ("not planned", "sound is out of scope"),
     "AuralAttributes": ("not planned", "sound is out of scope"),
     "GraphicsContext3D": ("not planned", "immediate mode is out of scope"),

@@ -3,8 +3,9 @@
 May import: numpy, :mod:`scenegraph.exceptions`, :mod:`scenegraph._naming`.
 """
 
+from .hi_res_coord import HiResCoord
 from .transform3d import Transform3D
 from .vecmath import *  # noqa: F401,F403
 from .vecmath import __all__ as _vecmath_all
 
-__all__ = ["Transform3D", *_vecmath_all]
+__all__ = ["HiResCoord", "Transform3D", *_vecmath_all]

@@ -25,6 +25,10 @@ Differences from Java3D
   ``validIndexCount``); Java's utility walks all ``vertexCount`` (``indexCount``) entries.
 * A ray in the plane of a polygon does not hit it (Java tests its edges); the cylinders and cones test
   the closing edge of each polygon too (Java skips it).
+* A Text3D is picked as the triangles it is drawn with, all its glyphs at their places in the Text3D's
+  coordinates (Java's ``Text3DRetained.intersect`` takes the pick shape into each glyph's own frame in
+  turn: the same hits); its vertex indices number those triangles' corners in drawing order, not the
+  corners of Java's per-glyph TriangleArrays.
 """
 
 from __future__ import annotations
@@ -37,10 +41,12 @@ import numpy as np
 from ..bounds._kernels import _box_planes
 from ..bounds.box import BoundingBox
 from ..bounds.sphere import BoundingSphere
+from ..components.geometry_array import GeometryArray
+from ..components.text3d import Text3D
 from ..exceptions import IllegalArgumentException
 from .pick_shapes import PickBounds, PickCylinder, PickPoint, PickRay, PickSegment, _Axis
 
-__all__ = ["Hit", "primitives", "intersect", "EPS"]
+__all__ = ["Hit", "primitives", "intersect", "pickable", "EPS"]
 
 EPS = 1.0e-13
 
@@ -69,14 +75,30 @@ def primitives(geometry) -> dict:
     return data
 
 
+def pickable(geometry) -> bool:
+    """Whether geometry picking tests ``geometry``: GeometryArrays and Text3D (not Raster or others)."""
+    return isinstance(geometry, (GeometryArray, Text3D))
+
+
+def _text_primitives(text: Text3D) -> dict:
+    """A Text3D's drawn triangles, in :func:`_primitives`' form."""
+    coords = np.asarray(text._triangles_mesh()[0], np.float64)
+    order = np.arange(len(coords), dtype=np.int64)
+    return {"kind": "triangle", "coords": coords, "corners": order.reshape(-1, 3), "vertex_index": order,
+            "coord_index": order, "indexed": False}
+
+
 def _primitives(geometry) -> dict:
     """The primitives of a GeometryArray, as its expanded (valid) vertices number them.
 
     Returns ``kind`` ("point", "line", "triangle", "quad"), ``coords`` ``(n, 3)`` float64 local
     coordinates, ``corners`` ``(m, k)`` int64 (k = 1, 2, 3, 4) rows into ``coords``, ``vertex_index``
     ``(n,)`` (Java's vertex index: the vertex for plain arrays, the index-array position for indexed
-    ones) and ``coord_index`` ``(n,)`` (the coordinate index), and ``indexed``.
+    ones) and ``coord_index`` ``(n,)`` (the coordinate index), and ``indexed``.  A Text3D gives its
+    triangles (:func:`_text_primitives`).
     """
+    if isinstance(geometry, Text3D):
+        return _text_primitives(geometry)
     expanded = geometry._expanded()
     coords = expanded["coords"]
     n = 0 if coords is None else len(coords)

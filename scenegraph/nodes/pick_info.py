@@ -27,7 +27,7 @@ Differences from Java3D
   IntersectionInfo has its own point and index array (Java shares one of each among them).
 * ``pickAny(PICK_GEOMETRY, ...)`` returns the first candidate whose geometry is hit (Java tests only the
   first bounds candidate and returns null when its geometry misses).
-* Only GeometryArrays are intersected (Java also Text3D, CompressedGeometry, Raster) and no Morph; a sorted
+* Only GeometryArrays and Text3D are intersected (Java also CompressedGeometry and Raster) and no Morph; a sorted
   ``PICK_GEOMETRY`` pick with a PickBounds gives every hit distance 0 (walk order).
 """
 
@@ -200,7 +200,7 @@ def _geometry_hit(shape, matrix, pick_shape, flags):
     inverse = np.linalg.inv(matrix) if detail else None
     best, infos = None, []
     for index, g in enumerate(shape._geometries):
-        if not isinstance(g, GeometryArray):
+        if not _pick_geometry.pickable(g):
             continue
         data = _pick_geometry.primitives(g)
         hits = _pick_geometry.intersect(data, matrix, pick_shape, first_only=not detail)

@@ -13,10 +13,14 @@ Canvas3D frame calls before drawing.
 
 from __future__ import annotations
 
+import numpy as np
+
 from .._naming import JavaNames, python_only
 from ..behaviors.clock import Clock, ManualClock
 from ..behaviors.scheduler import BehaviorScheduler
 from ..exceptions import IllegalStateException, MultipleParentException
+from ..math.hi_res_coord import HiResCoord
+from ..math.vecmath import Vector3d
 from .group import _PICKING, BranchGroup, check_can_go_live, make_live, make_not_live
 from ..core.scene_graph_object import Enumeration, describe, notify
 
@@ -95,8 +99,11 @@ class VirtualUniverse(JavaNames):
         """Detach every branch graph of ``locale`` and remove it from this universe."""
         if locale in self._locales:
             locale._remove_all()
+            first = self._locales[0] is locale
             self._locales.remove(locale)
             locale._universe = None
+            if first and self._locales:  # the drawing frame was that Locale's: the others move in it
+                notify("relocated", self)
 
     def remove_all_locales(self) -> None:
         for locale in list(self._locales):
@@ -108,15 +115,25 @@ class VirtualUniverse(JavaNames):
 class Locale(JavaNames):
     """Java3D ``Locale``: a high-resolution origin in a universe, holding live branch graphs.
 
-    Differences from Java3D: the HiResCoord position is kept (``getHiRes``) but
-    not used; every Locale is at the origin of the virtual world.
+    ``Locale(universe)`` sits at the universe's origin, ``Locale(universe, hiRes)`` and
+    ``Locale(universe, x, y, z)`` (int[8] arrays) at a :class:`HiResCoord`.  The coordinates of
+    the nodes below a Locale are relative to it: ``getLocalToVworld`` and picking stay in the
+    Locale's own frame, as in Java3D.  Drawing places each Locale's branches at the difference
+    of its HiResCoord and the drawing frame's (``HiResCoord.difference``, a double translation),
+    as Java3D's RenderBin translates the atoms of other Locales.
+
+    Departures from Java3D: the drawing frame is the universe's first Locale (Java3D uses the
+    Locale of each View's ViewPlatform; the pictures are the same, but a Locale far from the
+    first one is drawn with the precision of doubles at that distance).  Behavior scheduling
+    regions, Billboards and LODs compare nodes in their own Locale's frame, as if every Locale
+    were at the same HiResCoord.
     """
 
-    def __init__(self, universe: VirtualUniverse, x=None, y=None, z=None) -> None:
+    def __init__(self, universe: VirtualUniverse, *hi_res) -> None:
         if not isinstance(universe, VirtualUniverse):
             raise TypeError(f"Locale needs a VirtualUniverse, got {type(universe).__name__}")
+        self._hires = _hi_res_of("Locale", hi_res)
         self._universe = universe
-        self._hires = tuple(tuple(int(v) for v in c) if c is not None else (0,) * 8 for c in (x, y, z))
         self._branches: list[BranchGroup] = []
         universe._locales.append(self)
 
@@ -127,8 +144,40 @@ class Locale(JavaNames):
     def get_virtual_universe(self) -> VirtualUniverse | None:
         return self._universe
 
-    def get_hi_res(self):
-        return self._hires
+    def get_hi_res(self, hi_res: HiResCoord | None = None) -> HiResCoord:
+        """``getHiRes(hiRes)``: sets ``hi_res`` to this Locale's HiResCoord and returns it (with no
+        argument, a new HiResCoord: a Python extra)."""
+        if hi_res is None:
+            return HiResCoord(self._hires)
+        if not isinstance(hi_res, HiResCoord):
+            raise TypeError(f"Locale.getHiRes: expected a HiResCoord, got {type(hi_res).__name__}")
+        hi_res.set_hi_res_coord(self._hires)
+        return hi_res
+
+    def set_hi_res(self, *hi_res) -> None:
+        """``setHiRes(hiRes)`` or ``setHiRes(x, y, z)`` (int[8] arrays): move this Locale; its live
+        branches are drawn at the new place from the next frame."""
+        self._check_usable("setHiRes")
+        new = _hi_res_of("Locale.setHiRes", hi_res)
+        if new.equals(self._hires):
+            return
+        self._hires = new
+        notify("relocated", self._universe)
+
+    def _drawing_offset(self) -> np.ndarray | None:
+        """The translation from this Locale's coordinates to the drawing frame (the universe's first
+        Locale's), or None where they coincide."""
+        universe = self._universe
+        if universe is None or not universe._locales or universe._locales[0] is self:
+            return None
+        first = universe._locales[0]._hires
+        if first.equals(self._hires):
+            return None
+        v = Vector3d()
+        self._hires.difference(first, v)
+        m = np.eye(4)
+        m[:3, 3] = (v.x, v.y, v.z)
+        return m
 
     def add_branch_graph(self, branch_group: BranchGroup) -> None:
         """Attach a branch graph: it and everything below it become live.
@@ -227,3 +276,28 @@ class Locale(JavaNames):
     def _remove_all(self) -> None:
         for branch_group in list(self._branches):
             self._remove(branch_group)
+
+
+def _hi_res_of(what: str, args: tuple) -> HiResCoord:
+    """A HiResCoord from ``()``, ``(hiRes)``, ``(x, y, z)`` or ``(None, None, None)``."""
+    if not args or all(a is None for a in args):
+        return HiResCoord()
+    if len(args) == 1:
+        if not isinstance(args[0], HiResCoord):
+            raise TypeError(f"{what}: expected a HiResCoord, got {type(args[0]).__name__}")
+        return HiResCoord(args[0])
+    if len(args) == 3:
+        return HiResCoord(*(a if a is not None else (0,) * 8 for a in args))
+    raise TypeError(f"{what} takes a HiResCoord or three int[8] arrays, got {len(args)} arguments")
+
+
+def drawing_offset(node) -> np.ndarray | None:
+    """The drawing frame's translation for the Locale ``node`` is live under (see :class:`Locale`), or None."""
+    top = node
+    while True:
+        parent = top._parent_node()
+        if parent is None:
+            break
+        top = parent
+    locale = getattr(top, "_locale", None)
+    return None if locale is None else locale._drawing_offset()

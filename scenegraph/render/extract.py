@@ -109,6 +109,12 @@ from .data import (
 __all__ = ["SceneExtractor", "SceneCompiler", "resolve_appearance", "active_background"]
 
 _IDENTITY = np.eye(4)
+
+
+def _locale_world(locale) -> np.ndarray:
+    """Where ``locale``'s branches sit in the drawing frame (:class:`~scenegraph.nodes.universe.Locale`)."""
+    offset = locale._drawing_offset()
+    return _IDENTITY if offset is None else offset
 _BLENDED_MODES = (TransparencyAttributes.FASTEST, TransparencyAttributes.NICEST, TransparencyAttributes.BLENDED)
 
 
@@ -560,6 +566,14 @@ class SceneExtractor:
         if self._plans and ((kind in ("attached", "detached") and self._ours(other))
                             or (kind == "relinked" and id(obj) in self._places)):
             self._drop_plans()  # the plans' subtrees are walked again from settled places
+        if kind == "relocated":  # a Locale moved (setHiRes) or the first one went: branches placed again
+            if obj is self._universe:
+                self._drop_plans()
+                for locale in obj.locales:
+                    for branch in locale.branch_graphs:
+                        self._forget(branch, ())
+                        self._walk(branch, (), _locale_world(locale), True, self._diff)
+            return
         if kind == "changed":
             if isinstance(obj, (TransformGroup, Switch, Shape3D, OrderedGroup)) and id(obj) in self._places:
                 for key, plan in list(self._plans.items()):
@@ -593,8 +607,8 @@ class SceneExtractor:
 
     def _child_places(self, parent, child):
         """Where a child of ``parent`` sits: (link path, world, visible) per instance of parent."""
-        if isinstance(parent, Locale):  # attached to a Locale
-            return [((), _IDENTITY, True)]
+        if isinstance(parent, Locale):  # attached to a Locale: at its place in the drawing frame
+            return [((), _locale_world(parent), True)]
         places = []
         for path, (_node, world, visible) in self._places.get(id(parent), {}).items():
             if isinstance(parent, TransformGroup):
@@ -751,7 +765,7 @@ class SceneExtractor:
             self._built = True
             for locale in self._universe.locales:
                 for branch in locale.branch_graphs:
-                    self._walk(branch, (), _IDENTITY, True, self._diff)
+                    self._walk(branch, (), _locale_world(locale), True, self._diff)
         diff = self._diff
         dirty_nodes, self._dirty_nodes = self._dirty_nodes, {}
         moves = []  # moved TransformGroups whose children are all Shape3Ds: placed together, after the walks

@@ -25,6 +25,7 @@ from ..nodes.leaf import ViewPlatform
 from ..nodes.transform_group import TransformGroup
 from ..math.transform3d import Transform3D
 from ..nodes.universe import Locale, VirtualUniverse
+from ..math.hi_res_coord import HiResCoord
 from ..math.vecmath import Vector3d
 from ..view.physical import PhysicalBody, PhysicalEnvironment
 from ..view.view import View
@@ -510,7 +511,10 @@ def _check_user_config(config) -> None:
 
 
 def _hi_res(origin) -> tuple:
-    """A Java3D HiResCoord: an object with ``x``, ``y``, ``z`` int[8] arrays, or a (x, y, z) tuple."""
+    """Locale arguments for a HiResCoord origin (or an object with ``x``, ``y``, ``z`` int[8] arrays,
+    or a (x, y, z) tuple)."""
+    if isinstance(origin, HiResCoord):
+        return (origin,)
     if all(hasattr(origin, c) for c in "xyz"):
         return origin.x, origin.y, origin.z
     try:

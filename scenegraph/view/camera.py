@@ -14,6 +14,7 @@ import numpy as np
 
 from ..exceptions import IllegalStateException
 from ..nodes.leaf import ViewPlatform
+from ..nodes.universe import drawing_offset
 from ..render.data import CameraData
 from ..render._environment import activation_sphere
 from ._params import _POLICY_NAMES
@@ -259,6 +260,11 @@ def compute_camera(view: View, canvas, *, clip_back_distance: float | None = Non
     scale = abs(np.linalg.det(ec_to_vworld[:3, :3])) ** (1.0 / 3.0)
     pose = ec_to_vworld.copy()
     pose[:3, :3] /= scale
+    offset = drawing_offset(view._view_platform)  # the ViewPlatform's Locale in the drawing frame
+    vpc_to_drawing = g.vpc_to_vworld
+    if offset is not None:
+        pose[:3, 3] += offset[:3, 3]
+        vpc_to_drawing = offset @ g.vpc_to_vworld
     matrix = None
     if off_axis:  # Java3D's ecToCc, from the camera's (world-unit) coordinates, clip z as OpenGL has it
         matrix = np.diag([1.0, 1.0, -1.0, 1.0]) @ g.ec_to_cc @ np.diag([1.0 / scale, 1.0 / scale, 1.0 / scale, 1.0])
@@ -278,7 +284,7 @@ def compute_camera(view: View, canvas, *, clip_back_distance: float | None = Non
         background=(0.0, 0.0, 0.0),  # no active Background node: black (the backend picks the active one)
         transparency_sort=view._transparency_sorting_policy,
         depth_freeze_transparent=bool(view._depth_buffer_freeze_transparent),
-        activation=_activation_sphere(g.vpc_to_vworld, view._view_platform._activation_radius),
+        activation=_activation_sphere(vpc_to_drawing, view._view_platform._activation_radius),
         matrix=matrix,
         physical_width=float(width),  # the window width in metres (Canvas3D.getPhysicalWidth)
     )

@@ -3,6 +3,7 @@
 import pytest
 
 import scenegraph.nodes.sound as sound_module
+from scenegraph.math import HiResCoord
 from scenegraph.nodes import BranchGroup
 from scenegraph.nodes.universe import Locale
 from scenegraph.utils.audio import AudioDevice, SilentAudioDevice
@@ -16,11 +17,14 @@ def _canvas():
 
 def test_origin_num_transforms_canvas_config_overload():
     canvas = _canvas()
-    origin = ([0] * 7 + [1], [0] * 8, [0] * 8)
+    origin = HiResCoord([0] * 7 + [1], [0] * 8, [0] * 8)
     u = SimpleUniverse(origin, 3, canvas, None)
-    assert u.getLocale().getHiRes()[0][-1] == 1 and u.getCanvas() is canvas
+    got = HiResCoord()
+    u.getLocale().getHiRes(got)
+    assert got.equals(origin) and u.getCanvas() is canvas
+    assert SimpleUniverse(([0] * 7 + [1], [0] * 8, [0] * 8), 1, _canvas(), None).getLocale().getHiRes().equals(origin)
     assert u.getViewingPlatform().getMultiTransformGroup().getNumTransforms() == 3
-    assert SimpleUniverse(None, 1, _canvas(), "file:///nowhere.cfg").getLocale().getHiRes()[0] == (0,) * 8
+    assert SimpleUniverse(None, 1, _canvas(), "file:///nowhere.cfg").getLocale().getHiRes().equals(HiResCoord())
     with pytest.raises(TypeError, match="userConfig"):
         SimpleUniverse(None, 1, _canvas(), 42)
     with pytest.raises(TypeError, match="numTransforms"):

@@ -220,7 +220,7 @@ def shape3d_intersect(shape: Shape3D, path, pick_shape: PickShape):
     matrix = path.get_transform()._m
     best = None
     for g in shape._geometries:
-        if isinstance(g, GeometryArray):
+        if _pick_geometry.pickable(g):
             for hit in _pick_geometry.intersect(_pick_geometry.primitives(g), matrix, pick_shape):
                 best = hit.distance if best is None else min(best, hit.distance)
     return best is not None, best
