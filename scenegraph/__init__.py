@@ -20,7 +20,7 @@ from .nodes.universe import Locale, VirtualUniverse
 from .nodes.scene_graph_path import SceneGraphPath
 from .view.physical import PhysicalBody, PhysicalEnvironment, Screen3D
 from .view.view import View
-from .components.image_component import ImageComponent, ImageComponent2D
+from .components.image_component import ImageComponent, ImageComponent2D, ImageComponent3D
 from .view.canvas import Canvas3D, GraphicsConfigTemplate3D, GraphicsConfiguration
 from .utils.universe import MultiTransformGroup, SimpleUniverse, Viewer, ViewingPlatform
 from .utils.geometry import Box, ColorCube, Cone, Cylinder, Primitive, Sphere
@@ -34,6 +34,7 @@ __all__ = [
     "Transform3D", "HiResCoord", "Bounds", "BoundingSphere", "BoundingBox", "BoundingPolytope",
     "VirtualUniverse", "Locale", "SceneGraphPath", "vecmath",
     "View", "PhysicalBody", "PhysicalEnvironment", "Screen3D", "ImageComponent", "ImageComponent2D",
+    "ImageComponent3D",
     "Canvas3D", "GraphicsConfiguration", "GraphicsConfigTemplate3D",
     "SimpleUniverse", "ViewingPlatform", "Viewer", "MultiTransformGroup",
     *_exceptions_all, *_nodes_all, *_vecmath_all,
@@ -160,18 +161,26 @@ from .components.font3d import Font3D  # noqa: E402
 from .components.font_extrusion import FontExtrusion  # noqa: E402
 from .components.appearance import (  # noqa: E402
     GLSLShaderProgram, Shader, ShaderAppearance, ShaderAttribute, ShaderAttributeArray, ShaderAttributeBinding,
-    ShaderAttributeObject, ShaderAttributeSet, ShaderAttributeValue, ShaderProgram, SourceCodeShader,
+    ShaderAttributeObject, ShaderAttributeSet, ShaderAttributeValue, ShaderError, ShaderErrorListener, ShaderProgram,
+    SourceCodeShader,
 )
 
 __all__ += [
     "Text3D", "Font3D", "FontExtrusion", "Shader", "SourceCodeShader", "ShaderProgram", "GLSLShaderProgram",
     "ShaderAttribute", "ShaderAttributeObject", "ShaderAttributeValue", "ShaderAttributeArray",
-    "ShaderAttributeBinding", "ShaderAttributeSet", "ShaderAppearance",
+    "ShaderAttributeBinding", "ShaderAttributeSet", "ShaderAppearance", "ShaderError", "ShaderErrorListener",
 ]
 
 from .utils.behaviors.keyboard import KeyNavigator, KeyNavigatorBehavior  # noqa: E402
 
 __all__ += ["KeyNavigator", "KeyNavigatorBehavior"]
+
+from .components.raster import Raster  # noqa: E402
+from .components.depth_component import (  # noqa: E402
+    DepthComponent, DepthComponentFloat, DepthComponentInt, DepthComponentNative,
+)
+
+__all__ += ["Raster", "DepthComponent", "DepthComponentFloat", "DepthComponentInt", "DepthComponentNative"]
 
 from . import _notebook  # noqa: E402  (Jupyter display: a Python extra)
 

@@ -7,7 +7,7 @@ import builtins
 import enum
 from typing import Any
 
-__all__ = ['Transform3D', 'HiResCoord', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SoundException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'PickInfo', 'Sound', 'BackgroundSound', 'PointSound', 'ConeSound', 'MediaContainer', 'DecalGroup', 'AlternateAppearance', 'Clip', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'Font', 'Text2D', 'PlatformGeometry', 'ViewerAvatar', 'AudioDevice', 'SilentAudioDevice', 'J3DBuffer', 'Text3D', 'Font3D', 'FontExtrusion', 'Shader', 'SourceCodeShader', 'ShaderProgram', 'GLSLShaderProgram', 'ShaderAttribute', 'ShaderAttributeObject', 'ShaderAttributeValue', 'ShaderAttributeArray', 'ShaderAttributeBinding', 'ShaderAttributeSet', 'ShaderAppearance', 'KeyNavigator', 'KeyNavigatorBehavior']
+__all__ = ['Transform3D', 'HiResCoord', 'Bounds', 'BoundingSphere', 'BoundingBox', 'BoundingPolytope', 'VirtualUniverse', 'Locale', 'SceneGraphPath', 'vecmath', 'View', 'PhysicalBody', 'PhysicalEnvironment', 'Screen3D', 'ImageComponent', 'ImageComponent2D', 'ImageComponent3D', 'Canvas3D', 'GraphicsConfiguration', 'GraphicsConfigTemplate3D', 'SimpleUniverse', 'ViewingPlatform', 'Viewer', 'MultiTransformGroup', 'RestrictedAccessException', 'CapabilityNotSetException', 'IllegalSceneGraphException', 'IllegalSharingException', 'MultipleParentException', 'SceneGraphCycleException', 'BadTransformException', 'SingularMatrixException', 'DanglingReferenceException', 'IllegalArgumentException', 'IllegalStateException', 'IllegalRenderingStateException', 'SoundException', 'SceneGraphObject', 'NodeComponent', 'Enumeration', 'Node', 'Leaf', 'Group', 'BranchGroup', 'SharedGroup', 'TransformGroup', 'TransformGroupArray', 'Switch', 'OrderedGroup', 'BitSet', 'Geometry', 'Shape3D', 'Link', 'ViewPlatform', 'Appearance', 'Material', 'ColoringAttributes', 'TransparencyAttributes', 'PolygonAttributes', 'LineAttributes', 'PointAttributes', 'RenderingAttributes', 'GeometryArray', 'GeometryStripArray', 'GeometryUpdater', 'IndexedGeometryArray', 'IndexedGeometryStripArray', 'IndexedLineArray', 'IndexedLineStripArray', 'IndexedPointArray', 'IndexedQuadArray', 'IndexedTriangleArray', 'IndexedTriangleFanArray', 'IndexedTriangleStripArray', 'LineArray', 'LineStripArray', 'PointArray', 'QuadArray', 'TriangleArray', 'TriangleFanArray', 'TriangleStripArray', 'BoundingLeaf', 'Light', 'AmbientLight', 'DirectionalLight', 'PointLight', 'SpotLight', 'Fog', 'LinearFog', 'ExponentialFog', 'Background', 'NodeReferenceTable', 'Texture', 'Texture2D', 'TextureAttributes', 'TexCoordGeneration', 'TextureUnitState', 'Texture3D', 'TextureCubeMap', 'PickShape', 'PickRay', 'PickSegment', 'PickPoint', 'PickBounds', 'PickCylinder', 'PickCylinderRay', 'PickCylinderSegment', 'PickCone', 'PickConeRay', 'PickConeSegment', 'PickInfo', 'Sound', 'BackgroundSound', 'PointSound', 'ConeSound', 'MediaContainer', 'DecalGroup', 'AlternateAppearance', 'Clip', 'ModelClip', 'to_floats', 'Tuple2f', 'Tuple2d', 'Point2f', 'Point2d', 'Vector2f', 'Vector2d', 'TexCoord2f', 'Tuple3f', 'Tuple3d', 'Point3f', 'Point3d', 'Vector3f', 'Vector3d', 'Color3f', 'TexCoord3f', 'Tuple4f', 'Tuple4d', 'Point4f', 'Point4d', 'Vector4f', 'Vector4d', 'Color4f', 'TexCoord4f', 'Quat4f', 'Quat4d', 'AxisAngle4f', 'AxisAngle4d', 'Matrix3f', 'Matrix3d', 'Matrix4f', 'Matrix4d', 'ColorCube', 'snapshot', 'GeometryInfo', 'NormalGenerator', 'Stripifier', 'StripifierStats', 'Triangulator', 'Primitive', 'Box', 'Cone', 'Cylinder', 'Sphere', 'TextureLoader', 'ImageException', 'InputEvent', 'KeyEvent', 'MouseEvent', 'MouseWheelEvent', 'AWTEvent', 'Behavior', 'Clock', 'ManualClock', 'RealTimeClock', 'WakeupAnd', 'WakeupAndOfOrs', 'WakeupCondition', 'WakeupCriterion', 'WakeupOnAWTEvent', 'WakeupOnActivation', 'WakeupOnBehaviorPost', 'WakeupOnCollisionEntry', 'WakeupOnCollisionExit', 'WakeupOnCollisionMovement', 'WakeupOnDeactivation', 'WakeupOnElapsedFrames', 'WakeupOnElapsedTime', 'WakeupOnTransformChange', 'WakeupOnViewPlatformEntry', 'WakeupOnViewPlatformExit', 'WakeupOr', 'WakeupOrOfAnds', 'Alpha', 'ColorInterpolator', 'Interpolator', 'PathInterpolator', 'PositionInterpolator', 'PositionPathInterpolator', 'RotPosPathInterpolator', 'RotPosScalePathInterpolator', 'RotationInterpolator', 'RotationPathInterpolator', 'ScaleInterpolator', 'SwitchValueInterpolator', 'TransformInterpolator', 'TransparencyInterpolator', 'Billboard', 'DistanceLOD', 'LOD', 'CubicSplineCurve', 'CubicSplineSegment', 'KBCubicSplineCurve', 'KBCubicSplineSegment', 'KBKeyFrame', 'KBRotPosScaleSplinePathInterpolator', 'KBSplinePathInterpolator', 'RotPosScaleTCBSplinePathInterpolator', 'TCBKeyFrame', 'TCBSplinePathInterpolator', 'MouseBehavior', 'MouseBehaviorCallback', 'MouseRotate', 'MouseTranslate', 'MouseWheelZoom', 'MouseZoom', 'OrbitBehavior', 'ViewPlatformAWTBehavior', 'ViewPlatformBehavior', 'show', 'PBRMaterial', 'load', 'Loader', 'LoaderBase', 'Scene', 'SceneBase', 'IncorrectFormatException', 'ParsingErrorException', 'ObjectFile', 'GltfLoader', 'MeshFileLoader', 'LoaderWarning', 'PickTool', 'PickCanvas', 'PickResult', 'PickIntersection', 'OrientedShape3D', 'Font', 'Text2D', 'PlatformGeometry', 'ViewerAvatar', 'AudioDevice', 'SilentAudioDevice', 'J3DBuffer', 'Text3D', 'Font3D', 'FontExtrusion', 'Shader', 'SourceCodeShader', 'ShaderProgram', 'GLSLShaderProgram', 'ShaderAttribute', 'ShaderAttributeObject', 'ShaderAttributeValue', 'ShaderAttributeArray', 'ShaderAttributeBinding', 'ShaderAttributeSet', 'ShaderAppearance', 'ShaderError', 'ShaderErrorListener', 'KeyNavigator', 'KeyNavigatorBehavior', 'Raster', 'DepthComponent', 'DepthComponentFloat', 'DepthComponentInt', 'DepthComponentNative']
 
 __version__: str
 
@@ -1041,6 +1041,8 @@ class Canvas3D(_JavaNames):
         """Java3D spelling of :meth:`pre_render`. Called before each frame is drawn (override it)."""
     def pre_render(self) -> None:
         """Called before each frame is drawn (override it)."""
+    def read_raster(self, raster: Any) -> None:
+        """Java3D ``GraphicsContext3D.readRaster(raster)``: read this canvas's last frame into ``raster``."""
     def render(self, depth: bool = ..., time: float | None = ...) -> Any:
         """Draw one frame now and return it: ``(H, W, 3) uint8``, or ``(rgb, depth)`` with ``depth=True``."""
     def renderField(self, field_desc: int) -> None:
@@ -1413,6 +1415,54 @@ class DecalGroup(OrderedGroup):
     def clone_node(self, force_duplicate: bool = ...) -> DecalGroup:
         """Java3D ``cloneNode``: a new DecalGroup with this one's childIndexOrder."""
 
+class DepthComponent(NodeComponent):
+    """Java3D ``DepthComponent`` (abstract): a ``width`` x ``height`` array of depth values."""
+    ALLOW_DATA_READ: int
+    ALLOW_SIZE_READ: int
+    def __init__(self, width: int, height: int) -> None: ...
+    def getHeight(self) -> int:
+        """Java3D spelling of :meth:`get_height`. Java ``getHeight``: the number of rows."""
+    def getWidth(self) -> int:
+        """Java3D spelling of :meth:`get_width`. Java ``getWidth``: the number of columns."""
+    def get_height(self) -> int:
+        """Java ``getHeight``: the number of rows."""
+    def get_width(self) -> int:
+        """Java ``getWidth``: the number of columns."""
+    @property
+    def height(self) -> int:
+        """Read-only: get_height()."""
+    @property
+    def width(self) -> int:
+        """Read-only: get_width()."""
+
+class DepthComponentFloat(DepthComponent):
+    """Java3D ``DepthComponentFloat(width, height)``: depth values as floats in [0, 1] (0 nearest)."""
+    def __init__(self, width: int, height: int) -> None: ...
+    def getDepthData(self, depth_data: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_depth_data`. Java ``getDepthData(float[])``: fill ``depth_data`` (a list or array) and return it; a new float32 array without one."""
+    def get_depth_data(self, depth_data: Any = ...) -> Any:
+        """Java ``getDepthData(float[])``: fill ``depth_data`` (a list or array) and return it; a new float32 array without one."""
+    def setDepthData(self, depth_data: Any) -> None:
+        """Java3D spelling of :meth:`set_depth_data`. Java ``setDepthData(float[])``: copy the values into the first entries (see the module doc)."""
+    def set_depth_data(self, depth_data: Any) -> None:
+        """Java ``setDepthData(float[])``: copy the values into the first entries (see the module doc)."""
+
+class DepthComponentInt(DepthComponent):
+    """Java3D ``DepthComponentInt(width, height)``: depth values as ints (0 .. 2**32 - 1, see the module doc)."""
+    def __init__(self, width: int, height: int) -> None: ...
+    def getDepthData(self, depth_data: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_depth_data`. Java ``getDepthData(int[])``: fill ``depth_data`` (a list or array) and return it; a new uint32 array without one."""
+    def get_depth_data(self, depth_data: Any = ...) -> Any:
+        """Java ``getDepthData(int[])``: fill ``depth_data`` (a list or array) and return it; a new uint32 array without one."""
+    def setDepthData(self, depth_data: Any) -> None:
+        """Java3D spelling of :meth:`set_depth_data`. Java ``setDepthData(int[])``: copy the values into the first entries (see the module doc)."""
+    def set_depth_data(self, depth_data: Any) -> None:
+        """Java ``setDepthData(int[])``: copy the values into the first entries (see the module doc)."""
+
+class DepthComponentNative(DepthComponent):
+    """Java3D ``DepthComponentNative(width, height)``: depth values in the device's format, not accessible to the program (they are read into it by ``Canvas3D.read_raster`` and carried by a Raster)."""
+    def __init__(self, width: int, height: int) -> None: ...
+
 class DirectionalLight(Light):
     """Java3D ``DirectionalLight``: parallel light travelling along ``direction`` (default (0, 0, -1))."""
     ALLOW_DIRECTION_READ: int
@@ -1638,7 +1688,7 @@ class Geometry(NodeComponent):
     def __init__(self) -> None: ...
 
 class GeometryArray(Geometry):
-    """Java3D ``GeometryArray`` (abstract): per-vertex coordinates, colors, normals, texture coordinates."""
+    """Java3D ``GeometryArray`` (abstract): per-vertex coordinates, colors, normals, texture coordinates, vertex attributes."""
     ALLOW_COLOR_READ: int
     ALLOW_COLOR_WRITE: int
     ALLOW_COORDINATE_READ: int
@@ -1719,6 +1769,8 @@ class GeometryArray(Geometry):
         """Java3D spelling of :meth:`get_initial_normal_index`."""
     def getInitialTexCoordIndex(self, tex_coord_set: int) -> int:
         """Java3D spelling of :meth:`get_initial_tex_coord_index`."""
+    def getInitialVertexAttrIndex(self, vertex_attr_num: int) -> int:
+        """Java3D spelling of :meth:`get_initial_vertex_attr_index`."""
     def getInitialVertexIndex(self) -> int:
         """Java3D spelling of :meth:`get_initial_vertex_index`."""
     def getInterleavedVertexBuffer(self) -> Any:
@@ -1755,8 +1807,18 @@ class GeometryArray(Geometry):
         """Java3D spelling of :meth:`get_texture_coordinates`. ``(texCoordSet, index[, out])`` or deprecated ``(index[, out])`` for set 0."""
     def getValidVertexCount(self) -> int:
         """Java3D spelling of :meth:`get_valid_vertex_count`. Vertices actually used (ALLOW_COUNT_READ); the strip-count sum for strip arrays."""
+    def getVertexAttr(self, vertex_attr_num: int, index: int, out: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_vertex_attr`. One vertex attribute (ALLOW_VERTEX_ATTR_READ): fills and returns ``out`` (a float list, a Point2f/3f/4f of the attribute's size, an ndarray), else a ``(size,)`` float32 array."""
     def getVertexAttrCount(self) -> int:
-        """Java3D spelling of :meth:`get_vertex_attr_count`."""
+        """Java3D spelling of :meth:`get_vertex_attr_count`. Number of vertex attributes (0 without VERTEX_ATTRIBUTES); no capability needed (Java3D)."""
+    def getVertexAttrRefBuffer(self, vertex_attr_num: int) -> Any:
+        """Java3D spelling of :meth:`get_vertex_attr_ref_buffer`."""
+    def getVertexAttrRefFloat(self, vertex_attr_num: int) -> Any:
+        """Java3D spelling of :meth:`get_vertex_attr_ref_float`."""
+    def getVertexAttrSizes(self, out: Any = ...) -> list[Any]:
+        """Java3D spelling of :meth:`get_vertex_attr_sizes`. Copy of vertexAttrSizes (each 1..4); fills ``out`` (Java's ``int[]``) when given."""
+    def getVertexAttrs(self, vertex_attr_num: int, index: int, out: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_vertex_attrs`. Vertex attributes from ``index``: fills ``out`` (as many as fit) or returns an ``(n, size)`` float32 copy."""
     def getVertexCount(self) -> int:
         """Java3D spelling of :meth:`get_vertex_count`. Number of vertices (ALLOW_COUNT_READ)."""
     def getVertexFormat(self) -> int:
@@ -1783,6 +1845,7 @@ class GeometryArray(Geometry):
     def get_initial_coord_index(self) -> int: ...
     def get_initial_normal_index(self) -> int: ...
     def get_initial_tex_coord_index(self, tex_coord_set: int) -> int: ...
+    def get_initial_vertex_attr_index(self, vertex_attr_num: int) -> int: ...
     def get_initial_vertex_index(self) -> int: ...
     def get_interleaved_vertex_buffer(self) -> Any: ...
     def get_interleaved_vertices(self) -> Any: ...
@@ -1805,7 +1868,16 @@ class GeometryArray(Geometry):
         """``(texCoordSet, index[, out])`` or deprecated ``(index[, out])`` for set 0."""
     def get_valid_vertex_count(self) -> int:
         """Vertices actually used (ALLOW_COUNT_READ); the strip-count sum for strip arrays."""
-    def get_vertex_attr_count(self) -> int: ...
+    def get_vertex_attr(self, vertex_attr_num: int, index: int, out: Any = ...) -> Any:
+        """One vertex attribute (ALLOW_VERTEX_ATTR_READ): fills and returns ``out`` (a float list, a Point2f/3f/4f of the attribute's size, an ndarray), else a ``(size,)`` float32 array."""
+    def get_vertex_attr_count(self) -> int:
+        """Number of vertex attributes (0 without VERTEX_ATTRIBUTES); no capability needed (Java3D)."""
+    def get_vertex_attr_ref_buffer(self, vertex_attr_num: int) -> Any: ...
+    def get_vertex_attr_ref_float(self, vertex_attr_num: int) -> Any: ...
+    def get_vertex_attr_sizes(self, out: Any = ...) -> list[Any]:
+        """Copy of vertexAttrSizes (each 1..4); fills ``out`` (Java's ``int[]``) when given."""
+    def get_vertex_attrs(self, vertex_attr_num: int, index: int, out: Any = ...) -> Any:
+        """Vertex attributes from ``index``: fills ``out`` (as many as fit) or returns an ``(n, size)`` float32 copy."""
     def get_vertex_count(self) -> int:
         """Number of vertices (ALLOW_COUNT_READ)."""
     def get_vertex_format(self) -> int:
@@ -1862,6 +1934,8 @@ class GeometryArray(Geometry):
         """Java3D spelling of :meth:`set_initial_normal_index`."""
     def setInitialTexCoordIndex(self, tex_coord_set: int, initial_tex_coord_index: int) -> None:
         """Java3D spelling of :meth:`set_initial_tex_coord_index`."""
+    def setInitialVertexAttrIndex(self, vertex_attr_num: int, initial_vertex_attr_index: int) -> None:
+        """Java3D spelling of :meth:`set_initial_vertex_attr_index`. First referenced element of vertex attribute ``vertex_attr_num`` used (BY_REFERENCE, not INTERLEAVED; ALLOW_COUNT_WRITE). IndexError for a vertexAttrNum out of range (Java's ArrayIndexOutOfBoundsException)."""
     def setInitialVertexIndex(self, initial_vertex_index: int) -> None:
         """Java3D spelling of :meth:`set_initial_vertex_index`. First vertex used (ALLOW_COUNT_WRITE); not in BY_REFERENCE (non-interleaved) mode."""
     def setInterleavedVertexBuffer(self, vertex_data: J3DBuffer | None) -> None:
@@ -1892,6 +1966,14 @@ class GeometryArray(Geometry):
         """Java3D spelling of :meth:`set_texture_coordinates`. ``(texCoordSet, index, texCoords[, start, length])``, or deprecated ``(index, texCoords, ...)``."""
     def setValidVertexCount(self, valid_vertex_count: int) -> None:
         """Java3D spelling of :meth:`set_valid_vertex_count`. Set the valid vertex count (ALLOW_COUNT_WRITE); each initial index + count must fit."""
+    def setVertexAttr(self, vertex_attr_num: int, index: int, vertex_attr: Any) -> None:
+        """Java3D spelling of :meth:`set_vertex_attr`. Set one vertex attribute (ALLOW_VERTEX_ATTR_WRITE): Java's ``float[]`` (its first ``size`` values are used) or a Point2f / Point3f / Point4f of the attribute's size (else IllegalStateException, as Java3D). IndexError for an index or vertexAttrNum out of range, or fewer than ``size`` values."""
+    def setVertexAttrRefBuffer(self, vertex_attr_num: int, vertex_attrs: J3DBuffer | None) -> None:
+        """Java3D spelling of :meth:`set_vertex_attr_ref_buffer`. Reference a J3DBuffer of ``size * n`` floats (USE_NIO_BUFFER; a buffer of bytes is IllegalArgumentException, as Java3D's FloatBuffer rule)."""
+    def setVertexAttrRefFloat(self, vertex_attr_num: int, vertex_attrs: Any) -> None:
+        """Java3D spelling of :meth:`set_vertex_attr_ref_float`. Reference ``size * n`` floats for vertex attribute ``vertex_attr_num`` (no copy for a float32 ndarray; None clears it, and a geometry with a cleared attribute draws nothing, as Java3D)."""
+    def setVertexAttrs(self, vertex_attr_num: int, index: int, vertex_attrs: Any, start: int = ..., length: int | None = ...) -> None:
+        """Java3D spelling of :meth:`set_vertex_attrs`. Set vertex attributes from ``index``: flat floats (``len // size`` attributes), an array of Point2f/3f/4f, or an ``(n, size)`` array; ``start`` / ``length`` pick a range of the source (in attributes), as Java's 5-argument forms."""
     def set_color(self, index: int, *color: Any) -> None:
         """Set one color: Color3f (COLOR_3) / Color4f (COLOR_4), 3|4 floats or a sequence."""
     def set_color_ref3b(self, colors: Any) -> None:
@@ -1928,6 +2010,8 @@ class GeometryArray(Geometry):
         """First referenced coordinate used (BY_REFERENCE only)."""
     def set_initial_normal_index(self, initial_normal_index: int) -> None: ...
     def set_initial_tex_coord_index(self, tex_coord_set: int, initial_tex_coord_index: int) -> None: ...
+    def set_initial_vertex_attr_index(self, vertex_attr_num: int, initial_vertex_attr_index: int) -> None:
+        """First referenced element of vertex attribute ``vertex_attr_num`` used (BY_REFERENCE, not INTERLEAVED; ALLOW_COUNT_WRITE). IndexError for a vertexAttrNum out of range (Java's ArrayIndexOutOfBoundsException)."""
     def set_initial_vertex_index(self, initial_vertex_index: int) -> None:
         """First vertex used (ALLOW_COUNT_WRITE); not in BY_REFERENCE (non-interleaved) mode."""
     def set_interleaved_vertex_buffer(self, vertex_data: J3DBuffer | None) -> None:
@@ -1953,6 +2037,14 @@ class GeometryArray(Geometry):
         """``(texCoordSet, index, texCoords[, start, length])``, or deprecated ``(index, texCoords, ...)``."""
     def set_valid_vertex_count(self, valid_vertex_count: int) -> None:
         """Set the valid vertex count (ALLOW_COUNT_WRITE); each initial index + count must fit."""
+    def set_vertex_attr(self, vertex_attr_num: int, index: int, vertex_attr: Any) -> None:
+        """Set one vertex attribute (ALLOW_VERTEX_ATTR_WRITE): Java's ``float[]`` (its first ``size`` values are used) or a Point2f / Point3f / Point4f of the attribute's size (else IllegalStateException, as Java3D). IndexError for an index or vertexAttrNum out of range, or fewer than ``size`` values."""
+    def set_vertex_attr_ref_buffer(self, vertex_attr_num: int, vertex_attrs: J3DBuffer | None) -> None:
+        """Reference a J3DBuffer of ``size * n`` floats (USE_NIO_BUFFER; a buffer of bytes is IllegalArgumentException, as Java3D's FloatBuffer rule)."""
+    def set_vertex_attr_ref_float(self, vertex_attr_num: int, vertex_attrs: Any) -> None:
+        """Reference ``size * n`` floats for vertex attribute ``vertex_attr_num`` (no copy for a float32 ndarray; None clears it, and a geometry with a cleared attribute draws nothing, as Java3D)."""
+    def set_vertex_attrs(self, vertex_attr_num: int, index: int, vertex_attrs: Any, start: int = ..., length: int | None = ...) -> None:
+        """Set vertex attributes from ``index``: flat floats (``len // size`` attributes), an array of Point2f/3f/4f, or an ``(n, size)`` array; ``start`` / ``length`` pick a range of the source (in attributes), as Java's 5-argument forms."""
     @property
     def tex_coord_set_count(self) -> int:
         """Property over :meth:`get_tex_coord_set_count` (Java3D ``getTexCoordSetCount()``)."""
@@ -1968,6 +2060,15 @@ class GeometryArray(Geometry):
         """Vertices actually used (ALLOW_COUNT_READ); the strip-count sum for strip arrays. Property over :meth:`get_valid_vertex_count` / :meth:`set_valid_vertex_count` (Java3D ``getValidVertexCount()`` / ``setValidVertexCount()``)."""
     @valid_vertex_count.setter
     def valid_vertex_count(self, value: int) -> None: ...
+    @property
+    def vertex_attr_count(self) -> int:
+        """Number of vertex attributes (0 without VERTEX_ATTRIBUTES); no capability needed (Java3D). Property over :meth:`get_vertex_attr_count` (Java3D ``getVertexAttrCount()``)."""
+    @property
+    def vertex_attr_sizes(self) -> list[Any]:
+        """Copy of vertexAttrSizes (each 1..4); fills ``out`` (Java's ``int[]``) when given. Property over :meth:`get_vertex_attr_sizes` (Java3D ``getVertexAttrSizes()``)."""
+    @property
+    def vertex_attributes(self) -> Any:
+        """One (n, size) float32 copy per vertex attribute (vertexAttrSizes[i] columns)."""
     @property
     def vertex_count(self) -> int:
         """Number of vertices (ALLOW_COUNT_READ). Property over :meth:`get_vertex_count` (Java3D ``getVertexCount()``)."""
@@ -2000,7 +2101,7 @@ class GeometryInfo(_GeometryInfoStore):
         """Reverse the winding of every primitive (for data given clockwise)."""
 
 class GeometryStripArray(_StripCounts, GeometryArray):
-    """Java3D ``GeometryStripArray`` (abstract): ``(vc, fmt[, tcs, tcsMap], stripVertexCounts)``."""
+    """Java3D ``GeometryStripArray`` (abstract): ``(vc, fmt[, tcs, tcsMap[, vertexAttrCount, vertexAttrSizes]], stripVertexCounts)``."""
     def getStripVertexCounts(self, out: Any = ...) -> list[Any]:
         """Java3D spelling of :meth:`get_strip_vertex_counts`. Copy of the strip vertex counts; fills ``out`` when given."""
     def get_strip_vertex_counts(self, out: Any = ...) -> list[Any]:
@@ -2326,6 +2427,27 @@ class ImageComponent2D(ImageComponent):
     def set(self, image: Any) -> None:
         """Replace the image (same size); by copy the data is copied, by reference the image is kept."""
 
+class ImageComponent3D(ImageComponent):
+    """Java3D ``ImageComponent3D``: ``depth`` 2D images (slices) of one size, a Texture3D level."""
+    def __init__(self, format: int, *args: Any, by_reference: bool | None = ..., y_up: bool | None = ..., width: int | None = ..., height: int | None = ..., depth: int | None = ..., images: Any = ...) -> None: ...
+    @property
+    def depth(self) -> int:
+        """Read-only: get_depth()."""
+    def getDepth(self) -> int:
+        """Java3D spelling of :meth:`get_depth`. Java3D ``getDepth()``: the number of slices. Needs ALLOW_SIZE_READ when live or compiled."""
+    def getImage(self, index: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_image`. Java3D ``getImage()`` (a list: every slice) or ``getImage(index)`` (one slice)."""
+    def getRenderedImage(self, index: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_rendered_image`. Same as :meth:`get_image` (there is one image class here)."""
+    def get_depth(self) -> int:
+        """Java3D ``getDepth()``: the number of slices. Needs ALLOW_SIZE_READ when live or compiled."""
+    def get_image(self, index: Any = ...) -> Any:
+        """Java3D ``getImage()`` (a list: every slice) or ``getImage(index)`` (one slice)."""
+    def get_rendered_image(self, index: Any = ...) -> Any:
+        """Same as :meth:`get_image` (there is one image class here)."""
+    def set(self, *args: Any) -> None:
+        """Java3D ``set(images[])`` (every slice; as many images as the depth) or ``set(index, image)``."""
+
 class ImageException(RuntimeError):
     """Java3D ``com.sun.j3d.utils.image.ImageException``: an image could not be loaded."""
     def __init__(self, message: str, filename: str | None = ...) -> None: ...
@@ -2334,7 +2456,7 @@ class IncorrectFormatException(RuntimeError):
     """Java3D ``com.sun.j3d.loaders.IncorrectFormatException``: the file is not of the loader's format."""
 
 class IndexedGeometryArray(GeometryArray):
-    """Java3D ``IndexedGeometryArray`` (abstract): ``(vc, fmt[, tcs, tcsMap], indexCount)``."""
+    """Java3D ``IndexedGeometryArray`` (abstract): ``(vc, fmt[, tcs, tcsMap[, vertexAttrCount, vertexAttrSizes]], indexCount)``."""
     ALLOW_COLOR_INDEX_READ: int
     ALLOW_COLOR_INDEX_WRITE: int
     ALLOW_COORDINATE_INDEX_READ: int
@@ -2374,6 +2496,10 @@ class IndexedGeometryArray(GeometryArray):
         """Java3D spelling of :meth:`get_texture_coordinate_indices`. ``(texCoordSet, index[, out])`` or deprecated ``(index[, out])``; ALLOW_COORDINATE_INDEX_READ."""
     def getValidIndexCount(self) -> int:
         """Java3D spelling of :meth:`get_valid_index_count`. Indices actually drawn (the strip-count sum for strip arrays)."""
+    def getVertexAttrIndex(self, vertex_attr_num: int, index: int) -> int:
+        """Java3D spelling of :meth:`get_vertex_attr_index`. ALLOW_VERTEX_ATTR_INDEX_READ."""
+    def getVertexAttrIndices(self, vertex_attr_num: int, index: int, out: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_vertex_attr_indices`. Vertex attribute indices from ``index``: fills ``out`` or returns an int32 copy (ALLOW_VERTEX_ATTR_INDEX_READ)."""
     def get_color_index(self, index: int) -> int: ...
     def get_color_indices(self, index: int, out: Any = ...) -> Any: ...
     def get_coord_indices_ref(self) -> Any: ...
@@ -2390,6 +2516,10 @@ class IndexedGeometryArray(GeometryArray):
         """``(texCoordSet, index[, out])`` or deprecated ``(index[, out])``; ALLOW_COORDINATE_INDEX_READ."""
     def get_valid_index_count(self) -> int:
         """Indices actually drawn (the strip-count sum for strip arrays)."""
+    def get_vertex_attr_index(self, vertex_attr_num: int, index: int) -> int:
+        """ALLOW_VERTEX_ATTR_INDEX_READ."""
+    def get_vertex_attr_indices(self, vertex_attr_num: int, index: int, out: Any = ...) -> Any:
+        """Vertex attribute indices from ``index``: fills ``out`` or returns an int32 copy (ALLOW_VERTEX_ATTR_INDEX_READ)."""
     @property
     def index_count(self) -> int:
         """Property over :meth:`get_index_count` (Java3D ``getIndexCount()``)."""
@@ -2418,6 +2548,8 @@ class IndexedGeometryArray(GeometryArray):
         """Java3D spelling of :meth:`set_initial_normal_index`."""
     def setInitialTexCoordIndex(self, tex_coord_set: int, initial_tex_coord_index: int) -> None:
         """Java3D spelling of :meth:`set_initial_tex_coord_index`."""
+    def setInitialVertexAttrIndex(self, vertex_attr_num: int, initial_vertex_attr_index: int) -> None:
+        """Java3D spelling of :meth:`set_initial_vertex_attr_index`."""
     def setInitialVertexIndex(self, initial_vertex_index: int) -> None:
         """Java3D spelling of :meth:`set_initial_vertex_index`."""
     def setNormalIndex(self, index: int, normal_index: int) -> None:
@@ -2432,6 +2564,10 @@ class IndexedGeometryArray(GeometryArray):
         """Java3D spelling of :meth:`set_valid_index_count`. Set validIndexCount (ALLOW_COUNT_WRITE): ``initialIndexIndex + validIndexCount <= indexCount``."""
     def setValidVertexCount(self, valid_vertex_count: int) -> None:
         """Java3D spelling of :meth:`set_valid_vertex_count`."""
+    def setVertexAttrIndex(self, vertex_attr_num: int, index: int, vertex_attr_index: int) -> None:
+        """Java3D spelling of :meth:`set_vertex_attr_index`. The index of vertex attribute ``vertex_attr_num`` at index position ``index`` (ALLOW_VERTEX_ATTR_INDEX_WRITE; not under USE_COORD_INDEX_ONLY: IllegalStateException)."""
+    def setVertexAttrIndices(self, vertex_attr_num: int, index: int, vertex_attr_indices: Any) -> None:
+        """Java3D spelling of :meth:`set_vertex_attr_indices`."""
     def set_color_index(self, index: int, color_index: int) -> None: ...
     def set_color_indices(self, index: int, color_indices: Any) -> None: ...
     def set_coord_indices_ref(self, coord_indices: Any) -> None:
@@ -2444,6 +2580,7 @@ class IndexedGeometryArray(GeometryArray):
         """First index drawn (ALLOW_COUNT_WRITE)."""
     def set_initial_normal_index(self, initial_normal_index: int) -> None: ...
     def set_initial_tex_coord_index(self, tex_coord_set: int, initial_tex_coord_index: int) -> None: ...
+    def set_initial_vertex_attr_index(self, vertex_attr_num: int, initial_vertex_attr_index: int) -> None: ...
     def set_initial_vertex_index(self, initial_vertex_index: int) -> None: ...
     def set_normal_index(self, index: int, normal_index: int) -> None: ...
     def set_normal_indices(self, index: int, normal_indices: Any) -> None: ...
@@ -2454,6 +2591,9 @@ class IndexedGeometryArray(GeometryArray):
     def set_valid_index_count(self, valid_index_count: int) -> None:
         """Set validIndexCount (ALLOW_COUNT_WRITE): ``initialIndexIndex + validIndexCount <= indexCount``."""
     def set_valid_vertex_count(self, valid_vertex_count: int) -> None: ...
+    def set_vertex_attr_index(self, vertex_attr_num: int, index: int, vertex_attr_index: int) -> None:
+        """The index of vertex attribute ``vertex_attr_num`` at index position ``index`` (ALLOW_VERTEX_ATTR_INDEX_WRITE; not under USE_COORD_INDEX_ONLY: IllegalStateException)."""
+    def set_vertex_attr_indices(self, vertex_attr_num: int, index: int, vertex_attr_indices: Any) -> None: ...
     @property
     def valid_index_count(self) -> int:
         """Indices actually drawn (the strip-count sum for strip arrays). Property over :meth:`get_valid_index_count` / :meth:`set_valid_index_count` (Java3D ``getValidIndexCount()`` / ``setValidIndexCount()``)."""
@@ -2461,7 +2601,7 @@ class IndexedGeometryArray(GeometryArray):
     def valid_index_count(self, value: int) -> None: ...
 
 class IndexedGeometryStripArray(_StripCounts, IndexedGeometryArray):
-    """Java3D ``IndexedGeometryStripArray`` (abstract): ``(vc, fmt[, tcs, tcsMap], indexCount, counts)``."""
+    """Java3D ``IndexedGeometryStripArray`` (abstract): ``(vc, fmt[, tcs, tcsMap[, vertexAttrCount, vertexAttrSizes]], indexCount, counts)``."""
     def getStripIndexCounts(self, out: Any = ...) -> list[Any]:
         """Java3D spelling of :meth:`get_strip_index_counts`. Copy of the strip index counts; fills ``out`` when given."""
     def get_strip_index_counts(self, out: Any = ...) -> list[Any]:
@@ -3569,6 +3709,66 @@ class MediaContainer(NodeComponent):
 class MeshFileLoader(LoaderBase):
     """Loads ``.ply``, ``.stl`` and ``.off`` files (module doc)."""
     def load(self, path: Any) -> SceneBase: ...
+
+class ModelClip(_RegionScopedLeaf):
+    """Java3D ``ModelClip()``, ``ModelClip(planes)``, ``ModelClip(planes, enables)`` (module doc)."""
+    ALLOW_ENABLE_READ: int
+    ALLOW_ENABLE_WRITE: int
+    ALLOW_INFLUENCING_BOUNDS_READ: int
+    ALLOW_INFLUENCING_BOUNDS_WRITE: int
+    ALLOW_PLANE_READ: int
+    ALLOW_PLANE_WRITE: int
+    ALLOW_SCOPE_READ: int
+    ALLOW_SCOPE_WRITE: int
+    def __init__(self, planes: Any = ..., enables: Any = ...) -> None: ...
+    def cloneNode(self, force_duplicate: bool = ...) -> ModelClip:
+        """Java3D spelling of :meth:`clone_node`. Java3D ``cloneNode``: a new ModelClip with this one's planes, enables, region and scopes."""
+    def clone_node(self, force_duplicate: bool = ...) -> ModelClip:
+        """Java3D ``cloneNode``: a new ModelClip with this one's planes, enables, region and scopes."""
+    @property
+    def enables(self) -> list[Any]:
+        """Java3D ``getEnables(boolean[])``: fills ``enables`` (and returns it), or returns a new list. Property over :meth:`get_enables` / :meth:`set_enables` (Java3D ``getEnables()`` / ``setEnables()``)."""
+    @enables.setter
+    def enables(self, value: Any) -> None: ...
+    def getEnable(self, plane_num: int) -> bool:
+        """Java3D spelling of :meth:`get_enable`. Java3D ``getEnable(planeNum)``: whether plane ``plane_num`` (0..5) is on."""
+    def getEnables(self, enables: Any = ...) -> list[Any]:
+        """Java3D spelling of :meth:`get_enables`. Java3D ``getEnables(boolean[])``: fills ``enables`` (and returns it), or returns a new list."""
+    def getPlane(self, plane_num: int, plane: Any = ...) -> Vector4d:
+        """Java3D spelling of :meth:`get_plane`. Java3D ``getPlane(planeNum, Vector4d)``: fills ``plane`` when given; returns the plane."""
+    def getPlanes(self, planes: Any = ...) -> list[Any]:
+        """Java3D spelling of :meth:`get_planes`. Java3D ``getPlanes(Vector4d[])``: fills the six Vector4d of ``planes`` (and returns it), or returns a new list of six Vector4d."""
+    def get_enable(self, plane_num: int) -> bool:
+        """Java3D ``getEnable(planeNum)``: whether plane ``plane_num`` (0..5) is on."""
+    def get_enables(self, enables: Any = ...) -> list[Any]:
+        """Java3D ``getEnables(boolean[])``: fills ``enables`` (and returns it), or returns a new list."""
+    def get_plane(self, plane_num: int, plane: Any = ...) -> Vector4d:
+        """Java3D ``getPlane(planeNum, Vector4d)``: fills ``plane`` when given; returns the plane."""
+    def get_planes(self, planes: Any = ...) -> list[Any]:
+        """Java3D ``getPlanes(Vector4d[])``: fills the six Vector4d of ``planes`` (and returns it), or returns a new list of six Vector4d."""
+    @property
+    def planes(self) -> list[Any]:
+        """Java3D ``getPlanes(Vector4d[])``: fills the six Vector4d of ``planes`` (and returns it), or returns a new list of six Vector4d. Property over :meth:`get_planes` / :meth:`set_planes` (Java3D ``getPlanes()`` / ``setPlanes()``)."""
+    @planes.setter
+    def planes(self, value: Any) -> None: ...
+    def render_data(self) -> dict[Any, Any]:
+        """Java3D ``ModelClipRetained`` state, for the renderer: :meth:`RegionScopedLeaf.render_data` plus ``planes`` (six ``(A, B, C, D)``, local, kept where ``A x + B y + C z + D <= 0``) and ``enables`` (six bools)."""
+    def setEnable(self, plane_num: int, enable: bool) -> None:
+        """Java3D spelling of :meth:`set_enable`. Java3D ``setEnable(planeNum, enable)``: turn plane ``plane_num`` (0..5) on or off."""
+    def setEnables(self, enables: Any) -> None:
+        """Java3D spelling of :meth:`set_enables`. Java3D ``setEnables(boolean[])``: the six enable flags."""
+    def setPlane(self, plane_num: int, plane: Any) -> None:
+        """Java3D spelling of :meth:`set_plane`. Java3D ``setPlane(planeNum, Vector4d)``: plane ``plane_num`` (0..5), copied."""
+    def setPlanes(self, planes: Any) -> None:
+        """Java3D spelling of :meth:`set_planes`. Java3D ``setPlanes(Vector4d[])``: all six planes, copied (local coordinates)."""
+    def set_enable(self, plane_num: int, enable: bool) -> None:
+        """Java3D ``setEnable(planeNum, enable)``: turn plane ``plane_num`` (0..5) on or off."""
+    def set_enables(self, enables: Any) -> None:
+        """Java3D ``setEnables(boolean[])``: the six enable flags."""
+    def set_plane(self, plane_num: int, plane: Any) -> None:
+        """Java3D ``setPlane(planeNum, Vector4d)``: plane ``plane_num`` (0..5), copied."""
+    def set_planes(self, planes: Any) -> None:
+        """Java3D ``setPlanes(Vector4d[])``: all six planes, copied (local coordinates)."""
 
 class MouseBehavior(Behavior):
     """Java3D ``MouseBehavior``: the state and the event handling the mouse manipulators share (abstract)."""
@@ -5234,6 +5434,142 @@ class Quat4d(_QuatBase, Tuple4d):
 class Quat4f(_QuatBase, Tuple4f):
     """javax.vecmath ``Quat4f``: a quaternion (x, y, z, w) stored as float32."""
 
+class Raster(Geometry):
+    """Java3D ``Raster``: an image drawn at a projected point, unscaled (see the module docstring)."""
+    ALLOW_CLIP_MODE_READ: int
+    ALLOW_CLIP_MODE_WRITE: int
+    ALLOW_DEPTH_COMPONENT_READ: int
+    ALLOW_DEPTH_COMPONENT_WRITE: int
+    ALLOW_IMAGE_READ: int
+    ALLOW_IMAGE_WRITE: int
+    ALLOW_OFFSET_READ: int
+    ALLOW_OFFSET_WRITE: int
+    ALLOW_POSITION_READ: int
+    ALLOW_POSITION_WRITE: int
+    ALLOW_SIZE_READ: int
+    ALLOW_SIZE_WRITE: int
+    ALLOW_TYPE_READ: int
+    CLIP_IMAGE: int
+    CLIP_POSITION: int
+    RASTER_COLOR: int
+    RASTER_COLOR_DEPTH: int
+    RASTER_DEPTH: int
+    def __init__(self, *args: Any, position: Any = ..., type: Any = ..., clip_mode: Any = ..., src_offset: Any = ..., size: Any = ..., dst_offset: Any = ..., image: Any = ..., depth_component: Any = ...) -> None: ...
+    @property
+    def clip_mode(self) -> int:
+        """Java ``getClipMode``. Property over :meth:`get_clip_mode` / :meth:`set_clip_mode` (Java3D ``getClipMode()`` / ``setClipMode()``)."""
+    @clip_mode.setter
+    def clip_mode(self, value: int) -> None: ...
+    @property
+    def depth_component(self) -> DepthComponent | None:
+        """Java ``getDepthComponent``. Property over :meth:`get_depth_component` / :meth:`set_depth_component` (Java3D ``getDepthComponent()`` / ``setDepthComponent()``)."""
+    @depth_component.setter
+    def depth_component(self, value: DepthComponent | None) -> None: ...
+    @property
+    def dst_offset(self) -> Any:
+        """Java ``getDstOffset(Point)``: fills ``dst_offset`` when given; always returns the offset. Property over :meth:`get_dst_offset` / :meth:`set_dst_offset` (Java3D ``getDstOffset()`` / ``setDstOffset()``)."""
+    @dst_offset.setter
+    def dst_offset(self, value: Any) -> None: ...
+    def getClipMode(self) -> int:
+        """Java3D spelling of :meth:`get_clip_mode`. Java ``getClipMode``."""
+    def getDepthComponent(self) -> DepthComponent | None:
+        """Java3D spelling of :meth:`get_depth_component`. Java ``getDepthComponent``."""
+    def getDstOffset(self, dst_offset: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_dst_offset`. Java ``getDstOffset(Point)``: fills ``dst_offset`` when given; always returns the offset."""
+    def getImage(self) -> ImageComponent2D | None:
+        """Java3D spelling of :meth:`get_image`. Java ``getImage``."""
+    def getOffset(self, src_offset: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_offset`. Java ``getOffset`` (deprecated since Java3D 1.3): :meth:`get_src_offset`."""
+    def getPosition(self, position: Point3f | None = ...) -> Point3f:
+        """Java3D spelling of :meth:`get_position`. Java ``getPosition(Point3f)``: fills ``position`` when given; always returns the position."""
+    def getSize(self, size: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_size`. Java ``getSize(Dimension)``: fills ``size`` (a list, or an object with ``width``/``height``) when given; always returns the size."""
+    def getSrcOffset(self, src_offset: Any = ...) -> Any:
+        """Java3D spelling of :meth:`get_src_offset`. Java ``getSrcOffset(Point)``: fills ``src_offset`` (a list, or an object with ``x``/``y``) when given; always returns the offset."""
+    def getType(self) -> int:
+        """Java3D spelling of :meth:`get_type`. Java ``getType``."""
+    def get_clip_mode(self) -> int:
+        """Java ``getClipMode``."""
+    def get_depth_component(self) -> DepthComponent | None:
+        """Java ``getDepthComponent``."""
+    def get_dst_offset(self, dst_offset: Any = ...) -> Any:
+        """Java ``getDstOffset(Point)``: fills ``dst_offset`` when given; always returns the offset."""
+    def get_image(self) -> ImageComponent2D | None:
+        """Java ``getImage``."""
+    def get_offset(self, src_offset: Any = ...) -> Any:
+        """Java ``getOffset`` (deprecated since Java3D 1.3): :meth:`get_src_offset`."""
+    def get_position(self, position: Point3f | None = ...) -> Point3f:
+        """Java ``getPosition(Point3f)``: fills ``position`` when given; always returns the position."""
+    def get_size(self, size: Any = ...) -> Any:
+        """Java ``getSize(Dimension)``: fills ``size`` (a list, or an object with ``width``/``height``) when given; always returns the size."""
+    def get_src_offset(self, src_offset: Any = ...) -> Any:
+        """Java ``getSrcOffset(Point)``: fills ``src_offset`` (a list, or an object with ``x``/``y``) when given; always returns the offset."""
+    def get_type(self) -> int:
+        """Java ``getType``."""
+    @property
+    def image(self) -> ImageComponent2D | None:
+        """Java ``getImage``. Property over :meth:`get_image` / :meth:`set_image` (Java3D ``getImage()`` / ``setImage()``)."""
+    @image.setter
+    def image(self, value: ImageComponent2D | None) -> None: ...
+    @property
+    def position(self) -> Point3f:
+        """Java ``getPosition(Point3f)``: fills ``position`` when given; always returns the position. Property over :meth:`get_position` / :meth:`set_position` (Java3D ``getPosition()`` / ``setPosition()``)."""
+    @position.setter
+    def position(self, value: Any) -> None: ...
+    def render_data(self) -> dict[Any, Any]:
+        """Java3D ``RasterRetained`` state, for the renderer (no capability is checked)."""
+    def setClipMode(self, clip_mode: int) -> None:
+        """Java3D spelling of :meth:`set_clip_mode`. Java ``setClipMode``: CLIP_POSITION (the default) or CLIP_IMAGE (see the module docstring)."""
+    def setDepthComponent(self, depth_component: DepthComponent | None) -> None:
+        """Java3D spelling of :meth:`set_depth_component`. Java ``setDepthComponent``: the depth values (RASTER_DEPTH, RASTER_COLOR_DEPTH; see the module doc)."""
+    def setDstOffset(self, x_dst_offset: Any, y_dst_offset: Any = ...) -> None:
+        """Java3D spelling of :meth:`set_dst_offset`. Java ``setDstOffset(int, int)`` / ``setDstOffset(Point)`` (Java3D 1.3): pixels added to the projected position (x right, y down)."""
+    def setImage(self, image: ImageComponent2D | None) -> None:
+        """Java3D spelling of :meth:`set_image`. Java ``setImage``: the colour image (RASTER_COLOR, RASTER_COLOR_DEPTH)."""
+    def setOffset(self, x_src_offset: Any, y_src_offset: Any = ...) -> None:
+        """Java3D spelling of :meth:`set_offset`. Java ``setOffset`` (deprecated since Java3D 1.3): :meth:`set_src_offset`."""
+    def setPosition(self, position: Any) -> None:
+        """Java3D spelling of :meth:`set_position`. Java ``setPosition(Point3f)``: the point (object coordinates) the image's upper-left corner is drawn at."""
+    def setSize(self, width: Any, height: Any = ...) -> None:
+        """Java3D spelling of :meth:`set_size`. Java ``setSize(int, int)`` / ``setSize(Dimension)``: how many columns and rows of the image are drawn."""
+    def setSrcOffset(self, x_src_offset: Any, y_src_offset: Any = ...) -> None:
+        """Java3D spelling of :meth:`set_src_offset`. Java ``setSrcOffset(int, int)`` / ``setSrcOffset(Point)``: the first image pixel drawn."""
+    def setType(self, type: int) -> None:
+        """Java3D spelling of :meth:`set_type`. Java ``setType``: RASTER_COLOR, RASTER_DEPTH or RASTER_COLOR_DEPTH; only before live or compiled (RestrictedAccessException)."""
+    def set_clip_mode(self, clip_mode: int) -> None:
+        """Java ``setClipMode``: CLIP_POSITION (the default) or CLIP_IMAGE (see the module docstring)."""
+    def set_depth_component(self, depth_component: DepthComponent | None) -> None:
+        """Java ``setDepthComponent``: the depth values (RASTER_DEPTH, RASTER_COLOR_DEPTH; see the module doc)."""
+    def set_dst_offset(self, x_dst_offset: Any, y_dst_offset: Any = ...) -> None:
+        """Java ``setDstOffset(int, int)`` / ``setDstOffset(Point)`` (Java3D 1.3): pixels added to the projected position (x right, y down)."""
+    def set_image(self, image: ImageComponent2D | None) -> None:
+        """Java ``setImage``: the colour image (RASTER_COLOR, RASTER_COLOR_DEPTH)."""
+    def set_offset(self, x_src_offset: Any, y_src_offset: Any = ...) -> None:
+        """Java ``setOffset`` (deprecated since Java3D 1.3): :meth:`set_src_offset`."""
+    def set_position(self, position: Any) -> None:
+        """Java ``setPosition(Point3f)``: the point (object coordinates) the image's upper-left corner is drawn at."""
+    def set_size(self, width: Any, height: Any = ...) -> None:
+        """Java ``setSize(int, int)`` / ``setSize(Dimension)``: how many columns and rows of the image are drawn."""
+    def set_src_offset(self, x_src_offset: Any, y_src_offset: Any = ...) -> None:
+        """Java ``setSrcOffset(int, int)`` / ``setSrcOffset(Point)``: the first image pixel drawn."""
+    def set_type(self, type: int) -> None:
+        """Java ``setType``: RASTER_COLOR, RASTER_DEPTH or RASTER_COLOR_DEPTH; only before live or compiled (RestrictedAccessException)."""
+    @property
+    def size(self) -> Any:
+        """Java ``getSize(Dimension)``: fills ``size`` (a list, or an object with ``width``/``height``) when given; always returns the size. Property over :meth:`get_size` / :meth:`set_size` (Java3D ``getSize()`` / ``setSize()``)."""
+    @size.setter
+    def size(self, value: Any) -> None: ...
+    @property
+    def src_offset(self) -> Any:
+        """Java ``getSrcOffset(Point)``: fills ``src_offset`` (a list, or an object with ``x``/``y``) when given; always returns the offset. Property over :meth:`get_src_offset` / :meth:`set_src_offset` (Java3D ``getSrcOffset()`` / ``setSrcOffset()``)."""
+    @src_offset.setter
+    def src_offset(self, value: Any) -> None: ...
+    @property
+    def type(self) -> int:
+        """Java ``getType``. Property over :meth:`get_type` / :meth:`set_type` (Java3D ``getType()`` / ``setType()``)."""
+    @type.setter
+    def type(self, value: int) -> None: ...
+
 class RealTimeClock(Clock):
     """Wall time since the clock was made (``time.monotonic``), for windows running in real time."""
     def __init__(self) -> None: ...
@@ -6018,7 +6354,7 @@ class ShaderAttributeArray(ShaderAttributeObject):
     def length(self) -> int:
         """Java3D ``length()``: the number of values (``ALLOW_VALUE_READ`` when live or compiled)."""
     def render_data(self) -> dict[Any, Any]:
-        """``name``, ``kind`` (GLSL element type), ``count`` and ``values`` (all elements, flat)."""
+        """``name``, ``kind`` (GLSL element type), ``count``, ``values`` (all elements, flat) and ``array`` (True)."""
     def setValue(self, *args: Any) -> None:
         """Java3D spelling of :meth:`set_value`. Java3D ``setValue(Object[])`` (all values; the length may change) / ``setValue(index, value)``."""
     def set_value(self, *args: Any) -> None:
@@ -6069,7 +6405,7 @@ class ShaderAttributeSet(NodeComponent):
     def remove(self, attr: Any) -> None:
         """Java3D ``remove(String)`` (the attribute of that name) / ``remove(ShaderAttribute)`` (that very attribute only, not another of the same name); nothing happens if it is not in the set."""
     def render_data(self) -> tuple[Any, ...]:
-        """The attributes' values as drawn: a tuple of their ``render_data()`` dicts, read without checks."""
+        """The attributes' values as drawn: a tuple of their ``render_data()`` dicts, read without checks, each with ``attribute``: the ShaderAttribute itself (for error reports)."""
     def size(self) -> int:
         """Java3D ``size()``: the number of attributes."""
 
@@ -6081,7 +6417,7 @@ class ShaderAttributeValue(ShaderAttributeObject):
     def get_value(self) -> Any:
         """Java3D ``getValue()``: a copy of the value (needs ``ALLOW_VALUE_READ`` when live or compiled)."""
     def render_data(self) -> dict[Any, Any]:
-        """``name``, ``kind`` (GLSL type), ``count`` (1) and ``values`` (flat, matrices row-major)."""
+        """``name``, ``kind`` (GLSL type), ``count`` (1), ``values`` (flat, matrices row-major) and ``array`` (False)."""
     def setValue(self, value: Any) -> None:
         """Java3D spelling of :meth:`set_value`. Java3D ``setValue(Object)``: a new value of the same class as the first."""
     def set_value(self, value: Any) -> None:
@@ -6091,6 +6427,113 @@ class ShaderAttributeValue(ShaderAttributeObject):
         """Java3D ``getValue()``: a copy of the value (needs ``ALLOW_VALUE_READ`` when live or compiled). Property over :meth:`get_value` / :meth:`set_value` (Java3D ``getValue()`` / ``setValue()``)."""
     @value.setter
     def value(self, value: Any) -> None: ...
+
+class ShaderError(_JavaNames):
+    """Java3D ``ShaderError()`` / ``ShaderError(errorCode, errorMessage)``: the details of one shader error."""
+    COMPILE_ERROR: int
+    LINK_ERROR: int
+    NO_ERROR: int
+    SHADER_ATTRIBUTE_LOOKUP_ERROR: int
+    SHADER_ATTRIBUTE_NAME_NOT_SET_ERROR: int
+    SHADER_ATTRIBUTE_TYPE_ERROR: int
+    UNSUPPORTED_LANGUAGE_ERROR: int
+    VERTEX_ATTRIBUTE_LOOKUP_ERROR: int
+    def __init__(self, error_code: int = ..., error_message: str | None = ...) -> None: ...
+    @property
+    def detail_message(self) -> str | None:
+        """The detailed message: for compile and link errors, the GLSL log (not part of ``str(error)``). Property over :meth:`get_detail_message` / :meth:`set_detail_message` (Java3D ``getDetailMessage()`` / ``setDetailMessage()``)."""
+    @detail_message.setter
+    def detail_message(self, value: str | None) -> None: ...
+    @property
+    def error_code(self) -> int:
+        """Property over :meth:`get_error_code` / :meth:`set_error_code` (Java3D ``getErrorCode()`` / ``setErrorCode()``)."""
+    @error_code.setter
+    def error_code(self, value: int) -> None: ...
+    @property
+    def error_message(self) -> str | None:
+        """The short message (part of ``str(error)``). Property over :meth:`get_error_message` / :meth:`set_error_message` (Java3D ``getErrorMessage()`` / ``setErrorMessage()``)."""
+    @error_message.setter
+    def error_message(self, value: str | None) -> None: ...
+    def getCanvas3D(self) -> Any:
+        """Java3D spelling of :meth:`get_canvas3d`. The Canvas3D whose frame met the error (None when drawn without a canvas)."""
+    def getDetailMessage(self) -> str | None:
+        """Java3D spelling of :meth:`get_detail_message`. The detailed message: for compile and link errors, the GLSL log (not part of ``str(error)``)."""
+    def getErrorCode(self) -> int:
+        """Java3D spelling of :meth:`get_error_code`."""
+    def getErrorMessage(self) -> str | None:
+        """Java3D spelling of :meth:`get_error_message`. The short message (part of ``str(error)``)."""
+    def getGeometry(self) -> Any:
+        """Java3D spelling of :meth:`get_geometry`."""
+    def getShader(self) -> Any:
+        """Java3D spelling of :meth:`get_shader`. The shader that did not compile (COMPILE_ERROR), else None."""
+    def getShaderAppearance(self) -> Any:
+        """Java3D spelling of :meth:`get_shader_appearance`."""
+    def getShaderAttribute(self) -> Any:
+        """Java3D spelling of :meth:`get_shader_attribute`."""
+    def getShaderAttributeSet(self) -> Any:
+        """Java3D spelling of :meth:`get_shader_attribute_set`."""
+    def getShaderProgram(self) -> Any:
+        """Java3D spelling of :meth:`get_shader_program`."""
+    def getShape3D(self) -> Any:
+        """Java3D spelling of :meth:`get_shape3d`."""
+    def get_canvas3d(self) -> Any:
+        """The Canvas3D whose frame met the error (None when drawn without a canvas)."""
+    def get_detail_message(self) -> str | None:
+        """The detailed message: for compile and link errors, the GLSL log (not part of ``str(error)``)."""
+    def get_error_code(self) -> int: ...
+    def get_error_message(self) -> str | None:
+        """The short message (part of ``str(error)``)."""
+    def get_geometry(self) -> Any: ...
+    def get_shader(self) -> Any:
+        """The shader that did not compile (COMPILE_ERROR), else None."""
+    def get_shader_appearance(self) -> Any: ...
+    def get_shader_attribute(self) -> Any: ...
+    def get_shader_attribute_set(self) -> Any: ...
+    def get_shader_program(self) -> Any: ...
+    def get_shape3d(self) -> Any: ...
+    def printVerbose(self, print_stream: Any = ...) -> None:
+        """Java3D spelling of :meth:`print_verbose`. Java3D ``printVerbose()`` / ``printVerbose(PrintStream)``: the error, every object set and the detail message, to ``print_stream`` (default ``sys.stderr``)."""
+    def print_verbose(self, print_stream: Any = ...) -> None:
+        """Java3D ``printVerbose()`` / ``printVerbose(PrintStream)``: the error, every object set and the detail message, to ``print_stream`` (default ``sys.stderr``)."""
+    def setCanvas3D(self, canvas: Any) -> None:
+        """Java3D spelling of :meth:`set_canvas3d`."""
+    def setDetailMessage(self, detail_message: str | None) -> None:
+        """Java3D spelling of :meth:`set_detail_message`."""
+    def setErrorCode(self, error_code: int) -> None:
+        """Java3D spelling of :meth:`set_error_code`."""
+    def setErrorMessage(self, error_message: str | None) -> None:
+        """Java3D spelling of :meth:`set_error_message`."""
+    def setGeometry(self, geometry: Any) -> None:
+        """Java3D spelling of :meth:`set_geometry`."""
+    def setShader(self, shader: Any) -> None:
+        """Java3D spelling of :meth:`set_shader`."""
+    def setShaderAppearance(self, shader_app: Any) -> None:
+        """Java3D spelling of :meth:`set_shader_appearance`."""
+    def setShaderAttribute(self, shader_attribute: Any) -> None:
+        """Java3D spelling of :meth:`set_shader_attribute`."""
+    def setShaderAttributeSet(self, shader_attribute_set: Any) -> None:
+        """Java3D spelling of :meth:`set_shader_attribute_set`."""
+    def setShaderProgram(self, shader_program: Any) -> None:
+        """Java3D spelling of :meth:`set_shader_program`."""
+    def setShape3D(self, shape: Any) -> None:
+        """Java3D spelling of :meth:`set_shape3d`."""
+    def set_canvas3d(self, canvas: Any) -> None: ...
+    def set_detail_message(self, detail_message: str | None) -> None: ...
+    def set_error_code(self, error_code: int) -> None: ...
+    def set_error_message(self, error_message: str | None) -> None: ...
+    def set_geometry(self, geometry: Any) -> None: ...
+    def set_shader(self, shader: Any) -> None: ...
+    def set_shader_appearance(self, shader_app: Any) -> None: ...
+    def set_shader_attribute(self, shader_attribute: Any) -> None: ...
+    def set_shader_attribute_set(self, shader_attribute_set: Any) -> None: ...
+    def set_shader_program(self, shader_program: Any) -> None: ...
+    def set_shape3d(self, shape: Any) -> None: ...
+
+class ShaderErrorListener(_JavaNames):
+    """Java3D ``ShaderErrorListener`` (interface): override ``error_occurred(error)`` or ``errorOccurred``."""
+    def errorOccurred(self, error: ShaderError) -> None:
+        """Java3D spelling of :meth:`error_occurred`."""
+    def error_occurred(self, error: ShaderError) -> None: ...
 
 class ShaderProgram(NodeComponent):
     """Java3D ``ShaderProgram`` (abstract): the shaders of one program and its attribute names."""
@@ -6110,7 +6553,7 @@ class ShaderProgram(NodeComponent):
     def get_vertex_attr_names(self) -> Any:
         """Java3D ``getVertexAttrNames()``: a list copy, or None (needs ``ALLOW_NAMES_READ`` when live)."""
     def render_data(self) -> dict[Any, Any]:
-        """The program as drawn, read without capability checks: ``language``, ``shaders`` (a tuple of ``(shader_type, source, label)``), ``vertex_attr_names`` and ``shader_attr_names`` (tuples)."""
+        """The program as drawn, read without capability checks: ``language``, ``shaders`` (a tuple of ``(shader_type, source, label)``), ``vertex_attr_names`` and ``shader_attr_names`` (tuples), and ``shader_objects`` (the Shader objects, in the order of ``shaders``: for error reports)."""
     def setShaderAttrNames(self, names: Any) -> None:
         """Java3D spelling of :meth:`set_shader_attr_names`. Java3D ``setShaderAttrNames(String[])``: the uniform names a ShaderAttributeSet may set; a copy is kept. Raises RestrictedAccessException if live or compiled, TypeError if an entry is not a str."""
     def setShaders(self, shaders: Any) -> None:
@@ -7225,9 +7668,9 @@ class Texture(NodeComponent):
         """Java3D ``numMipMapLevels()``: ``maximum level - base level + 1`` (1 with BASE_LEVEL)."""
     def render_data(self) -> dict[Any, Any]:
         """Java3D ``TextureRetained`` state, for the renderer."""
-    def render_level_rgba(self, level: int, rows: Any = ...) -> Any:
+    def render_level_rgba(self, level: int, rows: Any = ..., layer: int = ...) -> Any:
         """Java3D ``TextureRetained`` state, for the renderer."""
-    def render_level_size(self, level: int) -> Any:
+    def render_level_size(self, level: int, layer: int = ...) -> Any:
         """Java3D ``TextureRetained`` state, for the renderer."""
     def setAnisotropicFilterDegree(self, degree: Any) -> None:
         """Java3D spelling of :meth:`set_anisotropic_filter_degree`. Java3D ``setAnisotropicFilterDegree``: the degree of anisotropy (>= 1.0)."""
@@ -7350,6 +7793,34 @@ class Texture2D(Texture):
         """Java3D ``setDetailTextureLevel`` (>= 0)."""
     def set_detail_texture_mode(self, value: Any) -> Any:
         """Java3D ``setDetailTextureMode()``: set the detail texture mode."""
+
+class Texture3D(Texture):
+    """Java3D ``Texture3D``: a volume of ``depth`` slices, each ``width`` x ``height``, sampled at (s, t, r)."""
+    def __init__(self, *args: Any, **kwargs: Any) -> None: ...
+    @property
+    def boundary_mode_r(self) -> Any:
+        """Java3D ``getBoundaryModeR()``: the boundary mode of the R coordinate. Property over :meth:`get_boundary_mode_r` / :meth:`set_boundary_mode_r` (Java3D ``getBoundaryModeR()`` / ``setBoundaryModeR()``)."""
+    @boundary_mode_r.setter
+    def boundary_mode_r(self, value: Any) -> None: ...
+    @property
+    def depth(self) -> int:
+        """Read-only: get_depth()."""
+    def getBoundaryModeR(self) -> Any:
+        """Java3D spelling of :meth:`get_boundary_mode_r`. Java3D ``getBoundaryModeR()``: the boundary mode of the R coordinate."""
+    def getDepth(self) -> int:
+        """Java3D spelling of :meth:`get_depth`. Java3D ``getDepth()``: the depth of level 0 without the boundary (0 for ``Texture3D()``)."""
+    def get_boundary_mode_r(self) -> Any:
+        """Java3D ``getBoundaryModeR()``: the boundary mode of the R coordinate."""
+    def get_depth(self) -> int:
+        """Java3D ``getDepth()``: the depth of level 0 without the boundary (0 for ``Texture3D()``)."""
+    def render_data(self) -> dict[Any, Any]:
+        """Java3D ``Texture3DRetained`` state, for the renderer: Texture's, with ``target`` ``"3d"``, ``depth`` (level 0, without the boundary) and ``boundary_mode_r``."""
+    def render_level_depth(self, level: int) -> Any:
+        """Java3D ``Texture3DRetained`` state, for the renderer."""
+    def setBoundaryModeR(self, value: Any) -> Any:
+        """Java3D spelling of :meth:`set_boundary_mode_r`. Java3D ``setBoundaryModeR()``: set the boundary mode of the R coordinate."""
+    def set_boundary_mode_r(self, value: Any) -> Any:
+        """Java3D ``setBoundaryModeR()``: set the boundary mode of the R coordinate."""
 
 class TextureAttributes(NodeComponent):
     """Java3D ``TextureAttributes``: how the texture colour combines with the object colour."""
@@ -7520,6 +7991,38 @@ class TextureAttributes(NodeComponent):
         """Java3D ``getTextureTransform(Transform3D)``: copy into ``transform`` (and return it), or a copy. Property over :meth:`get_texture_transform` / :meth:`set_texture_transform` (Java3D ``getTextureTransform()`` / ``setTextureTransform()``)."""
     @texture_transform.setter
     def texture_transform(self, value: Any) -> None: ...
+
+class TextureCubeMap(Texture):
+    """Java3D ``TextureCubeMap``: a cube of six 2D images, sampled by the direction (s, t, r)."""
+    NEGATIVE_X: int
+    NEGATIVE_Y: int
+    NEGATIVE_Z: int
+    POSITIVE_X: int
+    POSITIVE_Y: int
+    POSITIVE_Z: int
+    def __init__(self, *args: Any, **kwargs: Any) -> None: ...
+    def getImage(self, *args: Any) -> Any:
+        """Java3D spelling of :meth:`get_image`. Java3D ``getImage(level, face)``: that face's ImageComponent2D of ``level``, or None."""
+    def getImages(self, *args: Any) -> Any:
+        """Java3D spelling of :meth:`get_images`. Java3D ``getImages(face)``: a list of that face's level images (None where unset), or None without size. Raises as :meth:`get_image`; NotImplementedError for ``getImages()``."""
+    def get_image(self, *args: Any) -> Any:
+        """Java3D ``getImage(level, face)``: that face's ImageComponent2D of ``level``, or None."""
+    def get_images(self, *args: Any) -> Any:
+        """Java3D ``getImages(face)``: a list of that face's level images (None where unset), or None without size. Raises as :meth:`get_image`; NotImplementedError for ``getImages()``."""
+    def render_data(self) -> dict[Any, Any]:
+        """Java3D ``TextureCubeMapRetained`` state, for the renderer: Texture's, with ``target`` ``"cube"``, ``faces`` (six tuples of level ImageComponent2Ds, POSITIVE_X first) and ``images`` (POSITIVE_X's)."""
+    def setImage(self, *args: Any) -> None:
+        """Java3D spelling of :meth:`set_image`. Java3D ``setImage(level, face, image)``: one face's image of one mipmap level (None clears it)."""
+    def setImages(self, *args: Any) -> None:
+        """Java3D spelling of :meth:`set_images`. Java3D ``setImages(face, images)``: one face's images of every level, checked before any is stored."""
+    def setMipMapMode(self, mip_map_mode: Any) -> None:
+        """Java3D spelling of :meth:`set_mip_map_mode`. Java3D ``setMipMapMode``: as Texture's, on every face's levels."""
+    def set_image(self, *args: Any) -> None:
+        """Java3D ``setImage(level, face, image)``: one face's image of one mipmap level (None clears it)."""
+    def set_images(self, *args: Any) -> None:
+        """Java3D ``setImages(face, images)``: one face's images of every level, checked before any is stored."""
+    def set_mip_map_mode(self, mip_map_mode: Any) -> None:
+        """Java3D ``setMipMapMode``: as Texture's, on every face's levels."""
 
 class TextureLoader(_JavaNames):
     """Java3D ``TextureLoader``: load an image and make a Texture2D and ImageComponent2D of it."""
@@ -8572,6 +9075,10 @@ class ViewingPlatform(BranchGroup):
 class VirtualUniverse(_JavaNames):
     """Java3D ``VirtualUniverse``: the top of the scene graph, holding Locales."""
     def __init__(self) -> None: ...
+    def addShaderErrorListener(self, listener: Any) -> None:
+        """Java3D spelling of :meth:`add_shader_error_listener`. Java3D ``addShaderErrorListener``: ``listener`` (a ShaderErrorListener, or a callable taking the ShaderError) is told of every shader error met drawing this universe; None is ignored, a listener already added is not added twice."""
+    def add_shader_error_listener(self, listener: Any) -> None:
+        """Java3D ``addShaderErrorListener``: ``listener`` (a ShaderErrorListener, or a callable taking the ShaderError) is told of every shader error met drawing this universe; None is ignored, a listener already added is not added twice."""
     @property
     def clock(self) -> Clock:
         """The clock behaviors and Alphas of this universe read (a ManualClock unless set). Property over :meth:`get_clock` / :meth:`set_clock` (Java3D ``getClock()`` / ``setClock()``)."""
@@ -8598,9 +9105,13 @@ class VirtualUniverse(_JavaNames):
         """Java3D spelling of :meth:`remove_all_locales`."""
     def removeLocale(self, locale: Locale) -> None:
         """Java3D spelling of :meth:`remove_locale`. Detach every branch graph of ``locale`` and remove it from this universe."""
+    def removeShaderErrorListener(self, listener: Any) -> None:
+        """Java3D spelling of :meth:`remove_shader_error_listener`. Java3D ``removeShaderErrorListener``: nothing happens for None or a listener not added."""
     def remove_all_locales(self) -> None: ...
     def remove_locale(self, locale: Locale) -> None:
         """Detach every branch graph of ``locale`` and remove it from this universe."""
+    def remove_shader_error_listener(self, listener: Any) -> None:
+        """Java3D ``removeShaderErrorListener``: nothing happens for None or a listener not added."""
     def set_clock(self, clock: Clock) -> None:
         """Use ``clock`` from now on (ManualClock for tests and offscreen, RealTimeClock for windows)."""
 

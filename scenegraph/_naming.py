@@ -61,6 +61,9 @@ _CAMEL_EXCEPTIONS = {
     "get_url_string": "getURLString",
     "set_url_object": "setURLObject",
     "get_url_object": "getURLObject",
+    # ShaderError: "Shape3D"
+    "get_shape3d": "getShape3D",
+    "set_shape3d": "setShape3D",
     # Text3D: "Font3D"
     "get_font3d": "getFont3D",
     "set_font3d": "setFont3D",

@@ -42,6 +42,9 @@ CLASSES = {
         WakeupOnActivation WakeupOnDeactivation WakeupOnBehaviorPost WakeupOnCollisionEntry
         WakeupOnCollisionExit WakeupOnCollisionMovement WakeupOnViewPlatformEntry WakeupOnViewPlatformExit
         WakeupOnSensorEntry WakeupOnSensorExit WakeupOnTransformChange
+        Shader SourceCodeShader ShaderProgram GLSLShaderProgram CgShaderProgram ShaderAttribute
+        ShaderAttributeObject ShaderAttributeValue ShaderAttributeArray ShaderAttributeBinding ShaderAttributeSet
+        ShaderError ShaderErrorListener
         CapabilityNotSetException RestrictedAccessException IllegalSceneGraphException
         IllegalSharingException MultipleParentException SceneGraphCycleException BadTransformException
         DanglingReferenceException IllegalRenderingStateException SoundException
@@ -73,8 +76,32 @@ NOTES = {
     "ConfiguredUniverse": ("not planned", "configuration files of multi-screen set-ups are out of scope"),
     "Soundscape": ("not planned", "sound is out of scope"),
     "AuralAttributes": ("not planned", "sound is out of scope"),
-    "GraphicsContext3D": ("not planned", "immediate mode is out of scope"),
+    "GraphicsContext3D": ("not planned", "immediate mode is out of scope; its readRaster is "
+                          "Canvas3D.read_raster"),
     "CompressedGeometry": ("not planned", "deprecated in Java3D 1.4"),
+    "TextureCubeMap": ("done", "drawn as OpenGL's cube map, faces handed over as Java3D does (yUp false: a face's "
+                       "top row is t = 1); looked up with NORMAL_MAP / REFLECTION_MAP texgen or (s, t, r)"),
+    "Texture3D": ("done", "drawn as a GL_TEXTURE_3D with its R boundary mode; a level image's depth is checked too "
+                  "(Java3D checks only its width and height)"),
+    "ImageComponent3D": ("done", "PIL images or numpy arrays for BufferedImage / RenderedImage; no NioImageBuffer, "
+                         "setSubImage or updateData; set() only before live or compiled, as Java3D's code"),
+    "CgShaderProgram": ("not planned", "Java3D's JOGL pipeline dropped Cg: GLSLShaderProgram only"),
+    "ShaderAttributeBinding": ("done", "unsupported in Java3D too: the constructor raises NotImplementedError "
+                               "(UnsupportedOperationException)"),
+    "ShaderError": ("done", "compile, link, lookup and type errors reported; with no ShaderErrorListener a compile "
+                    "or link error raises ShaderProgramError from the frame (Java3D's default listener prints to "
+                    "stderr and draws on)"),
+    "ShaderErrorListener": ("done", "called once the frame is drawn, on the thread that drew it (Java3D: its "
+                            "notification thread); a failed program's shapes are drawn without it"),
+    "GeometryArray": ("done", "VERTEX_ATTRIBUTES by copy, by reference and in J3DBuffers, drawn by GLSL programs "
+                      "(at most 6 attributes bound)"),
+    "Raster": ("partial", "RASTER_COLOR drawn as Java3D places it (position, src/dst offsets, size, CLIP_POSITION / "
+               "CLIP_IMAGE, depth-tested, transparency); RASTER_DEPTH is not drawn (RASTER_COLOR_DEPTH draws the "
+               "colour); read back with Canvas3D.read_raster"),
+    "DepthComponent": ("done", "DepthComponentFloat, DepthComponentInt and DepthComponentNative; filled by "
+                       "Canvas3D.read_raster (window depth as GL_FLOAT / GL_UNSIGNED_INT reads it)"),
+    "ModelClip": ("done", "one per shape, the closest (getInfluencingModelClip); drawn as gl_ClipDistance; "
+                  "ShaderAppearance programs and glTF PBR shapes are not clipped"),
 }
 
 _SUBPACKAGES = ("nodes", "components", "behaviors", "view", "utils.universe", "utils.audio", "utils.geometry",

@@ -36,9 +36,12 @@ Per primitive
     with its mesh, :mod:`._textures`) is bound to texture unit 0; its
     texture-unit uniforms (mode, format, blend colour, boundary clamps,
     transform, texgen planes, COMBINE state) are re-sent only when the unit
-    differs from the one last drawn by that program in this frame.
+    differs from the one last drawn by that program in this frame.  A TextureCubeMap or Texture3D is
+    bound to its own GL target and sampled by a program variant (``J3D_SAMPLER_CUBE`` /
+    ``J3D_SAMPLER_3D``; on a multitexture unit a sampler of its own, :func:`unit_sampler`).
     Primitives whose appearance is a ShaderAppearance with a program (``ResolvedAppearance.shader``)
-    are drawn by that program, one draw call per shape (:mod:`._user_shaders`).
+    are drawn by that program, one draw call per shape (:mod:`._user_shaders`); when the program does
+    not compile or link and the universe has ShaderErrorListeners, they are drawn as above instead.
     Primitives whose material is a glTF PBR material (``PrimitiveStyle.pbr``) are drawn by pyrender's
     own program and
     ``_bind_lighting`` with the lights :class:`._scene_state.SceneState`
@@ -63,6 +66,10 @@ Differences from Java3D
       point antialiasing, raster ops, stencil.
     * glTF PBR primitives are lit by every enabled light (pyrender's shader:
       no influencing bounds or scopes, at most 4 lights per kind).
+    * A ModelClip (``DrawItem.model_clip``) clips the Java3D program's draws: its world planes, negated
+      to GL's sense, are the ``model_clip`` uniform and ``gl_ClipDistance`` (``J3D_MODEL_CLIP``), with
+      GL_CLIP_DISTANCE0..5 enabled for those draws only; glTF PBR and ShaderAppearance draws are not
+      clipped (Java3D clips a GLSL program only when it writes ``gl_ClipVertex``).
 """
 
 from __future__ import annotations
@@ -83,6 +90,7 @@ from ._instances import instance_rows  # noqa: E402
 from ._merge import merge_key, merged_draw  # noqa: E402
 from ._lighting import LightSet, fog_uniforms, normal_matrices, pack_lights  # noqa: E402
 from ._oriented import oriented_world  # noqa: E402
+from ._rasters import draw_rasters  # noqa: E402
 from ._user_shaders import UserPrograms, draw_user  # noqa: E402
 
 __all__ = ["FrameInfo", "Programs", "draw_frame", "reset_gl_state", "SHADER_DIR", "TEXTURE_UNITS"]
@@ -113,6 +121,23 @@ _CULL = {1: GL.GL_BACK, 2: GL.GL_FRONT}
 #: The most texture units a multitextured shape draws (the compile-time cap on GL_MAX_TEXTURE_IMAGE_UNITS;
 #: 8 is Mesa's fixed-function GL_MAX_TEXTURE_UNITS, what Java3D's pipeline sees there).
 TEXTURE_UNITS = 8
+#: The fragment shader's define for unit 0's sampler type (none: sampler2D), by ``TextureData.target``.
+_SAMPLER_DEFINES = {"cube": "J3D_SAMPLER_CUBE", "3d": "J3D_SAMPLER_3D"}
+_GLSL_SAMPLERS = {"cube": "samplerCube", "3d": "sampler3D"}
+#: Every target a texture unit may have bound (unbound at the end of a frame).
+_TEXTURE_TARGETS = (GL.GL_TEXTURE_2D, GL.GL_TEXTURE_CUBE_MAP, GL.GL_TEXTURE_3D)
+
+
+def unbind_targets() -> None:
+    """Unbind the 2D, cube map and 3D textures of the active texture unit."""
+    for target in _TEXTURE_TARGETS:
+        GL.glBindTexture(target, 0)
+
+
+def unit_sampler(i: int, kind: str) -> str:
+    """The sampler uniform of multitexture unit ``i`` (``kind``: its ``TextureData.target``):
+    ``unit_tex[i]`` for a 2D texture, else a sampler of its own (``unit_cube1``, ``unit_volume2``)."""
+    return f"unit_tex[{i}]" if kind == "2d" else f"unit_{'cube' if kind == 'cube' else 'volume'}{i}"
 _CLAMP = 2  # Texture.CLAMP
 _COMBINE = 6  # TextureAttributes.COMBINE
 _EMPTY_LIGHTS = LightSet()
@@ -147,7 +172,10 @@ class FrameInfo:
     merged meshes of static draws are kept while it stays the same);
     ``camera``: the frame's CameraData (OrientedShape3D draws are turned towards its eye), or None;
     ``background_draws``: the Draw records of the active Background's geometry and ``background_env``
-    that BackgroundData (its ``lights`` / ``fogs``), set by :meth:`._scene_state.SceneState.prepare`.
+    that BackgroundData (its ``lights`` / ``fogs``), set by :meth:`._scene_state.SceneState.prepare`;
+    ``rasters``: the shown DrawItems holding Rasters (``DrawItem.rasters``), in scene order, drawn by
+    :func:`._rasters.draw_rasters` after the opaque draws (those without blending) and after the
+    transparent ones (those with it).
     """
 
     __slots__ = (
@@ -163,6 +191,7 @@ class FrameInfo:
         "camera",
         "background_draws",
         "background_env",
+        "rasters",
     )
 
     def __init__(
@@ -190,6 +219,7 @@ class FrameInfo:
         self.freeze_transparent = freeze_transparent
         self.background_draws = []  # the active Background's geometry (Draw records), drawn at infinity
         self.background_env = None  # its BackgroundData (the branch's lights and fogs)
+        self.rasters = ()  # the shown DrawItems of Rasters (DrawItem.rasters), drawn by ._rasters
 
 
 def _is_transparent(appearance) -> bool:
@@ -210,6 +240,7 @@ class _Program:
         self.appearance = None  # the ResolvedAppearance whose uniforms were last uploaded (this frame)
         self.fog = _UNSET  # the fog uniforms last uploaded (this frame)
         self.renormalize = None  # the normalize_normals value last uploaded (this frame)
+        self.model_clip = None  # the model clip planes last uploaded (this frame)
         self.sampler_set = False
         self.units = None  # the multitexture key part (Programs.units_key), None: not multitextured
 
@@ -218,6 +249,7 @@ class _Program:
         self.unit = self.appearance = None
         self.fog = _UNSET
         self.renormalize = None
+        self.model_clip = None
 
     def loc(self, name: str) -> int:
         loc = self._locs.get(name)
@@ -290,21 +322,23 @@ class Programs:
             self._masked = _MaskPrograms(pyrender_cache.shader_dir)
         return self._masked
 
-    def get(self, prim, style, lights: LightSet, fog_mode: int) -> _Program:
+    def get(self, prim, style, lights: LightSet, fog_mode: int, model_clip: bool = False) -> _Program:
         """The program drawing ``prim`` (a pyrender Primitive) as its PrimitiveStyle ``style`` says, lit by
-        ``lights`` (when ``style.lit``), with the fog ``fog_mode`` (:func:`fog_uniforms`: 0 none).
+        ``lights`` (when ``style.lit``), with the fog ``fog_mode`` (:func:`fog_uniforms`: 0 none), writing
+        the model clip distances when ``model_clip`` (``J3D_MODEL_CLIP``).
 
         One program per combination met (the lights' kinds in order, the fog, the alpha test and screen
         door on or off, the colour target of vertex colours), each with only the code it needs."""
         app = style.appearance
         lit = style.lit
         textured = style.texture is not None
+        sampler = style.texture.sg_data.target if textured else None  # "2d", "cube" or "3d"
         units = self.units_key(style)
         kinds = lights.kinds if lit else None
         colored = prim.buf_flags & BufFlags.COLOR_0
         target = app.material.color_target if lit and colored and app.use_vertex_colors else None
         key = (prim.buf_flags, lit, app.flat, lit and app.two_sided, textured, kinds, fog_mode,
-               app.alpha_function != 0, app.screen_door > 0.0, target, units)
+               app.alpha_function != 0, app.screen_door > 0.0, target, units, model_clip, sampler)
         program = self._programs.get(key)
         if program is None:
             defines = {"J3D_MAX_LIGHTS": max(1, len(kinds or ""))}
@@ -321,6 +355,8 @@ class Programs:
                     loc += 1
             if textured:
                 defines["J3D_TEXTURE"] = 1
+                if sampler in _SAMPLER_DEFINES:
+                    defines[_SAMPLER_DEFINES[sampler]] = 1
             if prim.buf_flags & BufFlags.COLOR_0:
                 defines["COLOR_0_LOC"] = loc
                 loc += 1
@@ -345,6 +381,8 @@ class Programs:
                 defines["J3D_FLAT"] = 1
             if key[3]:
                 defines["J3D_TWO_SIDED"] = 1
+            if model_clip:
+                defines["J3D_MODEL_CLIP"] = 1
             gl_program = self._cache.get_program("j3d.vert", "j3d.frag", defines=defines)
             if not gl_program._in_context():
                 gl_program._add_to_context()
@@ -361,21 +399,31 @@ class Programs:
         return self._unit_limit
 
     def units_key(self, style):
-        """The multitexture part of a program's key: per unit its texture coordinate column (-1: none)
-        or None (off); None when ``style`` is not multitextured, or when its last enabled unit is past
-        :meth:`unit_limit` (Java3D's ``TextureBin.updateAttributes`` then turns texturing off)."""
+        """The multitexture part of a program's key: per unit ``(texture coordinate column (-1: none),
+        texture target)`` or None (off); None when ``style`` is not multitextured, or when its last
+        enabled unit is past :meth:`unit_limit` (Java3D's ``TextureBin.updateAttributes`` then turns
+        texturing off)."""
         if not style.units or len(style.units) > self.unit_limit():
             return None
-        return tuple(None if t is None else slot for t, slot in zip(style.units, style.unit_slots))
+        units = zip(style.units, style.unit_slots)
+        return tuple(None if t is None else (slot, t.sg_data.target) for t, slot in units)
 
     @staticmethod
     def _unit_defines(defines: dict, units: tuple, coord_loc: int) -> None:
         """The defines of a multitextured program (see ``shaders/j3d.vert``)."""
         defines["J3D_UNITS"] = len(units)
-        on = [(i, slot) for i, slot in enumerate(units) if slot is not None]
-        defines["J3D_UNIT_SOURCES"] = " ".join(f"J3D_TC({i}, {k})" if k >= 0 else f"J3D_TC0({i})" for i, k in on)
-        defines["J3D_UNIT_ENVS"] = " ".join(f"J3D_ENV({i})" for i, _ in on)
-        columns = 1 + max(k for _, k in on)
+        on = [(i, unit[0], unit[1]) for i, unit in enumerate(units) if unit is not None]
+        defines["J3D_UNIT_SOURCES"] = " ".join(
+            f"J3D_TC({i}, {k})" if k >= 0 else f"J3D_TC0({i})" for i, k, _ in on
+        )
+        defines["J3D_UNIT_ENVS"] = " ".join(  # J3D_ENV_S: a cube map or 3D unit, through its own sampler
+            f"J3D_ENV({i})" if kind == "2d" else f"J3D_ENV_S({i}, {unit_sampler(i, kind)})" for i, _, kind in on
+        )
+        # a cube map or 3D unit's own sampler (the sampler2D array holds the 2D ones); always defined
+        defines["J3D_UNIT_SAMPLERS"] = " ".join(
+            f"uniform {_GLSL_SAMPLERS[kind]} {unit_sampler(i, kind)};" for i, _, kind in on if kind != "2d"
+        )
+        columns = 1 + max(k for _, k, _ in on)
         if columns:
             most = int(GL.glGetIntegerv(GL.GL_MAX_VERTEX_ATTRIBS))
             if coord_loc + columns > most:
@@ -427,6 +475,7 @@ class _Frame:
         self.P32 = np.ascontiguousarray(self.P, np.float32)
         self.env = info.environment
         self.light_sets: dict = {}
+        self.clip_sets: dict = {}
         self.token = object()
 
     def prepare(self, worlds: np.ndarray) -> None:
@@ -451,6 +500,37 @@ class _Frame:
             return None
         return self.env.fogs.get(key)
 
+    def model_clip(self, key):
+        """The ``model_clip`` uniform of the ModelClip ``key`` (``(6, 4)`` float32, see :func:`clip_planes`),
+        or None: not clipped."""
+        if key is None:
+            return None
+        planes = self.clip_sets.get(key, _UNSET)
+        if planes is _UNSET:
+            data = getattr(self.env, "model_clips", {}).get(key)
+            planes = self.clip_sets[key] = None if data is None else clip_planes(data)
+        return planes
+
+
+def clip_planes(data) -> np.ndarray:
+    """The ``model_clip`` uniform of a :class:`~scenegraph.render.data.ModelClipData`: per plane the world
+    plane negated (OpenGL keeps ``dot(plane, point) >= 0``, Java3D ``<= 0``: ``JoglPipeline.updateModelClip``
+    negates it too), a disabled plane ``(0, 0, 0, 1)`` (its distance is 1: nothing clipped)."""
+    out = np.zeros((6, 4), np.float32)
+    out[:, 3] = 1.0
+    for i, (plane, on) in enumerate(zip(data.planes, data.enables)):
+        if on:
+            out[i] = -np.asarray(plane, np.float64)
+    return out
+
+
+_CLIP_DISTANCES = tuple(GL.GL_CLIP_DISTANCE0 + i for i in range(6))
+
+
+def _set_clip_distances(on) -> None:
+    for cap in _CLIP_DISTANCES:
+        (GL.glEnable if on else GL.glDisable)(cap)
+
 
 def draw_frame(renderer, scene, info, flags):
     """Draw ``scene`` the Java3D way into the current framebuffer (``info``: a :class:`FrameInfo`)."""
@@ -472,13 +552,15 @@ def draw_frame(renderer, scene, info, flags):
     for group in groups:  # the opaque draws, those sharing primitive, style, lights and fog together
         _draw(renderer, scene, frame, state, group, start, False, flags)
         start += len(group)
+    draw_rasters(renderer, frame, state, info, False)  # Rasters (._rasters): the opaque ones
     for k, draw in enumerate(transparent, start):  # one by one, in order (sorted: back to front)
         _draw(renderer, scene, frame, state, (draw,), k, info.freeze_transparent, flags)
+    draw_rasters(renderer, frame, state, info, True)  # the blended ones
     GL.glBindVertexArray(0)
     GL.glUseProgram(0)
     _unbind_units(state)
     if "texture" in state.values:
-        GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+        unbind_targets()
         state.values.pop("texture", None)
         renderer.sg_programs.forget_units()
     GL.glDepthMask(GL.GL_TRUE)
@@ -486,6 +568,9 @@ def draw_frame(renderer, scene, info, flags):
     GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
     GL.glDisable(GL.GL_POLYGON_OFFSET_LINE)
     GL.glDisable(GL.GL_POLYGON_OFFSET_POINT)
+    if state.values.get("model_clip"):
+        _set_clip_distances(False)
+        state.values["model_clip"] = False
     GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
     GL.glFlush()
 
@@ -516,7 +601,7 @@ def _background_frame(frame, info) -> "_Frame":
     bg.V, bg.P = V, P
     bg.V32, bg.P32 = np.ascontiguousarray(V, np.float32), np.ascontiguousarray(P, np.float32)
     bg.env = _LightsAndFogs(info.background_env)
-    bg.light_sets, bg.token = {}, object()
+    bg.light_sets, bg.clip_sets, bg.token = {}, {}, object()
     return bg
 
 
@@ -546,7 +631,7 @@ def reset_gl_state(renderer) -> None:
     GL.glUseProgram(0)
     GL.glBindVertexArray(0)
     GL.glActiveTexture(GL.GL_TEXTURE0)
-    GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+    unbind_targets()
     GL.glEnable(GL.GL_DEPTH_TEST)
     GL.glDepthMask(GL.GL_TRUE)
     GL.glDepthFunc(GL.GL_LESS)
@@ -555,6 +640,7 @@ def reset_gl_state(renderer) -> None:
     GL.glDisable(GL.GL_STENCIL_TEST)
     for cap in (GL.GL_POLYGON_OFFSET_FILL, GL.GL_POLYGON_OFFSET_LINE, GL.GL_POLYGON_OFFSET_POINT):
         GL.glDisable(cap)
+    _set_clip_distances(False)
     GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
     GL.glLineWidth(1.0)
     GL.glPointSize(1.0)
@@ -737,7 +823,7 @@ def _ordered(draws) -> list:
 
 def _instance_groups(draws) -> list[list[Draw]]:
     """``draws`` gathered into groups drawn as one instanced draw: the same primitive and style (so the
-    same program, appearance, texture and GL state), lights and fog; each group keeps its draws'
+    same program, appearance, texture and GL state), lights, fog and model clip; each group keeps its draws'
     order, the groups of one appearance follow each other, appearances in the order of their first
     draw (opaque draws: Java3D's renderer orders them by state too).  glTF PBR draws stay one per group
     (pyrender draws them)."""
@@ -748,7 +834,7 @@ def _instance_groups(draws) -> list[list[Draw]]:
             groups[draw] = [draw]
             continue
         item = draw.item
-        key = (draw.node.mesh, style, item.lights, item.fog)
+        key = (draw.node.mesh, style, item.lights, item.fog, item.model_clip)
         group = groups.get(key)
         if group is None:
             groups[key] = [draw]
@@ -767,6 +853,8 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
     style, item = draw.style, draw.item
     prim = draw.node.mesh.primitives[0]
     renderer.sg_draw_calls += 1
+    clip = None if style.pbr or style.appearance.shader is not None else frame.model_clip(item.model_clip)
+    state.set("model_clip", clip is not None, _set_clip_distances)  # not clipped: PBR and user programs
     if style.pbr:
         _draw_pbr(renderer, scene, draw, style, flags, frozen, frame.worlds[k])
         state.forget()
@@ -777,11 +865,12 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
             _set_stencil(state, draw.stencil)
         _gl_state(renderer, state, app, prim, style, frozen, draw.stencil)
         textures = (style.texture,) if style.texture is not None else tuple(style.units)
-        draw_user(renderer.sg_programs.user, frame, state, draws, k, textures)
-        return
+        if draw_user(renderer, frame, state, draws, k, textures):
+            return
+        # its program failed and the ShaderErrorListeners were told: drawn without it, as Java3D does
     lights = frame.lights(item.lights) if style.lit else None
     fog = fog_uniforms(frame.fog(item.fog))
-    program = renderer.sg_programs.get(prim, style, lights, fog[0])
+    program = renderer.sg_programs.get(prim, style, lights, fog[0], clip is not None)
     glp = program.gl
     if state.values.get("program") is not glp:
         GL.glUseProgram(glp._program_id)
@@ -806,6 +895,9 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
         if mode:
             GL.glUniform3f(loc("fog_color"), *color)
             GL.glUniform3f(loc("fog_params"), *params)
+    if clip is not None and program.model_clip is not clip:
+        program.model_clip = clip
+        GL.glUniform4fv(loc("model_clip"), 6, clip)
     if state.values.get("stencil", None) != draw.stencil:
         _set_stencil(state, draw.stencil)
     _gl_state(renderer, state, app, prim, style, frozen, draw.stencil)
@@ -869,7 +961,7 @@ def _bind_texture(program, state, unit, texture) -> None:
     if state.values.get("texture") != tid:
         if "texture" not in state.values:
             GL.glActiveTexture(GL.GL_TEXTURE0)
-        GL.glBindTexture(GL.GL_TEXTURE_2D, tid)
+        GL.glBindTexture(texture.tex_type, tid)
         state.values["texture"] = tid
     gen = unit.texgen
     if program.unit == unit:
@@ -880,6 +972,8 @@ def _bind_texture(program, state, unit, texture) -> None:
     GL.glUniform1i(loc("tex_format"), data.format)
     GL.glUniform4f(loc("tex_blend_color"), *unit.blend_color)
     GL.glUniform2i(loc("tex_clamp"), int(data.wrap_s == _CLAMP), int(data.wrap_t == _CLAMP))
+    if data.target == "3d":
+        GL.glUniform1i(loc("tex_clamp_r"), int(data.wrap_r == _CLAMP))
     transform = _IDENTITY16 if unit.transform is None else np.array(unit.transform, np.float32).reshape(4, 4)
     GL.glUniformMatrix4fv(loc("tex_transform"), 1, GL.GL_TRUE, transform)
     if gen is None:
@@ -906,16 +1000,21 @@ def _bind_units(program, state, units, textures) -> None:
     loc = program.loc
     values = state.values
     if not program.sampler_set:
+        # unit i's sampler reads GL texture unit i; the elements of the sampler2D array unit_tex of the
+        # other units (off, cube map or 3D) read an unused unit, so that no two sampler types share one
+        spare = len(textures)
         for i, texture in enumerate(textures):
-            if texture is not None:
-                GL.glUniform1i(loc(f"unit_tex[{i}]"), i)
+            kind = "2d" if texture is None else texture.sg_data.target
+            GL.glUniform1i(loc(f"unit_tex[{i}]"), i if texture is not None and kind == "2d" else spare)
+            if kind != "2d":
+                GL.glUniform1i(loc(unit_sampler(i, kind)), i)
         program.sampler_set = True
     switched = "texture" not in values
     for i, texture in enumerate(textures):
         name = "texture" if i == 0 else f"texture{i}"
         if texture is not None and values.get(name) != texture._texid:
             GL.glActiveTexture(GL.GL_TEXTURE0 + i)
-            GL.glBindTexture(GL.GL_TEXTURE_2D, texture._texid)
+            GL.glBindTexture(texture.tex_type, texture._texid)
             values[name] = texture._texid
             values["units_bound"] = max(values.get("units_bound", 0), i + 1)
             switched = True
@@ -933,6 +1032,8 @@ def _bind_units(program, state, units, textures) -> None:
         GL.glUniform1i(loc(f"unit_format[{i}]"), data.format)
         GL.glUniform4f(loc(f"unit_blend_color[{i}]"), *unit.blend_color)
         GL.glUniform2i(loc(f"unit_clamp[{i}]"), int(data.wrap_s == _CLAMP), int(data.wrap_t == _CLAMP))
+        if data.target == "3d":
+            GL.glUniform1i(loc(f"unit_clamp_r[{i}]"), int(data.wrap_r == _CLAMP))
         transform = _IDENTITY16 if unit.transform is None else np.array(unit.transform, np.float32).reshape(4, 4)
         GL.glUniformMatrix4fv(loc(f"unit_transform[{i}]"), 1, GL.GL_TRUE, transform)
         gen = unit.texgen
@@ -958,7 +1059,7 @@ def _unbind_units(state) -> None:
     for i in range(1, bound):
         if values.pop(f"texture{i}", None) is not None:
             GL.glActiveTexture(GL.GL_TEXTURE0 + i)
-            GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+            unbind_targets()
     if bound > 1:
         GL.glActiveTexture(GL.GL_TEXTURE0)
 

@@ -12,7 +12,9 @@ pyrender, :meth:`pyrender.Primitive._add_to_context`) at its buffer for the inst
 after pyrender uploads the primitive anew), uploads rows only when the buffer does not hold them, and
 deletes the buffers of primitives that left the context.  A multitextured primitive's texture
 coordinate sets (``PrimitiveStyle.unit_coords``, :mod:`._meshes`) are a second buffer of the same
-primitive, attached the same way as per-vertex vec4 attributes (:meth:`InstanceBuffers.bind_coords`).  The vertex array is left bound after a draw
+primitive, attached the same way as per-vertex vec4 attributes (:meth:`InstanceBuffers.bind_coords`); so are the
+GeometryArray vertex attributes a ShaderAppearance's program reads (``PrimitiveStyle.vertex_attrs``,
+:meth:`InstanceBuffers.bind_vertex_attrs`).  The vertex array is left bound after a draw
 (the frame unbinds it once, at its end).  Imported lazily, after the platform was
 chosen (see :mod:`._renderer`).
 
@@ -64,6 +66,7 @@ class InstanceBuffers:
     def __init__(self) -> None:
         self._buffers: dict = {}  # pyrender Primitive -> _Buffer
         self._coords: dict = {}  # pyrender Primitive -> _Buffer of its texture coordinate sets
+        self._attrs: dict = {}  # pyrender Primitive -> _Buffer of its GeometryArray vertex attributes
 
     def bind_coords(self, prim, coords: np.ndarray, loc: int) -> None:
         """Bind ``prim``'s vertex array with its texture coordinate sets ``coords`` ((n, 4k) float32) as
@@ -83,6 +86,27 @@ class InstanceBuffers:
             GL.glVertexAttribPointer(loc + k, 4, GL.GL_FLOAT, GL.GL_FALSE, stride, ctypes.c_void_p(16 * k))
             GL.glVertexAttribDivisor(loc + k, 0)
         entry.upload = prim._buffers
+
+    def bind_vertex_attrs(self, prim, data: np.ndarray, sizes: tuple, loc: int) -> None:
+        """Bind ``prim``'s vertex array with its vertex attributes ``data`` ((n, sum of sizes) float32, the
+        attributes side by side) as the attributes ``loc`` .. ``loc + len(sizes) - 1``, of ``sizes``
+        components each; the data is uploaded once per upload of the primitive, the pointers set at
+        each call (another program drawing the primitive may have used those locations)."""
+        entry = self._attrs.get(prim)
+        if entry is None:
+            entry = self._attrs[prim] = _Buffer(int(GL.glGenBuffers(1)))
+        GL.glBindVertexArray(prim._vaid)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, entry.name)
+        data = np.ascontiguousarray(data, np.float32)
+        if entry.upload is not prim._buffers:
+            _raw_buffer_data(GL.GL_ARRAY_BUFFER, data.nbytes, ctypes.c_void_p(data.ctypes.data), GL.GL_STATIC_DRAW)
+            entry.upload = prim._buffers
+        stride, offset = data.shape[1] * 4, 0
+        for i, size in enumerate(sizes):
+            GL.glEnableVertexAttribArray(loc + i)
+            GL.glVertexAttribPointer(loc + i, size, GL.GL_FLOAT, GL.GL_FALSE, stride, ctypes.c_void_p(offset))
+            GL.glVertexAttribDivisor(loc + i, 0)
+            offset += 4 * size
 
     def draw_rows(self, prim, inst_loc: int, rows: np.ndarray, start: int, count: int) -> None:
         """Bind ``prim``'s vertex array with its instance attributes (at ``inst_loc`` ..
@@ -127,7 +151,7 @@ class InstanceBuffers:
 
     def release_gone(self) -> None:
         """Delete the buffers of primitives that are no longer uploaded (their vertex array is gone)."""
-        for buffers in (self._buffers, self._coords):
+        for buffers in (self._buffers, self._coords, self._attrs):
             gone = [prim for prim in buffers if prim._vaid is None]
             if gone:
                 GL.glDeleteBuffers(len(gone), [buffers.pop(prim).name for prim in gone])
@@ -136,10 +160,11 @@ class InstanceBuffers:
         """Forget every buffer without deleting it (its context is gone, or was reset: see sg_recover)."""
         self._buffers.clear()
         self._coords.clear()
+        self._attrs.clear()
 
     def clear(self) -> None:
         """Delete every buffer (the context is current)."""
-        for buffers in (self._buffers, self._coords):
+        for buffers in (self._buffers, self._coords, self._attrs):
             if buffers:
                 GL.glDeleteBuffers(len(buffers), [entry.name for entry in buffers.values()])
             buffers.clear()

@@ -2,7 +2,7 @@
 
 The seam marks a DrawItem ``static`` (:func:`scenegraph.render.extract.mergeable`: compiled, nothing
 on its path can move, hide or re-report it).  The draw loop (:func:`._forward.draw_frame`) draws the
-opaque static draws that share an appearance, vertex layout, lights and fog as one mesh, their vertices
+opaque static draws that share an appearance, vertex layout, lights, fog and ModelClip as one mesh, their vertices
 and normals carried to world coordinates here, once, and drawn with the identity as world matrix:
 one draw for all of them, with no per-instance cost in the GL (llvmpipe processes small instances
 one at a time).  Positions are transformed in float64 and rounded to float32 once, where the
@@ -39,7 +39,9 @@ _IDENTITY = np.eye(4)
 
 
 def merge_key(draw, transparent: bool):
-    """What a static draw is merged by (appearance, vertex layout, lights, fog), or None: not merged."""
+    """What a static draw is merged by (appearance, vertex layout, lights, fog, ModelClip), or None: not
+    merged.  The ModelClip's planes are world planes, so the merged mesh (world coordinates, drawn with the
+    identity) is clipped as its members are; draws under different ModelClips are never merged together."""
     item, style = draw.item, draw.style
     if not item.static or transparent or style.pbr or style.units or style.appearance.shader is not None:  # multitexture: its own coordinate buffer
         return None
@@ -50,7 +52,7 @@ def merge_key(draw, transparent: bool):
     if unit is not None and unit.texgen is not None:
         return None
     texture = None if style.texture is None else id(style.texture)
-    return (style.appearance, style.lit, texture, prim.buf_flags, item.lights, item.fog)
+    return (style.appearance, style.lit, texture, prim.buf_flags, item.lights, item.fog, item.model_clip)
 
 
 def merged_draw(draws, draw_class):
@@ -85,6 +87,7 @@ def merged_draw(draws, draw_class):
         indices=np.concatenate(indices), mode=GLTF.TRIANGLES, material=first.material,
     )
     head = draws[0].item
-    item = DrawItem((MERGED_KEY, head.key), None, _IDENTITY, True, [], head.appearance, head.lights, head.fog)
+    item = DrawItem((MERGED_KEY, head.key), None, _IDENTITY, True, [], head.appearance, head.lights, head.fog,
+                    model_clip=head.model_clip)
     style = replace(draws[0].style, sphere=bounding_sphere(merged.positions))  # culled as one
     return draw_class(pyrender.Node(mesh=pyrender.Mesh([merged])), style, item)

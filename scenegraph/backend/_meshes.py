@@ -49,6 +49,12 @@ Rules (Java3D's RenderMolecule and JoglPipeline, as pyrender can draw them)
       not as ``TEXCOORD_0`` / ``TEXCOORD_1``; ``PrimitiveStyle.units`` holds
       each unit's GLTexture (None: off) and ``unit_slots`` its column (-1: none).
       Every unit's texture is in the mesh's material, so pyrender uploads it.
+    * **Vertex attributes** (GeometryArray ``VERTEX_ATTRIBUTES``), for a ShaderAppearance with a
+      program only: the ``vertex_attrs`` of ``render_arrays()`` side by side in one ``(n, sum of
+      sizes)`` float32 array, ``PrimitiveStyle.vertex_attrs`` (``vertex_attr_sizes`` their sizes),
+      uploaded beside the primitive and bound to the program's vertexAttrNames
+      (:mod:`._user_shaders`); a referenced attribute array shorter than the coordinates is padded
+      with zeros.
 
 Each mesh has one primitive, described by a :class:`PrimitiveStyle` kept beside it (pyrender's
 Primitive gets no attributes of ours): :func:`build_mesh` returns both.
@@ -98,7 +104,9 @@ class PrimitiveStyle:
     ``sphere`` ``(cx, cy, cz, radius)`` around its vertices, in its own coordinates, where the view's
     frustum may cull it (filled triangles), else None; a multitextured primitive's ``units`` (each
     unit's GLTexture, None where off), ``unit_slots`` (each unit's column of ``unit_coords``, -1:
-    none) and ``unit_coords`` ((n, 4k) float32 texture coordinate sets, or None), else empty.
+    none) and ``unit_coords`` ((n, 4k) float32 texture coordinate sets, or None), else empty;
+    ``vertex_attrs`` the geometry's vertex attributes side by side ((n, sum of sizes) float32) and
+    ``vertex_attr_sizes`` their sizes, for a ShaderAppearance's program, else None and ``()``.
     """
 
     appearance: ResolvedAppearance
@@ -113,6 +121,8 @@ class PrimitiveStyle:
     units: tuple = ()
     unit_slots: tuple = ()
     unit_coords: np.ndarray | None = None
+    vertex_attrs: np.ndarray | None = None
+    vertex_attr_sizes: tuple = ()
 
 
 @dataclass(frozen=True, eq=False)
@@ -170,6 +180,22 @@ def _texcoords(drawable: dict) -> tuple:
     if tc.shape[1] >= 4:
         rq[:, 1] = tc[:, 3]
     return st, rq
+
+
+def _vertex_attrs(drawable: dict, count: int) -> tuple:
+    """``(vertex_attrs, sizes)``: the geometry's vertex attributes as one ``(count, sum of sizes)`` float32
+    array (each attribute's columns in turn), or ``(None, ())`` without any."""
+    sizes = tuple(drawable.get("vertex_attr_sizes", ()))
+    attrs = drawable["arrays"].get("vertex_attrs") or []
+    if not sizes or len(attrs) != len(sizes):
+        return None, ()
+    out = np.zeros((count, sum(sizes)), np.float32)
+    column = 0
+    for rows, size in zip(attrs, sizes):
+        rows = np.asarray(rows, np.float32).reshape(-1, size)[:count]
+        out[: len(rows), column : column + size] = rows
+        column += size
+    return out, sizes
 
 
 def _unit_coords(drawable: dict, units: tuple, count: int) -> tuple:
@@ -313,6 +339,9 @@ def build_mesh(geometry, appearance: ResolvedAppearance, textures=None) -> Built
         texcoord_0=texcoord_0, texcoord_1=texcoord_1,
         color_0=colors, indices=indices, mode=mode, material=material,
     )
+    vertex_attrs, vertex_attr_sizes = None, ()
+    if appearance.shader is not None:  # a program's vertex attributes
+        vertex_attrs, vertex_attr_sizes = _vertex_attrs(drawable, len(coords))
     center = None
     if alpha < 1.0 or appearance.blended or is_blended_pbr(appearance):  # sorts transparent meshes back to front
         positions = prim.positions
@@ -321,6 +350,6 @@ def build_mesh(geometry, appearance: ResolvedAppearance, textures=None) -> Built
         appearance, lit and not pbr, pbr, texture, np.array([*base, alpha], np.float32),
         float(appearance.point_size), float(appearance.line_width), center,
         bounding_sphere(prim.positions) if mode == _TRIANGLES and appearance.polygon_mode == _POLYGON_FILL else None,
-        unit_textures, unit_slots, unit_coords,
+        unit_textures, unit_slots, unit_coords, vertex_attrs, vertex_attr_sizes,
     )
     return BuiltMesh(pyrender.Mesh([prim]), style)

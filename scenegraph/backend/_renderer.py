@@ -71,6 +71,7 @@ from OpenGL import error as gl_error  # noqa: E402
 
 from . import _forward  # noqa: E402
 from ._background import BackgroundDrawer  # noqa: E402
+from ._rasters import RasterDrawer  # noqa: E402
 from ._forward import Programs  # noqa: E402
 from ._instances import InstanceBuffers  # noqa: E402
 
@@ -97,8 +98,11 @@ class SampledRenderer(pyrender.Renderer):
         #: GL draw calls of the frame being drawn (``OffscreenRenderer.stats["draw_calls"]``).
         self.sg_draw_calls = 0
         self.sg_backgrounds = BackgroundDrawer()
+        self.sg_rasters = RasterDrawer()  # Java3D Rasters (._rasters)
         #: ``(pyrender Scene, FrameInfo)`` of the Java3D frame being drawn (``OffscreenRenderer.draw``).
         self.sg_frame = None
+        #: The seam's ShaderErrorReports of the frame being drawn (``OffscreenRenderer.draw``), or None.
+        self.sg_errors = None
         #: The world matrix of the primitive pyrender's PBR program is drawing (light sorting).
         self.sg_pbr_pose = None
 

@@ -336,6 +336,7 @@ class SceneState:
         self._camera_node = None
         self._camera_key = None
         self._drawn: dict = {}  # shown Draw records, in scene order
+        self._rasters: dict = {}  # key -> _Instance of the DrawItems holding Rasters (DrawItem.rasters)
         self._background = (None, [])  # (BackgroundData whose geometry is built, [(mesh key, Draw)])
         self._pbr_nodes = 0
         self._light_nodes: list = []
@@ -384,6 +385,7 @@ class SceneState:
         self.instances[item.key] = inst
         inst.parts = self._acquire_parts(item, {})
         inst.item = item
+        self._track_rasters(inst)
         self._show(inst, _shown(item))
 
     @staticmethod
@@ -394,8 +396,16 @@ class SceneState:
                 draw.item = item
         inst.item = item
 
+    def _track_rasters(self, inst: _Instance) -> None:
+        """Keep ``inst`` among the instances whose Rasters the forward pass draws (or drop it)."""
+        if inst.item.rasters:
+            self._rasters[inst.item.key] = inst
+        else:
+            self._rasters.pop(inst.item.key, None)
+
     def _remove(self, key) -> None:
         inst = self.instances.pop(key, None)
+        self._rasters.pop(key, None)
         if inst is None:
             return
         self._show(inst, False)
@@ -434,6 +444,7 @@ class SceneState:
                 self.meshes.release(ckey)
         inst.parts = parts
         self._tag(inst, item)
+        self._track_rasters(inst)
         if not inst.shown:
             self._show(inst, target)
             return
@@ -514,6 +525,7 @@ class SceneState:
             camera=camera,  # OrientedShape3D draws are turned towards its eye
         )
         info.background_draws = self._background_draws(background)  # drawn at infinity first
+        info.rasters = [inst.item for inst in self._rasters.values() if inst.shown]  # drawn by ._rasters
         info.background_env = background
         return info
 

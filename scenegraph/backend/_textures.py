@@ -30,6 +30,14 @@ The upload reproduces the GL state Java3D sets (``TextureRetained``,
   (0, 0, 0, 0);
 * TEXTURE_BASE_LEVEL / MAX_LEVEL / MIN_LOD / MAX_LOD.
 
+A TextureCubeMap (``TextureData.target`` ``"cube"``) is a ``GL_TEXTURE_CUBE_MAP``: face ``i`` of
+each level goes to ``GL_TEXTURE_CUBE_MAP_POSITIVE_X + i`` (Java3D's face order is GL's,
+``JoglPipeline._gl_textureCubeMapFace``), each face converted as a Texture2D level is; the S and T
+wrap modes as above (GL_CLAMP needs no emulation there: a face coordinate is always in [0, 1], where
+GL_CLAMP and CLAMP_TO_BORDER sample alike), GL_TEXTURE_CUBE_MAP_SEAMLESS off as in Java3D's GL.  A
+Texture3D (``"3d"``) is a ``GL_TEXTURE_3D``, uploaded slice by slice (``glTexSubImage3D``), with its R
+wrap mode (``updateTexture3DBoundary``) mapped as S and T are.
+
 Differences from Java3D (the core-profile GL context has no legacy texture state)
     * Every format is stored as RGBA8, expanded as OpenGL expands LUMINANCE,
       LUMINANCE_ALPHA, INTENSITY and ALPHA textures; the fragment shader
@@ -59,7 +67,10 @@ choose_platform()  # before pyrender imports OpenGL
 import pyrender  # noqa: E402
 from OpenGL import GL  # noqa: E402
 
-__all__ = ["GLTexture", "TextureCache", "CLAMP", "UPLOAD_BAND_BYTES", "sampler_for"]
+__all__ = ["GLTexture", "TextureCache", "CLAMP", "UPLOAD_BAND_BYTES", "sampler_for", "TARGETS"]
+
+#: GL texture target of each ``TextureData.target``.
+TARGETS = {"2d": GL.GL_TEXTURE_2D, "cube": GL.GL_TEXTURE_CUBE_MAP, "3d": GL.GL_TEXTURE_3D}
 
 CLAMP, WRAP, CLAMP_TO_EDGE, CLAMP_TO_BOUNDARY = 2, 3, 4, 5
 _POINT = (2, 4)  # BASE_LEVEL_POINT, MULTI_LEVEL_POINT
@@ -126,34 +137,51 @@ def level_sizes(data) -> list:
     return out
 
 
-def level_bands(data, level: int, width: int, height: int, band_bytes: int = UPLOAD_BAND_BYTES):
+def level_layers(data, level: int) -> range:
+    """The layers of ``level`` to upload, each a 2D image (:func:`level_bands`' ``layer``): a Texture2D's
+    one (0), a cube map's six faces, a Texture3D level's slices without the boundary ones."""
+    if data.target == "cube":
+        return range(6)
+    if data.target == "3d":
+        bw = data.boundary_width
+        return range(bw, data.source.render_level_depth(level) - bw)
+    return range(1)
+
+
+def level_bands(data, level: int, width: int, height: int, band_bytes: int = UPLOAD_BAND_BYTES,
+                layer: int = 0):
     """Yield ``(row, rgba)``: the level's texels in bands of rows, bottom first, ready for glTexSubImage2D.
 
     ``rgba`` is a C-contiguous ``(rows, width, 4) uint8`` array holding GL rows
     ``row .. row + rows - 1``, at most ``band_bytes`` of them (at least one
     row), converted from the level's ImageComponent2D only when asked for.
+    ``layer``: a cube map's face, a Texture3D's slice (:func:`level_layers`).
     """
     texture, bw = data.source, data.boundary_width
     step = max(1, band_bytes // max(1, 4 * width))
     for row in range(0, height, step):
-        rgba = texture.render_level_rgba(level, (row + bw, min(row + step, height) + bw))
+        rgba = texture.render_level_rgba(level, (row + bw, min(row + step, height) + bw), layer)
         if bw:
             rgba = np.ascontiguousarray(rgba[:, bw:-bw])
         yield row, rgba
 
 
 def level_images(data) -> list:
-    """``[(level, (H, W, 4) uint8, bottom row first)]`` for ``data``, whole (boundary texels dropped).
+    """``[(level, (H, W, 4) uint8, bottom row first)]`` for ``data``, whole (boundary texels dropped);
+    a cube map's and a Texture3D's arrays have a first axis more, the faces / the slices
+    (``(layers, H, W, 4)``).
 
     For inspection and tests; the upload itself goes band by band
     (:func:`level_bands`), so that it never holds a whole level's copy.
     """
     out = []
     for level, width, height in level_sizes(data):
-        rgba = np.empty((height, width, 4), np.uint8)
-        for row, band in level_bands(data, level, width, height):
-            rgba[row:row + len(band)] = band
-        out.append((level, rgba))
+        layers = level_layers(data, level)
+        rgba = np.empty((len(layers), height, width, 4), np.uint8)
+        for k, layer in enumerate(layers):
+            for row, band in level_bands(data, level, width, height, layer=layer):
+                rgba[k, row:row + len(band)] = band
+        out.append((level, rgba if data.target != "2d" else rgba[0]))
     return out
 
 
@@ -187,9 +215,12 @@ def _storage_levels(data, sizes) -> int:
     """
     if not sizes or sizes[0][0] != 0 or data.base_level != 0 or not _has_texture_storage():
         return 0
-    chain = max(sizes[0][1], sizes[0][2]).bit_length()  # floor(log2(max(w, h))) + 1
+    depth = len(level_layers(data, 0)) if data.target == "3d" else 1
+    chain = max(sizes[0][1], sizes[0][2], depth).bit_length()  # floor(log2(max(w, h[, d]))) + 1
     for level, width, height in sizes:
         if (width, height) != (max(sizes[0][1] >> level, 1), max(sizes[0][2] >> level, 1)):
+            return 0
+        if depth > 1 and len(level_layers(data, level)) != max(depth >> level, 1):
             return 0
     top = max(data.max_level, sizes[-1][0]) if data.generate_mipmaps else sizes[-1][0]
     return min(top + 1, chain)
@@ -214,7 +245,8 @@ class GLTexture(pyrender.Texture):
 
     def __init__(self, data, count=None) -> None:
         super().__init__(
-            name=f"j3d-texture-{data.texture_id:#x}", sampler=sampler_for(data), width=data.width, height=data.height
+            name=f"j3d-texture-{data.texture_id:#x}", sampler=sampler_for(data), width=data.width,
+            height=data.height, tex_type=TARGETS[data.target],
         )
         self.sg_data = data
         self._count = count
@@ -226,23 +258,16 @@ class GLTexture(pyrender.Texture):
         if self._texid is not None:
             raise ValueError("Texture already loaded into OpenGL context")
         data = self.sg_data
-        target = GL.GL_TEXTURE_2D
+        target = self.tex_type
         self._texid = int(GL.glGenTextures(1))
         GL.glBindTexture(target, self._texid)
         GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
         sizes = level_sizes(data)
         storage = _storage_levels(data, sizes)
-        if storage:  # every level allocated at once: the driver never copies them into a new mip chain
-            GL.glTexStorage2D(target, storage, GL.GL_RGBA8, sizes[0][1], sizes[0][2])
-        for level, width, height in sizes:
-            if not storage:
-                GL.glTexImage2D(
-                    target, level, GL.GL_RGBA8, width, height, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, None
-                )
-            for row, rgba in level_bands(data, level, width, height):
-                GL.glTexSubImage2D(
-                    target, level, 0, row, width, len(rgba), GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, rgba
-                )
+        if data.target == "3d":
+            self._upload_3d(sizes, storage)
+        else:
+            self._upload_2d(sizes, storage)
         GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4)
         GL.glTexParameteri(target, GL.GL_TEXTURE_BASE_LEVEL, data.base_level)
         GL.glTexParameteri(target, GL.GL_TEXTURE_MAX_LEVEL, data.max_level)
@@ -254,11 +279,47 @@ class GLTexture(pyrender.Texture):
         GL.glTexParameteri(target, GL.GL_TEXTURE_MAG_FILTER, _MAG_FILTERS.get(data.mag_filter, GL.GL_LINEAR))
         GL.glTexParameteri(target, GL.GL_TEXTURE_WRAP_S, gl_wrap(data.wrap_s, data))
         GL.glTexParameteri(target, GL.GL_TEXTURE_WRAP_T, gl_wrap(data.wrap_t, data))
+        if data.target == "3d":
+            GL.glTexParameteri(target, GL.GL_TEXTURE_WRAP_R, gl_wrap(data.wrap_r, data))
         border = np.array(border_for_format(data.border_color, data.format), np.float32)
         GL.glTexParameterfv(target, GL.GL_TEXTURE_BORDER_COLOR, border)
         GL.glBindTexture(target, 0)
         if self._count is not None:
             self._count("texture_uploads")
+
+    def _upload_2d(self, sizes, storage) -> None:
+        """A Texture2D's levels, or each cube map face's (face ``i``: GL_TEXTURE_CUBE_MAP_POSITIVE_X + i)."""
+        data, target = self.sg_data, self.tex_type
+        if storage:  # every level allocated at once: the driver never copies them into a new mip chain
+            GL.glTexStorage2D(target, storage, GL.GL_RGBA8, sizes[0][1], sizes[0][2])
+        cube = data.target == "cube"
+        for level, width, height in sizes:
+            for layer in level_layers(data, level):
+                image_target = GL.GL_TEXTURE_CUBE_MAP_POSITIVE_X + layer if cube else target
+                if not storage:
+                    GL.glTexImage2D(image_target, level, GL.GL_RGBA8, width, height, 0, GL.GL_RGBA,
+                                    GL.GL_UNSIGNED_BYTE, None)
+                for row, rgba in level_bands(data, level, width, height, layer=layer):
+                    GL.glTexSubImage2D(
+                        image_target, level, 0, row, width, len(rgba), GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, rgba
+                    )
+
+    def _upload_3d(self, sizes, storage) -> None:
+        """A Texture3D's levels, slice by slice (slice ``k`` at depth ``k``)."""
+        data, target = self.sg_data, self.tex_type
+        if storage:
+            depth = len(level_layers(data, 0))
+            GL.glTexStorage3D(target, storage, GL.GL_RGBA8, sizes[0][1], sizes[0][2], depth)
+        for level, width, height in sizes:
+            layers = level_layers(data, level)
+            if not storage:
+                GL.glTexImage3D(target, level, GL.GL_RGBA8, width, height, len(layers), 0, GL.GL_RGBA,
+                                GL.GL_UNSIGNED_BYTE, None)
+            for z, layer in enumerate(layers):
+                for row, rgba in level_bands(data, level, width, height, layer=layer):
+                    GL.glTexSubImage3D(
+                        target, level, 0, row, z, width, len(rgba), 1, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, rgba
+                    )
 
     def _remove_from_context(self):
         # a numpy array, not pyrender's list: PyOpenGL's list handler cannot be imported any more when

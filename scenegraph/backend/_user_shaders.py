@@ -36,6 +36,18 @@ Sources (:func:`translate`)
     ``uniform mat4 glModelViewProjectionMatrix;`` ...); its vertex attributes are bound to the
     geometry by those names.
 
+Vertex attributes (GeometryArray ``VERTEX_ATTRIBUTES``)
+    Vertex attribute ``i`` of the geometry (``vertexAttrSizes[i]`` floats a vertex) feeds the GLSL
+    input named ``vertexAttrNames[i]`` of the program (``GLSLShaderProgram.setVertexAttrNames``), as
+    in Java3D: the name is bound to location ``ATTR_BASE + i`` (6 + i) before the program is linked
+    (``glBindAttribLocation``), and the geometry's attribute is uploaded as a GL vertex attribute of
+    its size there (``in float`` / ``vec2`` / ``vec3`` / ``vec4``; missing components read GL's
+    defaults, 0 and w 1).  A name without data (the geometry has fewer attributes) reads GL's
+    current value (0, 0, 0, 1).  At most :data:`MAX_VERTEX_ATTRS` (6) attributes are bound
+    (locations 6..11; GL guarantees 16 locations, 0..5 hold the built-ins and 12..15 their
+    defaults).  In a ``#version 330`` source, a ``layout(location = ...)`` on such an input
+    overrides the binding.
+
 Uniforms
     The matrices above are set for each drawn shape (one draw call per shape: these draws are not
     instanced); each ShaderAttributeSet entry is set by name (a name the program does not use is
@@ -44,15 +56,43 @@ Uniforms
     gives as ints (Java3D's convention).
 
 Errors
-    A shader that does not compile, or a program that does not link, raises
-    :class:`ShaderProgramError` (an IllegalRenderingStateException) naming the program and shader
-    and quoting the GLSL compiler's log; the failure is remembered (the next frame needing the same
-    program raises again without compiling) and the renderer stays usable for other scenes.
+    Without a ShaderErrorListener on the universe: a shader that does not compile, or a program
+    that does not link, raises :class:`ShaderProgramError` (an IllegalRenderingStateException)
+    naming the program and shader and quoting the GLSL compiler's log; the failure is remembered
+    (the next frame needing the same program raises again without compiling) and the renderer
+    stays usable for other scenes.  The lookup errors below are not reported (a uniform the program
+    lacks is skipped, as GL does for location -1; so is a vertex attribute name it lacks).
+
+    With listeners (``VirtualUniverse.addShaderErrorListener``), each error is a Java3D
+    ``ShaderError`` reported through the seam (:mod:`scenegraph.render.shader_errors`) and handed
+    to them once the frame is drawn, and the frame goes on:
+
+    * ``COMPILE_ERROR`` ("GLSL shader compile error", the Shader, the GLSL log as detail message)
+      and ``LINK_ERROR`` ("GLSL shader program link error", the log;
+      also a program without a vertex or fragment shader, which a 3.3 core context cannot draw):
+      the shapes of that program are drawn without it, with the fixed-function pipeline of their
+      other appearance components, as Java3D's ``ShaderProgramRetained`` disables the program
+      ("shading will be disabled for the objects in error").  Reported once per program and
+      vertex layout.
+    * ``VERTEX_ATTRIBUTE_LOOKUP_ERROR``: a ``vertexAttrNames`` entry the linked program has no
+      active input of (``glGetAttribLocation`` -1, e.g. a name misspelt or an input the compiler
+      dropped as unused; "Vertex Attribute name lookup failed", the message of Java3D's
+      ``ShaderProgramRetained``, whose GLSL lookup is a no-op that never reports it), or past the
+      :data:`MAX_VERTEX_ATTRS` bound; ``SHADER_ATTRIBUTE_LOOKUP_ERROR``: a
+      ``shaderAttrNames`` entry the program has no active uniform of (Java3D's "Attribute name
+      lookup failed"), and a ShaderAttributeSet entry naming a uniform the program lacks (with the
+      set and the attribute; Java3D reports those as SHADER_ATTRIBUTE_NAME_NOT_SET_ERROR when the
+      name is not in ``shaderAttrNames``, which is not required here); ``SHADER_ATTRIBUTE_TYPE_ERROR``:
+      an entry whose value class or array-ness differs from the uniform's GLSL type (not set; without
+      listeners GL's own error fails the frame).  These are reported once per program (and
+      attribute), and the shape is drawn with its program.
+    * ``UNSUPPORTED_LANGUAGE_ERROR`` is never reported: only GLSL programs exist here.
 """
 
 from __future__ import annotations
 
 import re
+import weakref
 
 import numpy as np
 from OpenGL import GL
@@ -60,9 +100,18 @@ from pyrender.constants import BufFlags
 
 from ..exceptions import IllegalRenderingStateException
 
-__all__ = ["ShaderProgramError", "UserPrograms", "draw_user", "translate"]
+__all__ = ["ShaderProgramError", "UserPrograms", "draw_user", "translate", "ATTR_BASE", "MAX_VERTEX_ATTRS"]
 
 VERTEX, FRAGMENT = 1, 2
+#: ShaderError codes (scenegraph.components.appearance.ShaderError), as the seam takes them.
+COMPILE_ERROR, LINK_ERROR, VERTEX_ATTRIBUTE_LOOKUP_ERROR, SHADER_ATTRIBUTE_LOOKUP_ERROR = 1, 2, 3, 4
+SHADER_ATTRIBUTE_TYPE_ERROR = 6
+#: Java3D's messages (JoglPipeline): the GLSL log is the detail message.
+_J3D_MESSAGES = {COMPILE_ERROR: "GLSL shader compile error", LINK_ERROR: "GLSL shader program link error"}
+#: The location of a geometry's vertex attribute 0 (vertexAttrNames[0]); attribute i is at ATTR_BASE + i.
+ATTR_BASE = 6
+#: The most vertex attributes a program binds (locations 6..11, below the built-ins' defaults at 12..15).
+MAX_VERTEX_ATTRS = 6
 _STAGE = {VERTEX: "vertex", FRAGMENT: "fragment"}
 _VERSION = re.compile(r"^[ \t]*#[ \t]*version[ \t]+(\d+)[^\n]*$", re.M)
 _SAMPLER_FUNCS = re.compile(r"\b(?:texture2D|texture3D|textureCube|texture1D)\s*\(")
@@ -74,11 +123,14 @@ _MISSING = {"glColor": 15, "glNormal": 14, "glMultiTexCoord0": 13, "glMultiTexCo
 class ShaderProgramError(IllegalRenderingStateException):
     """A ShaderAppearance's GLSL program did not compile or link (Java3D: ShaderError COMPILE_ERROR /
     LINK_ERROR).  ``log`` is the GLSL compiler's or linker's log; ``shader`` the failing shader's
-    label (None for a link error)."""
+    label (None for a link error); ``code`` the ShaderError code (COMPILE_ERROR or LINK_ERROR),
+    ``shader_index`` the failing shader's index in the program's shaders (None for a link error)."""
 
-    def __init__(self, message: str, log: str, shader: str | None) -> None:
+    def __init__(self, message: str, log: str, shader: str | None, code: int = LINK_ERROR,
+                 shader_index: int | None = None) -> None:
         super().__init__(message)
         self.log, self.shader = log, shader
+        self.code, self.shader_index = code, shader_index
 
 
 def translate(source: str, stage: int) -> str:
@@ -148,11 +200,16 @@ def _layout(prim) -> dict:
 
 
 class _UserProgram:
-    """One linked user program: its GL name and uniform locations."""
+    """One linked user program: its GL name, uniform locations, its active uniforms (name -> (GL type,
+    is an array)), the lookup errors found when it was linked (``warnings``: ``(code, message)``), and
+    which reports were told of them."""
 
-    def __init__(self, name: int) -> None:
+    def __init__(self, name: int, uniforms: dict | None = None, warnings: tuple = ()) -> None:
         self.name = name
         self._locs: dict = {}
+        self.uniforms = uniforms or {}
+        self.warnings = warnings
+        self.told = weakref.WeakKeyDictionary()  # ShaderErrorReports -> the attribute names reported to it
 
     def loc(self, uniform: str) -> int:
         loc = self._locs.get(uniform)
@@ -161,26 +218,46 @@ class _UserProgram:
         return loc
 
 
+class _Failure:
+    """A program that did not compile or link: its error, and the reports already told of it."""
+
+    def __init__(self, error: ShaderProgramError) -> None:
+        self.error = error
+        self.told = weakref.WeakSet()
+
+
 class UserPrograms:
-    """The compiled user programs of one renderer, by (shader sources, vertex layout); failures too."""
+    """The compiled user programs of one renderer, by (shader sources, vertex attribute names, shader
+    attribute names, vertex layout); failures too."""
 
     def __init__(self) -> None:
         self._programs: dict = {}
 
-    def get(self, data, prim) -> _UserProgram:
-        """The program of ``data`` (a ShaderProgramData) for ``prim``'s vertex layout, or
-        :class:`ShaderProgramError` (remembered: raised again without compiling)."""
+    def get(self, data, prim, reports=None, shape=None) -> _UserProgram | None:
+        """The program of ``data`` (a ShaderProgramData) for ``prim``'s vertex layout.
+
+        A program that does not compile or link raises :class:`ShaderProgramError` (remembered: raised
+        again without compiling), unless ``reports`` (the seam's ShaderErrorReports) has listeners:
+        then the error is reported to it (once; ``shape`` is the Shape3D drawn) and None is returned
+        (the caller draws without the program)."""
         layout = _layout(prim)
-        key = (data.shaders, tuple(sorted(layout.items())))
+        key = (data.shaders, data.vertex_attr_names, data.shader_attr_names, tuple(sorted(layout.items())))
         program = self._programs.get(key)
         if program is None:
             try:
                 program = _build(data, layout)
             except ShaderProgramError as exc:
-                program = exc
+                program = _Failure(exc)
             self._programs[key] = program
-        if isinstance(program, ShaderProgramError):
-            raise ShaderProgramError(str(program), program.log, program.shader)
+        if isinstance(program, _Failure):
+            exc = program.error
+            if reports is None or not reports.listening():
+                raise ShaderProgramError(str(exc), exc.log, exc.shader, exc.code, exc.shader_index)
+            if reports not in program.told:
+                program.told.add(reports)
+                detail = exc.log or str(exc)
+                reports.report(exc.code, _J3D_MESSAGES[exc.code], detail, data, exc.shader_index, None, shape)
+            return None
         return program
 
     def clear(self) -> None:
@@ -203,10 +280,11 @@ def _build(data, layout: dict) -> _UserProgram:
         missing = " and ".join(_STAGE[s] for s in (VERTEX, FRAGMENT) if s not in stages)
         raise ShaderProgramError(
             f"{data.label}: a GLSLShaderProgram needs a vertex and a fragment shader in a 3.3 core context; "
-            f"it has no {missing} shader", "", None)
+            f"it has no {missing} shader", "", None, LINK_ERROR)
     names = []
+    warnings = []
     try:
-        for shader_type, source, label in data.shaders:
+        for index, (shader_type, source, label) in enumerate(data.shaders):
             shader = GL.glCreateShader(GL.GL_VERTEX_SHADER if shader_type == VERTEX else GL.GL_FRAGMENT_SHADER)
             names.append(shader)
             GL.glShaderSource(shader, translate(source, shader_type))
@@ -215,7 +293,7 @@ def _build(data, layout: dict) -> _UserProgram:
                 log = _log(GL.glGetShaderInfoLog(shader))
                 raise ShaderProgramError(
                     f"{data.label}: the {_STAGE[shader_type]} shader {label} did not compile (Java3D ShaderError "
-                    f"COMPILE_ERROR); GLSL log: {log}", log, label)
+                    f"COMPILE_ERROR); GLSL log: {log}", log, label, COMPILE_ERROR, index)
         program = GL.glCreateProgram()
         for shader in names:
             GL.glAttachShader(program, shader)
@@ -224,16 +302,78 @@ def _build(data, layout: dict) -> _UserProgram:
         for name, loc in _MISSING.items():
             if name not in layout:
                 GL.glBindAttribLocation(program, loc, name)
+        for i, name in enumerate(data.vertex_attr_names):
+            if i >= MAX_VERTEX_ATTRS:
+                warnings.append((VERTEX_ATTRIBUTE_LOOKUP_ERROR, f"Vertex Attribute name lookup failed: {name} "
+                                 f"(vertex attribute {i}: at most {MAX_VERTEX_ATTRS} are bound)"))
+            elif name.startswith("gl_"):  # GL refuses to bind its reserved names
+                warnings.append((VERTEX_ATTRIBUTE_LOOKUP_ERROR, f"Vertex Attribute name lookup failed: {name} "
+                                 "(a reserved gl_ name)"))
+            else:
+                GL.glBindAttribLocation(program, ATTR_BASE + i, name)
         GL.glLinkProgram(program)
         if not GL.glGetProgramiv(program, GL.GL_LINK_STATUS):
             log = _log(GL.glGetProgramInfoLog(program))
             GL.glDeleteProgram(program)
             raise ShaderProgramError(
-                f"{data.label}: the program did not link (Java3D ShaderError LINK_ERROR); GLSL log: {log}", log, None)
+                f"{data.label}: the program did not link (Java3D ShaderError LINK_ERROR); GLSL log: {log}",
+                log, None, LINK_ERROR)
     finally:
         for shader in names:
             GL.glDeleteShader(shader)
-    return _UserProgram(int(program))
+    for i, name in enumerate(data.vertex_attr_names[:MAX_VERTEX_ATTRS]):
+        if not name.startswith("gl_") and GL.glGetAttribLocation(program, name) == -1:
+            warnings.append((VERTEX_ATTRIBUTE_LOOKUP_ERROR, f"Vertex Attribute name lookup failed: {name}"))
+    uniforms = _active_uniforms(program)
+    for name in data.shader_attr_names:
+        if name not in uniforms:
+            warnings.append((SHADER_ATTRIBUTE_LOOKUP_ERROR, f"Attribute name lookup failed: {name}"))
+    return _UserProgram(int(program), uniforms, tuple(warnings))
+
+
+def _active_uniforms(program) -> dict:
+    """``{name: (GL type, is an array)}`` of ``program``'s active uniforms (an array's ``[0]`` dropped)."""
+    out = {}
+    count = int(GL.glGetProgramiv(program, GL.GL_ACTIVE_UNIFORMS))
+    for i in range(count):
+        name, size, kind = GL.glGetActiveUniform(program, i)
+        if isinstance(name, bytes):
+            name = name.decode("utf-8", "replace")
+        name = str(name).rstrip("\x00")
+        array = name.endswith("]") or int(size) > 1
+        if name.endswith("[0]"):
+            name = name[:-3]
+        out[name] = (int(kind), array)
+    return out
+
+
+_GL_KINDS = None
+
+
+def _gl_kinds() -> dict:
+    """GL uniform type -> the ShaderAttribute kind that sets it (samplers and bools: int)."""
+    global _GL_KINDS
+    if _GL_KINDS is None:
+        kinds = {"GL_FLOAT": "float", "GL_FLOAT_VEC2": "vec2", "GL_FLOAT_VEC3": "vec3", "GL_FLOAT_VEC4": "vec4",
+                 "GL_INT": "int", "GL_INT_VEC2": "ivec2", "GL_INT_VEC3": "ivec3", "GL_INT_VEC4": "ivec4",
+                 "GL_BOOL": "int", "GL_BOOL_VEC2": "ivec2", "GL_BOOL_VEC3": "ivec3", "GL_BOOL_VEC4": "ivec4",
+                 "GL_FLOAT_MAT3": "mat3", "GL_FLOAT_MAT4": "mat4"}
+        table = {int(getattr(GL, name)): kind for name, kind in kinds.items()}
+        for name in dir(GL):
+            if re.match(r"GL_(?:UNSIGNED_INT_|INT_)?SAMPLER_[0-9A-Z_]+$", name):
+                table.setdefault(int(getattr(GL, name)), "int")
+        _GL_KINDS = table
+    return _GL_KINDS
+
+
+def _type_error(program: _UserProgram, name: str, kind: str, array) -> bool:
+    """Whether the attribute ``name`` (of ``kind``, a ShaderAttributeArray when ``array``) cannot set the
+    program's uniform (Java3D's SHADER_ATTRIBUTE_TYPE_ERROR: another type, or array-ness differs)."""
+    info = program.uniforms.get(name)
+    if info is None:
+        return False
+    gl_type, gl_array = info
+    return _gl_kinds().get(gl_type) != kind or (array is not None and bool(array) != gl_array)
 
 
 _UNIFORM = {
@@ -250,25 +390,54 @@ _UNIFORM = {
 }
 
 
-def draw_user(programs: UserPrograms, frame, state, draws, k: int, textures) -> None:
+def draw_user(renderer, frame, state, draws, k: int, textures) -> bool:
     """Draw ``draws`` (sharing one primitive and style) with their appearance's user program, one draw
     call each; ``frame.worlds[k:]`` are their world matrices, ``textures`` the GLTextures of texture
-    units 0, 1, ... (None where off).  GL state (depth, blend, cull ...) is the caller's."""
+    units 0, 1, ... (None where off).  GL state (depth, blend, cull ...) is the caller's.
+
+    Returns False, drawing nothing, when the program failed and the universe's ShaderErrorListeners
+    were told (``renderer.sg_errors``, the seam's ShaderErrorReports): the caller draws the shapes
+    without it.  Raises :class:`ShaderProgramError` when it failed and nobody listens."""
     draw = draws[0]
     app = draw.style.appearance
+    style = draw.style
     prim = draw.node.mesh.primitives[0]
-    program = programs.get(app.shader, prim)
+    reports = getattr(renderer, "sg_errors", None)
+    data = draw.item.appearance.shader or app.shader  # the shape's own objects name the errors
+    program = renderer.sg_programs.user.get(data, prim, reports, draw.item.shape)
+    if program is None:
+        return False
+    listening = reports is not None and reports.listening()
+    told = None
+    if listening:
+        told = program.told.get(reports)
+        if told is None:
+            told = program.told[reports] = set()
+            for code, message in program.warnings:
+                reports.report(code, message, None, data, None, None, draw.item.shape)
     GL.glUseProgram(program.name)
     state.values["program"] = None  # the Java3D programs must bind theirs again
     loc = program.loc
-    for name, kind, count, values in app.shader.uniforms:
+    arrays = app.shader.uniform_arrays or (None,) * len(app.shader.uniforms)
+    for (name, kind, count, values), array in zip(app.shader.uniforms, arrays):
         where = loc(name)
-        if where >= 0:
-            _UNIFORM[kind](where, count, values)
+        if where < 0:
+            if listening and name not in told and name not in app.shader.shader_attr_names:
+                told.add(name)
+                message = f"Attribute name lookup failed: {name}"
+                reports.report(SHADER_ATTRIBUTE_LOOKUP_ERROR, message, None, data, None, name, draw.item.shape)
+            continue
+        if listening and _type_error(program, name, kind, array):
+            if name not in told:
+                told.add(name)
+                message = f"Attribute type mismatch: {name}"
+                reports.report(SHADER_ATTRIBUTE_TYPE_ERROR, message, None, data, None, name, draw.item.shape)
+            continue
+        _UNIFORM[kind](where, count, values)
     for unit, texture in enumerate(textures):
         if texture is not None:
             GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
-            GL.glBindTexture(GL.GL_TEXTURE_2D, texture._texid)
+            GL.glBindTexture(texture.tex_type, texture._texid)  # GL_TEXTURE_2D, _CUBE_MAP or _3D
             if unit:
                 state.values[f"texture{unit}"] = texture._texid
                 state.values["units_bound"] = max(state.values.get("units_bound", 0), unit + 1)
@@ -280,9 +449,16 @@ def draw_user(programs: UserPrograms, frame, state, draws, k: int, textures) -> 
     GL.glVertexAttrib4f(_MISSING["glNormal"], 0.0, 0.0, 1.0, 1.0)
     GL.glVertexAttrib4f(_MISSING["glMultiTexCoord0"], 0.0, 0.0, 0.0, 1.0)
     GL.glVertexAttrib4f(_MISSING["glMultiTexCoord1"], 0.0, 0.0, 0.0, 1.0)
+    bound = len(style.vertex_attr_sizes) if style.vertex_attrs is not None else 0
+    for i in range(bound, min(len(app.shader.vertex_attr_names), MAX_VERTEX_ATTRS)):
+        GL.glVertexAttrib4f(ATTR_BASE + i, 0.0, 0.0, 0.0, 1.0)  # a named attribute the geometry lacks
     P = frame.P
     GL.glUniformMatrix4fv(loc("glProjectionMatrix"), 1, GL.GL_TRUE, np.asarray(P, np.float32))
-    GL.glBindVertexArray(prim._vaid)
+    if bound:
+        sizes = style.vertex_attr_sizes[:MAX_VERTEX_ATTRS]
+        renderer.sg_instances.bind_vertex_attrs(prim, style.vertex_attrs, sizes, ATTR_BASE)
+    else:
+        GL.glBindVertexArray(prim._vaid)
     for i in range(len(draws)):
         mv = frame.V @ frame.worlds[k + i]
         GL.glUniformMatrix4fv(loc("glModelViewMatrix"), 1, GL.GL_TRUE, np.asarray(mv, np.float32))
@@ -295,3 +471,4 @@ def draw_user(programs: UserPrograms, frame, state, draws, k: int, textures) -> 
             GL.glDrawElements(prim.mode, prim.indices.size, GL.GL_UNSIGNED_INT, None)
         else:
             GL.glDrawArrays(prim.mode, 0, len(prim.positions))
+    return True

@@ -50,7 +50,10 @@ Limits and errors
     meshes and textures, GL state: :meth:`._renderer.SampledRenderer.sg_recover`)
     and raises :class:`~scenegraph.exceptions.IllegalRenderingStateException`
     (Java3D's exception for a graphics error during rendering) chained to the
-    cause; the next frame, of any universe, draws normally.
+    cause; the next frame, of any universe, draws normally.  The shader errors a
+    frame reported (``compiler.shader_errors``, :mod:`scenegraph.render.shader_errors`)
+    are delivered to the universe's ShaderErrorListeners when it ends, once the
+    context is released.
 
 Differences from Java3D
     * Depth is the eye-space distance along the view axis (world units), 0
@@ -78,12 +81,13 @@ from ._process import GL_LOCK, STAT_NAMES
 
 __all__ = [
     "OffscreenRenderer", "get_offscreen_renderer", "gl_info", "gl_unavailable_reason", "gl_limits",
-    "gl_context", "check_canvas_size", "GL_LOCK", "STAT_NAMES",
+    "gl_context", "check_canvas_size", "read_frame", "GL_LOCK", "STAT_NAMES",
 ]
 
 _PYRENDER = None  # the one pyrender.OffscreenRenderer of this process
 _SHARED = None  # what get_offscreen_renderer() returns
 _LIMITS = None  # gl_limits(), read once
+_LAST_FRAME: list = [None]  # [weak reference to the compiler whose frame the framebuffer holds, or None]
 
 
 def _gl_side():
@@ -290,27 +294,53 @@ class OffscreenRenderer:
         """Draw ``compiler``'s scene as it stands (no sync); same returns and errors as :meth:`render`."""
         renderer_module = _gl_side()[0]
         width, height = self._check_frame(camera, "OffscreenRenderer.draw")
-        with gl_context() as gl:
-            state = self.state(compiler)
-            state.set_camera(camera)
-            environment = getattr(compiler, "environment", None)
-            frame = state.prepare(camera, environment, _background(compiler, camera))
-            gl.viewport_width, gl.viewport_height = width, height
-            inner = gl._renderer
-            inner.samples = self.antialias_samples if camera.antialias else 0
-            inner.read_depth = bool(depth)
-            inner.orthographic = camera.projection == "parallel"
-            inner.sg_frame = (state.scene, frame)
-            inner.sg_draw_calls = 0
-            try:
-                out = gl.render(state.scene, renderer_module.FLAT)
-            finally:
-                inner.sg_frame = None
-            state._count("frames")
-            state._count("draw_calls", inner.sg_draw_calls)
+        reports = getattr(compiler, "shader_errors", None)  # the seam's ShaderErrorReports, if any
+        try:
+            with gl_context() as gl:
+                state = self.state(compiler)
+                state.set_camera(camera)
+                environment = getattr(compiler, "environment", None)
+                frame = state.prepare(camera, environment, _background(compiler, camera))
+                gl.viewport_width, gl.viewport_height = width, height
+                inner = gl._renderer
+                inner.samples = self.antialias_samples if camera.antialias else 0
+                inner.read_depth = bool(depth)
+                inner.orthographic = camera.projection == "parallel"
+                inner.sg_frame = (state.scene, frame)
+                inner.sg_draw_calls = 0
+                _LAST_FRAME[:] = [None]  # the framebuffer is about to change (read_frame)
+                inner.sg_errors = reports
+                try:
+                    out = gl.render(state.scene, renderer_module.FLAT)
+                finally:
+                    inner.sg_frame = inner.sg_errors = None
+                _LAST_FRAME[:] = [weakref.ref(compiler)]  # what the framebuffer holds now
+                state._count("frames")
+                state._count("draw_calls", inner.sg_draw_calls)
+        finally:
+            if reports is not None:  # the frame's shader errors, to the universe's listeners (context released)
+                reports.deliver()
         color, depth_im = out if isinstance(out, tuple) else (out, None)
         color = np.array(color[..., :3], np.uint8)
         return color, (np.array(depth_im, np.float32) if depth and depth_im is not None else None)
+
+
+def read_frame(compiler, x: int, y: int, width: int, height: int, color: int = 0, depth: str | None = None):
+    """Read a region of the frame last drawn, if it is ``compiler``'s (Java3D ``GraphicsContext3D.readRaster``).
+
+    The region's upper-left pixel is ``x``, ``y`` pixels from the window's left and top edges; ``color``:
+    0 (no colour), 3 or 4 components (GL_RGB / GL_RGBA bytes); ``depth``: None, ``"float"`` (window depth
+    in [0, 1], GL_FLOAT) or ``"int"`` (GL_UNSIGNED_INT: the depth scaled to 32 bits).  Returns None when
+    the shared framebuffer does not hold ``compiler``'s last frame (another compiler drew since, or a
+    frame failed), else :func:`._rasters.read_framebuffer`'s ``(rgb, depth, (dx, dy))``.
+    """
+    with gl_context() as gl:
+        last = _LAST_FRAME[0]
+        if last is None or last() is not compiler:
+            return None
+        from . import _rasters  # lazy: it loads pyrender and OpenGL
+
+        return _rasters.read_framebuffer(gl._renderer, int(x), int(y), int(width), int(height), color, depth)
 
 
 def gl_info() -> dict:

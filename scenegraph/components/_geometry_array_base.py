@@ -2,8 +2,8 @@
 
 Private module: import the names from :mod:`scenegraph.components.geometry_array`,
 whose docstring describes the storage, the accepted input and the departures from
-Java3D.  It stays one module of ~800 lines because it mirrors one Java class file,
-``GeometryArray.java`` (by-copy and by-reference access to the same four vertex
+Java3D.  It stays one module of ~1150 lines because it mirrors one Java class file,
+``GeometryArray.java`` (by-copy and by-reference access to the same vertex
 attributes); the input parsing lives in :mod:`._vertex_input`, the primitive
 numbering in :mod:`._topology`, the concrete arrays in ``geometry_array`` and
 ``indexed_geometry_array``.
@@ -64,7 +64,8 @@ class GeometryUpdater(JavaNames):
 
 
 class GeometryArray(Geometry):
-    """Java3D ``GeometryArray`` (abstract): per-vertex coordinates, colors, normals, texture coordinates.
+    """Java3D ``GeometryArray`` (abstract): per-vertex coordinates, colors, normals, texture coordinates,
+    vertex attributes.
 
     Parameters
     ----------
@@ -76,6 +77,10 @@ class GeometryArray(Geometry):
     tex_coord_set_count, tex_coord_set_map : int, list of int, optional
         Java's 4-argument form; by default 1 and ``[0]`` when the format has
         texture coordinates, else 0 and None.
+    vertex_attr_count, vertex_attr_sizes : int, list of int, optional
+        Java3D 1.4's 6-argument form (after the two above): the number of
+        vertex attributes (``VERTEX_ATTRIBUTES``) and the floats of each (1..4);
+        by default 0 and None.
 
     Raises
     ------
@@ -85,9 +90,12 @@ class GeometryArray(Geometry):
         USE_COORD_INDEX_ONLY / BY_REFERENCE_INDICES on a non-indexed class;
         BY_REFERENCE_INDICES without BY_REFERENCE and USE_COORD_INDEX_ONLY; with
         texture coordinates, a None map, a zero set count or a map entry >= the
-        count; and each concrete class's vertex/index/strip count rule.
+        count; vertexAttrCount < 0, > 0 without VERTEX_ATTRIBUTES, or not the
+        length of vertexAttrSizes; a size outside 1..4; and each concrete
+        class's vertex/index/strip count rule.
     TypeError
-        For a non-int count or format, or an argument list no Java overload takes.
+        For a non-int count or format, an argument list no Java overload takes,
+        or a vertexAttrCount > 0 with vertexAttrSizes None (Java's NullPointerException).
     """
 
     ALLOW_COORDINATE_READ, ALLOW_COORDINATE_WRITE = 0, 1
@@ -121,33 +129,40 @@ class GeometryArray(Geometry):
     def __init__(self, vertex_count, vertex_format, *args, **kwargs):
         if type(self).__dict__.get("_abstract"):
             raise TypeError(f"{type(self).__name__} is abstract: use a concrete class (TriangleArray, ...)")
-        tcs, tmap, tail = _overload(args, kwargs, self._extra_args, type(self).__name__)
+        tcs, tmap, vac, vas, tail = _overload(args, kwargs, self._extra_args, type(self).__name__)
         super().__init__()
         vc, fmt = _int(vertex_count, "vertexCount"), _int(vertex_format, "vertexFormat")
         if tcs is None and tmap is None:
             tcs, tmap = (1, [0]) if fmt & _TEXTURE else (0, None)
         tcs = _int(tcs, "texCoordSetCount")
         tmap = None if tmap is None else [_int(v, "texCoordSetMap entry") for v in tmap]
-        self._validate_format(vc, fmt, tcs, tmap)
+        vac = 0 if vac is None else _int(vac, "vertexAttrCount")
+        vas = None if vas is None else [_int(v, "vertexAttrSizes entry") for v in vas]
+        self._validate_format(vc, fmt, tcs, tmap, vac)
+        self._validate_attrs(vc, fmt, vac, vas)
         self._vc, self._fmt, self._tcs, self._tmap = vc, fmt, tcs, tmap
+        # the vertex attributes: their sizes (1..4 floats each), none without VERTEX_ATTRIBUTES
+        self._vas = list(vas[:vac]) if fmt & VERTEX_ATTRIBUTES and vac else []
         self._cw = 4 if fmt & _WITH_ALPHA else 3
         self._tw = 2 if fmt & TEXTURE_COORDINATE_2 else 3 if fmt & TEXTURE_COORDINATE_3 else 4
         self._check_storage("vertexCount", vc, self._vertex_bytes())
         self._valid, self._iv = vc, 0
         self._init = {"coord": 0, "color": 0, "normal": 0}
         self._init_tex = [0] * (tcs if fmt & _TEXTURE else 0)
+        self._init_attr = [0] * len(self._vas)
         self._data, self._refs, self._in_updater = {}, {}, False
         if not fmt & BY_REFERENCE:
             for kind, tset in self._components():
                 dtype = np.float64 if kind == "coord" else np.float32
-                self._data[(kind, tset)] = np.zeros((vc, self._width(kind)), dtype=dtype)
+                self._data[(kind, tset)] = np.zeros((vc, self._width(kind, tset)), dtype=dtype)
         self._init_extra(*tail)
         self._validate_counts()
 
-    def _validate_format(self, vc, fmt, tcs, tmap) -> None:
+    def _validate_format(self, vc, fmt, tcs, tmap, vac: int = 0) -> None:
         rules = [
             (vc < 0, "vertex count < 0"),
             (tcs < 0, "texCoordSetCount < 0"),
+            (vac < 0, "vertexAttrCount < 0"),
             (not fmt & COORDINATES, "vertexFormat must include COORDINATES"),
             (
                 fmt & INTERLEAVED and not fmt & BY_REFERENCE,
@@ -193,6 +208,29 @@ class GeometryArray(Geometry):
                     f"{type(self).__name__}(vertexCount={vc}, vertexFormat={fmt:#x}): {msg}"
                 )
 
+    def _validate_attrs(self, vc, fmt, vac, vas) -> None:
+        """Java3D's vertex attribute rules (``GeometryArray(vc, fmt, tcs, tcsMap, vertexAttrCount,
+        vertexAttrSizes)``), after the format's."""
+        if fmt & VERTEX_ATTRIBUTES:
+            if vac > 0 and vas is None:
+                raise TypeError(
+                    f"{type(self).__name__}: vertexAttrCount {vac} needs a vertexAttrSizes array, got None "
+                    "(Java: NullPointerException)"
+                )
+            if vac > 0 and vac != len(vas):
+                msg = f"vertexAttrCount {vac} != vertexAttrSizes.length {len(vas)}"
+            elif vac > 0 and any(not 1 <= size <= 4 for size in vas):
+                msg = f"vertexAttrSize value out of range: {vas} (each size is 1, 2, 3 or 4)"
+            elif vac == 0 and vas:
+                msg = f"vertexAttrCount 0 != vertexAttrSizes.length {len(vas)}"
+            else:
+                return
+        elif vac > 0:
+            msg = f"vertexAttrCount {vac} > 0, but the VERTEX_ATTRIBUTES flag is not set"
+        else:
+            return
+        raise IllegalArgumentException(f"{type(self).__name__}(vertexCount={vc}, vertexFormat={fmt:#x}): {msg}")
+
     def _init_extra(self) -> None:
         """Hook for the trailing constructor arguments (strip counts, index count)."""
 
@@ -200,8 +238,8 @@ class GeometryArray(Geometry):
         """Bytes the by-copy vertex arrays take (0 by reference: the caller's arrays hold the data)."""
         if self._fmt & BY_REFERENCE:
             return 0
-        sizes = {"coord": 8, "color": 4, "normal": 4, "tex": 4}
-        return self._vc * sum(sizes[kind] * self._width(kind) for kind, _ in self._components())
+        sizes = {"coord": 8, "color": 4, "normal": 4, "tex": 4, "attr": 4}
+        return self._vc * sum(sizes[kind] * self._width(kind, tset) for kind, tset in self._components())
 
     def _check_storage(self, name: str, count: int, nbytes: int) -> None:
         """Refuse, before allocating, a count past Java's int or arrays past MAX_DATA_BYTES."""
@@ -226,18 +264,29 @@ class GeometryArray(Geometry):
 
     # -- format helpers ------------------------------------------------------
     def _has(self, kind: str) -> bool:
+        if kind == "attr":
+            return bool(self._vas)
         return bool(
             self._fmt & {"coord": COORDINATES, "color": _COLOR, "normal": NORMALS, "tex": _TEXTURE}[kind]
         )
 
-    def _width(self, kind: str) -> int:
+    def _width(self, kind: str, tset: int = 0) -> int:
+        """Values per element: 3 for coordinates and normals, the format's for colours and texture
+        coordinates, vertexAttrSizes[tset] for vertex attribute ``tset``."""
+        if kind == "attr":
+            return self._vas[tset]
         return {"coord": 3, "normal": 3, "color": self._cw, "tex": self._tw}[kind]
 
     def _components(self):
+        """``(kind, set)`` of every per-vertex array: the coordinates, colours, normals, each texture
+        coordinate set, each vertex attribute (``("attr", vertexAttrNum)``)."""
         comps = [("coord", 0)] + [(k, 0) for k in ("color", "normal") if self._has(k)]
-        return comps + ([("tex", s) for s in range(self._tcs)] if self._has("tex") else [])
+        comps += [("tex", s) for s in range(self._tcs)] if self._has("tex") else []
+        return comps + [("attr", a) for a in range(len(self._vas))]
 
     def _initial(self, kind: str, tset: int) -> int:
+        if kind == "attr":
+            return self._init_attr[tset]
         return self._init_tex[tset] if kind == "tex" else self._init[kind]
 
     def _fail(self, exc, what: str, msg: str):
@@ -250,6 +299,12 @@ class GeometryArray(Geometry):
             )
         if kind == "tex" and not (isinstance(tset, (int, np.integer)) and 0 <= tset < self._tcs):
             raise self._fail(IndexError, what, f"texCoordSet {tset!r} is out of range 0..{self._tcs - 1}")
+        if kind == "attr" and not (
+            isinstance(tset, (int, np.integer)) and not isinstance(tset, bool) and 0 <= tset < len(self._vas)
+        ):
+            raise self._fail(
+                IndexError, what, f"vertexAttrNum {tset!r} is out of range 0..{len(self._vas) - 1}"
+            )
 
     def _check_range(self, start, m: int, limit: int, what: str, noun: str = "vertex") -> int:
         start = _int(start, f"{what}: index")
@@ -258,10 +313,16 @@ class GeometryArray(Geometry):
             raise self._fail(IndexError, what, f"{noun} {span} out of range 0..{limit - 1}")
         return start
 
-    def _arity_check(self, kind: str, arity: int, what: str) -> None:
-        w = self._width(kind)
+    def _arity_check(self, kind: str, arity: int, what: str, tset: int = 0) -> None:
+        w = self._width(kind, tset)
         if arity == w:
             return
+        if kind == "attr":
+            raise self._fail(
+                IllegalStateException, what,
+                f"vertexAttrSize invalid for this method: vertex attribute {tset} has size {w}, "
+                f"got a {arity}-component tuple",
+            )
         if kind == "color":
             raise self._fail(IllegalStateException, what, f"must be in COLOR_{arity} mode to use this method")
         if kind == "tex":
@@ -300,7 +361,16 @@ class GeometryArray(Geometry):
         return out
 
     def get_vertex_attr_count(self) -> int:
-        return 0
+        """Number of vertex attributes (0 without VERTEX_ATTRIBUTES); no capability needed (Java3D)."""
+        return len(self._vas)
+
+    def get_vertex_attr_sizes(self, out=None) -> list:
+        """Copy of vertexAttrSizes (each 1..4); fills ``out`` (Java's ``int[]``) when given."""
+        sizes = list(self._vas)
+        if out is None:
+            return sizes
+        out[: len(sizes)] = sizes
+        return out
 
     def get_valid_vertex_count(self) -> int:
         """Vertices actually used (ALLOW_COUNT_READ); the strip-count sum for strip arrays."""
@@ -386,13 +456,15 @@ class GeometryArray(Geometry):
         self._check_initial(kind, tset, i, self._valid, what)
         if kind == "tex":
             self._init_tex[tset] = i
+        elif kind == "attr":
+            self._init_attr[tset] = i
         else:
             self._init[kind] = i
         self._data_changed()
 
     def _get_initial(self, kind: str, tset: int, what: str) -> int:
         self._check_cap(self.ALLOW_COUNT_READ, what)
-        if kind == "tex":
+        if kind in ("tex", "attr"):
             self._check_present(kind, tset, what)
         return self._initial(kind, tset)
 
@@ -421,6 +493,15 @@ class GeometryArray(Geometry):
     def get_initial_tex_coord_index(self, tex_coord_set: int) -> int:
         return self._get_initial("tex", tex_coord_set, "getInitialTexCoordIndex")
 
+    def set_initial_vertex_attr_index(self, vertex_attr_num: int, initial_vertex_attr_index: int) -> None:
+        """First referenced element of vertex attribute ``vertex_attr_num`` used (BY_REFERENCE, not
+        INTERLEAVED; ALLOW_COUNT_WRITE).  IndexError for a vertexAttrNum out of range (Java's
+        ArrayIndexOutOfBoundsException)."""
+        self._set_initial("attr", vertex_attr_num, initial_vertex_attr_index, "setInitialVertexAttrIndex")
+
+    def get_initial_vertex_attr_index(self, vertex_attr_num: int) -> int:
+        return self._get_initial("attr", vertex_attr_num, "getInitialVertexAttrIndex")
+
     # -- by-copy data ----------------------------------------------------------
     def _copy_store(self, kind: str, tset: int, write: bool, what: str) -> np.ndarray:
         self._check_cap(_CAPS[kind][1 if write else 0], what)
@@ -431,11 +512,11 @@ class GeometryArray(Geometry):
 
     def _set(self, kind, tset, index, data, start, length, what, single=False) -> None:
         store = self._copy_store(kind, tset, True, what)
-        rows = _parse(data, self._width(kind), lambda a: self._arity_check(kind, a, what))
+        rows = _parse(data, self._width(kind, tset), lambda a: self._arity_check(kind, a, what, tset))
         if single:
             if len(rows) == 0:
                 raise self._fail(
-                    IndexError, what, f"a {_NOUN[kind]} needs {self._width(kind)} values, got {data!r}"
+                    IndexError, what, f"a {_NOUN[kind]} needs {self._width(kind, tset)} values, got {data!r}"
                 )
             rows = rows[:1]
         elif start or length is not None:
@@ -457,6 +538,7 @@ class GeometryArray(Geometry):
     def _element_noun(self, kind: str, tset: int) -> str:
         """How messages name one element: ``normal of vertex``, ``texture coordinate (set 1) of vertex``."""
         noun = _NOUN[kind] + (f" (set {tset})" if kind == "tex" and self._tcs > 1 else "")
+        noun += f" {tset}" if kind == "attr" else ""
         return f"{noun} of vertex"
 
     def _set1(self, kind: str, index, value: tuple, what: str) -> None:
@@ -466,9 +548,9 @@ class GeometryArray(Geometry):
     def _get(self, kind, tset, index, out, what, single=False):
         store = self._copy_store(kind, tset, False, what)
         index = self._check_range(index, 1 if single else 0, self._vc, what)
-        check = lambda a: self._arity_check(kind, a, what)
+        check = lambda a: self._arity_check(kind, a, what, tset)
         return _fill(
-            out, store[index : index + 1] if single else store[index:], self._width(kind), single, check
+            out, store[index : index + 1] if single else store[index:], self._width(kind, tset), single, check
         )
 
     def set_coordinate(self, index: int, *coordinate) -> None:
@@ -548,6 +630,31 @@ class GeometryArray(Geometry):
         tset, index, out = self._tex_get_args(args)
         return self._get("tex", tset, index, out, "getTextureCoordinates")
 
+    # vertex attributes (VERTEX_ATTRIBUTES): attribute vertexAttrNum has vertexAttrSizes[vertexAttrNum] floats
+    def set_vertex_attr(self, vertex_attr_num: int, index: int, vertex_attr) -> None:
+        """Set one vertex attribute (ALLOW_VERTEX_ATTR_WRITE): Java's ``float[]`` (its first ``size``
+        values are used) or a Point2f / Point3f / Point4f of the attribute's size (else
+        IllegalStateException, as Java3D).  IndexError for an index or vertexAttrNum out of range, or
+        fewer than ``size`` values."""
+        self._set("attr", vertex_attr_num, index, vertex_attr, 0, None, "setVertexAttr", single=True)
+
+    def set_vertex_attrs(self, vertex_attr_num: int, index: int, vertex_attrs, start: int = 0,
+                         length: int | None = None) -> None:
+        """Set vertex attributes from ``index``: flat floats (``len // size`` attributes), an array of
+        Point2f/3f/4f, or an ``(n, size)`` array; ``start`` / ``length`` pick a range of the source
+        (in attributes), as Java's 5-argument forms."""
+        self._set("attr", vertex_attr_num, index, vertex_attrs, start, length, "setVertexAttrs")
+
+    def get_vertex_attr(self, vertex_attr_num: int, index: int, out=None):
+        """One vertex attribute (ALLOW_VERTEX_ATTR_READ): fills and returns ``out`` (a float list, a
+        Point2f/3f/4f of the attribute's size, an ndarray), else a ``(size,)`` float32 array."""
+        return self._get("attr", vertex_attr_num, index, out, "getVertexAttr", single=True)
+
+    def get_vertex_attrs(self, vertex_attr_num: int, index: int, out=None):
+        """Vertex attributes from ``index``: fills ``out`` (as many as fit) or returns an ``(n, size)``
+        float32 copy."""
+        return self._get("attr", vertex_attr_num, index, out, "getVertexAttrs")
+
     # -- by-reference data -----------------------------------------------------
     def _ref_mode(self, what: str, buffer: bool = False, interleaved: bool = False) -> None:
         """IllegalStateException unless the format allows this reference: BY_REFERENCE, with USE_NIO_BUFFER
@@ -575,7 +682,7 @@ class GeometryArray(Geometry):
     def _set_ref(self, kind: str, tset: int, variant: str, data, what: str) -> None:
         self._check_cap(self.ALLOW_REF_DATA_WRITE, what)
         self._ref_mode(what, buffer=variant == "buffer")
-        if kind == "tex":
+        if kind in ("tex", "attr"):
             self._check_present(kind, tset, what)
         elif kind != "coord" and not self._has(kind):
             bits = "None of the COLOR bits are set" if kind == "color" else "NORMALS bit is not set"
@@ -585,7 +692,7 @@ class GeometryArray(Geometry):
                 raise self._fail(IllegalArgumentException, what, "array reference is already non-null")
             self._check_ref_form(kind, variant, data, what)
             flat = _ref_flat(data, variant)
-            need = self._width(kind) * self._ref_need(kind, tset)
+            need = self._width(kind, tset) * self._ref_need(kind, tset)
             if flat.size < need:
                 raise self._fail(
                     IndexError,
@@ -593,7 +700,7 @@ class GeometryArray(Geometry):
                     f"{_NOUN[kind]} array length {flat.size} is too small: {need} values needed",
                 )
             if variant not in _BYTE_VARIANTS and not (variant == "buffer" and data._is_bytes()):
-                rows = _chunk(flat, self._width(kind))
+                rows = _chunk(flat, self._width(kind, tset))
                 label = f"{describe(self)}: {what}"
                 check_finite_rows(rows, label, f"{_NOUN[kind]} array element", float32=True)
         self._refs[(kind, tset, variant)] = data
@@ -624,7 +731,7 @@ class GeometryArray(Geometry):
         if self.is_live_or_compiled() and not self.get_capability(self._J3D_1_2_ALLOW_REF_DATA_READ):
             self._check_cap(self.ALLOW_REF_DATA_READ, what)
         self._ref_mode(what, buffer=variant == "buffer")
-        if kind == "tex":
+        if kind in ("tex", "attr"):
             self._check_present(kind, tset, what)
         return self._refs.get((kind, tset, variant))
 
@@ -633,7 +740,7 @@ class GeometryArray(Geometry):
         for variant in _VARIANTS[kind]:
             data = self._refs.get((kind, tset, variant))
             if data is not None:
-                return _chunk(_ref_flat(data, variant), self._width(kind))
+                return _chunk(_ref_flat(data, variant), self._width(kind, tset))
         return None
 
     def set_coord_ref_float(self, coords) -> None:
@@ -768,6 +875,23 @@ class GeometryArray(Geometry):
     def get_tex_coord_ref_buffer(self, tex_coord_set: int):
         return self._get_ref("tex", tex_coord_set, "buffer", "getTexCoordRefBuffer")
 
+    # vertex attributes by reference: ``size * n`` floats per attribute, as an array or a J3DBuffer
+    def set_vertex_attr_ref_float(self, vertex_attr_num: int, vertex_attrs) -> None:
+        """Reference ``size * n`` floats for vertex attribute ``vertex_attr_num`` (no copy for a float32
+        ndarray; None clears it, and a geometry with a cleared attribute draws nothing, as Java3D)."""
+        self._set_ref("attr", vertex_attr_num, "float", vertex_attrs, "setVertexAttrRefFloat")
+
+    def get_vertex_attr_ref_float(self, vertex_attr_num: int):
+        return self._get_ref("attr", vertex_attr_num, "float", "getVertexAttrRefFloat")
+
+    def set_vertex_attr_ref_buffer(self, vertex_attr_num: int, vertex_attrs: J3DBuffer | None) -> None:
+        """Reference a J3DBuffer of ``size * n`` floats (USE_NIO_BUFFER; a buffer of bytes is
+        IllegalArgumentException, as Java3D's FloatBuffer rule)."""
+        self._set_ref("attr", vertex_attr_num, "buffer", vertex_attrs, "setVertexAttrRefBuffer")
+
+    def get_vertex_attr_ref_buffer(self, vertex_attr_num: int):
+        return self._get_ref("attr", vertex_attr_num, "buffer", "getVertexAttrRefBuffer")
+
     # INTERLEAVED: one array of per-vertex records
     def _stride(self) -> int:
         """Floats per vertex in the interleaved array: every texture coordinate set, the colour, the normal,
@@ -830,7 +954,7 @@ class GeometryArray(Geometry):
             return None
         records = _chunk(_ref_flat(data, "buffer" if self._fmt & USE_NIO_BUFFER else "float"), self._stride())
         start = self._offset(kind, tset)
-        return records[:, start : start + self._width(kind)]
+        return records[:, start : start + self._width(kind, tset)]
 
     def update_data(self, updater) -> None:
         """Run ``updater.update_data(self)`` / ``updater.updateData(self)`` / ``updater(self)``, then notify.
@@ -877,8 +1001,9 @@ class GeometryArray(Geometry):
                 data = self._refs.get((kind, tset, variant))
                 if data is None or variant in _BYTE_VARIANTS or (variant == "buffer" and data._is_bytes()):
                     continue
-                setter = f"set{_REF_NAME[kind]}Ref{_VARIANT_NAME[variant]}" + (f"({tset})" if kind == "tex" else "")
-                rows = _chunk(_ref_flat(data, variant), self._width(kind))
+                setter = f"set{_REF_NAME[kind]}Ref{_VARIANT_NAME[variant]}" + (
+                    f"({tset})" if kind in ("tex", "attr") else "")
+                rows = _chunk(_ref_flat(data, variant), self._width(kind, tset))
                 label = f"{describe(self)}: {what}: the array of {setter}"
                 check_finite_rows(rows, label, f"{_NOUN[kind]} array element", float32=True)
         for variant, setter in (("float", "setInterleavedVertices"), ("buffer", "setInterleavedVertexBuffer")):
@@ -925,16 +1050,18 @@ class GeometryArray(Geometry):
     def _expanded(self) -> dict:
         """Per-vertex arrays of the valid vertices (see the module docstring)."""
         null = self._is_null()
-        out = {"coords": None, "colors": None, "normals": None, "texcoords": []}
+        out = {"coords": None, "colors": None, "normals": None, "texcoords": [], "vertex_attrs": []}
         key = {"coord": "coords", "color": "colors", "normal": "normals"}
         for kind, tset in self._components():
             dtype = np.float64 if kind == "coord" else np.float32
             if null:
-                arr = np.zeros((0, self._width(kind)), dtype=dtype)
+                arr = np.zeros((0, self._width(kind, tset)), dtype=dtype)
             else:
                 arr = np.array(self._pick(kind, tset, self._source_rows(kind, tset)), dtype=dtype)
             if kind == "tex":
                 out["texcoords"].append(arr)
+            elif kind == "attr":
+                out["vertex_attrs"].append(arr)
             else:
                 out[key[kind]] = arr
         return out
@@ -960,7 +1087,8 @@ class GeometryArray(Geometry):
         if self._fmt & BY_REFERENCE:
             rows = self._ref_rows(kind, tset)
             return None if rows is None else np.array(rows)
-        return self._get(kind, tset, 0, None, "get" + _NOUN[kind].title().replace(" ", "") + "s")
+        name = "getVertexAttrs" if kind == "attr" else "get" + _NOUN[kind].title().replace(" ", "") + "s"
+        return self._get(kind, tset, 0, None, name)
 
     vertex_count = java_property("get_vertex_count")
     vertex_format = java_property("get_vertex_format")
@@ -986,6 +1114,12 @@ class GeometryArray(Geometry):
         lambda self: [self._all_rows("tex", s) for s in range(len(self._init_tex))],
         doc="One (n, 2|3|4) float32 copy per texture coordinate set.",
     )
+    vertex_attributes = property(
+        lambda self: [self._all_rows("attr", a) for a in range(len(self._vas))],
+        doc="One (n, size) float32 copy per vertex attribute (vertexAttrSizes[i] columns).",
+    )
+    vertex_attr_count = java_property("get_vertex_attr_count")
+    vertex_attr_sizes = java_property("get_vertex_attr_sizes")
 
     # -- the render contract (scenegraph.render.extract) ----------------------------------------
     @python_only
@@ -996,11 +1130,13 @@ class GeometryArray(Geometry):
         Returns a dict: ``kind`` ("point", "line" or "polygon", the geometry's class of primitive); ``quads``
         (True for QuadArray / IndexedQuadArray: the triangles come in (a, b, c), (a, c, d) pairs, one pair per
         quad); ``arrays`` (``coords`` float64, ``colors``, ``normals`` float32 or None, ``texcoords`` a list
-        with one array per texture coordinate set); ``primitives`` (int64: the point vertices (n,), segments
+        with one array per texture coordinate set, ``vertex_attrs`` a list with one ``(n, size)`` float32
+        array per vertex attribute); ``primitives`` (int64: the point vertices (n,), segments
         (n, 2) or triangles (n, 3), numbered as the expanded vertices are); ``vertex_map`` (None, or int64
         mapping each expanded vertex to a row of ``arrays`` when indexed geometry keeps its vertex arrays
-        whole, so they are uploaded once); ``texcoord_map`` (the ``texCoordSetMap``, a tuple).  No capability
-        is checked: this is the renderer's read.
+        whole, so they are uploaded once); ``texcoord_map`` (the ``texCoordSetMap``, a tuple);
+        ``vertex_attr_sizes`` (the ``vertexAttrSizes``, a tuple; empty without vertex attributes).  No
+        capability is checked: this is the renderer's read.
         """
         compact = self._compact()
         arrays, vertex_map = compact if compact is not None else (self._expanded(), None)
@@ -1016,4 +1152,5 @@ class GeometryArray(Geometry):
         multiples = (getattr(self, "_multiple", 0), getattr(self, "_index_multiple", 0))
         quads = kind == "polygon" and 4 in multiples
         return {"kind": kind, "quads": quads, "arrays": arrays, "primitives": primitives,
-                "vertex_map": vertex_map, "texcoord_map": tuple(self._tmap or ())}
+                "vertex_map": vertex_map, "texcoord_map": tuple(self._tmap or ()),
+                "vertex_attr_sizes": tuple(self._vas)}

@@ -21,20 +21,23 @@ _TEXTURE = 0x460
 BY_REFERENCE, INTERLEAVED, USE_COORD_INDEX_ONLY = 0x80, 0x100, 0x200
 USE_NIO_BUFFER, VERTEX_ATTRIBUTES, BY_REFERENCE_INDICES = 0x800, 0x1000, 0x2000
 
-_CAPS = {"coord": (0, 1), "color": (2, 3), "normal": (4, 5), "tex": (6, 7)}  # (read, write)
-_NOUN = {"coord": "coordinate", "color": "color", "normal": "normal", "tex": "texture coordinate"}
-_MISSING = {"color": "has no colors", "normal": "has no normals", "tex": "has no texture coordinates"}
+_CAPS = {"coord": (0, 1), "color": (2, 3), "normal": (4, 5), "tex": (6, 7), "attr": (22, 23)}  # (read, write)
+_NOUN = {"coord": "coordinate", "color": "color", "normal": "normal", "tex": "texture coordinate",
+         "attr": "vertex attribute"}
+_MISSING = {"color": "has no colors", "normal": "has no normals", "tex": "has no texture coordinates",
+            "attr": "has no vertex attributes"}
 _VARIANTS = {  # the by-reference forms of each kind: flat arrays, arrays of vecmath tuples, a J3DBuffer
     "coord": ("float", "double", "3f", "3d", "buffer"),
     "color": ("float", "byte", "3f", "4f", "3b", "4b", "buffer"),
     "normal": ("float", "3f", "buffer"),
     "tex": ("float", "2f", "3f", "4f", "buffer"),
+    "attr": ("float", "buffer"),
 }
 #: Java's setter suffix of each variant (``setCoordRef3f``, ``setColorRefByte``, ``setNormalRefBuffer``).
 _VARIANT_NAME = {"float": "Float", "double": "Double", "byte": "Byte", "buffer": "Buffer",
                  "3f": "3f", "3d": "3d", "4f": "4f", "2f": "2f", "3b": "3b", "4b": "4b"}
 _BYTE_VARIANTS = frozenset({"byte", "3b", "4b"})
-_REF_NAME = {"coord": "Coord", "color": "Color", "normal": "Normal", "tex": "TexCoord"}
+_REF_NAME = {"coord": "Coord", "color": "Color", "normal": "Normal", "tex": "TexCoord", "attr": "VertexAttr"}
 _JAVA_INT_MAX = 2**31 - 1
 _TUPLE_RE = re.compile(r"^(?:Point|Vector|Color|TexCoord|Tuple)([234])([fdb])$")
 _MISSING_ARG = object()
@@ -172,17 +175,24 @@ def _ref_flat(data, variant: str) -> np.ndarray:
 
 
 def _overload(args, kwargs, names, cls: str):
-    """Java's ``(vc, fmt, *tail)`` / ``(vc, fmt, texCoordSetCount, texCoordSetMap, *tail)`` overloads."""
+    """Java's ``(vc, fmt, *tail)``, ``(vc, fmt, texCoordSetCount, texCoordSetMap, *tail)`` and
+    ``(vc, fmt, texCoordSetCount, texCoordSetMap, vertexAttrCount, vertexAttrSizes, *tail)`` overloads.
+
+    Returns ``(tcs, tmap, vac, vas, tail)``; the ones not given are None."""
     kw = dict(kwargs)
     tcs, tmap = kw.pop("tex_coord_set_count", None), kw.pop("tex_coord_set_map", None)
+    vac, vas = kw.pop("vertex_attr_count", None), kw.pop("vertex_attr_sizes", None)
     pos = list(args)
-    if len(pos) == len(names) + 2:
+    if len(pos) == len(names) + 4:
+        tcs, tmap, vac, vas, pos = pos[0], pos[1], pos[2], pos[3], pos[4:]
+    elif len(pos) == len(names) + 2:
         tcs, tmap, pos = pos[0], pos[1], pos[2:]
     tail = pos + [kw.pop(n, _MISSING_ARG) for n in names[len(pos) :]]
     if len(pos) > len(names) or kw or any(t is _MISSING_ARG for t in tail):
         sig = ", ".join(names)
         raise TypeError(
-            f"{cls}() takes (vertexCount, vertexFormat[, texCoordSetCount, texCoordSetMap]"
-            f"{', ' + sig if sig else ''}); got {len(args)} positional, keywords {sorted(kwargs)}"
+            f"{cls}() takes (vertexCount, vertexFormat[, texCoordSetCount, texCoordSetMap"
+            f"[, vertexAttrCount, vertexAttrSizes]]{', ' + sig if sig else ''}); got {len(args)} positional, "
+            f"keywords {sorted(kwargs)}"
         )
-    return tcs, tmap, tail
+    return tcs, tmap, vac, vas, tail

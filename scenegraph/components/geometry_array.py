@@ -25,7 +25,8 @@ By reference (``BY_REFERENCE``)
 
 Renderer interface (package-internal)
     ``_expanded()`` -> ``{"coords": (n,3) float64, "colors": (n,3|4) float32 or None,
-    "normals": (n,3) float32 or None, "texcoords": [(n,2|3|4) float32, ...]}``, the
+    "normals": (n,3) float32 or None, "texcoords": [(n,2|3|4) float32, ...],
+    "vertex_attrs": [(n, vertexAttrSizes[i]) float32, ...]}``, the
     valid vertices only (``initialVertexIndex``/``initial*Index`` .. ``+ validVertexCount``;
     indexed classes are de-indexed over ``initialIndexIndex .. + validIndexCount``).
     ``_triangles()`` (polygon classes) ``(m, 3) int64``, ``_segments()`` (line
@@ -52,11 +53,12 @@ Differences from Java3D
       allocate and fails with an OutOfMemoryError).
     * ``ArrayIndexOutOfBoundsException`` is ``IndexError``; ``UnsupportedOperationException``
       is ``NotImplementedError``.
-    * Not provided: vertex attributes (``VERTEX_ATTRIBUTES`` is accepted, with
-      ``vertexAttrCount`` 0), interleaved and NIO-buffer data, and the deprecated
-      ``set*Ref3f/3d/2f`` variants.  A by-reference geometry whose enabled
-      component has no reference (including every ``INTERLEAVED`` one) draws
-      nothing, as Java treats it as null geometry.
+    * A by-reference geometry whose enabled component has no reference (a
+      vertex attribute included) draws nothing, as Java treats it as null geometry.
+    * Vertex attributes (``VERTEX_ATTRIBUTES``, Java3D 1.4's
+      ``(vc, fmt, texCoordSetCount, texCoordSetMap, vertexAttrCount, vertexAttrSizes)``
+      constructors) are stored ``(n, size) float32`` per attribute; only a
+      ShaderAppearance's program draws them (``scenegraph.backend._user_shaders``).
     * ``updateData`` is also allowed in by-copy mode (as in Java: it batches changes).
 """
 
@@ -135,7 +137,8 @@ class QuadArray(QuadPrimitives, GeometryArray):
 
 
 class GeometryStripArray(StripCounts, GeometryArray):
-    """Java3D ``GeometryStripArray`` (abstract): ``(vc, fmt[, tcs, tcsMap], stripVertexCounts)``.
+    """Java3D ``GeometryStripArray`` (abstract): ``(vc, fmt[, tcs, tcsMap[, vertexAttrCount, vertexAttrSizes]],
+    stripVertexCounts)``.
 
     The sum of ``stripVertexCounts`` is the valid vertex count; strips follow one
     another from the initial vertex (or initial coordinate/color... index by reference).

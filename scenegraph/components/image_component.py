@@ -1,7 +1,8 @@
-"""ImageComponent and ImageComponent2D: images as node components (Java3D ``ImageComponent*``).
+"""ImageComponent, ImageComponent2D and ImageComponent3D: images as node components (Java3D).
 
 An ImageComponent2D holds one 2D image: a texture's image, a Background
-image, or the off-screen buffer a Canvas3D renders into.  Images are PIL
+image, or the off-screen buffer a Canvas3D renders into; an ImageComponent3D
+holds ``depth`` 2D images of one size, the slices of a Texture3D level.  Images are PIL
 images (Java's ``BufferedImage``); a numpy ``(H, W, 3|4) uint8`` array is
 accepted wherever an image is and is turned into one.  PIL is imported only
 when an image is touched, so ``import scenegraph`` stays light.
@@ -33,9 +34,10 @@ import numpy as np
 
 from .._naming import python_only
 from ..exceptions import IllegalArgumentException
+from ..core._accessors import check_not_live
 from ..core.scene_graph_object import NodeComponent, describe
 
-__all__ = ["ImageComponent", "ImageComponent2D"]
+__all__ = ["ImageComponent", "ImageComponent2D", "ImageComponent3D"]
 
 # FORMAT_* -> (components, PIL mode)
 _LAYOUT = {
@@ -224,6 +226,10 @@ class ImageComponent2D(ImageComponent):
         component._store(image, adopt=True)
         return component
 
+    def _has_data(self) -> bool:
+        """Whether the component holds an image (a texture level without one is not drawn)."""
+        return self._image is not None
+
     def _store(self, image, adopt: bool = False) -> None:
         if image.size != (self._width, self._height):
             raise IllegalArgumentException(
@@ -287,3 +293,173 @@ class ImageComponent2D(ImageComponent):
         """
         image = self._image
         return None if image is None else np.ascontiguousarray(np.asarray(image.convert("RGBA"), np.uint8))
+
+
+def _slice_image(owner: str, image):
+    """A PIL image from a PIL image or a uint8 (H, W[, C]) array (one slice of an ImageComponent3D)."""
+    Image = _pil()
+    if isinstance(image, Image.Image):
+        return image
+    array = np.asarray(image) if isinstance(image, (np.ndarray, list, tuple)) else None
+    if array is None or array.dtype != np.uint8 or array.ndim not in (2, 3):
+        raise TypeError(f"{owner} expects PIL images or uint8 (H, W[, C]) arrays, got {type(image).__name__}")
+    return Image.fromarray(array)
+
+
+class ImageComponent3D(ImageComponent):
+    """Java3D ``ImageComponent3D``: ``depth`` 2D images (slices) of one size, a Texture3D level.
+
+    ``ImageComponent3D(format, width, height, depth)``, ``ImageComponent3D(format,
+    images)``, ``ImageComponent3D(format, width, height, depth, by_reference, y_up)``,
+    ``ImageComponent3D(format, images, by_reference, y_up)``; ``images`` is a sequence of
+    PIL images or ``(H, W, 3|4) uint8`` arrays, the first giving the width and height and
+    their number the depth (keywords work too).  Slice ``k`` is the texture's ``r`` layer
+    ``k`` (r = (k + 0.5) / depth at its centre); each slice is stored top row first and
+    taken by a texture under the same ``yUp`` rule as an ImageComponent2D's image.
+    Made with a size only, the slices are empty (None) until :meth:`set`.
+
+    Capabilities as ImageComponent's (``getDepth`` needs ALLOW_SIZE_READ, ``getImage``
+    ALLOW_IMAGE_READ).  As in Java3D's code, :meth:`set` is allowed only before the
+    component is live or compiled (RestrictedAccessException after, whatever
+    ALLOW_IMAGE_WRITE says; Java3D's documentation promises the capability check).
+
+    Raises IllegalArgumentException for a bad format, a size or depth that is not positive
+    (an empty image list included) or images of different sizes.
+
+    Differences from Java3D
+        * ``NioImageBuffer`` forms, ``setSubImage`` and ``updateData`` are not provided.
+        * A Texture3D draws the level only when every slice is set (Java3D uploads the
+          slices it has, the others undefined).
+    """
+
+    def __init__(
+        self,
+        format: int,
+        *args,
+        by_reference: bool | None = None,
+        y_up: bool | None = None,
+        width: int | None = None,
+        height: int | None = None,
+        depth: int | None = None,
+        images=None,
+    ):
+        sized = args and isinstance(args[0], numbers.Integral) and not isinstance(args[0], bool)
+        if sized:
+            if len(args) < 3:
+                raise TypeError("ImageComponent3D(format, width, height, depth[, byReference, yUp])")
+            width, height, depth, rest = args[0], args[1], args[2], args[3:]
+        elif args:
+            images, rest = args[0], args[1:]
+        else:
+            rest = ()
+        if len(rest) not in (0, 2):
+            raise TypeError(
+                "ImageComponent3D takes (format, w, h, d), (format, images), "
+                "or either plus (byReference, yUp)"
+            )
+        if rest:
+            by_reference, y_up = rest
+        if images is not None:
+            if isinstance(images, (str, bytes)) or not hasattr(images, "__len__"):
+                raise TypeError(f"ImageComponent3D expects a sequence of images, got {type(images).__name__}")
+            images = [_slice_image("ImageComponent3D", image) for image in images]
+            if not images:
+                raise IllegalArgumentException("ImageComponent3D: no images (the depth must be > 0)")
+            (width, height), depth = images[0].size, len(images)
+        if width is None or height is None or depth is None:
+            raise TypeError("ImageComponent3D needs a width, height and depth, or images")
+        if isinstance(depth, bool) or not isinstance(depth, numbers.Integral) or depth <= 0:
+            raise IllegalArgumentException(f"ImageComponent3D: depth must be a positive int, got {depth!r}")
+        super().__init__(format, width, height, bool(by_reference), bool(y_up))
+        self._depth = int(depth)
+        self._images: list = [None] * self._depth
+        for index, image in enumerate(images or ()):
+            self._store(index, image)
+
+    def _has_data(self) -> bool:
+        """Whether every slice holds an image (a texture level without them all is not drawn)."""
+        return all(image is not None for image in self._images)
+
+    def _index(self, what: str, index) -> int:
+        if isinstance(index, bool) or not isinstance(index, numbers.Integral):
+            raise TypeError(f"{describe(self)}: {what}: the index must be an int, got {type(index).__name__}")
+        if not 0 <= index < self._depth:
+            raise IndexError(f"{describe(self)}: {what}: index {index} is out of range 0..{self._depth - 1}")
+        return int(index)
+
+    def _store(self, index: int, image) -> None:
+        width, height = image.size
+        if width != self._width:  # Java3D's ImageComponent3D2 / ImageComponent3D4
+            raise IllegalArgumentException(
+                f"{describe(self)}: incompatible width: image {index} is {width} wide, "
+                f"the component {self._width}"
+            )
+        if height != self._height:
+            raise IllegalArgumentException(
+                f"{describe(self)}: incompatible height: image {index} is {height} high, "
+                f"the component {self._height}"
+            )
+        self._images[index] = image if self._by_reference else image.convert(self._mode())
+        self._changed()
+
+    def get_depth(self) -> int:
+        """Java3D ``getDepth()``: the number of slices.  Needs ALLOW_SIZE_READ when live or compiled."""
+        self._check_cap(ImageComponent.ALLOW_SIZE_READ, "getDepth")
+        return self._depth
+
+    def set(self, *args) -> None:
+        """Java3D ``set(images[])`` (every slice; as many images as the depth) or ``set(index, image)``.
+
+        By copy the data is copied (converted to the format's layout), by reference the image is kept.
+
+        Raises
+        ------
+        RestrictedAccessException
+            If the component is live or compiled (Java3D's ``checkForLiveOrCompiled``).
+        IllegalArgumentException
+            If the number of images is not the depth, or an image's width or height differs.
+        IndexError
+            If ``index`` is not ``0 .. depth - 1``.
+        TypeError
+            For anything but PIL images or uint8 arrays.
+        """
+        check_not_live(self, "set")
+        if len(args) == 1:
+            images = args[0]
+            if images is None or isinstance(images, (str, bytes)) or not hasattr(images, "__len__"):
+                raise TypeError(f"{describe(self)}: set(images) takes a sequence of images")
+            if len(images) != self._depth:
+                raise IllegalArgumentException(
+                    f"{describe(self)}: incompatible depth: {len(images)} images for a depth of {self._depth}"
+                )
+            converted = [_slice_image(describe(self), image) for image in images]
+            for index, image in enumerate(converted):
+                if image.size != (self._width, self._height):
+                    self._store(index, image)  # raises
+            for index, image in enumerate(converted):
+                self._store(index, image)
+            return
+        if len(args) != 2:
+            raise TypeError(f"{describe(self)}: set takes (images[]) or (index, image), got {len(args)} args")
+        index = self._index("set", args[0])
+        self._store(index, _slice_image(describe(self), args[1]))
+
+    def get_image(self, index=None):
+        """Java3D ``getImage()`` (a list: every slice) or ``getImage(index)`` (one slice).
+
+        A slice is a new PIL image (by copy), the referenced one (by reference) or None where unset.
+        Needs ALLOW_IMAGE_READ when live or compiled; IndexError for an index out of range.
+        """
+        self._check_cap(ImageComponent.ALLOW_IMAGE_READ, "getImage")
+        if index is None:
+            return [self._copy_out(image) for image in self._images]
+        return self._copy_out(self._images[self._index("getImage", index)])
+
+    def get_rendered_image(self, index=None):
+        """Same as :meth:`get_image` (there is one image class here)."""
+        return self.get_image(index)
+
+    def _copy_out(self, image):
+        return image if image is None or self._by_reference else image.copy()
+
+    depth = property(lambda self: self.get_depth(), doc="Read-only: get_depth().")

@@ -3,7 +3,7 @@
 Import these from :mod:`scenegraph.nodes.geometry_array` (which re-exports them).
 
 Index storage: one ``(indexCount,) int32`` array per component (coordinate,
-color, normal, each texture coordinate set), zero-filled.  With
+color, normal, each texture coordinate set, each vertex attribute), zero-filled.  With
 ``USE_COORD_INDEX_ONLY`` only the coordinate indices exist and index every
 component; with ``BY_REFERENCE_INDICES`` the coordinate indices are a
 referenced array (:meth:`IndexedGeometryArray.set_coord_indices_ref`).
@@ -53,11 +53,13 @@ __all__ = [
     "IndexedTriangleStripArray",
 ]
 
-_INDEX_CAPS = {"coord": (9, 10), "color": (11, 12), "normal": (13, 14), "tex": (15, 16)}  # (read, write)
+_INDEX_CAPS = {"coord": (9, 10), "color": (11, 12), "normal": (13, 14), "tex": (15, 16),
+               "attr": (24, 25)}  # (read, write)
 
 
 class IndexedGeometryArray(GeometryArray):
-    """Java3D ``IndexedGeometryArray`` (abstract): ``(vc, fmt[, tcs, tcsMap], indexCount)``.
+    """Java3D ``IndexedGeometryArray`` (abstract): ``(vc, fmt[, tcs, tcsMap[, vertexAttrCount, vertexAttrSizes]],
+    indexCount)``.
 
     ``validIndexCount`` (default indexCount) indices from ``initialIndexIndex``
     (default 0) are drawn.  ``setValidVertexCount`` and the ``setInitial*Index``
@@ -197,6 +199,9 @@ class IndexedGeometryArray(GeometryArray):
     def set_initial_tex_coord_index(self, tex_coord_set: int, initial_tex_coord_index: int) -> None:
         raise self._unsupported("setInitialTexCoordIndex", "setInitialIndexIndex")
 
+    def set_initial_vertex_attr_index(self, vertex_attr_num: int, initial_vertex_attr_index: int) -> None:
+        raise self._unsupported("setInitialVertexAttrIndex", "setInitialIndexIndex")
+
     # -- index arrays ----------------------------------------------------------
     def _index_store(self, kind: str, tset: int, bit: int, what: str) -> np.ndarray:
         self._check_cap(bit, what)
@@ -310,6 +315,23 @@ class IndexedGeometryArray(GeometryArray):
         tset, index, out = GeometryArray._tex_get_args(args)
         return self._get_indices("tex", tset, index, out, "getTextureCoordinateIndices", bit=9)
 
+    def set_vertex_attr_index(self, vertex_attr_num: int, index: int, vertex_attr_index: int) -> None:
+        """The index of vertex attribute ``vertex_attr_num`` at index position ``index``
+        (ALLOW_VERTEX_ATTR_INDEX_WRITE; not under USE_COORD_INDEX_ONLY: IllegalStateException)."""
+        self._set_indices("attr", vertex_attr_num, index, vertex_attr_index, "setVertexAttrIndex", single=True)
+
+    def set_vertex_attr_indices(self, vertex_attr_num: int, index: int, vertex_attr_indices) -> None:
+        self._set_indices("attr", vertex_attr_num, index, vertex_attr_indices, "setVertexAttrIndices")
+
+    def get_vertex_attr_index(self, vertex_attr_num: int, index: int) -> int:
+        """ALLOW_VERTEX_ATTR_INDEX_READ."""
+        return self._get_indices("attr", vertex_attr_num, index, None, "getVertexAttrIndex", single=True)
+
+    def get_vertex_attr_indices(self, vertex_attr_num: int, index: int, out=None):
+        """Vertex attribute indices from ``index``: fills ``out`` or returns an int32 copy
+        (ALLOW_VERTEX_ATTR_INDEX_READ)."""
+        return self._get_indices("attr", vertex_attr_num, index, out, "getVertexAttrIndices")
+
     def set_coord_indices_ref(self, coord_indices) -> None:
         """Reference the coordinate indices (BY_REFERENCE_INDICES only); the object is kept, not copied."""
         what = "setCoordIndicesRef"
@@ -413,11 +435,11 @@ class IndexedGeometryArray(GeometryArray):
         idx = self._shared_indices()
         if idx is None or self._is_null():
             return None
-        out = {"coords": None, "colors": None, "normals": None, "texcoords": []}
+        out = {"coords": None, "colors": None, "normals": None, "texcoords": [], "vertex_attrs": []}
         key = {"coord": "coords", "color": "colors", "normal": "normals"}
         for kind, tset in self._components():
             rows = np.asarray(self._source_rows(kind, tset))
-            rows = rows.reshape(-1, self._width(kind)) if rows.ndim == 1 else rows
+            rows = rows.reshape(-1, self._width(kind, tset)) if rows.ndim == 1 else rows
             if len(idx) and int(idx.max()) >= len(rows):
                 raise self._fail(
                     IndexError,
@@ -426,6 +448,8 @@ class IndexedGeometryArray(GeometryArray):
                 )
             if kind == "tex":
                 out["texcoords"].append(rows)
+            elif kind == "attr":
+                out["vertex_attrs"].append(rows)
             else:
                 out[key[kind]] = rows
         return out, np.asarray(idx, np.int64)
@@ -465,7 +489,8 @@ class IndexedQuadArray(QuadPrimitives, IndexedGeometryArray):
 
 
 class IndexedGeometryStripArray(StripCounts, IndexedGeometryArray):
-    """Java3D ``IndexedGeometryStripArray`` (abstract): ``(vc, fmt[, tcs, tcsMap], indexCount, counts)``.
+    """Java3D ``IndexedGeometryStripArray`` (abstract): ``(vc, fmt[, tcs, tcsMap[, vertexAttrCount,
+    vertexAttrSizes]], indexCount, counts)``.
 
     The sum of ``stripIndexCounts`` is the valid index count.
     """

@@ -38,8 +38,10 @@ __all__ += [
     "Fog", "LinearFog", "ExponentialFog", "Background", "NodeReferenceTable",
 ]
 from ..components.texture import TexCoordGeneration, Texture, Texture2D, TextureAttributes, TextureUnitState  # noqa: E402
+from ..components.texture import Texture3D, TextureCubeMap  # noqa: E402
 
 __all__ += ["Texture", "Texture2D", "TextureAttributes", "TexCoordGeneration", "TextureUnitState"]
+__all__ += ["Texture3D", "TextureCubeMap"]
 from .pick_shapes import *  # noqa: E402,F401,F403  (PickShape and its family)
 from .pick_shapes import __all__ as _pick_shapes_all  # noqa: E402
 from . import _picking  # noqa: E402,F401  (gives BranchGroup and Locale their pick methods)
@@ -63,3 +65,7 @@ __all__ += ["DecalGroup", "AlternateAppearance"]
 from .clip import Clip  # noqa: E402
 
 __all__ += ["Clip"]
+
+from .model_clip import ModelClip  # noqa: E402
+
+__all__ += ["ModelClip"]

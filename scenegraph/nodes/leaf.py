@@ -19,7 +19,7 @@ class Shape3D(Leaf):
     """Java3D ``Shape3D``: a list of geometries drawn with one Appearance.
 
     The geometry list starts as ``[None]`` (one empty slot), as in Java3D; all
-    geometries of one shape must be of one kind (points, lines or polygons).
+    geometries of one shape must be of one kind (points, lines, polygons, Rasters or Text3D).
     Auto-computed bounds are the BoundingBox of the geometries.
     """
 

@@ -27,7 +27,8 @@ Differences from Java3D
   IntersectionInfo has its own point and index array (Java shares one of each among them).
 * ``pickAny(PICK_GEOMETRY, ...)`` returns the first candidate whose geometry is hit (Java tests only the
   first bounds candidate and returns null when its geometry misses).
-* Only GeometryArrays and Text3D are intersected (Java also CompressedGeometry and Raster) and no Morph; a sorted
+* Only GeometryArrays and Text3D are intersected (Java also CompressedGeometry; a Raster never, in Java
+  either: ``RasterRetained.intersect`` returns false) and no Morph; a sorted
   ``PICK_GEOMETRY`` pick with a PickBounds gives every hit distance 0 (walk order).
 """
 

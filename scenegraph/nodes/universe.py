@@ -31,13 +31,16 @@ class VirtualUniverse(JavaNames):
     """Java3D ``VirtualUniverse``: the top of the scene graph, holding Locales.
 
     It also owns the behaviors' clock (``get_clock``/``set_clock``, a
-    ManualClock by default) and their scheduler: see :meth:`process_behaviors`.
+    ManualClock by default) and their scheduler: see :meth:`process_behaviors`,
+    and the ShaderErrorListeners its canvases report shader errors to
+    (:meth:`add_shader_error_listener`).
     """
 
     def __init__(self) -> None:
         self._locales: list[Locale] = []
         self._clock: Clock = ManualClock()
         self._scheduler = BehaviorScheduler(self, self._clock)
+        self._shader_error_listeners: list = []
 
     # -- behaviors: clock, frames, events (Python extras; Java3D's MasterControl does this) ------
     @python_only
@@ -108,6 +111,53 @@ class VirtualUniverse(JavaNames):
     def remove_all_locales(self) -> None:
         for locale in list(self._locales):
             self.remove_locale(locale)
+
+    # -- shader errors (Java3D 1.4) -----------------------------------------------------------
+    def add_shader_error_listener(self, listener) -> None:
+        """Java3D ``addShaderErrorListener``: ``listener`` (a ShaderErrorListener, or a callable taking
+        the ShaderError) is told of every shader error met drawing this universe; None is ignored, a
+        listener already added is not added twice.
+
+        With at least one listener, a ShaderAppearance whose program does not compile or link is
+        drawn without its program (as a plain Appearance, Java3D's "shading disabled") and the frame
+        goes on; with none, the frame raises ``ShaderProgramError`` (see
+        :mod:`scenegraph.components.appearance.shader_error` for this departure from Java3D, whose
+        default listener prints to stderr).  Listeners are called once the frame is drawn, on the
+        thread that drew it; an exception in one is printed to stderr and the others are still called.
+        """
+        if listener is None:
+            return
+        if not (callable(listener) or hasattr(listener, "error_occurred") or hasattr(listener, "errorOccurred")):
+            raise TypeError(f"addShaderErrorListener takes a ShaderErrorListener or a callable, "
+                            f"got {type(listener).__name__}")
+        if not any(known is listener for known in self._shader_error_listeners):
+            self._shader_error_listeners.append(listener)
+
+    def remove_shader_error_listener(self, listener) -> None:
+        """Java3D ``removeShaderErrorListener``: nothing happens for None or a listener not added."""
+        listeners = self._shader_error_listeners
+        listeners[:] = [known for known in listeners if known is not listener]
+
+    def _has_shader_error_listeners(self) -> bool:
+        return bool(getattr(self, "_shader_error_listeners", ()))
+
+    def _notify_shader_error_listeners(self, error) -> bool:
+        """Java3D ``notifyShaderErrorListeners``: call each listener with ``error`` (a ShaderError); an
+        exception raised by one is printed to stderr, as Java3D does.  Returns whether any was called
+        (Java3D then calls its default listener; the caller decides here)."""
+        import sys
+        import traceback
+
+        listeners = list(getattr(self, "_shader_error_listeners", ()))
+        for listener in listeners:
+            fn = getattr(listener, "error_occurred", None) or getattr(listener, "errorOccurred", None)
+            fn = fn or listener
+            try:
+                fn(error)
+            except Exception:  # noqa: BLE001 - Java3D catches and prints what a listener throws
+                print("Exception occurred in ShaderErrorListener:", file=sys.stderr)
+                traceback.print_exc()
+        return bool(listeners)
 
     locales = property(lambda self: tuple(self._locales), doc="Read-only tuple of the Locales.")
 

@@ -21,7 +21,9 @@ picks the Background a camera sees.  The rules are Java3D's
 * a background: its application region must intersect the ViewPlatform's
   activation sphere; of several, the closest; none -> no background (black);
 * an AlternateAppearance: as a fog, for the shapes that allow it (``setAppearanceOverrideEnable``):
-  :func:`alternate_for` picks the one whose appearance replaces theirs.
+  :func:`alternate_for` picks the one whose appearance replaces theirs;
+* a ModelClip: as a fog, among those with at least one plane enabled (Java3D ``processModelClips``:
+  ``enableFlag``); :func:`model_clip_for` picks the one whose planes clip a shape.
 """
 
 from __future__ import annotations
@@ -37,13 +39,15 @@ from ..nodes.bounding_leaf import BoundingLeaf
 from ..nodes.clip import Clip
 from ..nodes.fog import ExponentialFog, Fog
 from ..nodes.light import AmbientLight, DirectionalLight, Light, SpotLight
+from ..nodes.model_clip import ModelClip
 from ._background_geometry import background_geometry
-from .data import BackgroundData, ClipData, Environment, FogData, LightData
+from .data import BackgroundData, ClipData, Environment, FogData, LightData, ModelClipData
 
-__all__ = ["ENV_LEAVES", "EnvState", "snapshot", "assign", "alternate_for", "active_background", "active_clip"]
+__all__ = ["ENV_LEAVES", "EnvState", "snapshot", "assign", "alternate_for", "model_clip_for",
+           "active_background", "active_clip"]
 
 #: The leaf classes the compiler collects as environment (not drawn themselves).
-ENV_LEAVES = (Light, Fog, Background, BoundingLeaf, AlternateAppearance, Clip)
+ENV_LEAVES = (Light, Fog, Background, BoundingLeaf, AlternateAppearance, Clip, ModelClip)
 
 #: Java3D's default ViewPlatform activation radius (used when a camera carries none).
 DEFAULT_ACTIVATION_RADIUS = 62.0
@@ -88,6 +92,7 @@ class EnvState:
         self.lights: list = []  # (key, world region, scope ids)
         self.fogs: list = []
         self.alternates: list = []  # (key, world region, scope ids, appearance)
+        self.model_clips: list = []  # (key, world region, scope ids) of the ModelClips that can clip
         self.components: set = set()  # ids of node components whose change changes the environment
         self.background_nodes: set = set()  # ids of the nodes of background geometry branches (likewise)
         self.scoped = False
@@ -136,6 +141,18 @@ def _fog_data(key, fog, data: dict, world) -> FogData:
     )
 
 
+def _model_clip_data(key, data: dict, world) -> ModelClipData:
+    """A ModelClip's planes in world coordinates (``data``: its ``render_data()``): a plane ``p`` of the
+    local coordinates becomes ``inverse(world).T @ p`` (so ``p . local point`` = ``that . world point``)."""
+    world = np.asarray(world, np.float64)
+    try:
+        inverse = np.linalg.inv(world)
+    except np.linalg.LinAlgError:  # a singular local-to-vworld (a zero scale): GL's inverse is undefined
+        inverse = np.linalg.pinv(world)
+    planes = np.asarray(data["planes"], np.float64) @ inverse  # row i: p_i^T world^-1
+    return ModelClipData(key, tuple(tuple(float(c) for c in row) for row in planes), tuple(data["enables"]))
+
+
 def snapshot(records: dict, revision: int, appearances=None) -> EnvState:
     """Build the environment from ``records``: {key: (node, world, shown)} of every environment leaf.
 
@@ -171,6 +188,11 @@ def snapshot(records: dict, revision: int, appearances=None) -> EnvState:
         if region is None:
             continue
         scopes = frozenset(id(g) for g in data["scopes"])
+        if isinstance(node, ModelClip):  # no plane enabled: not a candidate (Java3D's enableFlag)
+            if any(data["enables"]):
+                env.model_clips[key] = _model_clip_data(key, data, world)
+                state.model_clips.append((key, region, scopes))
+            continue
         if isinstance(node, AlternateAppearance):
             appearance = data["appearance"]
             if appearance is not None:
@@ -219,28 +241,41 @@ def assign(bounds, state: EnvState, ancestors) -> tuple[tuple, object]:
     return lights, next((key for key, region in fogs if region is closest), fogs[0][0])
 
 
-def alternate_for(bounds, state: EnvState, ancestors):
-    """``(key, appearance)`` of the AlternateAppearance replacing the appearance of a shape (that allows
-    it) with world ``bounds``, or None: Java3D's rule (module doc), the closest region winning."""
-    if not state.alternates or bounds is None or bounds.is_empty():
+def _closest_reaching(candidates: list, bounds, ancestors):
+    """Of ``candidates`` (``(key, world region, scope ids, ...)``), the one that reaches a shape with world
+    ``bounds`` (its region intersects them; its scope, when not empty, is above the shape:
+    ``ancestors()``, called only then), the closest region if several (``closestIntersection``), or None."""
+    if not candidates or bounds is None or bounds.is_empty():
         return None
     above = None
     reaching = []
-    for key, region, scopes, appearance in state.alternates:
+    for entry in candidates:
+        _key, region, scopes = entry[:3]
         if not bounds.intersect(region):
             continue
         if scopes:
             above = ancestors() if above is None else above
             if scopes.isdisjoint(above):
                 continue
-        reaching.append((key, region, appearance))
-    if not reaching:
-        return None
+        reaching.append(entry)
     if len(reaching) > 1:
-        closest = bounds.closest_intersection([region for _key, region, _app in reaching])
-        reaching = [r for r in reaching if r[1] is closest] or reaching
-    key, _region, appearance = reaching[0]
-    return key, appearance
+        closest = bounds.closest_intersection([entry[1] for entry in reaching])
+        reaching = [entry for entry in reaching if entry[1] is closest] or reaching
+    return reaching[0] if reaching else None
+
+
+def alternate_for(bounds, state: EnvState, ancestors):
+    """``(key, appearance)`` of the AlternateAppearance replacing the appearance of a shape (that allows
+    it) with world ``bounds``, or None: Java3D's rule (module doc), the closest region winning."""
+    entry = _closest_reaching(state.alternates, bounds, ancestors)
+    return None if entry is None else (entry[0], entry[3])
+
+
+def model_clip_for(bounds, state: EnvState, ancestors):
+    """The key of the ModelClip clipping a shape with world ``bounds`` (in ``state.environment.model_clips``),
+    or None: Java3D's ``getInfluencingModelClip`` (module doc), the closest region winning."""
+    entry = _closest_reaching(state.model_clips, bounds, ancestors)
+    return None if entry is None else entry[0]
 
 
 def active_background(environment: Environment | None, camera) -> BackgroundData | None:

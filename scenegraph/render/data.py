@@ -17,8 +17,9 @@ import numpy as np
 
 __all__ = [
     "ResolvedAppearance", "MaterialData", "PBRMaterialData", "TextureData", "TexGenData", "TextureUnitData", "DrawItem",
-    "OrientData", "ShaderProgramData",
-    "FrameDiff", "CameraData", "LightData", "FogData", "BackgroundData", "ClipData", "Environment",
+    "OrientData", "ShaderProgramData", "RasterData",
+    "FrameDiff", "CameraData", "LightData", "FogData", "BackgroundData", "ClipData", "ModelClipData",
+    "Environment",
 ]
 
 
@@ -42,7 +43,8 @@ class MaterialData:
 
 @dataclass(frozen=True)
 class TextureData:
-    """One Texture2D as the GPU takes it: which images, and the sampler state Java3D gives OpenGL.
+    """One Texture (2D, cube map or 3D) as the GPU takes it: which images, and the sampler state Java3D
+    gives OpenGL.
 
     This is the *upload identity*: a backend uploads one GL texture per
     distinct TextureData and shares it between every mesh drawn with it.
@@ -72,6 +74,13 @@ class TextureData:
     ``generate_mipmaps`` (BASE_LEVEL with a multi-level min filter: Java3D asks
     GL to generate the mipmaps); ``anisotropy`` (1.0 unless
     ANISOTROPIC_SINGLE_VALUE; kept as data, the backend does not apply it).
+
+    ``target`` is the GL texture target: ``"2d"`` (Texture2D), ``"cube"`` (TextureCubeMap: each
+    ``levels`` entry is then ``(level, ids, revisions)`` with one id and revision per face,
+    POSITIVE_X first, ``images`` every face's levels face by face; the source's
+    ``render_level_rgba(level, rows, face)`` gives a face) or ``"3d"`` (Texture3D: ``depth`` its level-0
+    depth without boundary, ``wrap_r`` its R boundary mode; ``render_level_rgba(level, rows, slice)``
+    gives a slice, boundary slices included).
     """
 
     texture_id: int
@@ -91,6 +100,9 @@ class TextureData:
     max_lod: float = 1000.0
     generate_mipmaps: bool = False
     anisotropy: float = 1.0
+    target: str = "2d"
+    depth: int = 1
+    wrap_r: int = 3
     source: object = field(default=None, compare=False, repr=False)
     images: tuple = field(default=(), compare=False, repr=False)
 
@@ -235,13 +247,23 @@ class ShaderProgramData:
     names the shader in error messages); ``vertex_attr_names``: the program's vertex attribute names;
     ``uniforms``: ``(name, kind, count, values)`` per ShaderAttributeSet entry, in its order (``kind`` the
     GLSL type: int, float, ivec2..4, vec2..4, mat3, mat4; ``values`` flat, matrices row-major, ``count``
-    elements of an array).  ``label`` names the program.
+    elements of an array).  ``label`` names the program.  ``shader_attr_names``: the program's shader
+    attribute (uniform) names; ``uniform_arrays``: per ``uniforms`` entry, whether it is a
+    ShaderAttributeArray (True) or a ShaderAttributeValue.
+
+    ``source`` (not compared, not hashed) is ``(ShaderAppearance, ShaderProgram, ShaderAttributeSet or
+    None, the program's Shader objects in the order of ``shaders``, {uniform name: ShaderAttribute})``:
+    the scene graph objects the seam names in a ShaderError (:mod:`scenegraph.render.shader_errors`);
+    a backend passes the ShaderProgramData back to the seam and never reads ``source`` itself.
     """
 
     shaders: tuple = ()
     vertex_attr_names: tuple = ()
     uniforms: tuple = ()
     label: str = "GLSLShaderProgram"
+    shader_attr_names: tuple = ()
+    uniform_arrays: tuple = ()
+    source: tuple = field(default=(), compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -261,6 +283,34 @@ class OrientData:
     scale: float = 1.0
 
 
+@dataclass(frozen=True)
+class RasterData:
+    """One Raster of a Shape3D, as the backend draws it (Java3D's ``RasterRetained``).
+
+    ``type`` RASTER_COLOR=1 / RASTER_DEPTH=2 / RASTER_COLOR_DEPTH=3; ``clip_mode`` CLIP_POSITION=0 /
+    CLIP_IMAGE=1; ``position`` the point in the shape's own coordinates (its world position is
+    ``DrawItem.world @ position``: the item's matrix stays the one copy of the pose); ``src_offset``,
+    ``size``, ``dst_offset`` pixel pairs.  ``image`` is the ImageComponent2D (None: no colour), read
+    through ``render_rgba()`` only, with its ``image_revision``, ``image_components`` (1 to 4: its
+    texels expand as INTENSITY, LUMINANCE_ALPHA, RGB, RGBA) and ``image_y_up``; ``depth`` is whether a
+    DepthComponent is set (RASTER_DEPTH is not drawn).  Equality compares every field but the image
+    object itself (its identity is in ``image_id``).
+    """
+
+    type: int = 1
+    clip_mode: int = 0
+    position: tuple = (0.0, 0.0, 0.0)
+    src_offset: tuple = (0, 0)
+    size: tuple = (0, 0)
+    dst_offset: tuple = (0, 0)
+    image_id: int = 0
+    image_revision: int = 0
+    image_components: int = 0
+    image_y_up: bool = False
+    depth: bool = False
+    image: object = field(default=None, compare=False, repr=False)
+
+
 @dataclass
 class DrawItem:
     """One drawn instance of a Shape3D (a shape reached through two Links is drawn twice).
@@ -276,12 +326,15 @@ class DrawItem:
     ``lights`` are the keys (in :attr:`Environment.lights`) of the lights that
     act on this instance (enabled, region intersecting its world bounds, in
     scope); ``fog`` the key of the fog that applies (in
-    :attr:`Environment.fogs`), or None.
+    :attr:`Environment.fogs`), or None; ``model_clip`` the key of the ModelClip that clips it (in
+    :attr:`Environment.model_clips`), or None.
     ``static``: the instance is in a compiled branch graph and nothing on its path can move, hide
     or re-report it (see :func:`scenegraph.render.extract.mergeable`): a backend may draw it
     merged with other static instances of the same appearance.
     ``orient``: an :class:`OrientData` for an OrientedShape3D that is turned or scaled per view (the
     backend multiplies its per-camera orientation into ``world`` each frame), else None.
+    ``rasters``: the :class:`RasterData` of a Shape3D whose geometries are Rasters (those are not in
+    ``geometries``, which is then empty), in the shape's order; ``()`` for any other shape.
     ``order``: one ``(group, position, index, decal)`` per OrderedGroup above the instance, outermost
     first: ``group`` identifies the OrderedGroup instance (Link ids on its path, then its id),
     ``position`` is where the child holding the instance comes in the group's drawing order,
@@ -303,6 +356,8 @@ class DrawItem:
     static: bool = False
     orient: OrientData | None = None  # OrientedShape3D: turned towards each camera by the backend
     order: tuple = ()  # (group, position, index, decal) per OrderedGroup above, outermost first
+    model_clip: object = None  # the key of the ModelClip clipping it (Environment.model_clips), or None
+    rasters: tuple = ()  # RasterData of a Shape3D of Rasters (then ``geometries`` is empty)
 
 
 @dataclass
@@ -314,7 +369,7 @@ class FrameDiff:
     needed); ``visibility``: instances whose ``visible`` flipped;
     ``restyled``: instances whose geometry list, geometry data (revision) or
     appearance changed (their mesh must be rebuilt or re-picked from the cache);
-    ``relit``: instances whose ``lights`` or ``fog`` changed (uniforms only);
+    ``relit``: instances whose ``lights``, ``fog`` or ``model_clip`` changed (uniforms only);
     ``environment``: the lights, fogs or backgrounds themselves changed.
     An instance appears in at most one of added/removed, and
     ``moved``/``visibility``/``restyled``/``relit`` may overlap.
@@ -451,6 +506,20 @@ class ClipData:
     region: object
 
 
+@dataclass(frozen=True)
+class ModelClipData:
+    """A ModelClip instance that clips something: its six planes in world coordinates and their enables.
+
+    ``planes``: six ``(a, b, c, d)``, Java3D's sense: a world point ``(x, y, z)`` is kept where
+    ``a x + b y + c z + d <= 0`` for every enabled plane (the node's local planes carried by the inverse
+    transpose of its local-to-vworld); ``enables``: six bools, at least one True.
+    """
+
+    key: tuple
+    planes: tuple
+    enables: tuple
+
+
 @dataclass
 class Environment:
     """The lights, fogs and backgrounds of a universe, as the draw items reference them.
@@ -458,11 +527,14 @@ class Environment:
     ``lights`` and ``fogs`` map keys (Link ids on the path, then the node's
     id) to :class:`LightData` / :class:`FogData` of the instances that can
     act (lights enabled and not switched off, with a region); ``backgrounds``
-    lists the candidate :class:`BackgroundData`, ``clips`` the candidate :class:`ClipData`; ``revision`` grows with every change.
+    lists the candidate :class:`BackgroundData`, ``clips`` the candidate :class:`ClipData`;
+    ``model_clips`` maps keys to the :class:`ModelClipData` of the ModelClips that can clip (a region, a
+    plane enabled, not switched off; ``DrawItem.model_clip`` names one); ``revision`` grows with every change.
     """
 
     lights: dict = field(default_factory=dict)
     fogs: dict = field(default_factory=dict)
     backgrounds: list = field(default_factory=list)
     clips: list = field(default_factory=list)  # candidate ClipData
+    model_clips: dict = field(default_factory=dict)  # key -> ModelClipData
     revision: int = 0

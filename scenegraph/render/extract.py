@@ -18,12 +18,12 @@ describing only what changed:
 Lights, fogs, backgrounds and bounding leaves are collected too, with their
 world matrices (:mod:`._environment`): :attr:`SceneExtractor.environment`
 holds them as plain data and each DrawItem names the lights and the fog acting
-on it (``lights``, ``fog``); :meth:`SceneExtractor.background_for` picks the
-Background a camera sees.  A change to any of them (or a move, a Switch
-flip above one, an attach or detach) sets ``diff.environment`` and re-checks
-every instance; otherwise only the instances that were added, moved or
-restyled are re-checked.  Instances whose lights or fog changed are in
-``relit``.
+on it (``lights``, ``fog``) and the ModelClip clipping it (``model_clip``);
+:meth:`SceneExtractor.background_for` picks the Background a camera sees.  A
+change to any of them (or a move, a Switch flip above one, an attach or
+detach) sets ``diff.environment`` and re-checks every instance; otherwise
+only the instances that were added, moved or restyled are re-checked.
+Instances whose lights, fog or ModelClip changed are in ``relit``.
 
 The render contract
     The seam (this module and :mod:`._environment`) and the backend read the
@@ -49,6 +49,9 @@ The render contract
                                                        spread_angle / concentration, front_distance /
                                                        back_distance / density
     Background               ``render_data()``         dict: color, image, scale_mode, region, bounding_leaf
+    AlternateAppearance      ``render_data()``         dict: region, bounding_leaf, scopes, appearance
+    ModelClip                ``render_data()``         dict: region, bounding_leaf, scopes, planes (six, local),
+                                                       enables (six)
     BoundingLeaf             ``render_region()``       the local region Bounds or None
     NodeComponent            ``render_components()``   the components it references (restyle index)
     Appearance               ``render_data()``         dict: each component slot (pbr_material
@@ -60,24 +63,38 @@ The render contract
     Rendering-, Polygon-,                              (see each method)
     Transparency-, Line-,
     PointAttributes
-    Texture                  ``render_data()``         dict: complete, format, size, boundary, filters,
-                                                       mipmap and LOD state, anisotropy, images
-    Texture                  ``render_level_size()``   ``(width, height)`` of a level's image, or None
-    Texture                  ``render_level_rgba()``   a level's texels, (H, W, 4) uint8 bottom row first
+    Texture                  ``render_data()``         dict: target, complete, format, size, boundary, filters,
+                                                       mipmap and LOD state, anisotropy, images (a
+                                                       TextureCubeMap: faces; a Texture3D: depth,
+                                                       boundary_mode_r)
+    Texture                  ``render_level_size()``   ``(width, height)`` of a level's image (a layer: a
+                                                       cube face, a 3D slice), or None
+    Texture                  ``render_level_rgba()``   a level's (layer's) texels, (H, W, 4) uint8 bottom
+                                                       row first
+    Texture3D                ``render_level_depth()``  the number of slices of a level's image, or None
     TextureAttributes        ``render_data()``         dict: texture_mode, texture_blend_color,
                                                        texture_transform (4, 4), combine
     TexCoordGeneration       ``render_data()``         dict: enable, gen_mode, format, plane_s .. plane_q
     TextureUnitState         ``render_data()``         dict: texture, texture_attributes, tex_coord_generation
     ImageComponent2D         ``render_rgba()``         the image as (H, W, 4) uint8 RGBA, top row first
+    ShaderProgram            ``render_data()``         dict: language, shaders, vertex_attr_names,
+                                                       shader_attr_names, shader_objects
+    ShaderAttributeSet       ``render_data()``         per attribute a dict: name, kind, count, values,
+                                                       array, attribute
     GeometryArray            ``render_arrays()``       dict: kind, quads, arrays (coords, colors, normals,
-                                                       texcoords), primitives, vertex_map, texcoord_map
+                                                       texcoords, vertex_attrs), primitives, vertex_map,
+                                                       texcoord_map, vertex_attr_sizes
+    Raster                   ``render_data()``         dict: type, clip_mode, position, src_offset, size,
+                                                       dst_offset, image, image_components, image_y_up,
+                                                       depth_component (``DrawItem.rasters``)
     =======================  ========================  ====================================================
 
     The backend gets plain data (:mod:`scenegraph.render.data`) plus three
     references it reads through the contract only: ``DrawItem.geometries``
     (``render_arrays()``, ``revision``), ``TextureData.source``
     (``render_level_size()`` / ``render_level_rgba()``) and
-    ``BackgroundData.image`` (``render_rgba()``).
+    ``BackgroundData.image`` (``render_rgba()``); ``RasterData.image`` is read the same way
+    (``render_rgba()``).
 
 Pure Python + numpy: a backend (``scenegraph.backend``) turns the diffs into
 pyrender calls.
@@ -98,8 +115,12 @@ from ..nodes.decal_group import DecalGroup
 from ..nodes.switch import OrderedGroup, Switch
 from ..nodes.transform_group import TransformGroup
 from ..nodes.universe import Locale
-from ._environment import ENV_LEAVES, EnvState, active_background, active_clip, alternate_for, assign, snapshot
+from ._environment import (
+    ENV_LEAVES, EnvState, active_background, active_clip, alternate_for, assign, model_clip_for, snapshot,
+)
 from ._pose_plan import PosePlan
+from ._rasters import split_rasters
+from .shader_errors import ShaderErrorReports
 from .data import (
     ShaderProgramData,
     BackgroundData, DrawItem, FrameDiff, MaterialData, OrientData, PBRMaterialData, ResolvedAppearance,
@@ -154,18 +175,20 @@ def resolve_appearance(appearance: Appearance | None) -> ResolvedAppearance:
         kw["texture_units"] = units
     program = slots.get("shader_program")  # a ShaderAppearance
     if program is not None:
-        kw["shader"] = _shader_data(program, slots["shader_attribute_set"])
+        kw["shader"] = _shader_data(program, slots["shader_attribute_set"], appearance)
     return ResolvedAppearance(**kw)
 
 
-def _shader_data(program, attributes) -> ShaderProgramData:
+def _shader_data(program, attributes, appearance=None) -> ShaderProgramData:
     """A ShaderAppearance's program and attribute set as plain data (see :class:`ShaderProgramData`)."""
     p = program.render_data()
-    uniforms = ()
-    if attributes is not None:
-        uniforms = tuple((u["name"], u["kind"], u["count"], u["values"]) for u in attributes.render_data())
+    entries = attributes.render_data() if attributes is not None else ()
+    uniforms = tuple((u["name"], u["kind"], u["count"], u["values"]) for u in entries)
     label = program.get_name() or type(program).__name__
-    return ShaderProgramData(tuple(p["shaders"]), tuple(p["vertex_attr_names"]), uniforms, label)
+    named = {u["name"]: u["attribute"] for u in entries}
+    source = (appearance, program, attributes, tuple(p["shader_objects"]), named)
+    return ShaderProgramData(tuple(p["shaders"]), tuple(p["vertex_attr_names"]), uniforms, label,
+                             tuple(p["shader_attr_names"]), tuple(bool(u["array"]) for u in entries), source)
 
 
 def _material(material, kw: dict) -> None:
@@ -240,7 +263,9 @@ def _filters(t: dict) -> tuple[int, int]:
 
 
 def _texture_data(texture, t: dict | None = None) -> TextureData:
-    """The upload identity and GL sampler state of a complete Texture2D (``TextureRetained``'s rules).
+    """The upload identity and GL sampler state of a complete Texture (``TextureRetained``'s rules):
+    a Texture2D, a TextureCubeMap (a level's id and revision per face) or a Texture3D (with its depth
+    and R boundary mode, which counts for the border colour as S and T do).
 
     ``t`` is the texture's ``render_data()`` (read here when not given).
     """
@@ -253,14 +278,24 @@ def _texture_data(texture, t: dict | None = None) -> TextureData:
     else:
         base, top = t["base_level"], t["maximum_level"]
         uploaded = tuple(range(base, top + 1))
-    images = tuple(t["images"][i] for i in uploaded)
-    clamp = Texture.CLAMP in (t["boundary_mode_s"], t["boundary_mode_t"])
+    target = t.get("target", "2d")
+    if target == "cube":
+        faces = t["faces"]
+        images = tuple(face[i] for face in faces for i in uploaded)
+        levels = tuple((i, tuple(id(face[i]) for face in faces), tuple(face[i].revision for face in faces))
+                       for i in uploaded)  # fmt: skip
+    else:
+        images = tuple(t["images"][i] for i in uploaded)
+        levels = tuple((i, id(img), img.revision) for i, img in zip(uploaded, images))
+    wrap_r = int(t.get("boundary_mode_r", Texture.WRAP))
+    modes = (t["boundary_mode_s"], t["boundary_mode_t"]) + ((wrap_r,) if target == "3d" else ())
+    clamp = Texture.CLAMP in modes  # Java3D sets the border colour when a mode is CLAMP
     anisotropy = 1.0
     if t["anisotropic_filter_mode"] != Texture.ANISOTROPIC_NONE:
         anisotropy = float(t["anisotropic_filter_degree"])
     return TextureData(
         texture_id=id(texture),
-        levels=tuple((i, id(img), img.revision) for i, img in zip(uploaded, images)),
+        levels=levels,
         format=int(t["format"]),
         width=int(t["width"]),
         height=int(t["height"]),
@@ -276,6 +311,9 @@ def _texture_data(texture, t: dict | None = None) -> TextureData:
         max_lod=float(t["maximum_lod"]),
         generate_mipmaps=generate,
         anisotropy=anisotropy,
+        target=target,
+        depth=int(t.get("depth", 1)),
+        wrap_r=wrap_r,
         source=texture,
         images=images,
     )
@@ -470,6 +508,8 @@ class SceneExtractor:
     ----------
     universe : VirtualUniverse
         The universe whose Locales' live branch graphs are drawn.
+    canvas : Canvas3D, optional
+        The canvas drawing them (named in the ShaderErrors reported).
 
     Attributes
     ----------
@@ -478,10 +518,13 @@ class SceneExtractor:
     environment : Environment
         The lights, fogs and backgrounds (plain data) the items' ``lights`` /
         ``fog`` keys refer to; replaced by a new object when they change.
+    shader_errors : ShaderErrorReports
+        Where a backend reports the shader errors of its frames (:mod:`scenegraph.render.shader_errors`).
     """
 
-    def __init__(self, universe) -> None:
+    def __init__(self, universe, canvas=None) -> None:
         self._universe = universe
+        self.shader_errors = ShaderErrorReports(universe, canvas)
         self.items: dict[tuple, DrawItem] = {}
         # id(node) -> {link path: (node, parent world, visible from above)}
         self._places: dict[int, dict[tuple, tuple]] = {}
@@ -677,7 +720,7 @@ class SceneExtractor:
     def _restyle(self, item: DrawItem) -> bool:
         """Refresh an item's geometries and appearance; re-index what it uses. True if changed."""
         all_geometries, source = item.shape.render_parts()
-        geometries = [g for g in all_geometries if g is not None]
+        geometries, rasters, raster_uses = split_rasters([g for g in all_geometries if g is not None])
         alternate = self._alternates.get(item.key)
         if alternate is not None:  # an AlternateAppearance reaches it (_refresh_alternates)
             source = alternate[1]
@@ -685,8 +728,8 @@ class SceneExtractor:
         revisions = [(id(g), g.revision) for g in geometries]
         orient = orient_data(item.shape)  # an OrientedShape3D's new mode, axis, point or scale
         changed = (revisions != self._revisions.get(item.key) or appearance != item.appearance
-                   or orient != item.orient)
-        item.geometries, item.appearance, item.orient = geometries, appearance, orient
+                   or orient != item.orient or rasters != item.rasters)
+        item.geometries, item.appearance, item.orient, item.rasters = geometries, appearance, orient, rasters
         self._revisions[item.key] = revisions
         for uid in self._item_uses.pop(item.key, ()):
             users = self._users.get(uid)
@@ -694,7 +737,7 @@ class SceneExtractor:
                 users.discard(item.key)
                 if not users:
                     del self._users[uid]
-        uses = [id(c) for c in (*geometries, *_components(source))]
+        uses = [id(c) for c in (*geometries, *raster_uses, *_components(source))]
         for uid in uses:
             self._users.setdefault(uid, set()).add(item.key)
         self._item_uses[item.key] = uses
@@ -967,11 +1010,45 @@ class SceneExtractor:
                 diff.restyled.append(item)
 
     def _refresh_environment(self, diff: FrameDiff) -> None:
-        """Rebuild the environment if it changed; re-check the lights and fog of the instances concerned."""
+        """Rebuild the environment if it changed; re-check the lights, fog, alternate appearance and model
+        clip of the instances concerned."""
+        old = self._env_state
+        touched = dict(self._touched) if old.model_clips else {}  # (without ModelClips before: all or none)
         try:
             self._refresh_lights_and_fog(diff)
         finally:
             self._refresh_alternates(diff)
+            self._refresh_model_clips(diff, old, touched)
+
+    def _refresh_model_clips(self, diff: FrameDiff, old: EnvState, touched: dict) -> None:
+        """Which ModelClip (``_environment.model_clip_for``) clips each instance concerned: every instance
+        when the ModelClips' regions or scopes changed (``old``: the state before this sync), else those
+        added, moved, restyled or ``touched``; the instances whose choice changed are ``relit``.  Costs
+        nothing while no ModelClip is live nor was.  A change of planes or enables alone changes the
+        environment's :class:`~scenegraph.render.data.ModelClipData`, which the backend reads per frame."""
+        state = self._env_state
+        if not state.model_clips and not old.model_clips:
+            return
+        if state is not old and state.model_clips != old.model_clips:
+            candidates = list(self.items.values())
+        else:
+            found = {id(i): i for i in (*diff.added, *diff.moved, *diff.restyled)}
+            found.update(touched)
+            candidates = found.values()
+        items, added = self.items, {id(i) for i in diff.added}
+        relit = {id(i) for i in diff.relit}
+        for item in candidates:
+            if items.get(item.key) is not item:
+                continue
+            clip = None
+            if state.model_clips:
+                above = lambda item=item: self._ancestors(item)  # noqa: E731
+                clip = model_clip_for(self._world_bounds(item), state, above)
+            if clip != item.model_clip:
+                item.model_clip = clip
+                if id(item) not in added and id(item) not in relit:
+                    relit.add(id(item))
+                    diff.relit.append(item)
 
     def _refresh_lights_and_fog(self, diff: FrameDiff) -> None:
         """Rebuild the environment if it changed; re-check the lights and fog of the instances concerned."""

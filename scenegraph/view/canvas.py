@@ -53,7 +53,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from .._naming import JavaNames
+from .._naming import JavaNames, python_only
 from ..exceptions import (
     IllegalArgumentException,
     IllegalSharingException,
@@ -68,6 +68,7 @@ from ..math.transform3d import Transform3D
 from ..math.vecmath import Point3d
 from ..render.extract import SceneExtractor
 from .camera import _inverse, _view_geometry, compute_camera
+from ._read_raster import read_raster as _read_raster
 from .physical import DEFAULT_SCREEN_SIZE, Dimension, Screen3D
 from .view import View
 
@@ -674,6 +675,9 @@ class Canvas3D(JavaNames):
                 hook()
         if self._compiler is None or self._compiler_universe is not universe:
             self._compiler, self._compiler_universe = SceneExtractor(universe), universe
+            reports = getattr(self._compiler, "shader_errors", None)
+            if reports is not None:
+                reports.canvas = self  # the Canvas3D its ShaderErrors name
         if eye is None and self._stereo_enable and self._off_screen:
             eye = View.LEFT_EYE_VIEW
         camera = compute_camera(self._view, self, eye=eye)  # the renderer syncs the compiler (its one consumer)
@@ -743,6 +747,27 @@ class Canvas3D(JavaNames):
     def get_depth(self):
         """The depth frame of the last render (see the module doc), or None."""
         return self._last_depth
+
+    @python_only
+    def read_raster(self, raster) -> None:
+        """Java3D ``GraphicsContext3D.readRaster(raster)``: read this canvas's last frame into ``raster``.
+
+        The region of ``raster.size`` pixels at ``raster.srcOffset`` (from the canvas's top-left corner)
+        goes into the Raster's ImageComponent2D (RASTER_COLOR) and/or DepthComponent (RASTER_DEPTH: window
+        depth, float in [0, 1] or ints scaled to 32 bits); see :mod:`scenegraph.view._read_raster` for
+        where it lands and the differences from Java3D.
+
+        Raises
+        ------
+        IllegalArgumentException
+            The Raster lacks the image or depth component its type reads, the image has fewer than 3
+            components, or either is smaller than the Raster's size.
+        IllegalSharingException
+            The Raster and its image are live, or the image is an off-screen buffer.
+        IllegalStateException
+            Another canvas drew since this canvas's last frame.
+        """
+        _read_raster(self, raster)
 
     off_screen_buffer = property(
         lambda self: self.get_off_screen_buffer(), lambda self, b: self.set_off_screen_buffer(b)

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from collections import namedtuple
-
 import numpy as np
 
 from .._naming import JavaNames, java_property
 from ..exceptions import IllegalStateException
+from ..core._awt import Dimension
 from ..core.scene_graph_object import Enumeration
 from ..nodes.leaf import ViewPlatform
 from ..math.transform3d import Transform3D
@@ -20,9 +19,6 @@ METERS_PER_PIXEL = 0.0254 / 90.0
 """Java3D's assumed pixel pitch: 90 dpi (``Screen3D.METERS_PER_PIXEL``)."""
 DEFAULT_SCREEN_SIZE = (1280, 1024)
 """The screen an unsized (off-screen) Screen3D stands for, in pixels."""
-
-Dimension = namedtuple("Dimension", "width height")
-Dimension.__doc__ = "``java.awt.Dimension``: a (width, height) pair in pixels."
 
 
 class Screen3D(JavaNames):

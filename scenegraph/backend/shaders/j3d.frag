@@ -20,6 +20,10 @@
 // fragment's primary colour (GL_PRIMARY_COLOR), CONSTANT_COLOR the unit's own blend colour.
 // Texture.CLAMP (GL_CLAMP, absent from the core profile) clamps the coordinate to [0, 1] before a
 // CLAMP_TO_BORDER (or, point-sampled, CLAMP_TO_EDGE) lookup, level of detail from the unclamped coordinate.
+// Texture targets: unit 0 is a sampler2D unless J3D_SAMPLER_CUBE (a TextureCubeMap: samplerCube, looked
+// up by the direction (s, t, r), q ignored as GL does) or J3D_SAMPLER_3D (a Texture3D: sampler3D at
+// (s, t, r) / q, R clamped as S and T for CLAMP); multitexture units that are cube maps or 3D textures
+// have a sampler of their own (J3D_UNIT_SAMPLERS declares them, J3D_ENV_S(i, sampler) applies them).
 
 #ifdef J3D_FLAT
 #define J3D_INTERP flat
@@ -41,7 +45,16 @@ uniform vec4 base_color;            // unlit colour (ColoringAttributes or white
 
 #ifdef J3D_TEXTURE
 smooth in vec4 v_texcoord;          // (s, t, r, q)
+#ifdef J3D_SAMPLER_CUBE
+uniform samplerCube tex;            // texture unit 0: a TextureCubeMap
+#else
+#ifdef J3D_SAMPLER_3D
+uniform sampler3D tex;              // texture unit 0: a Texture3D
+uniform int tex_clamp_r;            // 1 where the boundary mode r is CLAMP
+#else
 uniform sampler2D tex;              // texture unit 0
+#endif
+#endif
 uniform int tex_mode;               // TextureAttributes: 2 MODULATE, 3 DECAL, 4 BLEND, 5 REPLACE, 6 COMBINE
 uniform int tex_format;             // Texture: 1 INTENSITY, 2 LUMINANCE, 3 ALPHA, 4 LUMINANCE_ALPHA, 5 RGB, 6 RGBA
 uniform vec4 tex_blend_color;       // GL_TEXTURE_ENV_COLOR
@@ -55,6 +68,20 @@ uniform ivec3 combine_alpha_op;
 vec4 texel()
 {
     vec4 t;
+#ifdef J3D_SAMPLER_CUBE
+    t = texture(tex, v_texcoord.xyz);
+#else
+#ifdef J3D_SAMPLER_3D
+    if (tex_clamp.x != 0 || tex_clamp.y != 0 || tex_clamp_r != 0) {
+        vec3 str = v_texcoord.xyz / v_texcoord.w;
+        vec3 c = vec3(tex_clamp.x != 0 ? clamp(str.x, 0.0, 1.0) : str.x,
+                      tex_clamp.y != 0 ? clamp(str.y, 0.0, 1.0) : str.y,
+                      tex_clamp_r != 0 ? clamp(str.z, 0.0, 1.0) : str.z);
+        t = textureGrad(tex, c, dFdx(str), dFdy(str));
+    } else {
+        t = textureProj(tex, v_texcoord);
+    }
+#else
     if (tex_clamp.x != 0 || tex_clamp.y != 0) {
         vec2 st = v_texcoord.xy / v_texcoord.w;
         vec2 c = vec2(tex_clamp.x != 0 ? clamp(st.x, 0.0, 1.0) : st.x,
@@ -63,6 +90,8 @@ vec4 texel()
     } else {
         t = textureProj(tex, v_texcoord);
     }
+#endif
+#endif
     if (tex_format == 2 || tex_format == 5) t.a = 1.0;
     return t;
 }
@@ -124,6 +153,8 @@ uniform int unit_mode[J3D_UNITS];
 uniform int unit_format[J3D_UNITS];
 uniform vec4 unit_blend_color[J3D_UNITS];
 uniform ivec2 unit_clamp[J3D_UNITS];
+uniform int unit_clamp_r[J3D_UNITS];    // a Texture3D unit: 1 where the boundary mode r is CLAMP
+J3D_UNIT_SAMPLERS
 uniform ivec4 unit_combine_mode[J3D_UNITS];
 uniform ivec3 unit_combine_rgb_src[J3D_UNITS];
 uniform ivec3 unit_combine_rgb_op[J3D_UNITS];
@@ -138,6 +169,32 @@ vec4 unit_texel(int i, sampler2D s, vec4 tc)
         vec2 st = tc.xy / tc.w;
         vec2 c = vec2(cl.x != 0 ? clamp(st.x, 0.0, 1.0) : st.x, cl.y != 0 ? clamp(st.y, 0.0, 1.0) : st.y);
         t = textureGrad(s, c, dFdx(st), dFdy(st));
+    } else {
+        t = textureProj(s, tc);
+    }
+    int f = unit_format[i];
+    if (f == 2 || f == 5) t.a = 1.0;
+    return t;
+}
+
+vec4 unit_texel(int i, samplerCube s, vec4 tc)
+{
+    vec4 t = texture(s, tc.xyz);
+    int f = unit_format[i];
+    if (f == 2 || f == 5) t.a = 1.0;
+    return t;
+}
+
+vec4 unit_texel(int i, sampler3D s, vec4 tc)
+{
+    vec4 t;
+    ivec2 cl = unit_clamp[i];
+    int cr = unit_clamp_r[i];
+    if (cl.x != 0 || cl.y != 0 || cr != 0) {
+        vec3 str = tc.xyz / tc.w;
+        vec3 c = vec3(cl.x != 0 ? clamp(str.x, 0.0, 1.0) : str.x, cl.y != 0 ? clamp(str.y, 0.0, 1.0) : str.y,
+                      cr != 0 ? clamp(str.z, 0.0, 1.0) : str.z);
+        t = textureGrad(s, c, dFdx(str), dFdy(str));
     } else {
         t = textureProj(s, tc);
     }
@@ -170,9 +227,8 @@ float unit_alpha_arg(int i, int k, vec4 cf, vec4 ct, vec4 primary)
     return unit_combine_alpha_op[i][k] == 3 ? 1.0 - a : a;
 }
 
-vec4 unit_environment(int i, sampler2D s, vec4 tc, vec4 cf, vec4 primary)
+vec4 unit_environment(int i, vec4 ct, vec4 cf, vec4 primary)
 {
-    vec4 ct = unit_texel(i, s, tc);
     int f = unit_format[i];
     int mode = unit_mode[i];
     bool alpha_texel = f == 1 || f == 3 || f == 4 || f == 6;
@@ -201,7 +257,8 @@ vec4 unit_environment(int i, sampler2D s, vec4 tc, vec4 cf, vec4 primary)
     return clamp(vec4(rgb * float(cm.z), alpha * float(cm.w)), 0.0, 1.0);
 }
 
-#define J3D_ENV(i) c = unit_environment(i, unit_tex[i], v_unit_tc[i], c, primary);
+#define J3D_ENV(i) c = unit_environment(i, unit_texel(i, unit_tex[i], v_unit_tc[i]), c, primary);
+#define J3D_ENV_S(i, s) c = unit_environment(i, unit_texel(i, s, v_unit_tc[i]), c, primary);
 
 vec4 unit_textures(vec4 primary)
 {

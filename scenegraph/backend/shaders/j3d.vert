@@ -10,7 +10,8 @@
 // J3D_MAX_LIGHTS (size of the light arrays), J3D_LIGHTS (the light set, in order: J3D_D(0) J3D_P(1) ...;
 // see shade), J3D_COLOR_TARGET (the Material colour target vertex colours replace, when they do),
 // J3D_TEXTURE (texture unit 0 on), TEXCOORD_0_LOC / TEXCOORD_1_LOC (the geometry's (s, t) and (r, q)
-// texture coordinates).  The draw loop makes one program per combination it meets, so a draw runs
+// texture coordinates), J3D_MODEL_CLIP (a ModelClip's planes as clip distances, see model_clip).
+// The draw loop makes one program per combination it meets, so a draw runs
 // only the code its lights and appearance need.
 // Texture coordinates (J3D_TEXTURE) as GL's fixed-function vertex stage makes them: the geometry's
 // (s, t, r, q) - GL's current (0, 0, 0, 1) where it has none - with the coordinates TexCoordGeneration
@@ -49,6 +50,14 @@ layout(location = INST_R_LOC) in float inst_renormalize;
 
 uniform mat4 V;
 uniform mat4 P;
+
+#ifdef J3D_MODEL_CLIP
+// ModelClip (J3D_MODEL_CLIP): its six planes in world coordinates, negated to OpenGL's sense (kept where
+// dot(plane, world) >= 0; a disabled plane is (0, 0, 0, 1)), written as clip distances with
+// GL_CLIP_DISTANCE0..5 enabled: the geometric clipping glClipPlane does for Java3D's pipeline.
+uniform vec4 model_clip[6];
+out float gl_ClipDistance[6];
+#endif
 
 #ifdef J3D_FLAT
 #define J3D_INTERP flat
@@ -254,6 +263,9 @@ void main()
     vec4 eye = V * world;
     gl_Position = P * eye;
     v_eye_depth = abs(eye.z / eye.w);
+#ifdef J3D_MODEL_CLIP
+    for (int i = 0; i < 6; i++) gl_ClipDistance[i] = dot(model_clip[i], world);
+#endif
 #ifdef J3D_TEXTURE
     v_texcoord = texture_coordinates(world, eye);
 #endif

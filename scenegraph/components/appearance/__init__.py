@@ -10,7 +10,7 @@ One module per Java3D class (:mod:`.material`, :mod:`.coloring_attributes`,
 :mod:`.transparency_attributes`, :mod:`.polygon_attributes`,
 :mod:`.line_attributes`, :mod:`.point_attributes`,
 :mod:`.rendering_attributes`, :mod:`.appearance`, :mod:`.shader`, :mod:`.shader_attribute`,
-:mod:`.shader_appearance`, and :mod:`.pbr_material`, a glTF
+:mod:`.shader_appearance`, :mod:`.shader_error`, and :mod:`.pbr_material`, a glTF
 metallic-roughness material that is scenegraph's own, not Java3D's); ``scenegraph.components.appearance``
 (and its old path ``scenegraph.nodes.appearance``) names them all, as before the split.
 
@@ -60,6 +60,7 @@ from .shader_attribute import (
     ShaderAttributeValue,
 )
 from .shader_appearance import ShaderAppearance
+from .shader_error import ShaderError, ShaderErrorListener
 
 __all__ = [
     "Appearance",
@@ -79,6 +80,8 @@ __all__ = [
     "ShaderAttributeObject",
     "ShaderAttributeSet",
     "ShaderAttributeValue",
+    "ShaderError",
+    "ShaderErrorListener",
     "ShaderProgram",
     "SourceCodeShader",
     "TransparencyAttributes",

@@ -213,13 +213,15 @@ class ShaderProgram(NodeComponent):
     @python_only
     def render_data(self) -> dict:
         """The program as drawn, read without capability checks: ``language``, ``shaders`` (a tuple of
-        ``(shader_type, source, label)``), ``vertex_attr_names`` and ``shader_attr_names`` (tuples)."""
+        ``(shader_type, source, label)``), ``vertex_attr_names`` and ``shader_attr_names`` (tuples), and
+        ``shader_objects`` (the Shader objects, in the order of ``shaders``: for error reports)."""
         shaders = tuple(
             (s._shader_type, s._shader_source, f"{describe(s)} #{i}") for i, s in enumerate(self._shaders or ())
         )
         return {"language": self._LANGUAGE, "shaders": shaders,
                 "vertex_attr_names": self._vertex_attr_names or (),
-                "shader_attr_names": self._shader_attr_names or ()}  # fmt: skip
+                "shader_attr_names": self._shader_attr_names or (),
+                "shader_objects": tuple(self._shaders or ())}  # fmt: skip
 
 
 class GLSLShaderProgram(ShaderProgram):

@@ -163,8 +163,9 @@ class ShaderAttributeValue(ShaderAttributeObject):
 
     @python_only
     def render_data(self) -> dict:
-        """``name``, ``kind`` (GLSL type), ``count`` (1) and ``values`` (flat, matrices row-major)."""
-        return {"name": self._attr_name, "kind": self._kind, "count": 1, "values": self._flat}
+        """``name``, ``kind`` (GLSL type), ``count`` (1), ``values`` (flat, matrices row-major) and
+        ``array`` (False)."""
+        return {"name": self._attr_name, "kind": self._kind, "count": 1, "values": self._flat, "array": False}
 
 
 class ShaderAttributeArray(ShaderAttributeObject):
@@ -241,9 +242,11 @@ class ShaderAttributeArray(ShaderAttributeObject):
 
     @python_only
     def render_data(self) -> dict:
-        """``name``, ``kind`` (GLSL element type), ``count`` and ``values`` (all elements, flat)."""
+        """``name``, ``kind`` (GLSL element type), ``count``, ``values`` (all elements, flat) and ``array``
+        (True)."""
         flat = tuple(v for element in self._flats for v in element)
-        return {"name": self._attr_name, "kind": self._kind, "count": len(self._flats), "values": flat}
+        return {"name": self._attr_name, "kind": self._kind, "count": len(self._flats), "values": flat,
+                "array": True}
 
 
 class ShaderAttributeBinding(ShaderAttribute):
@@ -348,5 +351,6 @@ class ShaderAttributeSet(NodeComponent):
 
     @python_only
     def render_data(self) -> tuple:
-        """The attributes' values as drawn: a tuple of their ``render_data()`` dicts, read without checks."""
-        return tuple(attr.render_data() for attr in self._attrs.values())
+        """The attributes' values as drawn: a tuple of their ``render_data()`` dicts, read without checks,
+        each with ``attribute``: the ShaderAttribute itself (for error reports)."""
+        return tuple({**attr.render_data(), "attribute": attr} for attr in self._attrs.values())

@@ -1,6 +1,7 @@
 """Textures as node components (Java3D ``Texture``, ``Texture2D``, ``TextureAttributes``, ...).
 
 One module per Java3D class: :mod:`.texture` (``Texture``), :mod:`.texture2d`,
+:mod:`.texture3d`, :mod:`.texture_cube_map`,
 :mod:`.texture_attributes`, :mod:`.tex_coord_generation` and
 :mod:`.texture_unit_state`; :mod:`._values` holds the float32 tuple helpers
 they share.  ``scenegraph.components.texture`` (and its old path
@@ -59,8 +60,13 @@ from __future__ import annotations
 from ._values import _f32, _fill, _four, _get_pairs, _pairs
 from .texture import Texture, _expand_rgba, _levels_npot
 from .texture2d import Texture2D
+from .texture3d import Texture3D
+from .texture_cube_map import TextureCubeMap
 from .texture_attributes import TextureAttributes, _combine_scale
 from .tex_coord_generation import TexCoordGeneration
 from .texture_unit_state import TextureUnitState, _unit_slot
 
-__all__ = ["Texture", "Texture2D", "TextureAttributes", "TexCoordGeneration", "TextureUnitState"]
+__all__ = [
+    "Texture", "Texture2D", "Texture3D", "TextureCubeMap", "TextureAttributes", "TexCoordGeneration",
+    "TextureUnitState",
+]

@@ -171,6 +171,10 @@ class Texture(NodeComponent):
     _FORMATS = ("INTENSITY", "LUMINANCE", "ALPHA", "LUMINANCE_ALPHA", "RGB", "RGBA")
     _MIPMAP_MODES = ("BASE_LEVEL", "MULTI_LEVEL_MIPMAP")
     _IMAGE_TYPE: type = ImageComponent  # the image class a level takes (Texture2D: ImageComponent2D)
+    #: The sized constructor's parameters (the last, boundary_width, optional): Texture2D's; TextureCubeMap
+    #: and Texture3D name their own.
+    _PARAMS: tuple[str, ...] = ("mip_map_mode", "format", "width", "height", "boundary_width")
+    _TARGET = "2d"  # render_data()'s "target": the GL texture target ("2d", "cube" or "3d")
 
     def __init__(self, *args, **kwargs) -> None:
         if type(self) is Texture:
@@ -198,12 +202,13 @@ class Texture(NodeComponent):
         self._anisotropic_filter_degree = 1.0
         self._sharpen_texture_func: tuple = ()
         self._filter4_func: tuple | None = None
-        params = ("mip_map_mode", "format", "width", "height", "boundary_width")
+        params = self._PARAMS
         cls = type(self).__name__
-        if len(args) not in (0, 4, 5):
+        needed = len(params) - 1
+        if len(args) not in (0, needed, needed + 1):
             raise TypeError(
-                f"{cls}() takes 0, 4 (mipMapMode, format, width, height) or 5 (+ boundaryWidth) "
-                f"positional arguments, got {len(args)}"
+                f"{cls}() takes 0, {needed} ({', '.join(params[:needed])}) or {needed + 1} "
+                f"(+ boundary_width) positional arguments, got {len(args)}"
             )
         values = dict(zip(params, args))
         for key, value in kwargs.items():
@@ -215,11 +220,15 @@ class Texture(NodeComponent):
                 raise TypeError(f"{cls}() got multiple values for argument {key!r}")
             values[key] = value
         if values:
-            missing = [p for p in params[:4] if p not in values]
+            missing = [p for p in params[:needed] if p not in values]
             if missing:
-                raise TypeError(f"{cls}() needs mip_map_mode, format, width and height; missing {missing}")
-            self._initialize(values["mip_map_mode"], values["format"], values["width"], values["height"],
-                             values.get("boundary_width", 0))  # fmt: skip
+                raise TypeError(f"{cls}() needs {', '.join(params[:needed])}; missing {missing}")
+            self._construct(values)
+
+    def _construct(self, values: dict) -> None:
+        """The sized constructor, from its arguments by name (``_PARAMS``)."""
+        self._initialize(values["mip_map_mode"], values["format"], values["width"], values["height"],
+                         values.get("boundary_width", 0))  # fmt: skip
 
     def _initialize(self, mip_map_mode, fmt, width, height, boundary_width) -> None:
         what = f"{type(self).__name__}()"
@@ -250,8 +259,12 @@ class Texture(NodeComponent):
             self._maximum_level = 0
             self._images = [None]
 
+    def _level_lists(self):
+        """The level image lists: ``[images]`` (a TextureCubeMap: one per face), or None without a size."""
+        return None if self._images is None else [self._images]
+
     def _live_refs(self):
-        return tuple(img for img in (self._images or ()) if img is not None)
+        return tuple(img for levels in self._level_lists() or () for img in levels if img is not None)
 
     def _duplicate_attributes(self, original, force_duplicate) -> None:
         """The images are shared or copied by the cloneTree rules."""
@@ -390,20 +403,37 @@ class Texture(NodeComponent):
 
     def _checked_image(self, what: str, level, image):
         """Validate (level, image) for setImage/setImages; return the int level."""
-        if self._images is None:
+        lists = self._level_lists()
+        if lists is None:
             raise self._no_size(what)
         level = integer(self, what, level)
-        if not 0 <= level < len(self._images):
+        count = len(lists[0])
+        if not 0 <= level < count:
             raise IndexError(
-                f"{describe(self)}: {what}: mipmap level {level} is out of range 0..{len(self._images) - 1}"
+                f"{describe(self)}: {what}: mipmap level {level} is out of range 0..{count - 1}"
             )
         if image is None:
             return level
+        if isinstance(image, ImageComponent) and not isinstance(image, self._IMAGE_TYPE):
+            raise IllegalArgumentException(  # Java3D's Texture8 / Texture14 / TextureCubeMap3
+                f"{describe(self)}: {what}: cannot use {type(image).__name__} in {type(self).__name__} "
+                f"(its level images are {self._IMAGE_TYPE.__name__} objects)"
+            )
         if not isinstance(image, self._IMAGE_TYPE):
             raise TypeError(
                 f"{describe(self)}: {what}: level images must be {self._IMAGE_TYPE.__name__} objects, "
                 f"got {type(image).__name__}"
             )
+        self._check_level_image(what, level, image)
+        if self._live_count and getattr(image, "_used_by_off_screen", False):
+            raise IllegalSharingException(
+                f"{describe(self)}: {what}: the image is a Canvas3D's off-screen buffer and cannot be used "
+                "by a live texture"
+            )
+        return level
+
+    def _check_level_image(self, what: str, level: int, image) -> None:
+        """IllegalArgumentException unless ``image`` has the size of ``level`` (Java3D ``checkImageSize``)."""
         w, h = self._level_size(level)
         border = 2 * self._boundary_width
         if (image._width - border, image._height - border) != (w, h):
@@ -412,12 +442,6 @@ class Texture(NodeComponent):
                 f"{describe(self)}: {what}: the image for level {level} is {image._width}x{image._height}, "
                 f"but level {level} of this {self._width}x{self._height} texture must be {w}x{h}{extra}"
             )
-        if self._live_count and getattr(image, "_used_by_off_screen", False):
-            raise IllegalSharingException(
-                f"{describe(self)}: {what}: the image is a Canvas3D's off-screen buffer and cannot be used "
-                "by a live texture"
-            )
-        return level
 
     def set_image(self, level, image) -> None:
         """Java3D ``setImage(level, image)``: the image of one mipmap level (None clears it).
@@ -767,7 +791,16 @@ class Texture(NodeComponent):
         return weights
 
     # -- renderer helpers (package-internal) ----------------------------------------------------
-    def _level_rgba(self, level: int = 0, rows=None):
+    def _level_image(self, level: int, layer: int = 0):
+        """``(ImageComponent, PIL image)`` of ``level`` (``layer``: a cube face or a Texture3D slice)."""
+        if layer != 0 or self._images is None or not 0 <= level < len(self._images):
+            return None
+        ic = self._images[level]
+        if ic is None or ic._image is None:
+            return None
+        return ic, ic._image
+
+    def _level_rgba(self, level: int = 0, rows=None, layer: int = 0):
         """The image of ``level`` as a new (H, W, 4) uint8 array, bottom row first; None if it has none.
 
         See the class docstring for the orientation and channel contract.  The
@@ -776,13 +809,13 @@ class Texture(NodeComponent):
         array (bottom-first numbering, clipped to the image), converting no
         more than those rows: the renderer uploads a large level band by band,
         so that no full-size copy of it is ever made outside the GL driver.
+        ``layer`` picks a TextureCubeMap's face or one slice of a Texture3D's level
+        (each converted as a 2D image is: the same rows, the same ``yUp`` rule).
         """
-        if self._images is None or not 0 <= level < len(self._images):
+        found = self._level_image(level, layer)
+        if found is None:
             return None
-        ic = self._images[level]
-        if ic is None or ic._image is None:
-            return None
-        image = ic._image
+        ic, image = found
         width, height = image.size
         start, stop = (0, height) if rows is None else (max(0, int(rows[0])), min(height, int(rows[1])))
         stop = max(start, stop)
@@ -826,17 +859,20 @@ class Texture(NodeComponent):
         Java3D disables (or refuses to make live) a texture otherwise; the
         renderer should then draw as if there were no texture.
         """
-        if not self._enable or self._images is None:
+        lists = self._level_lists()
+        if not self._enable or lists is None:
             return False
-        for level in range(self._base_level, self._maximum_level + 1):
-            ic = self._images[level] if level < len(self._images) else None
-            if ic is None or ic._image is None:
-                return False
+        for images in lists:
+            for level in range(self._base_level, self._maximum_level + 1):
+                ic = images[level] if level < len(images) else None
+                if ic is None or not ic._has_data():
+                    return False
         return True
 
     def _cache_key(self) -> tuple:
         """(id, revision, level image revisions): changes whenever what would be uploaded changes."""
-        revisions = tuple(None if i is None else i._revision for i in self._images or ())
+        lists = self._level_lists() or ()
+        revisions = tuple(None if i is None else i._revision for levels in lists for i in levels)
         return (id(self), self._revision, revisions)
 
     # -- properties -----------------------------------------------------------------------------
@@ -866,10 +902,12 @@ class Texture(NodeComponent):
         ``complete`` (enabled with an image on every level from base to maximum), ``format``, ``width``,
         ``height``, ``boundary_width``, ``boundary_mode_s`` / ``_t``, ``boundary_color``, ``min_filter``,
         ``mag_filter``, ``mip_map_mode``, ``max_mipmap_levels``, ``base_level``, ``maximum_level``,
-        ``minimum_lod``, ``maximum_lod``, ``anisotropic_filter_mode`` / ``_degree`` and ``images`` (the level
-        ImageComponents, a tuple).
+        ``minimum_lod``, ``maximum_lod``, ``anisotropic_filter_mode`` / ``_degree``, ``images`` (the level
+        ImageComponents, a tuple) and ``target`` (``"2d"``; TextureCubeMap ``"cube"``, Texture3D ``"3d"``,
+        which add their own entries).
         """
-        return {"complete": self._is_complete(), "format": self._format, "width": self._width,
+        return {"target": self._TARGET, "complete": self._is_complete(), "format": self._format,
+                "width": self._width,
                 "height": self._height, "boundary_width": self._boundary_width,
                 "boundary_mode_s": self._boundary_mode_s, "boundary_mode_t": self._boundary_mode_t,
                 "boundary_color": self._boundary_color, "min_filter": self._min_filter,
@@ -881,20 +919,22 @@ class Texture(NodeComponent):
                 "images": tuple(self._images or ())}
 
     @python_only
-    def render_level_size(self, level: int):
+    def render_level_size(self, level: int, layer: int = 0):
         """Java3D ``TextureRetained`` state, for the renderer.
 
-        ``(width, height)`` of the image of ``level``, boundary texels included, or None without one.
+        ``(width, height)`` of the image of ``level``, boundary texels included, or None without one
+        (``layer``: a TextureCubeMap's face, a Texture3D's slice).
         """
-        images = self._images
-        ic = images[level] if images is not None and 0 <= level < len(images) else None
-        return None if ic is None or ic._image is None else ic._image.size
+        found = self._level_image(level, layer)
+        return None if found is None else found[1].size
 
     @python_only
-    def render_level_rgba(self, level: int, rows=None):
+    def render_level_rgba(self, level: int, rows=None, layer: int = 0):
         """Java3D ``TextureRetained`` state, for the renderer.
 
         The texels of ``level`` as uploaded: (H, W, 4) uint8, bottom row first, boundary included;
         ``rows=(start, stop)`` converts only those rows (see the class docstring); None without an image.
+        ``layer`` is a TextureCubeMap's face (POSITIVE_X = 0 .. NEGATIVE_Z = 5) or a Texture3D's slice
+        (boundary slices included), 0 for a Texture2D.
         """
-        return self._level_rgba(level, rows)
+        return self._level_rgba(level, rows, layer)
