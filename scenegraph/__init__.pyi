@@ -1431,6 +1431,8 @@ class DepthComponent(NodeComponent):
     @property
     def height(self) -> int:
         """Read-only: get_height()."""
+    def render_depth(self) -> Any:
+        """The values as window depths for the renderer: a ``(height, width)`` float32 array, top row first, each what OpenGL's ``glDrawPixels(GL_DEPTH_COMPONENT, ...)`` makes of it (floats clamped to [0, 1]; ints ``c / (2**32 - 1)``). No capability is checked."""
     @property
     def width(self) -> int:
         """Read-only: get_width()."""

@@ -95,9 +95,6 @@ NOTES = {
                             "notification thread); a failed program's shapes are drawn without it"),
     "GeometryArray": ("done", "VERTEX_ATTRIBUTES by copy, by reference and in J3DBuffers, drawn by GLSL programs "
                       "(at most 6 attributes bound)"),
-    "Raster": ("partial", "RASTER_COLOR drawn as Java3D places it (position, src/dst offsets, size, CLIP_POSITION / "
-               "CLIP_IMAGE, depth-tested, transparency); RASTER_DEPTH is not drawn (RASTER_COLOR_DEPTH draws the "
-               "colour); read back with Canvas3D.read_raster"),
     "DepthComponent": ("done", "DepthComponentFloat, DepthComponentInt and DepthComponentNative; filled by "
                        "Canvas3D.read_raster (window depth as GL_FLOAT / GL_UNSIGNED_INT reads it)"),
     "ModelClip": ("done", "one per shape, the closest (getInfluencingModelClip); drawn as gl_ClipDistance; "

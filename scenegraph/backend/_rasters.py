@@ -13,6 +13,24 @@ Where a Raster goes (:func:`raster_place`, pure numpy; Java3D ``RasterRetained.e
     The quad is not snapped to pixels: GL's rasterisation picks the pixels whose centres it covers, and
     each takes the texel under its centre (nearest), as Java3D's textured quad with BASE_LEVEL_POINT does.
 
+Where its depth goes (:func:`depth_place`; Java3D ``RasterRetained.execute``, ``clipImage``,
+``computeObjCoord`` and ``JoglPipeline.executeRasterDepth``)
+    RASTER_DEPTH and RASTER_COLOR_DEPTH write the DepthComponent's values into the depth buffer, as
+    Java3D's ``glDrawPixels(GL_DEPTH_COMPONENT)`` with the draw buffer off does: the window location is
+    the colour's (plus ``dstOffset``); under CLIP_IMAGE a location left of or above the window's first
+    pixel is moved to 1 and the source offset grows by what was cut (``clipImage``); the point taken back
+    to the raster's depth (``getPixelLocationInImagePlate``) becomes the raster position, which is lost
+    (nothing drawn) outside the view volume.  Java3D's pixel zoom (1, -1) draws the rows downwards from
+    that position, which OpenGL counts from the bottom without Java3D's ``- 1``: the depth's first row is
+    the row under the colour's first row.  The size is the Raster's, cut at the DepthComponent's edges
+    from the source offset; a negative source offset shortens it without moving it.  Each value is a
+    fragment's depth, through the depth test, function and write of the RenderingAttributes; floats are
+    clamped to [0, 1], ints are ``c / (2**32 - 1)`` (GL's conversion of GL_UNSIGNED_INT).  Differences
+    from Java3D: a DepthComponentFloat is drawn too (Java3D's ``execute`` casts every DepthComponent to
+    its int class and fails on a float one); the values reach the depth buffer through ``gl_FragDepth``,
+    which rounds them to the depth buffer's bits as a depth in [0, 1] (within one step of a 24-bit buffer
+    of what Mesa's ``glDrawPixels`` stores).
+
 How (:class:`RasterDrawer`)
     One screen-aligned quad per Raster at the position's normalized device depth, drawn after the opaque
     shapes (rasters without blending transparency) and after the transparent ones (rasters with it),
@@ -44,11 +62,11 @@ choose_platform()  # before anything imports OpenGL
 import pyrender  # noqa: E402
 from OpenGL import GL  # noqa: E402
 
-__all__ = ["RasterDrawer", "draw_rasters", "raster_place", "read_framebuffer"]
+__all__ = ["RasterDrawer", "depth_place", "draw_rasters", "raster_place", "read_framebuffer"]
 
 SHADER_DIR = os.path.join(os.path.dirname(__file__), "shaders")
 
-_COLOR, _CLIP_IMAGE = 1, 1
+_COLOR, _DEPTH, _CLIP_IMAGE = 1, 2, 1
 _DEPTH_FUNCS = (GL.GL_ALWAYS, GL.GL_NEVER, GL.GL_EQUAL, GL.GL_NOTEQUAL, GL.GL_LESS, GL.GL_LEQUAL,
                 GL.GL_GREATER,
                 GL.GL_GEQUAL)  # fmt: skip
@@ -89,6 +107,53 @@ def raster_place(raster, world, view, projection, width: int, height: int, image
             "src": (min_x, min_y, max_x, max_y), "depth": float(ndc[2])}  # fmt: skip
 
 
+def depth_place(raster, world, view, projection, width: int, height: int, depth_size) -> dict | None:
+    """Where ``raster``'s DepthComponent (of ``depth_size`` ``(w, h)``) is drawn, or None (nothing drawn).
+
+    Returns ``x``, ``top`` (the first value's upper-left corner, in pixels from the window's left edge and,
+    GL's way, from its bottom edge), ``width``, ``height`` (values drawn) and ``src`` (first column, first
+    row, end column, end row of the values drawn).  See the module doc.
+    """
+    p = np.asarray(projection, np.float64) @ (
+        np.asarray(view, np.float64) @ (np.asarray(world, np.float64) @ np.array([*raster.position, 1.0]))
+    )
+    w = p[3]
+    if not w > 0.0 or p[2] > w or -p[2] > w:
+        return None
+    ndc = p[:3] / w
+    if raster.clip_mode != _CLIP_IMAGE and not (-1.0 <= ndc[0] <= 1.0 and -1.0 <= ndc[1] <= 1.0):
+        return None
+    x = (ndc[0] + 1.0) * 0.5 * width + raster.dst_offset[0]  # Java3D's winCoord (AWT rows, from the top)
+    y = (1.0 - ndc[1]) * 0.5 * height - 1.0 + raster.dst_offset[1]
+    sx, sy = raster.src_offset
+    if raster.clip_mode == _CLIP_IMAGE and not (x > 0.0 and y > 0.0):  # RasterRetained.clipImage
+        cx, cy = sx, sy
+        if x < 1.0:
+            cx, x = int(-x) + 1, 1.0
+        if y < 1.0:
+            cy, y = int(-y) + 1, 1.0
+        sx, sy = max(cx, sx), max(cy, sy)
+    # the raster position: back at the raster's depth under that pixel, so at the same window point, and
+    # OpenGL's window rows count from the bottom edge without Java3D's "- 1"
+    gl_x, gl_y = x, height - 1.0 - y
+    if not (0.0 <= gl_x <= width and 0.0 <= gl_y <= height):  # outside the view volume: no raster position
+        return None
+    dw, dh = depth_size
+    spans = []
+    for offset, size, total in ((sx, raster.size[0], dw), (sy, raster.size[1], dh)):
+        if offset >= 0:  # JoglPipeline.executeRasterDepth
+            size = min(size, total - offset)
+            first = offset
+        else:
+            size = min(size + offset, total)
+            first = 0
+        if size <= 0:
+            return None
+        spans.append((first, size))
+    (c0, cw), (r0, rh) = spans
+    return {"x": float(gl_x), "top": float(gl_y), "width": cw, "height": rh, "src": (c0, r0, c0 + cw, r0 + rh)}
+
+
 def is_blended(appearance) -> bool:
     """Whether a Raster with ``appearance`` is drawn in the transparent pass (Java3D
     ``RenderMolecule.isOpaque``
@@ -118,11 +183,38 @@ class RasterDrawer:
         self._locs: dict = {}
         # id(image component) -> (revision, texture id, (w, h), components, weak reference to the component)
         self._textures: dict = {}
+        # id(depth component) -> (revision, texture id, (w, h), None, weak reference to the component)
+        self._depths: dict = {}
 
     def _drop_dead(self) -> None:
-        dead = [key for key, entry in self._textures.items() if entry[4]() is None]
-        for key in dead:
-            GL.glDeleteTextures(np.array([self._textures.pop(key)[1]], np.uint32))
+        for cache in (self._textures, self._depths):
+            dead = [key for key, entry in cache.items() if entry[4]() is None]
+            for key in dead:
+                GL.glDeleteTextures(np.array([cache.pop(key)[1]], np.uint32))
+
+    def _depth_texture(self, raster):
+        """``(texture id, (w, h))`` of the raster's DepthComponent as a GL_R32F texture of window depths
+        (row 0 its top row), uploaded when new or changed; (None, None) when it holds no values."""
+        component = raster.depth_component
+        entry = self._depths.get(id(component))
+        if entry is not None and entry[4]() is component and entry[0] == raster.depth_revision:
+            return entry[1], entry[2]
+        if entry is not None:
+            del self._depths[id(component)]
+            GL.glDeleteTextures(np.array([entry[1]], np.uint32))
+        values = np.ascontiguousarray(component.render_depth(), np.float32)
+        h, w = values.shape
+        if not w or not h:
+            return None, None
+        tex = GL.glGenTextures(1)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+        GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_R32F, w, h, 0, GL.GL_RED, GL.GL_FLOAT, values)
+        for name in (GL.GL_TEXTURE_MIN_FILTER, GL.GL_TEXTURE_MAG_FILTER):
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, name, GL.GL_NEAREST)
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAX_LEVEL, 0)
+        self._depths[id(component)] = (raster.depth_revision, tex, (w, h), None, weakref.ref(component))
+        return tex, (w, h)
 
     def _texture(self, raster):
         """``(texture id, (w, h))`` of the raster's image, uploaded when new or changed; (None, None): no
@@ -199,7 +291,9 @@ class RasterDrawer:
             if is_blended(app) != blended:
                 continue
             for raster in item.rasters:
-                if raster.type & _COLOR and raster.image is not None:
+                if (raster.type & _COLOR and raster.image is not None) or (
+                    raster.type & _DEPTH and raster.depth_component is not None
+                ):
                     todo.append((item, raster))
         if not todo:
             return 0
@@ -218,14 +312,22 @@ class RasterDrawer:
         GL.glBindVertexArray(self._vao)
         drawn = 0
         for item, raster in todo:
-            tex, size = self._texture(raster)
-            if tex is None:
-                continue
-            place = raster_place(raster, item.world, view, projection, width, height, size)
-            if place is None:
-                continue
-            self._draw_one(pid, tex, raster, place, item.appearance, width, height, blended, frozen)
-            drawn += 1
+            if raster.type & _COLOR and raster.image is not None:  # Java3D: the colour, then the depth
+                tex, size = self._texture(raster)
+                place = None if tex is None else raster_place(
+                    raster, item.world, view, projection, width, height, size
+                )
+                if place is not None:
+                    self._draw_one(pid, tex, raster, place, item.appearance, width, height, blended, frozen)
+                    drawn += 1
+            if raster.type & _DEPTH and raster.depth_component is not None:
+                tex, size = self._depth_texture(raster)
+                place = None if tex is None else depth_place(
+                    raster, item.world, view, projection, width, height, size
+                )
+                if place is not None:
+                    self._draw_depth(pid, tex, place, item.appearance, width, height, frozen)
+                    drawn += 1
         GL.glBindVertexArray(0)
         GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
         GL.glUseProgram(0)
@@ -233,6 +335,28 @@ class RasterDrawer:
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glDepthMask(GL.GL_TRUE)
         return drawn
+
+    def _draw_depth(self, pid, tex, place, app, width, height, frozen) -> None:
+        """The depth values of ``place`` (:func:`depth_place`) as fragments' depths, colour writes off."""
+        left, top = place["x"], place["top"]
+        right, bottom = left + place["width"], top - place["height"]
+        GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+        GL.glUniform4f(self._loc(pid, "rect"), 2.0 * left / width - 1.0, 2.0 * bottom / height - 1.0,
+                       2.0 * right / width - 1.0, 2.0 * top / height - 1.0)  # fmt: skip
+        GL.glUniform1f(self._loc(pid, "depth"), 0.0)
+        GL.glUniform2f(self._loc(pid, "origin"), left, top)
+        GL.glUniform4i(self._loc(pid, "src"), *place["src"])
+        GL.glUniform1i(self._loc(pid, "y_up"), 0)
+        GL.glUniform1i(self._loc(pid, "mode"), 1)
+        GL.glUniform1i(self._loc(pid, "alpha_function"), 0)
+        (GL.glEnable if app.depth_test else GL.glDisable)(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(_DEPTH_FUNCS[app.depth_function])
+        GL.glDepthMask(bool(app.depth_write and not frozen))
+        GL.glDisable(GL.GL_BLEND)
+        GL.glColorMask(False, False, False, False)
+        GL.glDrawArrays(GL.GL_TRIANGLE_STRIP, 0, 4)
+        GL.glColorMask(True, True, True, True)
+        GL.glUniform1i(self._loc(pid, "mode"), 0)
 
     def _draw_one(self, pid, tex, raster, place, app, width, height, blended, frozen) -> None:
         left, top = place["x"], height - place["y"]  # GL window coordinates (y up) of the upper-left corner

@@ -36,6 +36,7 @@ import numbers
 
 import numpy as np
 
+from .._naming import python_only
 from ..core.scene_graph_object import NodeComponent, describe
 from ..exceptions import IllegalArgumentException
 
@@ -127,6 +128,16 @@ class DepthComponent(NodeComponent):
         else:
             depth_data[: self._data.size] = self._data.tolist()
         return depth_data
+
+    @python_only
+    def render_depth(self) -> np.ndarray:
+        """The values as window depths for the renderer: a ``(height, width)`` float32 array, top row first,
+        each what OpenGL's ``glDrawPixels(GL_DEPTH_COMPONENT, ...)`` makes of it (floats clamped to [0, 1];
+        ints ``c / (2**32 - 1)``).  No capability is checked."""
+        values = self._data.astype(np.float64)
+        if self._dtype == np.uint32:
+            values = values / _U32_MAX
+        return np.clip(values, 0.0, 1.0).astype(np.float32).reshape(self._height, self._width)
 
     def _fill(self, region: np.ndarray, dx: int = 0, dy: int = 0) -> None:
         """Store a read ``(h, w)`` region (top row first) from row ``dy`` and column ``dx`` (readRaster, as

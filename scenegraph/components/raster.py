@@ -39,10 +39,10 @@ How it is drawn (Java3D's ``RasterRetained.execute``, ``Canvas3D.textureFill``,
 
 Differences from Java3D
 -----------------------
-* RASTER_DEPTH is not drawn: a RASTER_DEPTH Raster draws nothing and a RASTER_COLOR_DEPTH Raster draws its
-  colour only.  (Java3D writes the DepthComponent into the depth buffer with ``glDrawPixels``; that path
-  throws a ClassCastException for a DepthComponentFloat and places the depth one row below the colour, and
-  a shader cannot reproduce Mesa's integer-to-depth conversion bit for bit.)
+* RASTER_DEPTH (and the depth of RASTER_COLOR_DEPTH) writes the DepthComponent's values as fragment depths
+  where Java3D's ``glDrawPixels(GL_DEPTH_COMPONENT)`` puts them (one row under the colour, see
+  :mod:`scenegraph.backend._rasters`), through ``gl_FragDepth``; a DepthComponentFloat is drawn too (Java3D's
+  ``RasterRetained.execute`` casts it to its int class and fails).
 * ``type`` and ``clipMode`` outside Java3D's constants, and a negative size, raise IllegalArgumentException
   (Java accepts any int: an unknown type draws nothing); wrong argument types raise TypeError.
 * ``setClipMode`` on a live Raster recomputes the bounds of its shapes as any change does (Java3D also turns

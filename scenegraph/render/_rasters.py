@@ -37,5 +37,7 @@ def split_rasters(geometries: list) -> tuple[list, tuple, list]:
             image_revision=image.revision if image is not None else 0,
             image_components=int(r["image_components"]), image_y_up=bool(r["image_y_up"]),
             depth=depth is not None, image=image,
+            depth_id=id(depth) if depth is not None else 0,
+            depth_revision=depth.revision if depth is not None else 0, depth_component=depth,
         ))  # fmt: skip
     return others, tuple(rasters), uses

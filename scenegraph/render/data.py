@@ -293,8 +293,9 @@ class RasterData:
     ``size``, ``dst_offset`` pixel pairs.  ``image`` is the ImageComponent2D (None: no colour), read
     through ``render_rgba()`` only, with its ``image_revision``, ``image_components`` (1 to 4: its
     texels expand as INTENSITY, LUMINANCE_ALPHA, RGB, RGBA) and ``image_y_up``; ``depth`` is whether a
-    DepthComponent is set (RASTER_DEPTH is not drawn).  Equality compares every field but the image
-    object itself (its identity is in ``image_id``).
+    DepthComponent is set, ``depth_component`` that component (read through ``render_depth()`` only)
+    with its ``depth_id`` and ``depth_revision``.  Equality compares every field but the image and depth
+    objects themselves (their identities are in ``image_id`` and ``depth_id``).
     """
 
     type: int = 1
@@ -309,6 +310,9 @@ class RasterData:
     image_y_up: bool = False
     depth: bool = False
     image: object = field(default=None, compare=False, repr=False)
+    depth_id: int = 0
+    depth_revision: int = 0
+    depth_component: object = field(default=None, compare=False, repr=False)
 
 
 @dataclass

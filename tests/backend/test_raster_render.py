@@ -295,22 +295,154 @@ def test_intensity_and_luminance_alpha_images_expand_as_java3d_textures(universe
     assert np.abs(frame[r : r + 2, c : c + 2, 0] - expected).max() <= 1.0
 
 
-def test_raster_depth_draws_nothing_and_color_depth_draws_the_colour(universe):
-    pixels = picture()
-    depth_only = Raster(
-        Point3f(), Raster.RASTER_DEPTH, 0, 0, 5, 3, component(pixels), DepthComponentFloat(5, 3)
-    )
-    assert drawn(draw(universe, depth_only)) is None
-    u = offscreen_universe((N, N))
+def depth_corner(x, y, z=0.0):
+    """The (row, column) of a depth raster's first value for a raster at world (x, y, z): OpenGL's
+    ``glRasterPos`` counts rows from the bottom without Java3D's ``- 1``, so the values start one row under
+    the colour (``JoglPipeline.executeRasterDepth``'s pixel zoom (1, -1) draws them downwards)."""
+    r, c = corner(x, y, z)
+    return r + 1, c
+
+
+def depth_values(w, h, base=0.1, step=0.01):
+    return (base + step * np.arange(w * h)).astype(np.float32)
+
+
+def read_depth(canvas):
+    dc = DepthComponentFloat(N, N)
+    canvas.read_raster(Raster(Point3f(), Raster.RASTER_DEPTH, 0, 0, N, N, None, dc))
+    return dc.getDepthData().reshape(N, N)
+
+
+def depth_raster(dc, position=(0.0, 0.0, 0.0), kind=Raster.RASTER_DEPTH, image=None, **kw):
+    w, h = kw.pop("size", (dc.getWidth(), dc.getHeight()))
+    src = kw.pop("src", (0, 0))
+    ras = Raster(Point3f(*position), kind, src[0], src[1], w, h, image, dc)
+    if "clip_mode" in kw:
+        ras.setClipMode(kw.pop("clip_mode"))
+    if "dst" in kw:
+        ras.setDstOffset(*kw.pop("dst"))
+    assert not kw
+    return ras
+
+
+@pytest.mark.parametrize("position", [(0.0, 0.0, 0.0), (0.3, -0.2, 0.0), (-0.25, 0.4, -1.0)])
+def test_raster_depth_writes_its_values_into_the_depth_buffer_and_no_colour(universe, position):
+    dc = DepthComponentFloat(5, 3)
+    values = depth_values(5, 3)
+    dc.setDepthData(values)
+    frame = draw(universe, depth_raster(dc, position))
+    assert drawn(frame) is None  # no colour
+    d = read_depth(universe.getCanvas())
+    r, c = depth_corner(*position)
+    np.testing.assert_allclose(d[r : r + 3, c : c + 5], values.reshape(3, 5), atol=2.0**-23)
+    rest = np.ones((N, N), bool)
+    rest[r : r + 3, c : c + 5] = False
+    assert (d[rest] == 1.0).all()  # everything else keeps the cleared depth
+
+
+def test_int_and_native_depths_are_scaled_from_32_bits(universe):
+    ints = (np.array([0.0, 0.25, 0.5, 0.75, 1.0, 0.125]) * (2**32 - 1)).astype(np.uint32)
+    dc = DepthComponentInt(3, 2)
+    dc.setDepthData(ints)
+    draw(universe, depth_raster(dc))
+    d = read_depth(universe.getCanvas())
+    r, c = depth_corner(0, 0)
+    np.testing.assert_allclose(d[r : r + 2, c : c + 3], (ints / (2**32 - 1)).reshape(2, 3), atol=2.0**-23)
+
+
+def test_a_depth_raster_hides_what_is_drawn_after_it_behind_its_values(universe):
+    dc = DepthComponentFloat(6, 4)
+    dc.setDepthData(np.zeros(24, np.float32))  # nearest
+    app = Appearance()
+    app.setTransparencyAttributes(TransparencyAttributes(TransparencyAttributes.BLENDED, 0.0))
+    later = quad(0.0, (0, 255, 0), half=0.9)  # transparent: drawn after the opaque pass and its rasters
+    later.getAppearance().setTransparencyAttributes(TransparencyAttributes(TransparencyAttributes.BLENDED, 0.0))
+    frame = draw(universe, later, depth_raster(dc, (0.2, 0.1, 0.0)))
+    r, c = depth_corner(0.2, 0.1)
+    assert (frame[r : r + 4, c : c + 6] == BLACK).all()
+    mask = np.ones((N, N), bool)
+    mask[r : r + 4, c : c + 6] = False
+    near_centre = np.abs(np.arange(N) - N / 2 + 0.5) < 20
+    inside = mask & near_centre[None, :] & near_centre[:, None]
+    assert (frame[inside] == (0, 255, 0)).all()
+
+
+def test_depth_values_go_through_the_depth_test(universe):
+    dc = DepthComponentFloat(8, 4)
+    dc.setDepthData(np.full(32, 0.999, np.float32))  # farther than the quad
+    r, c = depth_corner(0.0, 0.0)
+    x_split = (c + 4) / N * 2.0 - 1.0  # a nearer quad covering the values' right half
+    near = quad(0.5, (0, 255, 0), half=0.9, x0=x_split * (EYE - 0.5) / EYE)
+    draw(universe, near, depth_raster(dc))
+    d = read_depth(universe.getCanvas())
+    canvas = universe.getCanvas()
+    np.testing.assert_allclose(d[r : r + 4, c : c + 4], 0.999, atol=2.0**-23)
+    np.testing.assert_allclose(d[r : r + 4, c + 4 : c + 8], window_depth(EYE - 0.5, canvas), atol=1e-6)
+    u = offscreen_universe((N, N))  # with the depth test off OpenGL writes no depth: nothing changes
     try:
-        both = Raster(
-            Point3f(), Raster.RASTER_COLOR_DEPTH, 0, 0, 5, 3, component(pixels), DepthComponentInt(5, 3)
-        )
-        frame = draw(u, both)
+        ra = RenderingAttributes()
+        ra.setDepthBufferEnable(False)
+        shape = Shape3D(depth_raster(dc), Appearance())
+        shape.getAppearance().setRenderingAttributes(ra)
+        draw(u, quad(0.5, (0, 255, 0), half=0.9, x0=x_split * (EYE - 0.5) / EYE), shape)
+        off = read_depth(u.getCanvas())
+        assert (off[r : r + 4, c : c + 4] == 1.0).all()
+        np.testing.assert_allclose(off[r : r + 4, c + 4 : c + 8], window_depth(EYE - 0.5, canvas), atol=1e-6)
     finally:
         u.cleanup()
+
+
+def test_color_depth_draws_the_colour_then_the_depth_one_row_lower(universe):
+    pixels = picture()
+    dc = DepthComponentInt(5, 3)
+    dc.setDepthData(np.full(15, 2**31, np.uint32))
+    frame = draw(universe, depth_raster(dc, kind=Raster.RASTER_COLOR_DEPTH, image=component(pixels)))
     r, c = corner(0, 0)
     np.testing.assert_array_equal(frame[r : r + 3, c : c + 5], pixels)
+    d = read_depth(universe.getCanvas())
+    np.testing.assert_allclose(d[r + 1 : r + 4, c : c + 5], 2**31 / (2**32 - 1), atol=2.0**-23)
+    assert (d[r, c : c + 5] < 1.0).all()  # the colour's first row has the raster position's depth
+
+
+def test_depth_source_offset_size_and_dst_offset(universe):
+    dc = DepthComponentFloat(6, 5)
+    values = depth_values(6, 5)
+    dc.setDepthData(values)
+    draw(universe, depth_raster(dc, size=(3, 2), src=(2, 1), dst=(4, -3)))
+    d = read_depth(universe.getCanvas())
+    r, c = depth_corner(0, 0)
+    r, c = r - 3, c + 4
+    np.testing.assert_allclose(d[r : r + 2, c : c + 3], values.reshape(5, 6)[1:3, 2:5], atol=2.0**-23)
+    assert (d < 1.0).sum() == 6
+
+
+def test_depth_clip_image_cuts_what_is_left_of_the_window(universe):
+    """Java3D's clipImage: a location left of the first pixel moves to x = 1 and the source offset grows by
+    ``int(-x) + 1``; under CLIP_POSITION the same raster draws no depth at all."""
+    dc = DepthComponentFloat(10, 2)
+    values = depth_values(10, 2)
+    dc.setDepthData(values)
+    X = -2.3  # the window x of the position, in pixels
+    x = (2.0 * X / N - 1.0)  # its normalized x at z = 0
+    r, _ = depth_corner(x, 0.0)
+    draw(universe, depth_raster(dc, (x, 0.0, 0.0), clip_mode=Raster.CLIP_IMAGE))
+    d = read_depth(universe.getCanvas())
+    skip = int(-X) + 1  # 3 values cut; the fourth drawn at x = 1, so from column 1
+    np.testing.assert_allclose(d[r : r + 2, 1 : 1 + 10 - skip], values.reshape(2, 10)[:, skip:], atol=2.0**-23)
+    assert (d[:, 0] == 1.0).all() and (d < 1.0).sum() == 2 * (10 - skip)
+    u = offscreen_universe((N, N))
+    try:
+        draw(u, depth_raster(dc, (x, 0.0, 0.0)))
+        assert (read_depth(u.getCanvas()) == 1.0).all()
+    finally:
+        u.cleanup()
+
+
+def test_a_raster_position_moved_off_the_window_draws_no_depth(universe):
+    dc = DepthComponentFloat(4, 4)
+    dc.setDepthData(np.zeros(16, np.float32))
+    draw(universe, depth_raster(dc, dst=(-40, 0)))  # the position is inside; the raster position is not
+    assert (read_depth(universe.getCanvas()) == 1.0).all()
 
 
 # -- live changes --------------------------------------------------------------------------------------------
