@@ -36,6 +36,14 @@ Sources (:func:`translate`)
     ``uniform mat4 glModelViewProjectionMatrix;`` ...); its vertex attributes are bound to the
     geometry by those names.
 
+Programs without a fragment shader
+    As in Java3D's OpenGL 2 pipeline, where GL's fixed-function fragment stage then colours the
+    fragments (Java3D's ``VertexAttrTestGLSL`` has only a vertex shader), a program with vertex
+    shaders and no fragment shader is linked with a fragment shader writing the interpolated
+    ``gl_FrontColor`` (opaque white when no vertex shader writes it: undefined in GL).  Departure:
+    that stage applies neither the appearance's textures nor fog.  A program without a vertex
+    shader is a LINK_ERROR (a 3.3 core context has no fixed-function vertex stage).
+
 Vertex attributes (GeometryArray ``VERTEX_ATTRIBUTES``)
     Vertex attribute ``i`` of the geometry (``vertexAttrSizes[i]`` floats a vertex) feeds the GLSL
     input named ``vertexAttrNames[i]`` of the program (``GLSLShaderProgram.setVertexAttrNames``), as
@@ -69,7 +77,7 @@ Errors
 
     * ``COMPILE_ERROR`` ("GLSL shader compile error", the Shader, the GLSL log as detail message)
       and ``LINK_ERROR`` ("GLSL shader program link error", the log;
-      also a program without a vertex or fragment shader, which a 3.3 core context cannot draw):
+      also a program without a vertex shader, which a 3.3 core context cannot draw):
       the shapes of that program are drawn without it, with the fixed-function pipeline of their
       other appearance components, as Java3D's ``ShaderProgramRetained`` disables the program
       ("shading will be disabled for the objects in error").  Reported once per program and
@@ -274,20 +282,37 @@ def _log(text) -> str:
     return (text or "").strip() or "(the driver gave no log)"
 
 
+#: The fixed-function fragment stage of a program with no fragment shader: the interpolated primary colour.
+_FIXED_FRAGMENT = "#version 330 core\n{decl}out vec4 glFragColor;\nvoid main() {{ glFragColor = {colour}; }}\n"
+_FRONT_COLOR_OUT = re.compile(r"\bout\s+vec4\s+glFrontColor\b")
+
+
+def _fixed_fragment(vertex_sources) -> str:
+    """The fragment shader standing for GL's fixed-function fragment stage behind ``vertex_sources`` (the
+    translated vertex shaders): it writes the interpolated ``gl_FrontColor``; opaque white when no vertex
+    shader writes one (undefined in GL).  Textures and fog are not applied."""
+    if any(_FRONT_COLOR_OUT.search(source) for source in vertex_sources):
+        return _FIXED_FRAGMENT.format(decl="in vec4 glFrontColor;\n", colour="glFrontColor")
+    return _FIXED_FRAGMENT.format(decl="", colour="vec4(1.0)")
+
+
 def _build(data, layout: dict) -> _UserProgram:
     stages = {shader_type for shader_type, _source, _label in data.shaders}
-    if not data.shaders or VERTEX not in stages or FRAGMENT not in stages:
-        missing = " and ".join(_STAGE[s] for s in (VERTEX, FRAGMENT) if s not in stages)
+    if not data.shaders or VERTEX not in stages:
         raise ShaderProgramError(
-            f"{data.label}: a GLSLShaderProgram needs a vertex and a fragment shader in a 3.3 core context; "
-            f"it has no {missing} shader", "", None, LINK_ERROR)
+            f"{data.label}: a GLSLShaderProgram needs a vertex shader in a 3.3 core context (it has no "
+            "fixed-function vertex stage); it has none", "", None, LINK_ERROR)
+    sources = [(shader_type, translate(source, shader_type), label) for shader_type, source, label in data.shaders]
+    if FRAGMENT not in stages:  # as GL 2: the fixed-function fragment stage colours the fragments
+        vertex_sources = [source for shader_type, source, _label in sources if shader_type == VERTEX]
+        sources.append((FRAGMENT, _fixed_fragment(vertex_sources), "(the fixed-function fragment stage)"))
     names = []
     warnings = []
     try:
-        for index, (shader_type, source, label) in enumerate(data.shaders):
+        for index, (shader_type, source, label) in enumerate(sources):
             shader = GL.glCreateShader(GL.GL_VERTEX_SHADER if shader_type == VERTEX else GL.GL_FRAGMENT_SHADER)
             names.append(shader)
-            GL.glShaderSource(shader, translate(source, shader_type))
+            GL.glShaderSource(shader, source)
             GL.glCompileShader(shader)
             if not GL.glGetShaderiv(shader, GL.GL_COMPILE_STATUS):
                 log = _log(GL.glGetShaderInfoLog(shader))

@@ -262,11 +262,21 @@ def test_link_error(scenes):
 
 
 @pytest.mark.gl
-def test_a_program_without_a_fragment_shader_is_a_link_error(scenes):
-    scene = scenes(shader_app(V120, None))
-    assert tuple(scene.frame()[LEFT]) == (255, 0, 0)
+def test_a_program_without_a_vertex_shader_is_a_link_error(scenes):
+    scene = scenes(shader_app(None, F_TINT, ShaderAttributeValue("tint", Color3f(0, 0, 1))))
+    assert tuple(scene.frame()[LEFT]) == (255, 0, 0)  # drawn without it: its ColoringAttributes red
     (error,) = scene.errors
-    assert error.getErrorCode() == ShaderError.LINK_ERROR and "fragment" in error.getDetailMessage()
+    assert error.getErrorCode() == ShaderError.LINK_ERROR and "vertex shader" in error.getDetailMessage()
+
+
+@pytest.mark.gl
+def test_a_program_without_a_fragment_shader_colours_with_gl_front_color(scenes):
+    # GL 2's fixed-function fragment stage (Java3D's VertexAttrTestGLSL has only a vertex shader)
+    front = "#version 120\nvoid main() { gl_FrontColor = vec4(0.0, 0.0, 1.0, 1.0); gl_Position = ftransform(); }\n"
+    scene = scenes(shader_app(front, None))
+    assert tuple(scene.frame()[LEFT]) == (0, 0, 255) and scene.errors == []
+    scene = scenes(shader_app(V120, None))  # no gl_FrontColor written: undefined in GL, white here
+    assert tuple(scene.frame()[LEFT]) == (255, 255, 255) and scene.errors == []
 
 
 @pytest.mark.gl
