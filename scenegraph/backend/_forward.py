@@ -448,13 +448,23 @@ class Programs:
 
 
 class _State:
-    """GL state set only when it changes (pyrender's own draws reset it: :meth:`forget`)."""
+    """GL state set only when it changes (pyrender's own draws reset it: :meth:`forget`).
+
+    :meth:`forget` drops the cache but remembers what the end of the frame must undo (texture units
+    bound, a texture on unit 0, clip distances on), which the end of :func:`draw_frame` undoes."""
 
     def __init__(self) -> None:
         self.values: dict = {}
+        self.units_bound = 0
+        self.textured = False
+        self.clipped = False
 
     def forget(self) -> None:
-        self.values.clear()
+        values = self.values
+        self.units_bound = max(self.units_bound, values.get("units_bound", 0))
+        self.textured = self.textured or "texture" in values
+        self.clipped = self.clipped or bool(values.get("model_clip"))
+        values.clear()
 
     def set(self, name, value, apply) -> None:
         if self.values.get(name, _State) != value:
@@ -559,18 +569,20 @@ def draw_frame(renderer, scene, info, flags):
     GL.glBindVertexArray(0)
     GL.glUseProgram(0)
     _unbind_units(state)
-    if "texture" in state.values:
+    if "texture" in state.values or state.textured:
         unbind_targets()
         state.values.pop("texture", None)
         renderer.sg_programs.forget_units()
+    state.textured = False
     GL.glDepthMask(GL.GL_TRUE)
     GL.glDisable(GL.GL_STENCIL_TEST)
     GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
     GL.glDisable(GL.GL_POLYGON_OFFSET_LINE)
     GL.glDisable(GL.GL_POLYGON_OFFSET_POINT)
-    if state.values.get("model_clip"):
+    if state.values.get("model_clip") or state.clipped:
         _set_clip_distances(False)
         state.values["model_clip"] = False
+    state.clipped = False
     GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
     GL.glFlush()
 
@@ -868,6 +880,9 @@ def _draw(renderer, scene, frame, state, draws, k: int, frozen, flags) -> None:
         if draw_user(renderer, frame, state, draws, k, textures):
             return
         # its program failed and the ShaderErrorListeners were told: drawn without it, as Java3D does
+        # (fixed-function, so its ModelClip applies)
+        clip = frame.model_clip(item.model_clip)
+        state.set("model_clip", clip is not None, _set_clip_distances)
     lights = frame.lights(item.lights) if style.lit else None
     fog = fog_uniforms(frame.fog(item.fog))
     program = renderer.sg_programs.get(prim, style, lights, fog[0], clip is not None)
@@ -1055,13 +1070,15 @@ def _bind_units(program, state, units, textures) -> None:
 def _unbind_units(state) -> None:
     """Unbind the textures :func:`_bind_units` left on texture units above 0 (end of frame)."""
     values = state.values
-    bound = values.pop("units_bound", 0)
+    lost = state.units_bound  # bound before a forget() (PBR draws, Rasters) dropped the cache
+    bound = max(values.pop("units_bound", 0), lost)
     for i in range(1, bound):
-        if values.pop(f"texture{i}", None) is not None:
+        if values.pop(f"texture{i}", None) is not None or i < lost:
             GL.glActiveTexture(GL.GL_TEXTURE0 + i)
             unbind_targets()
     if bound > 1:
         GL.glActiveTexture(GL.GL_TEXTURE0)
+    state.units_bound = 0
 
 
 def _set_stencil(state, stencil) -> None:

@@ -82,11 +82,12 @@ Errors
       other appearance components, as Java3D's ``ShaderProgramRetained`` disables the program
       ("shading will be disabled for the objects in error").  Reported once per program and
       vertex layout.
-    * ``VERTEX_ATTRIBUTE_LOOKUP_ERROR``: a ``vertexAttrNames`` entry the linked program has no
-      active input of (``glGetAttribLocation`` -1, e.g. a name misspelt or an input the compiler
-      dropped as unused; "Vertex Attribute name lookup failed", the message of Java3D's
-      ``ShaderProgramRetained``, whose GLSL lookup is a no-op that never reports it), or past the
-      :data:`MAX_VERTEX_ATTRS` bound; ``SHADER_ATTRIBUTE_LOOKUP_ERROR``: a
+    * ``VERTEX_ATTRIBUTE_LOOKUP_ERROR`` ("Vertex Attribute name lookup failed", the message of
+      Java3D's ``ShaderProgramRetained``): only a ``vertexAttrNames`` entry that cannot be bound at
+      all, past the :data:`MAX_VERTEX_ATTRS` bound or a reserved ``gl_`` name.  A name the program
+      has no active input of (misspelt, or dropped by the compiler as unused) is not reported, as
+      Java3D's GLSL lookup (``JoglPipeline.lookupVertexAttrNames``, a no-op) reports nothing;
+      ``SHADER_ATTRIBUTE_LOOKUP_ERROR``: a
       ``shaderAttrNames`` entry the program has no active uniform of (Java3D's "Attribute name
       lookup failed"), and a ShaderAttributeSet entry naming a uniform the program lacks (with the
       set and the attribute; Java3D reports those as SHADER_ATTRIBUTE_NAME_NOT_SET_ERROR when the
@@ -346,9 +347,6 @@ def _build(data, layout: dict) -> _UserProgram:
     finally:
         for shader in names:
             GL.glDeleteShader(shader)
-    for i, name in enumerate(data.vertex_attr_names[:MAX_VERTEX_ATTRS]):
-        if not name.startswith("gl_") and GL.glGetAttribLocation(program, name) == -1:
-            warnings.append((VERTEX_ATTRIBUTE_LOOKUP_ERROR, f"Vertex Attribute name lookup failed: {name}"))
     uniforms = _active_uniforms(program)
     for name in data.shader_attr_names:
         if name not in uniforms:

@@ -183,6 +183,7 @@ class Locale(JavaNames):
         if not isinstance(universe, VirtualUniverse):
             raise TypeError(f"Locale needs a VirtualUniverse, got {type(universe).__name__}")
         self._hires = _hi_res_of("Locale", hi_res)
+        self._offset_cache = None  # (first Locale's HiResCoord, this one's, the offset): _drawing_offset
         self._universe = universe
         self._branches: list[BranchGroup] = []
         universe._locales.append(self)
@@ -212,21 +213,27 @@ class Locale(JavaNames):
         if new.equals(self._hires):
             return
         self._hires = new
-        notify("relocated", self._universe)
+        first = self._universe._locales[0] is self  # the drawing frame moved: every other Locale moves in it
+        notify("relocated", self._universe, None if first else self)
 
     def _drawing_offset(self) -> np.ndarray | None:
         """The translation from this Locale's coordinates to the drawing frame (the universe's first
-        Locale's), or None where they coincide."""
+        Locale's), or None where they coincide.  Kept while both HiResCoords stay the same objects
+        (``setHiRes`` replaces a Locale's): the camera asks every frame."""
         universe = self._universe
         if universe is None or not universe._locales or universe._locales[0] is self:
             return None
         first = universe._locales[0]._hires
-        if first.equals(self._hires):
-            return None
-        v = Vector3d()
-        self._hires.difference(first, v)
-        m = np.eye(4)
-        m[:3, 3] = (v.x, v.y, v.z)
+        cached = self._offset_cache
+        if cached is not None and cached[0] is first and cached[1] is self._hires:
+            return cached[2]
+        m = None
+        if not first.equals(self._hires):
+            v = Vector3d()
+            self._hires.difference(first, v)
+            m = np.eye(4)
+            m[:3, 3] = (v.x, v.y, v.z)
+        self._offset_cache = (first, self._hires, m)
         return m
 
     def add_branch_graph(self, branch_group: BranchGroup) -> None:
@@ -343,11 +350,5 @@ def _hi_res_of(what: str, args: tuple) -> HiResCoord:
 
 def drawing_offset(node) -> np.ndarray | None:
     """The drawing frame's translation for the Locale ``node`` is live under (see :class:`Locale`), or None."""
-    top = node
-    while True:
-        parent = top._parent_node()
-        if parent is None:
-            break
-        top = parent
-    locale = getattr(top, "_locale", None)
+    locale = getattr(node._root(), "_locale", None)
     return None if locale is None else locale._drawing_offset()

@@ -609,10 +609,10 @@ class SceneExtractor:
         if self._plans and ((kind in ("attached", "detached") and self._ours(other))
                             or (kind == "relinked" and id(obj) in self._places)):
             self._drop_plans()  # the plans' subtrees are walked again from settled places
-        if kind == "relocated":  # a Locale moved (setHiRes) or the first one went: branches placed again
+        if kind == "relocated":  # a Locale moved (``other``; None: all of them) or the first one went
             if obj is self._universe:
                 self._drop_plans()
-                for locale in obj.locales:
+                for locale in obj.locales if other is None else (other,):
                     for branch in locale.branch_graphs:
                         self._forget(branch, ())
                         self._walk(branch, (), _locale_world(locale), True, self._diff)

@@ -57,10 +57,6 @@ class ShaderErrorReports:
         self._queue.append(error)
         return error
 
-    def pending(self) -> tuple:
-        """The errors reported and not delivered yet."""
-        return tuple(self._queue)
-
     def deliver(self) -> None:
         """Hand every queued error to the universe's listeners, in the order reported."""
         queue, self._queue = self._queue, []

@@ -250,3 +250,31 @@ def test_a_shader_appearance_is_not_clipped_and_the_shapes_around_it_are():
     assert drawn(img[int((1 - 0.65) / 2 * N)]).tolist() == list(range(6, 40))
     assert drawn(img[N // 2]).tolist() == list(range(6, 58))  # its own program: Java3D clips a GLSL program
     assert drawn(img[int((1 + 0.65) / 2 * N)]).tolist() == list(range(6, 40))  # only if it writes gl_ClipVertex
+
+
+def test_a_shader_appearance_whose_program_failed_is_drawn_fixed_function_and_clipped():
+    """With a ShaderErrorListener, a program that does not compile is switched off and its shape drawn
+    the fixed-function way (Java3D's ShaderProgramRetained), where glClipPlane, so the ModelClip, applies."""
+    from scenegraph import SimpleUniverse
+
+    program = GLSLShaderProgram()
+    program.setShaders([SourceCodeShader(1, 1, "#version 120\nvoid main() { gl_Position = ftransform(); }\n"),
+                        SourceCodeShader(1, 2, "#version 120\nvoid main() { gl_FragColor = vec4(1.0) }\n")])
+    broken = ShaderAppearance()
+    broken.setShaderProgram(program)
+    broken.setColoringAttributes(ColoringAttributes(*WHITE, ColoringAttributes.SHADE_FLAT))
+    canvas = offscreen_canvas((N, N))
+    universe = SimpleUniverse(canvas)
+    errors = []
+    universe.addShaderErrorListener(errors.append)
+    root = BranchGroup()
+    root.addChild(Shape3D(quad_geometry(y0=-0.2, y1=0.2), broken))
+    root.addChild(model_clip((1.0, 0.0, 0.0, -0.25)))
+    universe.getViewingPlatform().setNominalViewingTransform()
+    universe.addBranchGraph(root)
+    try:
+        img = np.asarray(canvas.render())
+    finally:
+        universe.cleanup()
+    assert [e.getErrorCode() for e in errors] == [1]  # COMPILE_ERROR
+    assert drawn(img[N // 2]).tolist() == kept_columns(0.25, 0.0, -0.8, 0.8).tolist() == list(range(6, 40))

@@ -141,3 +141,26 @@ def test_units_past_the_gl_limit_turn_texturing_off():
     units[-1] = None  # the last enabled unit is now within the limit
     image = render(Shape3D(quad(), multi(*units)))
     expect(image, 255 * np.asarray(BASE) * f(T0))
+
+
+@pytest.mark.gl
+def test_a_frame_with_rasters_still_unbinds_its_units_and_forgets_the_frame():
+    """The Raster passes drop the draw loop's GL state cache; the end of the frame must still unbind the
+    units above 0 and make the programs forget the frame's appearances (no scene data held on)."""
+    from OpenGL import GL
+
+    from scenegraph import ImageComponent, ImageComponent2D, Point3f, Raster
+    from scenegraph.backend.offscreen import gl_context
+
+    pixels = np.full((2, 2, 3), 200, np.uint8)
+    raster = Raster(Point3f(0.5, 0.5, 0.0), Raster.RASTER_COLOR, 0, 0, 2, 2,
+                    ImageComponent2D(ImageComponent.FORMAT_RGB, pixels, False, False), None)
+    image = render(Shape3D(quad(), multi(unit(solid(T0)), unit(solid(T1)))), Shape3D(raster))
+    assert close(image[40, 10], 255 * np.asarray(BASE) * f(T0) * f(T1))
+    with gl_context() as gl:
+        programs = gl._renderer.sg_programs._programs.values()
+        assert all(p.appearance is None and p.unit is None for p in programs)
+        for i in range(1, 8):
+            GL.glActiveTexture(GL.GL_TEXTURE0 + i)
+            assert GL.glGetIntegerv(GL.GL_TEXTURE_BINDING_2D) == 0, i
+        GL.glActiveTexture(GL.GL_TEXTURE0)

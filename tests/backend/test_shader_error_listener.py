@@ -339,9 +339,12 @@ def test_vertex_attribute_name_not_in_the_program(scenes):
                 "void main() { gl_FragColor = vec4(0.0, 0.0, 1.0 - w, 1.0); }\n")
     scene = scenes(shader_app(vertex, fragment, names=["weight", "misspelt"]))
     assert tuple(scene.frame()[LEFT]) == (0, 0, 255)  # weight has no data: 0
-    (error,) = scene.errors
+    assert scene.errors == []  # Java3D's GLSL lookup (JoglPipeline.lookupVertexAttrNames) reports nothing
+    reserved = scenes(shader_app(vertex, fragment, names=["weight", "gl_Vertex"]))
+    assert tuple(reserved.frame()[LEFT]) == (0, 0, 255)
+    (error,) = reserved.errors  # a name GL refuses to bind is reported
     assert error.getErrorCode() == ShaderError.VERTEX_ATTRIBUTE_LOOKUP_ERROR
-    assert error.getErrorMessage() == "Vertex Attribute name lookup failed: misspelt"
+    assert error.getErrorMessage().startswith("Vertex Attribute name lookup failed: gl_Vertex")
 
 
 @pytest.mark.gl

@@ -104,6 +104,9 @@ def test_a_second_locale_is_drawn_at_its_hi_res_offset():
         got = HiResCoord()
         other.getHiRes(got)
         assert got.equals(metres(-0.5))
+        # moving the first Locale (the drawing frame, and the view's here) moves the others in it
+        u.getLocale().setHiRes(metres(-0.25))
+        assert np.array_equal(np.asarray(c.render()), reference(-0.25))
     finally:
         u.cleanup()
 
